@@ -1,0 +1,235 @@
+//! Typed errors of the library.
+//!
+//! Every error that can be caused by user input names what to fix: the file,
+//! the joint or link, the parameter and its bad value. The binary adds
+//! context on top; the library never panics on user input.
+
+use std::path::PathBuf;
+
+/// Why a URDF file could not become a [`Morphology`](crate::morphology::Morphology).
+#[derive(Debug, thiserror::Error)]
+pub enum MorphologyError {
+    /// The file could not be read (missing, unreadable, not UTF-8).
+    #[error("cannot read URDF file '{path}': {source}")]
+    Io {
+        /// The file that was asked for.
+        path: PathBuf,
+        /// The underlying I/O error.
+        source: std::io::Error,
+    },
+    /// The text is not a URDF document urdf-rs can parse.
+    #[error("invalid URDF XML: {message}")]
+    Xml {
+        /// urdf-rs's description of the parse failure.
+        message: String,
+    },
+    /// A joint of a type a planar revolute chain cannot contain.
+    #[error(
+        "joint '{joint}' has type {kind}: only revolute, continuous and fixed joints are supported (a planar chain of rotary joints)"
+    )]
+    UnsupportedJoint {
+        /// The joint's name.
+        joint: String,
+        /// Its URDF type (`prismatic`, `floating`, `planar`, `spherical`).
+        kind: String,
+    },
+    /// A joint refers to a link that does not exist.
+    #[error("joint '{joint}' refers to link '{link}', which the URDF does not define")]
+    UnknownLink {
+        /// The joint's name.
+        joint: String,
+        /// The missing link.
+        link: String,
+    },
+    /// The links do not form one tree with a single root.
+    #[error("the URDF must describe one chain with a single root link, but {roots} are roots")]
+    RootNotUnique {
+        /// The root candidates, comma separated (empty if there is a cycle).
+        roots: String,
+    },
+    /// A link is the child of more than one joint, or the joints form a cycle.
+    #[error(
+        "link '{link}' is the child of more than one joint ({joints}); the URDF must be a tree"
+    )]
+    LinkWithTwoParents {
+        /// The link.
+        link: String,
+        /// The joints that claim it as child.
+        joints: String,
+    },
+    /// Movable joints on more than one branch.
+    #[error(
+        "link '{link}' branches into several sub-chains with movable joints ({joints}); the arm must be a single serial chain"
+    )]
+    BranchingChain {
+        /// The link where the chain splits.
+        link: String,
+        /// The joints that start the competing branches.
+        joints: String,
+    },
+    /// After the last movable joint the fixed links branch, so the tip is ambiguous.
+    #[error(
+        "after the last movable joint, link '{link}' has several fixed children ({joints}); keep one end-effector link"
+    )]
+    AmbiguousTip {
+        /// The link with several fixed children.
+        link: String,
+        /// Its child joints.
+        joints: String,
+    },
+    /// The chain has no revolute or continuous joint.
+    #[error("the URDF has no revolute or continuous joint: nothing to move")]
+    NoMovableJoint,
+    /// A movable joint's axis is zero or not a finite vector.
+    #[error("joint '{joint}' has an invalid axis {axis:?}: give a non-zero <axis xyz=\"...\"/>")]
+    InvalidAxis {
+        /// The joint's name.
+        joint: String,
+        /// The axis as written in the URDF.
+        axis: [f64; 3],
+    },
+    /// A movable joint's axis is not parallel to the first joint's axis.
+    #[error(
+        "joint '{joint}' rotates about {axis:?} (world frame), not parallel to the first joint '{first}' axis {first_axis:?}: all axes of a planar arm must be parallel"
+    )]
+    NonParallelAxes {
+        /// The offending joint.
+        joint: String,
+        /// Its axis in the base frame.
+        axis: [f64; 3],
+        /// The first movable joint, which defines the plane.
+        first: String,
+        /// Its axis in the base frame.
+        first_axis: [f64; 3],
+    },
+    /// Two consecutive joints (or the last joint and the tip) coincide in the plane.
+    #[error(
+        "link '{link}' has zero length in the arm's plane (its joint and the next joint or tip coincide); move the next joint's <origin>"
+    )]
+    ZeroLengthLink {
+        /// The link.
+        link: String,
+    },
+    /// The last movable joint's link has no fixed child that marks the end effector.
+    #[error(
+        "link '{link}' ends the chain but nothing marks where its end effector is: add a fixed joint from it to a tip link whose <origin> is the end of the link"
+    )]
+    MissingTip {
+        /// The last link of the chain.
+        link: String,
+    },
+    /// A revolute joint whose limits are empty or inverted.
+    #[error(
+        "revolute joint '{joint}' has limits lower={lower} >= upper={upper}; give <limit lower=... upper=...> with lower < upper, or use type=\"continuous\""
+    )]
+    InvalidLimits {
+        /// The joint's name.
+        joint: String,
+        /// The lower limit.
+        lower: f64,
+        /// The upper limit.
+        upper: f64,
+    },
+    /// A number in the URDF is NaN, infinite, or negative where it must not be.
+    #[error("{element} has an invalid value {value}: {why}")]
+    InvalidNumber {
+        /// Where the number is, e.g. `joint 'j1' <origin xyz>`.
+        element: String,
+        /// The value.
+        value: f64,
+        /// What is allowed.
+        why: &'static str,
+    },
+}
+
+/// A parameter outside its allowed range (policy, task, optimizer, session).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("invalid {name} = {value}: {why}")]
+pub struct ParameterError {
+    /// The parameter's name as the user sees it (CLI flag or field name).
+    pub name: &'static str,
+    /// The offending value, formatted.
+    pub value: String,
+    /// What a valid value looks like.
+    pub why: &'static str,
+}
+
+impl ParameterError {
+    /// Builds the error for parameter `name` with value `value`.
+    pub fn new(name: &'static str, value: impl std::fmt::Display, why: &'static str) -> Self {
+        Self {
+            name,
+            value: value.to_string(),
+            why,
+        }
+    }
+}
+
+/// Checks that `value` is finite and strictly positive.
+pub(crate) fn positive(name: &'static str, value: f64) -> Result<(), ParameterError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(ParameterError::new(
+            name,
+            value,
+            "must be a finite number > 0",
+        ))
+    }
+}
+
+/// Checks that `value` is finite and not negative.
+pub(crate) fn non_negative(name: &'static str, value: f64) -> Result<(), ParameterError> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(())
+    } else {
+        Err(ParameterError::new(
+            name,
+            value,
+            "must be a finite number >= 0",
+        ))
+    }
+}
+
+/// Why an optimizer call was refused.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum OptimizerError {
+    /// `tell` got a different number of costs than samples.
+    #[error("tell() got {samples} samples but {costs} costs")]
+    LengthMismatch {
+        /// Number of samples.
+        samples: usize,
+        /// Number of costs.
+        costs: usize,
+    },
+    /// A sample has the wrong dimension.
+    #[error("sample {index} has {got} parameters, expected {expected}")]
+    DimensionMismatch {
+        /// Index of the sample.
+        index: usize,
+        /// Its length.
+        got: usize,
+        /// The optimizer's dimension.
+        expected: usize,
+    },
+    /// No sample had a finite cost, so there is nothing to learn from.
+    #[error("all {samples} costs of this update are NaN or infinite")]
+    NoFiniteCost {
+        /// Number of samples.
+        samples: usize,
+    },
+}
+
+/// Any error the library can return.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// Loading or validating a morphology failed.
+    #[error(transparent)]
+    Morphology(#[from] MorphologyError),
+    /// A parameter is out of range.
+    #[error(transparent)]
+    Parameter(#[from] ParameterError),
+    /// The optimizer refused an update.
+    #[error(transparent)]
+    Optimizer(#[from] OptimizerError),
+}

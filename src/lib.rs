@@ -1,0 +1,40 @@
+//! # pdff: proximodistal freezing and freeing of degrees of freedom
+//!
+//! A reference implementation of Stulp & Oudeyer, *Proximodistal
+//! Exploration in Motor Learning as an Emergent Property of Optimization*:
+//! planar arms described as URDF files, simulated as rapier2d multibody
+//! chains, learning to reach with PI^BB, a covariance-adapting evolution
+//! strategy whose per-joint exploration freezes and frees degrees of
+//! freedom in a proximodistal order.
+//!
+//! The data flows through one module per concept:
+//!
+//! ```text
+//! URDF ─> morphology::Morphology ─> arm::Arm (rapier2d multibody)
+//! policy::Policy (Gaussian-basis accelerations) ─> rollout::Rollout ─> task::Cost
+//! optimizer::PiBB (ask/tell) <─ costs        session::Session = optimizer loop on one target
+//! ```
+//!
+//! See the README for a tutorial; [`prelude`] imports the usual names.
+#![warn(missing_docs)]
+
+pub mod arm;
+pub mod error;
+pub mod morphology;
+pub mod optimizer;
+pub mod policy;
+pub mod rollout;
+pub mod session;
+pub mod task;
+
+/// The names most programs need.
+pub mod prelude {
+    pub use crate::arm::Arm;
+    pub use crate::error::Error;
+    pub use crate::morphology::{Morphology, PaperArm};
+    pub use crate::optimizer::{Observer, PiBB, PiBBConfig, UpdateState, Weighting};
+    pub use crate::policy::{Policy, PolicyConfig};
+    pub use crate::rollout::Rollout;
+    pub use crate::session::{Session, SessionConfig, SessionRecord};
+    pub use crate::task::{Cost, CostConfig, Task, paper_targets, scaled_targets};
+}

@@ -1,0 +1,313 @@
+//! Gaussian-basis joint-acceleration policies (SPEC §3).
+//!
+//! The acceleration of joint `m` at time `t` is `qdd[m, t] = g_t · theta_m`,
+//! with `B` basis functions per joint. The policy parameters of one arm are
+//! stored joint after joint: `theta = [theta_1 (B values), theta_2, ...]`.
+//! Angles and velocities start at zero and are integrated with semi-implicit
+//! Euler: `qd_t = qd_{t-1} + dt qdd_t`, `q_t = q_{t-1} + dt qd_t`.
+
+use nalgebra::DMatrix;
+
+use crate::error::{ParameterError, positive};
+
+/// When the movement happens: its duration, how long it is executed, the step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Timing {
+    /// Movement duration `T` (s): the basis centres span `[0, T]` by default. Paper: 0.5.
+    pub duration: f64,
+    /// How long the rollout is executed (s). Paper: 0.6.
+    pub horizon: f64,
+    /// Integration step (s). Paper: 0.02.
+    pub dt: f64,
+}
+
+impl Default for Timing {
+    fn default() -> Self {
+        Self {
+            duration: 0.5,
+            horizon: 0.6,
+            dt: 0.02,
+        }
+    }
+}
+
+impl Timing {
+    /// Number of time steps, `t = 0, dt, ..., horizon`: 31 for the paper.
+    pub fn n_steps(&self) -> usize {
+        (self.horizon / self.dt).round() as usize + 1
+    }
+
+    /// Index of the time step closest to `t`.
+    pub fn step_at(&self, t: f64) -> usize {
+        ((t / self.dt).round() as usize).min(self.n_steps() - 1)
+    }
+
+    /// Checks that all times are positive and give at least two steps.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        positive("duration", self.duration)?;
+        positive("horizon", self.horizon)?;
+        positive("dt", self.dt)?;
+        if self.horizon / self.dt > 1e6 {
+            return Err(ParameterError::new(
+                "dt",
+                self.dt,
+                "gives more than a million time steps; use a larger step",
+            ));
+        }
+        if self.n_steps() < 2 {
+            return Err(ParameterError::new(
+                "dt",
+                self.dt,
+                "must be at most the horizon",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The formula of one basis function.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BasisShape {
+    /// `exp(-(t - c)^2 / w^2)`, as written in the paper.
+    Paper,
+    /// `exp(-0.5 (t - c)^2 / w^2)`, as in the authors' 2013 code.
+    Gaussian,
+}
+
+/// The basis functions of every joint.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BasisConfig {
+    /// Number of basis functions per joint, `B`. Paper: 5.
+    pub n_basis: usize,
+    /// Width `w` (s). Paper: 0.05; 2013 code: 0.04.
+    pub width: f64,
+    /// First and last centre (s); the others are equidistant in between.
+    /// `None`: `[0, T]` (the paper). 2013 code: `(0.16, 0.34)`.
+    pub centres: Option<(f64, f64)>,
+    /// Divide by the sum of all basis functions at each time (paper: yes;
+    /// 2013 code: no).
+    pub normalised: bool,
+    /// The formula.
+    pub shape: BasisShape,
+}
+
+impl Default for BasisConfig {
+    fn default() -> Self {
+        Self {
+            n_basis: 5,
+            width: 0.05,
+            centres: None,
+            normalised: true,
+            shape: BasisShape::Paper,
+        }
+    }
+}
+
+/// Timing and basis together: everything that defines the policy class.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PolicyConfig {
+    /// Time steps.
+    pub timing: Timing,
+    /// Basis functions.
+    pub basis: BasisConfig,
+}
+
+/// The policy class for an arm with a given number of joints: evaluates
+/// accelerations and integrates them into a [`Trajectory`].
+#[derive(Debug, Clone)]
+pub struct Policy {
+    config: PolicyConfig,
+    dofs: usize,
+    centres: Vec<f64>,
+    /// `n_steps x B`: row `t` is `g_t`.
+    basis: DMatrix<f64>,
+}
+
+impl Policy {
+    /// Builds the basis for `dofs` joints.
+    pub fn new(config: PolicyConfig, dofs: usize) -> Result<Self, ParameterError> {
+        config.timing.validate()?;
+        let b = config.basis;
+        if b.n_basis == 0 || b.n_basis > 1000 {
+            return Err(ParameterError::new(
+                "n_basis",
+                b.n_basis,
+                "must be between 1 and 1000",
+            ));
+        }
+        if dofs == 0 {
+            return Err(ParameterError::new(
+                "dofs",
+                dofs,
+                "the arm needs at least one joint",
+            ));
+        }
+        positive("basis width", b.width)?;
+        let (first, last) = b.centres.unwrap_or((0.0, config.timing.duration));
+        if !first.is_finite() || !last.is_finite() || first > last {
+            return Err(ParameterError::new(
+                "basis centres",
+                format!("{first}..{last}"),
+                "must be finite with first <= last",
+            ));
+        }
+        let centres: Vec<f64> = if b.n_basis == 1 {
+            vec![(first + last) / 2.0]
+        } else {
+            (0..b.n_basis)
+                .map(|i| first + (last - first) * i as f64 / (b.n_basis - 1) as f64)
+                .collect()
+        };
+        let n = config.timing.n_steps();
+        let factor = match b.shape {
+            BasisShape::Paper => 1.0,
+            BasisShape::Gaussian => 0.5,
+        };
+        let mut basis = DMatrix::zeros(n, b.n_basis);
+        for step in 0..n {
+            let t = step as f64 * config.timing.dt;
+            for (j, c) in centres.iter().enumerate() {
+                basis[(step, j)] = (-factor * (t - c).powi(2) / (b.width * b.width)).exp();
+            }
+            if b.normalised {
+                let sum: f64 = basis.row(step).sum();
+                if sum > 0.0 {
+                    basis.row_mut(step).unscale_mut(sum);
+                }
+            }
+        }
+        Ok(Self {
+            config,
+            dofs,
+            centres,
+            basis,
+        })
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &PolicyConfig {
+        &self.config
+    }
+
+    /// Number of joints.
+    pub fn dofs(&self) -> usize {
+        self.dofs
+    }
+
+    /// Basis functions per joint, `B`.
+    pub fn n_basis(&self) -> usize {
+        self.config.basis.n_basis
+    }
+
+    /// Total number of parameters, `dofs * B`.
+    pub fn n_params(&self) -> usize {
+        self.dofs * self.n_basis()
+    }
+
+    /// Number of time steps.
+    pub fn n_steps(&self) -> usize {
+        self.basis.nrows()
+    }
+
+    /// The basis centres (s).
+    pub fn centres(&self) -> &[f64] {
+        &self.centres
+    }
+
+    /// The basis activations: row `t` is `g_t` (normalised if configured).
+    pub fn basis(&self) -> &DMatrix<f64> {
+        &self.basis
+    }
+
+    /// The time of step `i`.
+    pub fn time(&self, step: usize) -> f64 {
+        step as f64 * self.config.timing.dt
+    }
+
+    /// Executes parameters `theta`: the accelerations `g_t · theta_m` of every
+    /// joint at every step, integrated into velocities and angles.
+    ///
+    /// # Panics
+    /// If `theta.len() != n_params()`.
+    pub fn rollout(&self, theta: &[f64]) -> Trajectory {
+        let mut traj = Trajectory::zeros(self.n_steps(), self.dofs, self.config.timing.dt);
+        self.rollout_into(theta, &mut traj);
+        traj
+    }
+
+    /// [`Policy::rollout`] into an existing trajectory of the right size.
+    pub fn rollout_into(&self, theta: &[f64], traj: &mut Trajectory) {
+        assert_eq!(theta.len(), self.n_params(), "theta has dofs * B entries");
+        let (n, m, nb) = (self.n_steps(), self.dofs, self.n_basis());
+        traj.resize(n, m, self.config.timing.dt);
+        let dt = self.config.timing.dt;
+        for step in 0..n {
+            let g = self.basis.row(step);
+            for joint in 0..m {
+                let w = &theta[joint * nb..(joint + 1) * nb];
+                let acc: f64 = g.iter().zip(w).map(|(a, b)| a * b).sum();
+                let k = step * m + joint;
+                traj.qdd[k] = acc;
+                if step == 0 {
+                    traj.qd[k] = 0.0;
+                    traj.q[k] = 0.0;
+                } else {
+                    traj.qd[k] = traj.qd[k - m] + dt * acc;
+                    traj.q[k] = traj.q[k - m] + dt * traj.qd[k];
+                }
+            }
+        }
+    }
+}
+
+/// Joint angles, velocities and accelerations over time, row-major
+/// (`step * dofs + joint`).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Trajectory {
+    /// Time step (s).
+    pub dt: f64,
+    /// Number of joints.
+    pub dofs: usize,
+    /// Angles (rad).
+    pub q: Vec<f64>,
+    /// Angular velocities (rad/s).
+    pub qd: Vec<f64>,
+    /// Angular accelerations (rad/s²).
+    pub qdd: Vec<f64>,
+}
+
+impl Trajectory {
+    /// A trajectory of `n_steps` steps, all zero.
+    pub fn zeros(n_steps: usize, dofs: usize, dt: f64) -> Self {
+        Self {
+            dt,
+            dofs,
+            q: vec![0.0; n_steps * dofs],
+            qd: vec![0.0; n_steps * dofs],
+            qdd: vec![0.0; n_steps * dofs],
+        }
+    }
+
+    fn resize(&mut self, n_steps: usize, dofs: usize, dt: f64) {
+        self.dt = dt;
+        self.dofs = dofs;
+        for v in [&mut self.q, &mut self.qd, &mut self.qdd] {
+            v.resize(n_steps * dofs, 0.0);
+        }
+    }
+
+    /// Number of time steps.
+    pub fn n_steps(&self) -> usize {
+        self.q.len().checked_div(self.dofs).unwrap_or(0)
+    }
+
+    /// The joint angles at step `step`.
+    pub fn angles(&self, step: usize) -> &[f64] {
+        &self.q[step * self.dofs..(step + 1) * self.dofs]
+    }
+
+    /// The joint accelerations at step `step`.
+    pub fn accelerations(&self, step: usize) -> &[f64] {
+        &self.qdd[step * self.dofs..(step + 1) * self.dofs]
+    }
+}

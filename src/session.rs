@@ -1,0 +1,219 @@
+//! A learning session: PI^BB on one (arm, target, seed).
+//!
+//! ```no_run
+//! use pdff::prelude::*;
+//!
+//! let morphology = Morphology::from_file("urdf/human.urdf")?;
+//! let arm = Arm::new(&morphology);
+//! let record = Session::new(&arm, [0.0, 0.85], SessionConfig::default(), 1)?.run(&mut [])?;
+//! println!("final reach error {:.3}", record.final_error);
+//! println!("lambda of the shoulder per update: {:?}", record.lambda_of(0));
+//! # Ok::<(), pdff::error::Error>(())
+//! ```
+
+use rand::SeedableRng;
+
+use crate::arm::Arm;
+use crate::error::{Error, ParameterError};
+use crate::optimizer::{Evaluation, Observer, PiBB, PiBBConfig, Problem, UpdateState, run};
+use crate::policy::{Policy, PolicyConfig};
+use crate::rollout::Rollout;
+use crate::task::{Cost, CostConfig, Task};
+
+/// The random number generator of a session (xoshiro256++: fast, and its
+/// stream for a given seed is fixed by its algorithm, not by a crate version).
+pub type SessionRng = rand::rngs::Xoshiro256PlusPlus;
+
+/// The generator for `seed`.
+pub fn rng_from_seed(seed: u64) -> SessionRng {
+    SessionRng::seed_from_u64(seed)
+}
+
+/// Everything a session needs besides the arm, the target and the seed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SessionConfig {
+    /// The policy class (timing and basis).
+    pub policy: PolicyConfig,
+    /// The cost function.
+    pub cost: CostConfig,
+    /// The optimizer.
+    pub optimizer: PiBBConfig,
+    /// Number of updates (paper: 100).
+    pub updates: usize,
+}
+
+impl Default for SessionConfig {
+    fn default() -> Self {
+        Self {
+            policy: PolicyConfig::default(),
+            cost: CostConfig::default(),
+            optimizer: PiBBConfig::default(),
+            updates: 100,
+        }
+    }
+}
+
+impl SessionConfig {
+    /// Checks every parameter.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        self.policy.timing.validate()?;
+        self.cost.validate()?;
+        self.optimizer.validate()?;
+        if self.updates == 0 {
+            return Err(ParameterError::new(
+                "updates",
+                0,
+                "need at least one update",
+            ));
+        }
+        Ok(())
+    }
+}
+
+impl Evaluation for Cost {
+    fn total(&self) -> f64 {
+        Cost::total(self)
+    }
+}
+
+impl Problem for Rollout<'_> {
+    type Evaluation = Cost;
+    fn evaluate(&mut self, theta: &[f64]) -> Cost {
+        self.cost(theta)
+    }
+}
+
+/// What a session records, per update (index 0 is update 1).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SessionRecord {
+    /// `lambdas[u][m]`: exploration magnitude of joint `m` before update `u + 1`.
+    pub lambdas: Vec<Vec<f64>>,
+    /// Cost of the mean before update `u + 1`, with its parts.
+    pub mean_costs: Vec<Cost>,
+    /// The total costs of the `K` samples of update `u + 1`.
+    pub sample_costs: Vec<Vec<f64>>,
+    /// Samples with NaN or infinite costs, over the whole session.
+    pub non_finite: usize,
+    /// `lambda_m` after the last update.
+    pub final_lambdas: Vec<f64>,
+    /// The mean after the last update.
+    pub final_mean: Vec<f64>,
+    /// Its cost.
+    pub final_cost: Cost,
+    /// The end effector at the terminal step of the final mean movement.
+    pub final_tip: [f64; 2],
+    /// Distance from `final_tip` to the target.
+    pub final_error: f64,
+}
+
+impl SessionRecord {
+    /// `lambda_m` of joint `joint` at every update.
+    pub fn lambda_of(&self, joint: usize) -> Vec<f64> {
+        self.lambdas.iter().map(|l| l[joint]).collect()
+    }
+
+    /// `Σ_m lambda_m` at every update.
+    pub fn total_exploration(&self) -> Vec<f64> {
+        self.lambdas.iter().map(|l| l.iter().sum()).collect()
+    }
+}
+
+/// The observer that fills a [`SessionRecord`].
+#[derive(Debug, Default)]
+pub struct Recorder {
+    /// What has been recorded so far.
+    pub record: SessionRecord,
+}
+
+impl Observer<Cost> for Recorder {
+    fn observe_update(&mut self, s: &UpdateState<'_, Cost>) {
+        self.record.lambdas.push(s.lambdas.to_vec());
+        self.record.mean_costs.push(*s.mean_evaluation);
+        self.record
+            .sample_costs
+            .push(s.sample_evaluations.iter().map(Cost::total).collect());
+        self.record.non_finite += s.non_finite;
+    }
+
+    fn observe_final(&mut self, s: &UpdateState<'_, Cost>) {
+        self.record.final_lambdas = s.lambdas.to_vec();
+        self.record.final_mean = s.mean.to_vec();
+        self.record.final_cost = *s.mean_evaluation;
+    }
+}
+
+/// PI^BB learning to reach one target with one arm, from one seed.
+#[derive(Debug)]
+pub struct Session<'a> {
+    arm: &'a Arm,
+    policy: Policy,
+    task: Task,
+    config: SessionConfig,
+    seed: u64,
+}
+
+impl<'a> Session<'a> {
+    /// Prepares a session; checks the configuration and the target.
+    pub fn new(
+        arm: &'a Arm,
+        target: [f64; 2],
+        config: SessionConfig,
+        seed: u64,
+    ) -> Result<Self, Error> {
+        config.validate()?;
+        let policy = Policy::new(config.policy, arm.dofs())?;
+        let task = Task {
+            target,
+            cost: config.cost,
+        };
+        task.validate()?;
+        Ok(Self {
+            arm,
+            policy,
+            task,
+            config,
+            seed,
+        })
+    }
+
+    /// The policy class.
+    pub fn policy(&self) -> &Policy {
+        &self.policy
+    }
+
+    /// The task.
+    pub fn task(&self) -> &Task {
+        &self.task
+    }
+
+    /// Runs all updates; `observers` see every update besides the recorder.
+    pub fn run(&self, observers: &mut [&mut dyn Observer<Cost>]) -> Result<SessionRecord, Error> {
+        let mut optimizer = PiBB::new(
+            self.config.optimizer,
+            self.arm.dofs(),
+            self.policy.n_basis(),
+        )?;
+        let mut rollout = Rollout::new(self.arm, &self.policy, &self.task);
+        let mut rng = rng_from_seed(self.seed);
+        let mut recorder = Recorder::default();
+        let mut all: Vec<&mut dyn Observer<Cost>> = Vec::with_capacity(observers.len() + 1);
+        all.push(&mut recorder);
+        for o in observers.iter_mut() {
+            all.push(&mut **o);
+        }
+        run(
+            &mut optimizer,
+            &mut rollout,
+            self.config.updates,
+            &mut rng,
+            &mut all,
+        )?;
+        let mut record = recorder.record;
+        rollout.cost(&record.final_mean);
+        record.final_tip = rollout.last_tip();
+        let [x, y] = record.final_tip;
+        record.final_error =
+            ((x - self.task.target[0]).powi(2) + (y - self.task.target[1]).powi(2)).sqrt();
+        Ok(record)
+    }
+}
