@@ -77,13 +77,10 @@ impl Arm {
                 .build();
             let handle = bodies.insert(body);
             let radius = link.collision_radius.unwrap_or(DEFAULT_LINK_RADIUS);
-            let collider = ColliderBuilder::capsule_from_endpoints(
-                Vector::ZERO,
-                Vector::new(link.length, 0.0),
-                radius,
-            )
-            .density(0.0)
-            .build();
+            let collider =
+                ColliderBuilder::capsule_from_endpoints(Vector::ZERO, Vector::new(link.length, 0.0), radius)
+                    .density(0.0)
+                    .build();
             colliders.insert_with_parent(collider, handle, &mut bodies);
             let mut joint = RevoluteJointBuilder::new()
                 .local_anchor1(Vector::new(parent_length, 0.0))

@@ -48,9 +48,7 @@ pub enum MorphologyError {
         roots: String,
     },
     /// A link is the child of more than one joint, or the joints form a cycle.
-    #[error(
-        "link '{link}' is the child of more than one joint ({joints}); the URDF must be a tree"
-    )]
+    #[error("link '{link}' is the child of more than one joint ({joints}); the URDF must be a tree")]
     LinkWithTwoParents {
         /// The link.
         link: String,
@@ -170,11 +168,7 @@ pub(crate) fn positive(name: &'static str, value: f64) -> Result<(), ParameterEr
     if value.is_finite() && value > 0.0 {
         Ok(())
     } else {
-        Err(ParameterError::new(
-            name,
-            value,
-            "must be a finite number > 0",
-        ))
+        Err(ParameterError::new(name, value, "must be a finite number > 0"))
     }
 }
 
@@ -183,11 +177,7 @@ pub(crate) fn non_negative(name: &'static str, value: f64) -> Result<(), Paramet
     if value.is_finite() && value >= 0.0 {
         Ok(())
     } else {
-        Err(ParameterError::new(
-            name,
-            value,
-            "must be a finite number >= 0",
-        ))
+        Err(ParameterError::new(name, value, "must be a finite number >= 0"))
     }
 }
 

@@ -20,6 +20,7 @@
 
 pub mod arm;
 pub mod error;
+mod linalg;
 pub mod morphology;
 pub mod optimizer;
 pub mod policy;

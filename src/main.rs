@@ -165,9 +165,7 @@ impl LearningOptions {
         c.optimizer.bounds.relative_floor = self.relative_floor;
         c.optimizer.weighting = match self.weighting {
             WeightingArg::Pibb => Weighting::PiBB { h: self.h },
-            WeightingArg::Cem => Weighting::CrossEntropy {
-                elites: self.elites,
-            },
+            WeightingArg::Cem => Weighting::CrossEntropy { elites: self.elites },
             WeightingArg::Cma => Weighting::CmaEs,
         };
         if self.diagonal {
@@ -186,9 +184,7 @@ impl LearningOptions {
 fn parse_point(text: &str) -> Result<[f64; 2], String> {
     let parts: Vec<&str> = text.split(',').map(str::trim).collect();
     let [x, y] = parts.as_slice() else {
-        return Err(format!(
-            "expected two numbers x,y (e.g. 0,0.85), got '{text}'"
-        ));
+        return Err(format!("expected two numbers x,y (e.g. 0,0.85), got '{text}'"));
     };
     let parse = |v: &str| -> Result<f64, String> {
         let n: f64 = v.parse().map_err(|_| format!("'{v}' is not a number"))?;
@@ -230,14 +226,12 @@ impl Observer<Cost> for Progress {
 /// interrupted write never leaves a half file or destroys an earlier one.
 fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir)
-            .with_context(|| format!("cannot create folder '{}'", dir.display()))?;
+        std::fs::create_dir_all(dir).with_context(|| format!("cannot create folder '{}'", dir.display()))?;
     }
     let mut tmp = path.as_os_str().to_owned();
     tmp.push(".tmp");
     let tmp = PathBuf::from(tmp);
-    let mut f =
-        std::fs::File::create(&tmp).with_context(|| format!("cannot write '{}'", tmp.display()))?;
+    let mut f = std::fs::File::create(&tmp).with_context(|| format!("cannot write '{}'", tmp.display()))?;
     f.write_all(contents)
         .and_then(|_| f.sync_all())
         .with_context(|| format!("cannot write '{}'", tmp.display()))?;
@@ -251,7 +245,9 @@ fn session_csv(record: &SessionRecord) -> String {
     for m in 1..=dofs {
         s.push_str(&format!(",lambda_{m}"));
     }
-    s.push_str(",lambda_total,cost_total,cost_reach,cost_comfort,cost_acceleration,samples_min,samples_mean\n");
+    s.push_str(
+        ",lambda_total,cost_total,cost_reach,cost_comfort,cost_acceleration,samples_min,samples_mean\n",
+    );
     for (u, (lambdas, cost)) in record.lambdas.iter().zip(&record.mean_costs).enumerate() {
         s.push_str(&(u + 1).to_string());
         for l in lambdas {
@@ -418,11 +414,7 @@ fn main() -> ExitCode {
                 Some(arm) => (arm.name(), arm.lengths()),
                 None => ("arm", lengths.clone()),
             };
-            write_urdf(
-                name.as_deref().unwrap_or(default_name),
-                &lengths,
-                out.as_deref(),
-            )
+            write_urdf(name.as_deref().unwrap_or(default_name), &lengths, out.as_deref())
         }
     };
     match result {

@@ -238,10 +238,7 @@ fn finite3(v: &[f64; 3], element: impl Fn() -> String) -> Result<(), MorphologyE
     Ok(())
 }
 
-fn isometry(
-    pose: &urdf_rs::Pose,
-    element: impl Fn() -> String,
-) -> Result<Isometry3<f64>, MorphologyError> {
+fn isometry(pose: &urdf_rs::Pose, element: impl Fn() -> String) -> Result<Isometry3<f64>, MorphologyError> {
     finite3(&pose.xyz.0, || format!("{} <origin xyz>", element()))?;
     finite3(&pose.rpy.0, || format!("{} <origin rpy>", element()))?;
     let [x, y, z] = pose.xyz.0;
@@ -266,10 +263,7 @@ fn joint_kind(t: &urdf_rs::JointType) -> &'static str {
 }
 
 fn is_movable(t: &urdf_rs::JointType) -> bool {
-    matches!(
-        t,
-        urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous
-    )
+    matches!(t, urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous)
 }
 
 /// Mass properties of one URDF link expressed in the root frame.
@@ -307,9 +301,7 @@ fn link_mass(
     ] {
         finite(v, || format!("{} <inertia {name}>", el()))?;
     }
-    let tensor = nalgebra::Matrix3::new(
-        i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz,
-    );
+    let tensor = nalgebra::Matrix3::new(i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz);
     // Inertia about the normal: n' I n with n expressed in the inertial frame.
     let world = frame * origin;
     let n_local = world.rotation.inverse() * normal;
@@ -367,8 +359,7 @@ fn join_names<'a>(names: impl IntoIterator<Item = &'a str>) -> String {
 
 fn build(robot: &urdf_rs::Robot) -> Result<Morphology, MorphologyError> {
     // 1. Structure: every joint type supported, every link known, a tree.
-    let by_name: HashMap<&str, &urdf_rs::Link> =
-        robot.links.iter().map(|l| (l.name.as_str(), l)).collect();
+    let by_name: HashMap<&str, &urdf_rs::Link> = robot.links.iter().map(|l| (l.name.as_str(), l)).collect();
     let mut parent_of: HashMap<&str, Vec<&urdf_rs::Joint>> = HashMap::new();
     let mut children: HashMap<&str, Vec<&urdf_rs::Joint>> = HashMap::new();
     for j in &robot.joints {
@@ -427,9 +418,8 @@ fn build(robot: &urdf_rs::Robot) -> Result<Morphology, MorphologyError> {
             return m;
         }
         let m = children.get(link).is_some_and(|js| {
-            js.iter().any(|j| {
-                is_movable(&j.joint_type) || has_movable(j.child.link.as_str(), children, memo)
-            })
+            js.iter()
+                .any(|j| is_movable(&j.joint_type) || has_movable(j.child.link.as_str(), children, memo))
         });
         memo.insert(link, m);
         m
@@ -448,19 +438,17 @@ fn build(robot: &urdf_rs::Robot) -> Result<Morphology, MorphologyError> {
     let mut tip = None;
     loop {
         let kids: &[&urdf_rs::Joint] = children.get(current).map(|v| v.as_slice()).unwrap_or(&[]);
-        let next: Vec<&urdf_rs::Joint> =
-            if movable.is_empty() || has_movable(current, &children, &mut memo) {
-                kids.iter()
-                    .copied()
-                    .filter(|j| {
-                        is_movable(&j.joint_type)
-                            || has_movable(j.child.link.as_str(), &children, &mut memo)
-                    })
-                    .collect()
-            } else {
-                // Past the last movable joint: follow the fixed end-effector chain.
-                kids.to_vec()
-            };
+        let next: Vec<&urdf_rs::Joint> = if movable.is_empty() || has_movable(current, &children, &mut memo) {
+            kids.iter()
+                .copied()
+                .filter(|j| {
+                    is_movable(&j.joint_type) || has_movable(j.child.link.as_str(), &children, &mut memo)
+                })
+                .collect()
+        } else {
+            // Past the last movable joint: follow the fixed end-effector chain.
+            kids.to_vec()
+        };
         let step = match next.as_slice() {
             [] => break,
             [one] => *one,
@@ -497,9 +485,7 @@ fn build(robot: &urdf_rs::Robot) -> Result<Morphology, MorphologyError> {
         return Err(MorphologyError::NoMovableJoint);
     }
     let Some(tip) = tip else {
-        return Err(MorphologyError::MissingTip {
-            link: current.into(),
-        });
+        return Err(MorphologyError::MissingTip { link: current.into() });
     };
 
     // 3. Axes: all parallel to the first one.
@@ -653,9 +639,7 @@ fn build(robot: &urdf_rs::Robot) -> Result<Morphology, MorphologyError> {
         };
         let inertia = parts
             .iter()
-            .map(|(m, c)| {
-                m.inertia_n + m.mass * ((c[0] - com[0]).powi(2) + (c[1] - com[1]).powi(2))
-            })
+            .map(|(m, c)| m.inertia_n + m.mass * ((c[0] - com[0]).powi(2) + (c[1] - com[1]).powi(2)))
             .sum();
         links.push(LinkSpec {
             name: movable[i].0.child.link.clone(),
@@ -762,11 +746,7 @@ pub enum PaperArm {
 
 impl PaperArm {
     /// All three, in the paper's order.
-    pub const ALL: [PaperArm; 3] = [
-        PaperArm::Human,
-        PaperArm::Equidistant,
-        PaperArm::InvertedHuman,
-    ];
+    pub const ALL: [PaperArm; 3] = [PaperArm::Human, PaperArm::Equidistant, PaperArm::InvertedHuman];
 
     /// Link lengths, proximal first, summing to 1.
     pub fn lengths(self) -> Vec<f64> {

@@ -30,11 +30,12 @@
 //! [`run`] drives ask/tell on a [`Problem`] and tells [`Observer`]s what
 //! happens; the optimizer itself knows nothing of files or screens.
 
-use nalgebra::{DMatrix, DVector, SymmetricEigen};
+use nalgebra::{DMatrix, DVector};
 use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
 
 use crate::error::{OptimizerError, ParameterError, positive};
+use crate::linalg::symmetric_eigen;
 
 /// How sample costs become weights.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -128,11 +129,7 @@ impl PiBBConfig {
         if let Some(r) = self.bounds.relative_floor
             && !(r.is_finite() && (0.0..=1.0).contains(&r))
         {
-            return Err(ParameterError::new(
-                "relative floor",
-                r,
-                "must be in [0, 1]",
-            ));
+            return Err(ParameterError::new("relative floor", r, "must be in [0, 1]"));
         }
         if let Some(c) = self.bounds.ceiling {
             positive("ceiling", c)?;
@@ -148,11 +145,7 @@ impl PiBBConfig {
             Weighting::PiBB { h } => positive("h", h)?,
             Weighting::CrossEntropy { elites } => {
                 if elites == 0 || elites > self.samples {
-                    return Err(ParameterError::new(
-                        "elites",
-                        elites,
-                        "must be between 1 and K",
-                    ));
+                    return Err(ParameterError::new("elites", elites, "must be between 1 and K"));
                 }
             }
             Weighting::CmaEs => {}
@@ -264,8 +257,8 @@ impl JointDistribution {
     }
 
     fn refresh_factor(&mut self) {
-        let eig = SymmetricEigen::new(self.covariance.clone());
-        self.set_from_eigen(eig.eigenvalues, eig.eigenvectors);
+        let (values, vectors) = symmetric_eigen(&self.covariance);
+        self.set_from_eigen(values, vectors);
     }
 
     fn set_from_eigen(&mut self, values: DVector<f64>, vectors: DMatrix<f64>) {
@@ -289,8 +282,7 @@ impl JointDistribution {
 
     /// Clamps the eigenvalues into `bounds` and rebuilds the covariance.
     fn bound(&mut self, bounds: &Bounds) {
-        let eig = SymmetricEigen::new(self.covariance.clone());
-        let mut values = eig.eigenvalues;
+        let (mut values, vectors) = symmetric_eigen(&self.covariance);
         if let Some(c) = bounds.ceiling {
             values.apply(|v| *v = v.min(c));
         }
@@ -299,7 +291,7 @@ impl JointDistribution {
             .relative_floor
             .map_or(bounds.floor, |r| bounds.floor.max(r * largest));
         values.apply(|v| *v = v.max(floor));
-        self.set_from_eigen(values, eig.eigenvectors);
+        self.set_from_eigen(values, vectors);
     }
 }
 
@@ -323,11 +315,7 @@ pub struct PiBB {
 
 impl PiBB {
     /// `n_joints` Gaussians of `n_basis` dimensions, `N(0, lambda_init I)`.
-    pub fn new(
-        config: PiBBConfig,
-        n_joints: usize,
-        n_basis: usize,
-    ) -> Result<Self, ParameterError> {
+    pub fn new(config: PiBBConfig, n_joints: usize, n_basis: usize) -> Result<Self, ParameterError> {
         config.validate()?;
         if n_joints == 0 || n_basis == 0 {
             return Err(ParameterError::new(
@@ -376,10 +364,7 @@ impl PiBB {
 
     /// The current mean, all joints concatenated.
     pub fn mean(&self) -> Vec<f64> {
-        self.joints
-            .iter()
-            .flat_map(|j| j.mean.iter().copied())
-            .collect()
+        self.joints.iter().flat_map(|j| j.mean.iter().copied()).collect()
     }
 
     /// Replaces the mean (e.g. to start from a known policy).
@@ -400,20 +385,23 @@ impl PiBB {
     /// Draws `K` samples from the current distributions.
     pub fn ask<R: Rng + ?Sized>(&mut self, rng: &mut R) -> Vec<Vec<f64>> {
         let b = self.n_basis;
-        let mut z = DVector::zeros(b);
+        let mean = self.mean();
+        let mut z = vec![0.0; b];
         (0..self.config.samples)
             .map(|k| {
-                let mut sample = self.mean();
+                let mut sample = mean.clone();
                 if k == 0 && self.config.mean_as_first_sample {
                     return sample;
                 }
-                for (m, joint) in self.joints.iter().enumerate() {
+                for (joint, block) in self.joints.iter().zip(sample.chunks_exact_mut(b)) {
                     for zi in z.iter_mut() {
                         *zi = StandardNormal.sample(rng);
                     }
-                    let offset = &joint.sqrt_factor * &z;
-                    for (s, o) in sample[m * b..(m + 1) * b].iter_mut().zip(offset.iter()) {
-                        *s += o;
+                    // block += sqrt_factor * z (column-major factor).
+                    for (col, &zj) in joint.sqrt_factor.column_iter().zip(&z) {
+                        for (s, f) in block.iter_mut().zip(col.iter()) {
+                            *s += f * zj;
+                        }
                     }
                 }
                 sample
@@ -421,47 +409,65 @@ impl PiBB {
             .collect()
     }
 
-    /// Updates the distributions from samples and their costs.
-    pub fn tell(
-        &mut self,
-        samples: &[Vec<f64>],
-        costs: &[f64],
-    ) -> Result<UpdateInfo, OptimizerError> {
-        if samples.len() != costs.len() {
+    /// Checks that samples and costs fit this optimizer.
+    fn check(&self, samples: &[Vec<f64>], costs: usize) -> Result<(), OptimizerError> {
+        if samples.len() != costs {
             return Err(OptimizerError::LengthMismatch {
                 samples: samples.len(),
-                costs: costs.len(),
+                costs,
             });
         }
-        for (index, s) in samples.iter().enumerate() {
-            if s.len() != self.dim() {
-                return Err(OptimizerError::DimensionMismatch {
-                    index,
-                    got: s.len(),
-                    expected: self.dim(),
-                });
-            }
+        match samples.iter().position(|s| s.len() != self.dim()) {
+            Some(index) => Err(OptimizerError::DimensionMismatch {
+                index,
+                got: samples[index].len(),
+                expected: self.dim(),
+            }),
+            None => Ok(()),
         }
+    }
+
+    /// Updates the distributions from samples and their costs: weighs the
+    /// costs, then [`PiBB::update`].
+    pub fn tell(&mut self, samples: &[Vec<f64>], costs: &[f64]) -> Result<UpdateInfo, OptimizerError> {
+        self.check(samples, costs.len())?;
         let w = weights(self.config.weighting, costs).ok_or(OptimizerError::NoFiniteCost {
             samples: samples.len(),
         })?;
+        self.update(samples, &w)?;
+        Ok(UpdateInfo {
+            non_finite: costs.iter().filter(|c| !c.is_finite()).count(),
+            weights: w,
+        })
+    }
+
+    /// Updates the distributions from samples and their weights (summing
+    /// to 1): new mean `Σ P_k theta_k`, new covariance
+    /// `Σ P_k (theta_k - theta)(theta_k - theta)'` around the old mean,
+    /// then the eigenvalue bounds.
+    pub fn update(&mut self, samples: &[Vec<f64>], weights: &[f64]) -> Result<(), OptimizerError> {
+        self.check(samples, weights.len())?;
         let b = self.n_basis;
+        let diagonal = self.config.covariance == CovarianceForm::Diagonal;
+        let mut d = vec![0.0; b];
         for (m, joint) in self.joints.iter_mut().enumerate() {
-            let old = joint.mean.clone();
             let mut mean = DVector::zeros(b);
             let mut cov = DMatrix::zeros(b, b);
-            for (s, &wk) in samples.iter().zip(&w) {
+            for (s, &wk) in samples.iter().zip(weights) {
                 if wk == 0.0 {
                     continue;
                 }
-                let x = DVector::from_column_slice(&s[m * b..(m + 1) * b]);
-                let d = &x - &old;
-                mean.axpy(wk, &x, 1.0);
-                match self.config.covariance {
-                    CovarianceForm::Full => cov.ger(wk, &d, &d, 1.0),
-                    CovarianceForm::Diagonal => {
+                let x = &s[m * b..(m + 1) * b];
+                for i in 0..b {
+                    d[i] = x[i] - joint.mean[i];
+                    mean[i] += wk * x[i];
+                }
+                for j in 0..b {
+                    if diagonal {
+                        cov[(j, j)] += wk * d[j] * d[j];
+                    } else {
                         for i in 0..b {
-                            cov[(i, i)] += wk * d[i] * d[i];
+                            cov[(i, j)] += wk * d[i] * d[j];
                         }
                     }
                 }
@@ -471,10 +477,7 @@ impl PiBB {
             joint.bound(&self.config.bounds);
         }
         self.updates += 1;
-        Ok(UpdateInfo {
-            non_finite: costs.iter().filter(|c| !c.is_finite()).count(),
-            weights: w,
-        })
+        Ok(())
     }
 }
 
@@ -534,7 +537,8 @@ pub struct UpdateState<'a, E> {
 pub trait Observer<E> {
     /// Before the first update.
     fn observe_init(&mut self, _state: &UpdateState<'_, E>) {}
-    /// After every update.
+    /// At every update, once its samples are evaluated and weighed, just
+    /// before the distributions are updated.
     fn observe_update(&mut self, _state: &UpdateState<'_, E>) {}
     /// After the last update, with the final distribution and mean.
     fn observe_final(&mut self, _state: &UpdateState<'_, E>) {}
@@ -569,25 +573,27 @@ pub fn run<P: Problem, R: Rng + ?Sized>(
         }
     }
     for update in 1..=updates {
-        let before = optimizer.distributions().to_vec();
         let samples = optimizer.ask(rng);
         let evals: Vec<P::Evaluation> = samples.iter().map(|s| problem.evaluate(s)).collect();
         let costs: Vec<f64> = evals.iter().map(Evaluation::total).collect();
-        let info = optimizer.tell(&samples, &costs)?;
+        let w = weights(optimizer.config.weighting, &costs).ok_or(OptimizerError::NoFiniteCost {
+            samples: samples.len(),
+        })?;
         let state = UpdateState {
             update,
-            distributions: &before,
+            distributions: optimizer.distributions(),
             lambdas: &lambdas,
             mean: &mean,
             mean_evaluation: &mean_eval,
             samples: &samples,
             sample_evaluations: &evals,
-            weights: &info.weights,
-            non_finite: info.non_finite,
+            weights: &w,
+            non_finite: costs.iter().filter(|c| !c.is_finite()).count(),
         };
         for o in observers.iter_mut() {
             o.observe_update(&state);
         }
+        optimizer.update(&samples, &w)?;
         mean = optimizer.mean();
         mean_eval = problem.evaluate(&mean);
         lambdas = optimizer.lambdas();

@@ -55,11 +55,7 @@ impl Timing {
             ));
         }
         if self.n_steps() < 2 {
-            return Err(ParameterError::new(
-                "dt",
-                self.dt,
-                "must be at most the horizon",
-            ));
+            return Err(ParameterError::new("dt", self.dt, "must be at most the horizon"));
         }
         Ok(())
     }
@@ -121,6 +117,8 @@ pub struct Policy {
     centres: Vec<f64>,
     /// `n_steps x B`: row `t` is `g_t`.
     basis: DMatrix<f64>,
+    /// The same, row-major, for the rollout's inner loop.
+    rows: Vec<f64>,
 }
 
 impl Policy {
@@ -176,11 +174,15 @@ impl Policy {
                 }
             }
         }
+        let rows = (0..n)
+            .flat_map(|t| basis.row(t).iter().copied().collect::<Vec<_>>())
+            .collect();
         Ok(Self {
             config,
             dofs,
             centres,
             basis,
+            rows,
         })
     }
 
@@ -219,6 +221,11 @@ impl Policy {
         &self.basis
     }
 
+    /// The basis activations row-major: `B` values per time step.
+    pub fn basis_rows(&self) -> &[f64] {
+        &self.rows
+    }
+
     /// The time of step `i`.
     pub fn time(&self, step: usize) -> f64 {
         step as f64 * self.config.timing.dt
@@ -241,20 +248,19 @@ impl Policy {
         let (n, m, nb) = (self.n_steps(), self.dofs, self.n_basis());
         traj.resize(n, m, self.config.timing.dt);
         let dt = self.config.timing.dt;
-        for step in 0..n {
-            let g = self.basis.row(step);
-            for joint in 0..m {
-                let w = &theta[joint * nb..(joint + 1) * nb];
+        for joint in 0..m {
+            let w = &theta[joint * nb..(joint + 1) * nb];
+            let (mut q, mut qd) = (0.0, 0.0);
+            for (step, g) in self.rows.chunks_exact(nb).enumerate() {
                 let acc: f64 = g.iter().zip(w).map(|(a, b)| a * b).sum();
+                if step > 0 {
+                    qd += dt * acc;
+                    q += dt * qd;
+                }
                 let k = step * m + joint;
                 traj.qdd[k] = acc;
-                if step == 0 {
-                    traj.qd[k] = 0.0;
-                    traj.q[k] = 0.0;
-                } else {
-                    traj.qd[k] = traj.qd[k - m] + dt * acc;
-                    traj.q[k] = traj.q[k - m] + dt * traj.qd[k];
-                }
+                traj.qd[k] = qd;
+                traj.q[k] = q;
             }
         }
     }

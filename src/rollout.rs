@@ -1,13 +1,22 @@
 //! Rollouts: a policy executed on an arm for a task, giving a cost.
 //!
-//! [`Rollout`] is the reference path: integrate the policy's accelerations
-//! into a [`Trajectory`], pose the rapier arm at the terminal angles, and
-//! evaluate the task's cost. It keeps its buffers between calls, so
-//! evaluating many parameter vectors allocates nothing.
+//! [`Rollout::run`] is the reference path: integrate the policy's
+//! accelerations step by step into a whole [`Trajectory`], pose the rapier
+//! arm at the terminal angles, and evaluate [`Task::cost`].
+//!
+//! [`Rollout::cost`], what the optimizer calls thousands of times, computes
+//! the same numbers without integrating: semi-implicit Euler from rest is
+//! linear in the parameters, so every angle is a fixed linear function of
+//! its joint's weights, `q_t,m = a_t · theta_m` with
+//! `a_t = dt² Σ_{r=1..t} (t - r + 1) g_r`, and the acceleration cost is a
+//! quadratic form, `Σ_t (g_t · theta_m)² = theta_m' G theta_m` with
+//! `G = Σ_t g_t g_t'`. Both are precomputed once per rollout object; the
+//! terminal posture still goes through rapier's forward kinematics. Tests
+//! check that both paths agree to 1e-12.
 
 use crate::arm::{Arm, PoseScratch};
 use crate::policy::{Policy, Trajectory};
-use crate::task::{Cost, Task};
+use crate::task::{Comfort, Cost, Task};
 
 /// Evaluates parameter vectors on one (arm, policy, task).
 #[derive(Debug, Clone)]
@@ -18,6 +27,11 @@ pub struct Rollout<'a> {
     terminal: usize,
     joint_weights: Vec<f64>,
     trajectory: Trajectory,
+    terminal_angles: Vec<f64>,
+    /// `a_t` for t = 0..=terminal, row-major (`B` values per step).
+    angle_gains: Vec<f64>,
+    /// `G = Σ_{t <= terminal} g_t g_t'`, row-major `B x B`.
+    gram: Vec<f64>,
     scratch: PoseScratch,
 }
 
@@ -32,13 +46,39 @@ impl<'a> Rollout<'a> {
             policy.dofs(),
             "policy and arm must have the same joints"
         );
+        let terminal = task.cost.terminal.step(&policy.config().timing);
+        let nb = policy.n_basis();
+        let dt = policy.config().timing.dt;
+        let rows = policy.basis_rows();
+        // Angle gains of the unit-weight responses, integrated with the same
+        // semi-implicit Euler as the reference path.
+        let mut angle_gains = vec![0.0; (terminal + 1) * nb];
+        let (mut vel, mut ang) = (vec![0.0; nb], vec![0.0; nb]);
+        for step in 1..=terminal {
+            for b in 0..nb {
+                vel[b] += dt * rows[step * nb + b];
+                ang[b] += dt * vel[b];
+            }
+            angle_gains[step * nb..(step + 1) * nb].copy_from_slice(&ang);
+        }
+        let mut gram = vec![0.0; nb * nb];
+        for g in rows[..(terminal + 1) * nb].chunks_exact(nb) {
+            for i in 0..nb {
+                for j in 0..nb {
+                    gram[i * nb + j] += g[i] * g[j];
+                }
+            }
+        }
         Self {
             arm,
             policy,
             task,
-            terminal: task.cost.terminal.step(&policy.config().timing),
+            terminal,
+            angle_gains,
+            gram,
             joint_weights: Task::joint_weights(arm.dofs()),
             trajectory: Trajectory::zeros(policy.n_steps(), arm.dofs(), policy.config().timing.dt),
+            terminal_angles: vec![0.0; arm.dofs()],
             scratch: PoseScratch::default(),
         }
     }
@@ -48,8 +88,53 @@ impl<'a> Rollout<'a> {
         self.terminal
     }
 
-    /// Executes `theta` and returns its cost.
+    /// Executes `theta` and returns its cost: the same numbers as
+    /// [`Rollout::run`], from the precomputed linear gains.
+    ///
+    /// # Panics
+    /// If `theta.len()` differs from the policy's number of parameters.
     pub fn cost(&mut self, theta: &[f64]) -> Cost {
+        let policy = self.policy;
+        let nb = policy.n_basis();
+        assert_eq!(theta.len(), policy.n_params(), "theta has dofs * B entries");
+        let terminal_gain = &self.angle_gains[self.terminal * nb..];
+        let mut acceleration = 0.0;
+        for (joint, w) in theta.chunks_exact(nb).enumerate() {
+            let mut quad = 0.0;
+            for (i, row) in self.gram.chunks_exact(nb).enumerate() {
+                quad += w[i] * row.iter().zip(w).map(|(g, x)| g * x).sum::<f64>();
+            }
+            acceleration += self.joint_weights[joint] * quad;
+            self.terminal_angles[joint] = terminal_gain.iter().zip(w).map(|(a, x)| a * x).sum();
+        }
+        let last_joint_max = if self.task.cost.comfort == Comfort::LastJointOverMovement {
+            let w = &theta[theta.len() - nb..];
+            self.angle_gains
+                .chunks_exact(nb)
+                .map(|a| a.iter().zip(w).map(|(a, x)| a * x).sum::<f64>().abs())
+                .fold(0.0, f64::max)
+        } else {
+            0.0
+        };
+        let tip = self
+            .arm
+            .end_effector_with(&self.terminal_angles, &mut self.scratch);
+        let c = &self.task.cost;
+        let (dx, dy) = (tip[0] - self.task.target[0], tip[1] - self.task.target[1]);
+        let comfort = match c.comfort {
+            Comfort::FinalMaxAngle => self.terminal_angles.iter().fold(0.0f64, |a, q| a.max(q.abs())),
+            Comfort::LastJointOverMovement => last_joint_max,
+        };
+        Cost {
+            reach: c.reach_weight * (dx * dx + dy * dy),
+            comfort: c.comfort_weight * comfort,
+            acceleration: c.acceleration_weight * acceleration,
+        }
+    }
+
+    /// Executes `theta` step by step into a full trajectory (kept as
+    /// [`Rollout::trajectory`]) and evaluates [`Task::cost`] on it.
+    fn cost_of_trajectory(&mut self, theta: &[f64]) -> Cost {
         self.policy.rollout_into(theta, &mut self.trajectory);
         let tip = self
             .arm
@@ -60,13 +145,14 @@ impl<'a> Rollout<'a> {
 
     /// Executes `theta` and returns the trajectory and the cost.
     pub fn run(&mut self, theta: &[f64]) -> (Trajectory, Cost) {
-        let cost = self.cost(theta);
+        let cost = self.cost_of_trajectory(theta);
         (self.trajectory.clone(), cost)
     }
 
-    /// The end effector at the terminal step of the last executed rollout.
-    pub fn last_tip(&mut self) -> [f64; 2] {
+    /// The end effector at the terminal step of `theta`'s movement.
+    pub fn terminal_tip(&mut self, theta: &[f64]) -> [f64; 2] {
+        self.cost(theta);
         self.arm
-            .end_effector_with(self.trajectory.angles(self.terminal), &mut self.scratch)
+            .end_effector_with(&self.terminal_angles, &mut self.scratch)
     }
 }

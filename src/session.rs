@@ -60,11 +60,7 @@ impl SessionConfig {
         self.cost.validate()?;
         self.optimizer.validate()?;
         if self.updates == 0 {
-            return Err(ParameterError::new(
-                "updates",
-                0,
-                "need at least one update",
-            ));
+            return Err(ParameterError::new("updates", 0, "need at least one update"));
         }
         Ok(())
     }
@@ -154,12 +150,7 @@ pub struct Session<'a> {
 
 impl<'a> Session<'a> {
     /// Prepares a session; checks the configuration and the target.
-    pub fn new(
-        arm: &'a Arm,
-        target: [f64; 2],
-        config: SessionConfig,
-        seed: u64,
-    ) -> Result<Self, Error> {
+    pub fn new(arm: &'a Arm, target: [f64; 2], config: SessionConfig, seed: u64) -> Result<Self, Error> {
         config.validate()?;
         let policy = Policy::new(config.policy, arm.dofs())?;
         let task = Task {
@@ -188,11 +179,7 @@ impl<'a> Session<'a> {
 
     /// Runs all updates; `observers` see every update besides the recorder.
     pub fn run(&self, observers: &mut [&mut dyn Observer<Cost>]) -> Result<SessionRecord, Error> {
-        let mut optimizer = PiBB::new(
-            self.config.optimizer,
-            self.arm.dofs(),
-            self.policy.n_basis(),
-        )?;
+        let mut optimizer = PiBB::new(self.config.optimizer, self.arm.dofs(), self.policy.n_basis())?;
         let mut rollout = Rollout::new(self.arm, &self.policy, &self.task);
         let mut rng = rng_from_seed(self.seed);
         let mut recorder = Recorder::default();
@@ -209,11 +196,9 @@ impl<'a> Session<'a> {
             &mut all,
         )?;
         let mut record = recorder.record;
-        rollout.cost(&record.final_mean);
-        record.final_tip = rollout.last_tip();
+        record.final_tip = rollout.terminal_tip(&record.final_mean);
         let [x, y] = record.final_tip;
-        record.final_error =
-            ((x - self.task.target[0]).powi(2) + (y - self.task.target[1]).powi(2)).sqrt();
+        record.final_error = ((x - self.task.target[0]).powi(2) + (y - self.task.target[1]).powi(2)).sqrt();
         Ok(record)
     }
 }
