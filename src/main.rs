@@ -70,22 +70,22 @@ struct LearningOptions {
     #[arg(long, value_enum, default_value_t = WeightingArg::Pibb)]
     weighting: WeightingArg,
     /// Eliteness h of the PI^BB weighting.
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 10.0)]
     h: f64,
     /// Number of elites of the cem weighting.
     #[arg(long, default_value_t = 10)]
     elites: usize,
     /// Initial covariance lambda_init * I of every joint.
-    #[arg(long, default_value_t = 0.05)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 0.05)]
     lambda_init: f64,
     /// Eigenvalue floor lambda_min of every joint's covariance.
-    #[arg(long, default_value_t = 0.05)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 0.05)]
     lambda_min: f64,
     /// Optional eigenvalue ceiling.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     lambda_max: Option<f64>,
     /// Optional floor relative to the largest eigenvalue (e.g. 0.05).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     relative_floor: Option<f64>,
     /// Diagonal covariances instead of full ones.
     #[arg(long)]
@@ -94,16 +94,16 @@ struct LearningOptions {
     #[arg(long, default_value_t = 5)]
     basis: usize,
     /// Width w of the basis functions (s).
-    #[arg(long, default_value_t = 0.05)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 0.05)]
     width: f64,
     /// Movement duration T (s): the basis centres span [0, T].
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 0.5)]
     duration: f64,
     /// How long the movement is executed (s).
-    #[arg(long, default_value_t = 0.6)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 0.6)]
     horizon: f64,
     /// Integration time step (s).
-    #[arg(long, default_value_t = 0.02)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 0.02)]
     dt: f64,
 }
 
@@ -280,7 +280,7 @@ fn learn(args: &LearnArgs) -> Result<()> {
     let target = args.target;
     let config = args.learning.config();
     let distance = (target[0].powi(2) + target[1].powi(2)).sqrt();
-    if distance > morphology.total_length() {
+    if distance > morphology.total_length() * (1.0 + 1e-9) {
         eprintln!(
             "warning: target ({}, {}) is {distance:.3} from the base, beyond the arm's reach {:.3}; learning runs anyway",
             target[0],

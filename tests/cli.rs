@@ -1,0 +1,235 @@
+//! The `pdff` binary: the main commands work, bad input exits non-zero
+//! with a message that names what to fix, and never panics.
+
+mod common;
+
+use std::process::{Command, Output};
+
+use common::*;
+
+fn pdff(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_pdff"))
+        .args(args)
+        .current_dir(root())
+        .output()
+        .expect("the binary runs")
+}
+
+fn text(o: &Output) -> (String, String) {
+    (
+        String::from_utf8_lossy(&o.stdout).into(),
+        String::from_utf8_lossy(&o.stderr).into(),
+    )
+}
+
+/// Asserts a failure with `code` whose stderr contains every `needle`.
+fn fails_with(o: &Output, code: i32, needles: &[&str]) {
+    let (out, err) = text(o);
+    assert_eq!(o.status.code(), Some(code), "stdout: {out}\nstderr: {err}");
+    assert!(!err.contains("panicked"), "{err}");
+    for n in needles {
+        assert!(err.contains(n), "stderr lacks {n:?}: {err}");
+    }
+}
+
+#[test]
+fn learn_reaches_the_target_and_writes_the_csv() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("runs/human.csv");
+    let o = pdff(&[
+        "learn",
+        "--urdf",
+        "urdf/human.urdf",
+        "--target",
+        "0,0.85",
+        "--updates",
+        "100",
+        "--seed",
+        "1",
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
+    let (out, err) = text(&o);
+    assert!(o.status.success(), "{err}");
+    assert!(err.contains("update   10/100"), "progress is printed: {err}");
+    let error: f64 = out
+        .split("reach error ")
+        .nth(1)
+        .and_then(|s| s.split(',').next())
+        .and_then(|s| s.trim().parse().ok())
+        .unwrap_or_else(|| panic!("no reach error in {out}"));
+    assert!(error < 0.05, "{out}");
+    let data = std::fs::read_to_string(&csv).unwrap();
+    let lines: Vec<&str> = data.lines().collect();
+    assert_eq!(lines.len(), 101);
+    assert!(lines[0].starts_with("update,lambda_1,lambda_2,lambda_3,lambda_4,lambda_5,lambda_6,lambda_total,cost_total,cost_reach,cost_comfort,cost_acceleration"));
+    assert!(lines[1].starts_with("1,0.05,0.05,0.05,0.05,0.05,0.05,"));
+    assert_eq!(lines[100].split(',').count(), lines[0].split(',').count());
+    // Same seed, same file.
+    let again = dir.path().join("again.csv");
+    let o2 = pdff(&["learn", "-q", "--seed", "1", "--out", again.to_str().unwrap()]);
+    assert!(o2.status.success());
+    assert_eq!(std::fs::read_to_string(&again).unwrap(), data);
+}
+
+#[test]
+fn help_documents_every_option_with_its_default() {
+    let (out, _) = text(&pdff(&["learn", "--help"]));
+    for s in [
+        "--urdf",
+        "[default: urdf/human.urdf]",
+        "--target",
+        "[default: 0,0.85]",
+        "--updates",
+        "[default: 100]",
+        "--seed",
+        "--samples",
+        "[default: 20]",
+        "--h ",
+        "[default: 10]",
+        "--lambda-init",
+        "--lambda-min",
+        "[default: 0.05]",
+        "--width",
+        "--dt",
+        "[default: 0.02]",
+        "--out",
+    ] {
+        assert!(out.contains(s), "--help lacks {s}: {out}");
+    }
+}
+
+#[test]
+fn every_shipped_urdf_passes_inspect() {
+    let files: Vec<String> = shipped_urdfs().iter().map(|p| p.display().to_string()).collect();
+    let mut args = vec!["inspect"];
+    args.extend(files.iter().map(String::as_str));
+    let o = pdff(&args);
+    assert!(o.status.success(), "{:?}", text(&o));
+}
+
+#[test]
+fn bad_urdfs_exit_1_naming_the_joint_or_link() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut slider = two_link_elements();
+    slider[5] = joint(
+        "slider",
+        "prismatic",
+        "a",
+        "b",
+        "0.3 0 0",
+        r#"<axis xyz="1 0 0"/><limit lower="0" upper="1" effort="1" velocity="1"/>"#,
+    );
+    let mut tilted = two_link_elements();
+    tilted[5] = revolute("elbow", "a", "b", "0.3 0 0", "1 0 0");
+    let mut flat = two_link_elements();
+    flat[5] = revolute("j2", "a", "b", "0 0 0", "0 0 1");
+    let cases: Vec<(&str, String, Vec<&str>)> = vec![
+        ("prismatic.urdf", robot(&slider), vec!["'slider'", "prismatic"]),
+        ("tilted.urdf", robot(&tilted), vec!["'elbow'", "parallel"]),
+        ("flat.urdf", robot(&flat), vec!["link 'a'", "zero length"]),
+        (
+            "broken.urdf",
+            "<robot name='x'><link name='a'>".into(),
+            vec!["invalid URDF XML"],
+        ),
+    ];
+    for (name, urdf, needles) in cases {
+        let path = dir.path().join(name);
+        std::fs::write(&path, urdf).unwrap();
+        let o = pdff(&["learn", "--urdf", path.to_str().unwrap()]);
+        fails_with(&o, 1, &needles);
+        let o = pdff(&["inspect", path.to_str().unwrap()]);
+        fails_with(&o, 1, &needles);
+    }
+    fails_with(
+        &pdff(&["learn", "--urdf", "urdf/nope.urdf"]),
+        1,
+        &["urdf/nope.urdf"],
+    );
+}
+
+#[test]
+fn impossible_parameters_are_usage_errors() {
+    fails_with(&pdff(&["learn", "--samples", "1"]), 2, &["samples (K)"]);
+    fails_with(&pdff(&["learn", "--h", "0"]), 2, &["h"]);
+    fails_with(&pdff(&["learn", "--lambda-init", "-1"]), 2, &["lambda_init"]);
+    fails_with(&pdff(&["learn", "--updates", "0"]), 2, &["updates"]);
+    fails_with(&pdff(&["learn", "--target", "nan,1"]), 2, &["finite"]);
+    fails_with(&pdff(&["learn", "--target", "1"]), 2, &["two numbers"]);
+    fails_with(&pdff(&["learn", "--dt", "0"]), 2, &["dt"]);
+    fails_with(&pdff(&["learn", "--frobnicate"]), 2, &["--frobnicate"]);
+}
+
+#[test]
+fn a_target_out_of_reach_warns_but_learns() {
+    let o = pdff(&["learn", "-q", "--target", "2,0", "--updates", "5"]);
+    let (_, err) = text(&o);
+    assert!(o.status.success());
+    assert!(err.contains("warning") && err.contains("reach"), "{err}");
+}
+
+#[test]
+fn a_failing_run_leaves_earlier_results_alone() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("keep.csv");
+    std::fs::write(&csv, "earlier results\n").unwrap();
+    let o = pdff(&[
+        "learn",
+        "--urdf",
+        "urdf/nope.urdf",
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(std::fs::read_to_string(&csv).unwrap(), "earlier results\n");
+    // An unwritable output is a runtime error after learning, with the path.
+    let blocked = csv.join("below_a_file.csv");
+    fails_with(
+        &pdff(&[
+            "learn",
+            "-q",
+            "--updates",
+            "2",
+            "--out",
+            blocked.to_str().unwrap(),
+        ]),
+        1,
+        &["keep.csv"],
+    );
+}
+
+#[test]
+fn urdf_command_writes_loadable_arms_and_refuses_bad_lengths() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("four.urdf");
+    let o = pdff(&[
+        "urdf",
+        "--name",
+        "four",
+        "--lengths",
+        "0.4,0.3,0.2,0.1",
+        "--out",
+        path.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{:?}", text(&o));
+    let o = pdff(&[
+        "learn",
+        "-q",
+        "--urdf",
+        path.to_str().unwrap(),
+        "--target",
+        "0.3,0.5",
+    ]);
+    assert!(o.status.success(), "{:?}", text(&o));
+    fails_with(
+        &pdff(&["urdf", "--name", "bad", "--lengths", "0.5,0,0.2"]),
+        1,
+        &["zero length"],
+    );
+    fails_with(
+        &pdff(&["urdf", "--name", "bad", "--lengths", "0.5,nan"]),
+        1,
+        &["finite"],
+    );
+}
