@@ -223,14 +223,12 @@ pub fn weights(weighting: Weighting, costs: &[f64]) -> Option<Vec<f64>> {
 /// One joint's search distribution `N(mean, covariance)` over its basis weights.
 #[derive(Debug, Clone, PartialEq)]
 pub struct JointDistribution {
-    /// The mean weights `theta_m`.
-    pub mean: DVector<f64>,
-    /// The covariance `Sigma_m` (symmetric positive definite).
-    pub covariance: DMatrix<f64>,
-    /// Eigenvalues of the covariance.
+    mean: DVector<f64>,
+    covariance: DMatrix<f64>,
     eigenvalues: DVector<f64>,
-    /// `V diag(sqrt(eigenvalues))`: maps a standard normal vector to a sample offset.
-    sqrt_factor: DMatrix<f64>,
+    /// `V diag(sqrt(eigenvalues))` row-major: maps a standard normal vector
+    /// to a sample offset.
+    factor_rows: Vec<f64>,
 }
 
 impl JointDistribution {
@@ -240,10 +238,20 @@ impl JointDistribution {
             mean: DVector::zeros(dim),
             covariance: DMatrix::identity(dim, dim) * lambda,
             eigenvalues: DVector::from_element(dim, lambda),
-            sqrt_factor: DMatrix::identity(dim, dim) * lambda.sqrt(),
+            factor_rows: Vec::new(),
         };
         d.refresh_factor();
         d
+    }
+
+    /// The mean weights `theta_m`.
+    pub fn mean(&self) -> &DVector<f64> {
+        &self.mean
+    }
+
+    /// The covariance `Sigma_m` (symmetric positive definite).
+    pub fn covariance(&self) -> &DMatrix<f64> {
+        &self.covariance
     }
 
     /// The exploration magnitude `lambda_m`: the largest eigenvalue.
@@ -277,7 +285,7 @@ impl JointDistribution {
         }
         self.covariance = cov;
         self.eigenvalues = values;
-        self.sqrt_factor = factor;
+        self.factor_rows = factor.transpose().as_slice().to_vec();
     }
 
     /// Clamps the eigenvalues into `bounds` and rebuilds the covariance.
@@ -397,11 +405,9 @@ impl PiBB {
                     for zi in z.iter_mut() {
                         *zi = StandardNormal.sample(rng);
                     }
-                    // block += sqrt_factor * z (column-major factor).
-                    for (col, &zj) in joint.sqrt_factor.column_iter().zip(&z) {
-                        for (s, f) in block.iter_mut().zip(col.iter()) {
-                            *s += f * zj;
-                        }
+                    // block += V sqrt(D) z.
+                    for (s, row) in block.iter_mut().zip(joint.factor_rows.chunks_exact(b)) {
+                        *s += row.iter().zip(&z).map(|(f, zj)| f * zj).sum::<f64>();
                     }
                 }
                 sample

@@ -6,7 +6,8 @@
 //!   + Σ_t 1e-5 Σ_m (M+1-m) qdd[m,t]² / Σ_m (M+1-m)            acceleration
 //! ```
 //! The three parts are kept apart in [`Cost`]. The sum over `t` runs over
-//! the executed steps up to and including the terminal step `t_N`.
+//! the steps `t = 0 .. t_N`, up to and including the terminal step (see
+//! [`Terminal`]); steps executed after `t_N` cost nothing.
 
 use crate::error::{ParameterError, non_negative};
 use crate::policy::{Timing, Trajectory};
@@ -44,14 +45,19 @@ pub enum Comfort {
 }
 
 /// Which step is the terminal one, `t_N`.
+///
+/// The paper defines the reach and comfort costs "at the end of the
+/// movement at t_N" for "a 0.5 s movement" and never mentions the 0.6 s of
+/// execution, which come from the authors' code; SPEC §7 lists the terminal
+/// time among the differences between the two. So the paper preset reads
+/// `t_N` as the end of the movement, and the 2013 preset as the last
+/// executed step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Terminal {
-    /// The last executed step (t = 0.6 s for the paper's timing). SPEC §4
-    /// says "t_N is the last time step"; the 2013 code does the same.
-    LastStep,
-    /// The end of the movement duration `T` (t = 0.5 s), the other reading
-    /// of the paper's "at the end of the movement".
+    /// The end of the movement duration `T` (t = 0.5 s, step 25): the paper.
     MovementEnd,
+    /// The last executed step (t = 0.6 s, step 30): the 2013 code.
+    LastStep,
 }
 
 impl Terminal {
@@ -87,7 +93,7 @@ impl Default for CostConfig {
             acceleration_weight: 1e-5,
             comfort_weight: 1.0,
             comfort: Comfort::FinalMaxAngle,
-            terminal: Terminal::LastStep,
+            terminal: Terminal::MovementEnd,
         }
     }
 }

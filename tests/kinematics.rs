@@ -167,10 +167,20 @@ fn cost_parts_by_hand() {
     let c = rollout.cost(&[0.0; 30]);
     assert!((c.reach - 100.0 * (1.0 + 0.85 * 0.85)).abs() < 1e-9, "{c:?}");
     assert_eq!((c.comfort, c.acceleration), (0.0, 0.0));
-    // Constant acceleration a on every joint: 31 steps x 1e-5 x a² (the
-    // joint weights sum to 1); comfort = final angle a dt² 30·31/2.
+    // Constant acceleration a on every joint, terminal step 25 (t = 0.5 s):
+    // 26 steps x 1e-5 x a² (the joint weights sum to 1); comfort = the
+    // final angle a dt² 25·26/2.
     let a = 2.0;
     let c = rollout.cost(&[a; 30]);
+    assert!((c.acceleration - 26.0 * 1e-5 * a * a).abs() < 1e-12, "{c:?}");
+    assert!(
+        (c.comfort - a * 0.02 * 0.02 * 25.0 * 26.0 / 2.0).abs() < 1e-12,
+        "{c:?}"
+    );
+    // Read at the last executed step instead (the 2013 code): 31 steps.
+    let mut task = task.clone();
+    task.cost.terminal = Terminal::LastStep;
+    let c = Rollout::new(&arm, &policy, &task).cost(&[a; 30]);
     assert!((c.acceleration - 31.0 * 1e-5 * a * a).abs() < 1e-12, "{c:?}");
     assert!(
         (c.comfort - a * 0.02 * 0.02 * 30.0 * 31.0 / 2.0).abs() < 1e-12,

@@ -42,7 +42,7 @@ fn one_update_matches_the_hand_computed_example() {
         close(mean[0], 0.32015667, 1e-8) && close(mean[1], 0.80071549, 1e-8),
         "{mean:?}"
     );
-    let cov = &es.distributions()[0].covariance;
+    let cov = &es.distributions()[0].covariance();
     assert!(close(cov[(0, 0)], 0.69280411, 1e-8));
     assert!(close(cov[(0, 1)], -0.18632372, 1e-8) && close(cov[(1, 0)], -0.18632372, 1e-8));
     assert!(close(cov[(1, 1)], 1.41510727, 1e-8));
@@ -56,7 +56,7 @@ fn covariance_is_taken_around_the_old_mean() {
     es.set_mean(&[5.0, 5.0]).unwrap();
     let samples = vec![vec![6.0, 5.0], vec![5.0, 7.0], vec![4.0, 6.0]];
     es.tell(&samples, &[1.0, 2.0, 3.0]).unwrap();
-    let cov = &es.distributions()[0].covariance;
+    let cov = &es.distributions()[0].covariance();
     assert!(close(cov[(0, 0)], 0.69280411, 1e-8) && close(cov[(1, 1)], 1.41510727, 1e-8));
     assert!(close(es.mean()[0], 5.32015667, 1e-8));
 }
@@ -125,7 +125,7 @@ fn eigenvalue_floor_clamps_small_directions_only() {
     assert!(close(es.lambdas()[0], 1.0, 1e-12));
     let samples = vec![vec![1.0, 0.0], vec![0.0, 2.0], vec![-1.0, 1.0]];
     es.tell(&samples, &[1.0, 2.0, 3.0]).unwrap();
-    let cov = es.distributions()[0].covariance.clone();
+    let cov = es.distributions()[0].covariance().clone();
     let eig = SymmetricEigen::new(cov.clone());
     let mut v: Vec<f64> = eig.eigenvalues.iter().copied().collect();
     v.sort_by(f64::total_cmp);
@@ -164,7 +164,7 @@ fn diagonal_covariance_drops_the_correlations() {
     let mut es = PiBB::new(c, 1, 2).unwrap();
     let samples = vec![vec![1.0, 0.0], vec![0.0, 2.0], vec![-1.0, 1.0]];
     es.tell(&samples, &[1.0, 2.0, 3.0]).unwrap();
-    let cov = &es.distributions()[0].covariance;
+    let cov = &es.distributions()[0].covariance();
     assert_eq!((cov[(0, 1)], cov[(1, 0)]), (0.0, 0.0));
     assert!(close(cov[(0, 0)], 0.69280411, 1e-8) && close(cov[(1, 1)], 1.41510727, 1e-8));
 }
