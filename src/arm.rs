@@ -50,6 +50,18 @@ impl Clone for Arm {
     }
 }
 
+/// Which forward kinematics a rollout uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Kinematics {
+    /// rapier2d's multibody forward kinematics (about 0.5 µs for 6 joints).
+    #[default]
+    Rapier,
+    /// The closed-form planar chain of the morphology
+    /// ([`Morphology::end_effector`], about 0.1 µs): the same numbers to
+    /// 1e-12 (tested), for long studies.
+    Analytic,
+}
+
 /// Scratch space for [`Arm::end_effector_with`], so that posing the arm in
 /// a hot loop allocates nothing.
 #[derive(Debug, Clone, Default)]
@@ -214,6 +226,14 @@ impl Arm {
         let pose = self.link_pose(q, last, scratch);
         let tip = pose.transform_point(Vector::new(self.morphology.links[last].length, 0.0));
         [tip.x, tip.y]
+    }
+
+    /// The end effector at `q` by the chosen forward kinematics.
+    pub fn end_effector_by(&self, kinematics: Kinematics, q: &[f64], scratch: &mut PoseScratch) -> [f64; 2] {
+        match kinematics {
+            Kinematics::Rapier => self.end_effector_with(q, scratch),
+            Kinematics::Analytic => self.morphology.end_effector(q),
+        }
     }
 
     /// Positions of the base joint, every further joint and the tip at

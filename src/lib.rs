@@ -20,10 +20,15 @@
 
 pub mod arm;
 pub mod error;
+pub mod experiment;
+pub mod figures;
 mod linalg;
 pub mod morphology;
 pub mod optimizer;
+pub mod paper;
 pub mod policy;
+pub mod preset;
+pub mod report;
 pub mod rollout;
 pub mod session;
 pub mod task;

@@ -29,10 +29,16 @@ pub fn symmetric_eigen(a: &DMatrix<f64>) -> (DVector<f64>, DMatrix<f64>) {
     if scale == 0.0 || !scale.is_finite() {
         return (diagonal(&m), v);
     }
+    // Round-robin (Brent-Luk) ordering: each round rotates disjoint index
+    // pairs, whose angles depend only on their own 2x2 blocks, so all angles
+    // of a round are computed first and their square roots overlap.
+    let schedule = round_robin(n);
+    let mut rotations: Vec<(usize, usize, f64, f64, f64)> = Vec::with_capacity(n / 2 + 1);
     for _sweep in 0..64 {
         let mut rotated = false;
-        for p in 0..n {
-            for q in p + 1..n {
+        for round in &schedule {
+            rotations.clear();
+            for &(p, q) in round {
                 let apq = m[p + q * n];
                 let (app, aqq) = (m[p + p * n], m[q + q * n]);
                 // Negligible next to both diagonal entries (Numerical
@@ -44,7 +50,6 @@ pub fn symmetric_eigen(a: &DMatrix<f64>) -> (DVector<f64>, DMatrix<f64>) {
                     m[q + p * n] = 0.0;
                     continue;
                 }
-                rotated = true;
                 // The rotation that zeroes m[p, q] (Golub & Van Loan, 8.5).
                 let theta = (aqq - app) / (2.0 * apq);
                 let t = if theta == 0.0 {
@@ -53,7 +58,11 @@ pub fn symmetric_eigen(a: &DMatrix<f64>) -> (DVector<f64>, DMatrix<f64>) {
                     theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt())
                 };
                 let c = 1.0 / (t * t + 1.0).sqrt();
-                let s = t * c;
+                rotations.push((p, q, t, c, t * c));
+            }
+            for &(p, q, t, c, s) in &rotations {
+                rotated = true;
+                let (app, aqq, apq) = (m[p + p * n], m[q + q * n], m[p + q * n]);
                 // Columns p and q of M (and by symmetry rows p and q).
                 for k in 0..n {
                     if k == p || k == q {
@@ -87,8 +96,44 @@ pub fn symmetric_eigen(a: &DMatrix<f64>) -> (DVector<f64>, DMatrix<f64>) {
     (diagonal(&m), v)
 }
 
+/// The rounds of a round-robin tournament over `0..n`: every pair `(p, q)`,
+/// `p < q`, appears in exactly one round, and the pairs of a round are disjoint.
+fn round_robin(n: usize) -> Vec<Vec<(usize, usize)>> {
+    let players = n + n % 2; // an odd count gets a bye, index n
+    let mut ring: Vec<usize> = (0..players).collect();
+    let mut rounds = Vec::with_capacity(players.saturating_sub(1));
+    for _ in 1..players {
+        let round = (0..players / 2)
+            .map(|i| (ring[i], ring[players - 1 - i]))
+            .filter(|&(a, b)| a < n && b < n)
+            .map(|(a, b)| (a.min(b), a.max(b)))
+            .collect();
+        rounds.push(round);
+        // Keep the first player fixed and rotate the others.
+        ring[1..].rotate_right(1);
+    }
+    rounds
+}
+
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn round_robin_covers_every_pair_once_with_disjoint_rounds() {
+        for n in 1..9 {
+            let rounds = super::round_robin(n);
+            let mut seen = std::collections::HashSet::new();
+            for r in &rounds {
+                let mut used = std::collections::HashSet::new();
+                for &(p, q) in r {
+                    assert!(p < q && q < n);
+                    assert!(used.insert(p) && used.insert(q), "round {r:?} not disjoint");
+                    assert!(seen.insert((p, q)), "pair {p},{q} twice");
+                }
+            }
+            assert_eq!(seen.len(), n * (n - 1) / 2, "n = {n}");
+        }
+    }
+
     use super::*;
 
     #[test]

@@ -1,15 +1,18 @@
 //! The `pdff` command line: learn, reproduce, inspect.
 
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{Context, Result, bail};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
+use pdff::arm::Kinematics;
+use pdff::experiment::{SessionResult, StudyConfig, StudyObserver, run_arm};
 use pdff::morphology::{Morphology, planar_arm_urdf};
-use pdff::optimizer::{CovarianceForm, Observer, UpdateState, Weighting};
+use pdff::optimizer::{Observer, UpdateState, Weighting};
 use pdff::prelude::*;
+use pdff::preset::{Difference, Preset};
+use pdff::report::PresetRun;
 
 /// Proximodistal freezing and freeing of degrees of freedom (Stulp & Oudeyer):
 /// planar URDF arms learning to reach with PI^BB.
@@ -28,6 +31,14 @@ enum Command {
     /// per-update CSV (update, lambda per joint, total lambda, cost parts)
     /// when --out is given.
     Learn(LearnArgs),
+    /// Reproduce the paper's optimisation study (E1): for every arm, the 20
+    /// targets x 10 sessions of 100 updates, aggregated as in the paper.
+    ///
+    /// Writes under --out: per-update curves (curves_ARM.csv), every
+    /// session's lambda curves (sessions_ARM.csv), the results figure per arm
+    /// (figure_ARM.svg), summary.json and REPORT.md with the published
+    /// numbers beside the measured ones. By default both presets run.
+    Reproduce(ReproduceArgs),
     /// Check URDF files and print each morphology (joints, link lengths, masses).
     Inspect {
         /// URDF files to check.
@@ -58,8 +69,42 @@ enum Command {
 }
 
 /// The optimizer, policy and cost options shared by every learning command.
+///
+/// They are applied in this order: the preset, then the single-difference
+/// switches, then any explicit numeric option.
 #[derive(Args, Debug, Clone)]
 struct LearningOptions {
+    /// Settings of the paper's text, or of the authors' 2013 Matlab code (SPEC §7).
+    /// Default: paper for learn, both (one after the other) for reproduce.
+    #[arg(long, value_enum)]
+    preset: Option<PresetArg>,
+    /// Basis functions: paper (normalised, w 0.05, centres over [0, 0.5]) or matlab2013
+    /// (not normalised, exp(-0.5 (t-c)²/w²), w 0.04, centres 0.16..0.34). Default: the preset's.
+    #[arg(long, value_enum)]
+    basis_form: Option<PresetArg>,
+    /// Comfort cost: paper (max |final angle|) or matlab2013 (max over time of |last joint|).
+    #[arg(long, value_enum)]
+    comfort: Option<PresetArg>,
+    /// Acceleration cost factor: paper (1e-5) or matlab2013 (0.5e-5).
+    #[arg(long, value_enum)]
+    accel_factor: Option<PresetArg>,
+    /// Covariance: paper (full) or matlab2013 (diagonal).
+    #[arg(long, value_enum)]
+    covariance: Option<PresetArg>,
+    /// Eigenvalue bounds: paper (>= 0.05) or matlab2013 (in [max(0.05, 0.05 x largest), 10]).
+    #[arg(long, value_enum)]
+    bounds: Option<PresetArg>,
+    /// Samples: paper (K drawn) or matlab2013 (the first of the K is the mean).
+    #[arg(long, value_enum)]
+    first_sample: Option<PresetArg>,
+    /// Terminal time t_N: paper (end of the movement, 0.5 s) or matlab2013 (last step, 0.6 s).
+    #[arg(long, value_enum)]
+    terminal: Option<PresetArg>,
+    /// Forward kinematics of the rollouts: rapier (the multibody) or analytic (the closed
+    /// form of the same chain, equal to 1e-12, 5x faster). Default: rapier for learn,
+    /// analytic for reproduce.
+    #[arg(long, value_enum)]
+    fk: Option<FkArg>,
     /// Number of updates.
     #[arg(long, default_value_t = 100)]
     updates: usize,
@@ -81,22 +126,19 @@ struct LearningOptions {
     /// Eigenvalue floor lambda_min of every joint's covariance.
     #[arg(long, allow_negative_numbers = true, default_value_t = 0.05)]
     lambda_min: f64,
-    /// Optional eigenvalue ceiling.
+    /// Eigenvalue ceiling (default: none; matlab2013 bounds: 10).
     #[arg(long, allow_negative_numbers = true)]
     lambda_max: Option<f64>,
-    /// Optional floor relative to the largest eigenvalue (e.g. 0.05).
+    /// Eigenvalue floor relative to the largest eigenvalue (default: none; matlab2013 bounds: 0.05).
     #[arg(long, allow_negative_numbers = true)]
     relative_floor: Option<f64>,
-    /// Diagonal covariances instead of full ones.
-    #[arg(long)]
-    diagonal: bool,
     /// Basis functions per joint, B.
     #[arg(long, default_value_t = 5)]
-    basis: usize,
-    /// Width w of the basis functions (s).
-    #[arg(long, allow_negative_numbers = true, default_value_t = 0.05)]
-    width: f64,
-    /// Movement duration T (s): the basis centres span [0, T].
+    n_basis: usize,
+    /// Width w of the basis functions in seconds (default: the basis form's, 0.05 or 0.04).
+    #[arg(long, allow_negative_numbers = true)]
+    width: Option<f64>,
+    /// Movement duration T (s): the paper's basis centres span [0, T].
     #[arg(long, allow_negative_numbers = true, default_value_t = 0.5)]
     duration: f64,
     /// How long the movement is executed (s).
@@ -105,6 +147,115 @@ struct LearningOptions {
     /// Integration time step (s).
     #[arg(long, allow_negative_numbers = true, default_value_t = 0.02)]
     dt: f64,
+}
+
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+enum FkArg {
+    Rapier,
+    Analytic,
+}
+
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+enum PresetArg {
+    Paper,
+    Matlab2013,
+}
+
+impl From<PresetArg> for Preset {
+    fn from(p: PresetArg) -> Self {
+        match p {
+            PresetArg::Paper => Preset::Paper,
+            PresetArg::Matlab2013 => Preset::Matlab2013,
+        }
+    }
+}
+
+#[derive(Args, Debug)]
+struct ReproduceArgs {
+    /// The arms' URDF files (each file's stem names the arm).
+    #[arg(long, num_args = 1.., default_values = ["urdf/human.urdf", "urdf/equidistant.urdf", "urdf/inverted_human.urdf"])]
+    urdf: Vec<PathBuf>,
+    /// Sessions per target.
+    #[arg(long, default_value_t = 10)]
+    sessions: usize,
+    /// How many of the paper's 20 targets to use (spread evenly over the list).
+    #[arg(long, default_value_t = 20)]
+    targets: usize,
+    /// Master seed: every session's seed derives from it, the arm, the target and the session.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Output folder.
+    #[arg(long, default_value = "results")]
+    out: PathBuf,
+    /// Worker threads (0: one per core). The results do not depend on it.
+    #[arg(long, default_value_t = 0)]
+    threads: usize,
+    /// No progress bar, only the summary.
+    #[arg(long, short)]
+    quiet: bool,
+    #[command(flatten)]
+    learning: LearningOptions,
+}
+
+impl LearningOptions {
+    /// The single-difference switches the user set, as (difference, preset).
+    fn switches(&self) -> Vec<(Difference, Preset)> {
+        [
+            (Difference::Basis, self.basis_form),
+            (Difference::Comfort, self.comfort),
+            (Difference::AccelerationFactor, self.accel_factor),
+            (Difference::Covariance, self.covariance),
+            (Difference::Bounds, self.bounds),
+            (Difference::FirstSample, self.first_sample),
+            (Difference::Terminal, self.terminal),
+        ]
+        .into_iter()
+        .filter_map(|(d, p)| p.map(|p| (d, Preset::from(p))))
+        .collect()
+    }
+
+    /// The switches as `name=preset` strings, for reports.
+    fn switch_labels(&self) -> Vec<String> {
+        self.switches()
+            .iter()
+            .map(|(d, p)| format!("{}={}", d.name(), p.name()))
+            .collect()
+    }
+
+    fn config(&self, preset: Preset, default_fk: Kinematics) -> SessionConfig {
+        let mut c = preset.config();
+        c.kinematics = match self.fk {
+            Some(FkArg::Rapier) => Kinematics::Rapier,
+            Some(FkArg::Analytic) => Kinematics::Analytic,
+            None => default_fk,
+        };
+        for (d, p) in self.switches() {
+            d.apply(&mut c, p);
+        }
+        c.updates = self.updates;
+        c.optimizer.samples = self.samples;
+        c.optimizer.lambda_init = self.lambda_init;
+        c.optimizer.bounds.floor = self.lambda_min;
+        if self.lambda_max.is_some() {
+            c.optimizer.bounds.ceiling = self.lambda_max;
+        }
+        if self.relative_floor.is_some() {
+            c.optimizer.bounds.relative_floor = self.relative_floor;
+        }
+        c.optimizer.weighting = match self.weighting {
+            WeightingArg::Pibb => Weighting::PiBB { h: self.h },
+            WeightingArg::Cem => Weighting::CrossEntropy { elites: self.elites },
+            WeightingArg::Cma => Weighting::CmaEs,
+        };
+        c.policy.basis.n_basis = self.n_basis;
+        if let Some(w) = self.width {
+            c.policy.basis.width = w;
+        }
+        c.policy.timing.duration = self.duration;
+        c.policy.timing.horizon = self.horizon;
+        c.policy.timing.dt = self.dt;
+        c
+    }
 }
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
@@ -152,34 +303,6 @@ struct LearnArgs {
     learning: LearningOptions,
 }
 
-impl LearningOptions {
-    fn config(&self) -> SessionConfig {
-        let mut c = SessionConfig {
-            updates: self.updates,
-            ..SessionConfig::default()
-        };
-        c.optimizer.samples = self.samples;
-        c.optimizer.lambda_init = self.lambda_init;
-        c.optimizer.bounds.floor = self.lambda_min;
-        c.optimizer.bounds.ceiling = self.lambda_max;
-        c.optimizer.bounds.relative_floor = self.relative_floor;
-        c.optimizer.weighting = match self.weighting {
-            WeightingArg::Pibb => Weighting::PiBB { h: self.h },
-            WeightingArg::Cem => Weighting::CrossEntropy { elites: self.elites },
-            WeightingArg::Cma => Weighting::CmaEs,
-        };
-        if self.diagonal {
-            c.optimizer.covariance = CovarianceForm::Diagonal;
-        }
-        c.policy.basis.n_basis = self.basis;
-        c.policy.basis.width = self.width;
-        c.policy.timing.duration = self.duration;
-        c.policy.timing.horizon = self.horizon;
-        c.policy.timing.dt = self.dt;
-        c
-    }
-}
-
 /// Parses `x,y` into a point of two finite numbers.
 fn parse_point(text: &str) -> Result<[f64; 2], String> {
     let parts: Vec<&str> = text.split(',').map(str::trim).collect();
@@ -222,21 +345,8 @@ impl Observer<Cost> for Progress {
     }
 }
 
-/// Writes `contents` to `path` through a temporary file and a rename, so an
-/// interrupted write never leaves a half file or destroys an earlier one.
 fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).with_context(|| format!("cannot create folder '{}'", dir.display()))?;
-    }
-    let mut tmp = path.as_os_str().to_owned();
-    tmp.push(".tmp");
-    let tmp = PathBuf::from(tmp);
-    let mut f = std::fs::File::create(&tmp).with_context(|| format!("cannot write '{}'", tmp.display()))?;
-    f.write_all(contents)
-        .and_then(|_| f.sync_all())
-        .with_context(|| format!("cannot write '{}'", tmp.display()))?;
-    std::fs::rename(&tmp, path)
-        .with_context(|| format!("cannot move '{}' to '{}'", tmp.display(), path.display()))
+    Ok(pdff::report::write_atomic(path, contents)?)
 }
 
 fn session_csv(record: &SessionRecord) -> String {
@@ -278,7 +388,10 @@ fn learn(args: &LearnArgs) -> Result<()> {
     let morphology = load(&args.urdf)?;
     let arm = Arm::new(&morphology);
     let target = args.target;
-    let config = args.learning.config();
+    let config = args.learning.config(
+        args.learning.preset.map_or(Preset::Paper, Preset::from),
+        Kinematics::Rapier,
+    );
     let distance = (target[0].powi(2) + target[1].powi(2)).sqrt();
     if distance > morphology.total_length() * (1.0 + 1e-9) {
         eprintln!(
@@ -349,6 +462,148 @@ fn learn(args: &LearnArgs) -> Result<()> {
     Ok(())
 }
 
+/// A progress bar over all sessions of a study, fed from worker threads.
+struct Bar(indicatif::ProgressBar);
+
+impl StudyObserver for Bar {
+    fn session_done(&self, _arm: &str, _result: &SessionResult) {
+        self.0.inc(1);
+    }
+}
+
+/// `n` of the paper's targets, spread evenly over its list.
+fn pick_targets(n: usize) -> Result<Vec<[f64; 2]>> {
+    let all = paper_targets();
+    if n == 0 || n > all.len() {
+        return Err(pdff::error::ParameterError::new("targets", n, "must be between 1 and 20").into());
+    }
+    Ok((0..n).map(|i| all[i * all.len() / n]).collect())
+}
+
+fn arm_name(path: &Path) -> String {
+    path.file_stem()
+        .map_or_else(|| "arm".into(), |s| s.to_string_lossy().into_owned())
+}
+
+fn reproduce(args: &ReproduceArgs) -> Result<()> {
+    let targets = pick_targets(args.targets)?;
+    if args.sessions == 0 {
+        return Err(
+            pdff::error::ParameterError::new("sessions", 0, "need at least one session per target").into(),
+        );
+    }
+    let mut arms = Vec::new();
+    for path in &args.urdf {
+        let name = arm_name(path);
+        if arms.iter().any(|(n, _): &(String, Arm)| *n == name) {
+            bail!("two arms are named '{name}' (from their file names); rename one file");
+        }
+        arms.push((name, Arm::new(&load(path)?)));
+    }
+    let presets: Vec<Preset> = match args.learning.preset {
+        Some(p) => vec![p.into()],
+        None => Preset::ALL.to_vec(),
+    };
+    let switches = args.learning.switch_labels();
+    let configs: Vec<(String, StudyConfig)> = presets
+        .iter()
+        .map(|&p| {
+            let label = std::iter::once(p.name().to_string())
+                .chain(switches.iter().map(|s| s.replace('=', "-")))
+                .collect::<Vec<_>>()
+                .join("_");
+            let config = StudyConfig {
+                session: args.learning.config(p, Kinematics::Analytic),
+                targets: targets.clone(),
+                sessions_per_target: args.sessions,
+                seed: args.seed,
+            };
+            (label, config)
+        })
+        .collect();
+    for (_, c) in &configs {
+        c.session.validate()?;
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads)
+        .build()
+        .context("cannot start the worker threads")?;
+    let total = (configs.len() * arms.len() * targets.len() * args.sessions) as u64;
+    let bar = if args.quiet {
+        indicatif::ProgressBar::hidden()
+    } else {
+        indicatif::ProgressBar::new(total).with_style(
+            indicatif::ProgressStyle::with_template(
+                "{msg:28} [{bar:40}] {pos}/{len} sessions, {elapsed_precise} elapsed, ETA {eta}",
+            )
+            .expect("the template is valid")
+            .progress_chars("=> "),
+        )
+    };
+    let observer = Bar(bar.clone());
+    let started = std::time::Instant::now();
+    let mut runs = Vec::new();
+    for (label, config) in configs {
+        let t0 = std::time::Instant::now();
+        let mut studies = Vec::new();
+        for (name, arm) in &arms {
+            bar.set_message(format!("{label}: {name}"));
+            studies.push(pool.install(|| run_arm(arm, name, &config, &observer))?);
+        }
+        runs.push(PresetRun {
+            label,
+            switches: switches.clone(),
+            config,
+            studies,
+            seconds: t0.elapsed().as_secs_f64(),
+        });
+    }
+    bar.finish_and_clear();
+    let elapsed = started.elapsed().as_secs_f64();
+    let mut figures = Vec::new();
+    for run in &runs {
+        figures.push(pdff::report::write_run(&args.out.join(&run.label), run)?);
+    }
+    write_atomic(
+        &args.out.join("summary.json"),
+        pdff::report::summary_json(&runs)?.as_bytes(),
+    )?;
+    write_atomic(
+        &args.out.join("REPORT.md"),
+        pdff::report::report_markdown(&runs, &figures).as_bytes(),
+    )?;
+    for run in &runs {
+        println!("preset {} ({:.2} s):", run.label, run.seconds);
+        for st in &run.studies {
+            let s = &st.summary;
+            let peaks: Vec<String> = s
+                .peaks
+                .iter()
+                .map(|p| format!("j{} {:.2}@{}", p.joint, p.value, p.update))
+                .collect();
+            let published = pdff::paper::e1(&st.name)
+                .map(|p| format!(" (published {:?})", p.order))
+                .unwrap_or_default();
+            println!(
+                "  {:<16} peaks {}  order {:?}{published}  total peak {:.2}@{}  mean error {:.4}",
+                st.name,
+                peaks.join(" "),
+                s.order,
+                s.total_peak.1,
+                s.total_peak.0,
+                s.final_error_mean
+            );
+        }
+    }
+    println!(
+        "{} sessions ({} rollouts) in {elapsed:.2} s; wrote {}",
+        total,
+        total as usize * runs[0].config.session.updates * (runs[0].config.session.optimizer.samples + 1),
+        args.out.join("REPORT.md").display()
+    );
+    Ok(())
+}
+
 fn inspect(paths: &[PathBuf]) -> Result<()> {
     let mut failed = 0;
     for path in paths {
@@ -403,6 +658,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Learn(args) => learn(args),
+        Command::Reproduce(args) => reproduce(args),
         Command::Inspect { urdf } => inspect(urdf),
         Command::Urdf {
             name,

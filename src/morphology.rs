@@ -210,12 +210,16 @@ impl Morphology {
         out
     }
 
-    /// The end effector's position (analytic forward kinematics).
+    /// The end effector's position (analytic forward kinematics, no allocation).
     pub fn end_effector(&self, q: &[f64]) -> [f64; 2] {
-        *self
-            .joint_positions(q)
-            .last()
-            .expect("joint_positions always contains the base")
+        let (mut x, mut y, mut angle) = (0.0, 0.0, 0.0);
+        for ((link, joint), qi) in self.links.iter().zip(&self.joints).zip(q) {
+            angle += link.rest_angle + joint.sign * qi;
+            let (sin, cos) = angle.sin_cos();
+            x += link.length * cos;
+            y += link.length * sin;
+        }
+        [x, y]
     }
 }
 

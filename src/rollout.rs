@@ -14,7 +14,7 @@
 //! terminal posture still goes through rapier's forward kinematics. Tests
 //! check that both paths agree to 1e-12.
 
-use crate::arm::{Arm, PoseScratch};
+use crate::arm::{Arm, Kinematics, PoseScratch};
 use crate::policy::{Policy, Trajectory};
 use crate::task::{Comfort, Cost, Task};
 
@@ -33,6 +33,7 @@ pub struct Rollout<'a> {
     /// `G = Σ_{t <= terminal} g_t g_t'`, row-major `B x B`.
     gram: Vec<f64>,
     scratch: PoseScratch,
+    kinematics: Kinematics,
 }
 
 impl<'a> Rollout<'a> {
@@ -80,7 +81,15 @@ impl<'a> Rollout<'a> {
             trajectory: Trajectory::zeros(policy.n_steps(), arm.dofs(), policy.config().timing.dt),
             terminal_angles: vec![0.0; arm.dofs()],
             scratch: PoseScratch::default(),
+            kinematics: Kinematics::Rapier,
         }
+    }
+
+    /// Uses `kinematics` for the terminal posture in [`Rollout::cost`]
+    /// (the reference path [`Rollout::run`] always uses rapier).
+    pub fn with_kinematics(mut self, kinematics: Kinematics) -> Self {
+        self.kinematics = kinematics;
+        self
     }
 
     /// The index of the terminal step `t_N`.
@@ -118,7 +127,7 @@ impl<'a> Rollout<'a> {
         };
         let tip = self
             .arm
-            .end_effector_with(&self.terminal_angles, &mut self.scratch);
+            .end_effector_by(self.kinematics, &self.terminal_angles, &mut self.scratch);
         let c = &self.task.cost;
         let (dx, dy) = (tip[0] - self.task.target[0], tip[1] - self.task.target[1]);
         let comfort = match c.comfort {
@@ -132,8 +141,8 @@ impl<'a> Rollout<'a> {
         }
     }
 
-    /// Executes `theta` step by step into a full trajectory (kept as
-    /// [`Rollout::trajectory`]) and evaluates [`Task::cost`] on it.
+    /// Executes `theta` step by step into the full trajectory, poses the
+    /// rapier arm at its terminal angles and evaluates [`Task::cost`].
     fn cost_of_trajectory(&mut self, theta: &[f64]) -> Cost {
         self.policy.rollout_into(theta, &mut self.trajectory);
         let tip = self
@@ -153,6 +162,6 @@ impl<'a> Rollout<'a> {
     pub fn terminal_tip(&mut self, theta: &[f64]) -> [f64; 2] {
         self.cost(theta);
         self.arm
-            .end_effector_with(&self.terminal_angles, &mut self.scratch)
+            .end_effector_by(self.kinematics, &self.terminal_angles, &mut self.scratch)
     }
 }

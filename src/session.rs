@@ -13,7 +13,7 @@
 
 use rand::SeedableRng;
 
-use crate::arm::Arm;
+use crate::arm::{Arm, Kinematics};
 use crate::error::{Error, ParameterError};
 use crate::optimizer::{Evaluation, Observer, PiBB, PiBBConfig, Problem, UpdateState, run};
 use crate::policy::{Policy, PolicyConfig};
@@ -40,6 +40,8 @@ pub struct SessionConfig {
     pub optimizer: PiBBConfig,
     /// Number of updates (paper: 100).
     pub updates: usize,
+    /// Forward kinematics of the rollouts' terminal posture.
+    pub kinematics: Kinematics,
 }
 
 impl Default for SessionConfig {
@@ -49,6 +51,7 @@ impl Default for SessionConfig {
             cost: CostConfig::default(),
             optimizer: PiBBConfig::default(),
             updates: 100,
+            kinematics: Kinematics::Rapier,
         }
     }
 }
@@ -180,7 +183,8 @@ impl<'a> Session<'a> {
     /// Runs all updates; `observers` see every update besides the recorder.
     pub fn run(&self, observers: &mut [&mut dyn Observer<Cost>]) -> Result<SessionRecord, Error> {
         let mut optimizer = PiBB::new(self.config.optimizer, self.arm.dofs(), self.policy.n_basis())?;
-        let mut rollout = Rollout::new(self.arm, &self.policy, &self.task);
+        let mut rollout =
+            Rollout::new(self.arm, &self.policy, &self.task).with_kinematics(self.config.kinematics);
         let mut rng = rng_from_seed(self.seed);
         let mut recorder = Recorder::default();
         let mut all: Vec<&mut dyn Observer<Cost>> = Vec::with_capacity(observers.len() + 1);

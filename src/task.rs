@@ -108,7 +108,7 @@ impl CostConfig {
 }
 
 /// The cost of one rollout, its three parts apart.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
 pub struct Cost {
     /// `100 ‖x_tN - x_goal‖²`.
     pub reach: f64,

@@ -1,0 +1,448 @@
+//! Study outputs: CSV curves, compact per-session data, a JSON summary,
+//! SVG figures and `REPORT.md` with the published numbers beside ours.
+//!
+//! Every file is written atomically (a temporary file, then a rename), so
+//! an interrupted or failed run never leaves a half-written file and never
+//! destroys an earlier result.
+
+use std::fmt::Write as _;
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+
+use serde::Serialize;
+
+use crate::experiment::{ArmStudy, ArmSummary, StudyConfig};
+use crate::figures::{FigureError, results_figure};
+use crate::paper;
+
+/// Why an output could not be written.
+#[derive(Debug, thiserror::Error)]
+pub enum OutputError {
+    /// A file or folder could not be written.
+    #[error("cannot write '{path}': {source}")]
+    Io {
+        /// The path.
+        path: PathBuf,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// A figure failed.
+    #[error(transparent)]
+    Figure(#[from] FigureError),
+    /// The summary could not be serialised.
+    #[error("cannot encode the summary: {0}")]
+    Json(#[from] serde_json::Error),
+}
+
+/// Writes `contents` to `path` through `path.tmp` and a rename, creating
+/// the parent folders.
+pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), OutputError> {
+    let io = |p: &Path| {
+        let p = p.to_path_buf();
+        move |source| OutputError::Io { path: p, source }
+    };
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(io(dir))?;
+    }
+    let mut tmp = path.as_os_str().to_owned();
+    tmp.push(".tmp");
+    let tmp = PathBuf::from(tmp);
+    let mut f = std::fs::File::create(&tmp).map_err(io(&tmp))?;
+    f.write_all(contents)
+        .and_then(|_| f.sync_all())
+        .map_err(io(&tmp))?;
+    std::fs::rename(&tmp, path).map_err(io(path))
+}
+
+/// Per-update aggregate curves of one arm: mean `lambda_m`, total, relative,
+/// standard deviation and quartiles of `lambda_m` over sessions.
+pub fn curves_csv(summary: &ArmSummary) -> String {
+    let dofs = summary.peaks.len();
+    let mut s = String::from("update,total");
+    for (prefix, m) in ["lambda", "relative", "std", "q1", "median", "q3"]
+        .iter()
+        .flat_map(|p| (1..=dofs).map(move |m| (p, m)))
+    {
+        let _ = write!(s, ",{prefix}_{m}");
+    }
+    s.push('\n');
+    for u in 0..summary.total.len() {
+        let _ = write!(s, "{},{}", u + 1, summary.total[u]);
+        for v in summary.mean_lambda[u]
+            .iter()
+            .chain(&summary.relative[u])
+            .chain(&summary.std_lambda[u])
+        {
+            let _ = write!(s, ",{v}");
+        }
+        for k in 0..3 {
+            for q in &summary.quartiles[u] {
+                let _ = write!(s, ",{}", q[k]);
+            }
+        }
+        s.push('\n');
+    }
+    s
+}
+
+/// Every session's raw `lambda_m` curves, one row per (session, joint):
+/// `target_index,target_x,target_y,session,seed,final_error,joint,u1,...,uN`
+/// with 6 significant digits.
+pub fn sessions_csv(study: &ArmStudy) -> String {
+    let updates = study.sessions.first().map_or(0, |s| s.lambdas.len());
+    let mut s = String::from("target_index,target_x,target_y,session,seed,final_error,joint");
+    for u in 1..=updates {
+        let _ = write!(s, ",u{u}");
+    }
+    s.push('\n');
+    for r in &study.sessions {
+        for m in 0..study.dofs {
+            let _ = write!(
+                s,
+                "{},{},{},{},{},{:.6e},{}",
+                r.target_index,
+                r.target[0],
+                r.target[1],
+                r.session,
+                r.seed,
+                r.final_error,
+                m + 1
+            );
+            for l in &r.lambdas {
+                let _ = write!(s, ",{:.6e}", l[m]);
+            }
+            s.push('\n');
+        }
+    }
+    s
+}
+
+/// One preset's run of the study over several arms.
+#[derive(Debug, Clone)]
+pub struct PresetRun {
+    /// `paper` or `matlab2013` (or a custom label).
+    pub label: String,
+    /// The switches applied on top of the preset, e.g. `basis=matlab2013`.
+    pub switches: Vec<String>,
+    /// The configuration.
+    pub config: StudyConfig,
+    /// One study per arm.
+    pub studies: Vec<ArmStudy>,
+    /// Wall time of the run (s).
+    pub seconds: f64,
+}
+
+#[derive(Serialize)]
+struct JsonArm<'a> {
+    arm: &'a str,
+    reach: f64,
+    dofs: usize,
+    sessions: usize,
+    peaks: &'a [crate::experiment::Peak],
+    order: &'a [usize],
+    total_peak_update: usize,
+    total_peak_value: f64,
+    final_error_mean: f64,
+    final_error_max: f64,
+    reached_fraction: f64,
+    final_cost_mean: f64,
+    non_finite_rollouts: usize,
+    published_order: Option<&'a [usize]>,
+    published: Option<&'a str>,
+}
+
+#[derive(Serialize)]
+struct JsonRun<'a> {
+    preset: &'a str,
+    switches: &'a [String],
+    seed: u64,
+    targets: usize,
+    sessions_per_target: usize,
+    updates: usize,
+    samples: usize,
+    seconds: f64,
+    arms: Vec<JsonArm<'a>>,
+}
+
+/// The machine-readable summary of several preset runs.
+pub fn summary_json(runs: &[PresetRun]) -> Result<String, OutputError> {
+    let runs: Vec<JsonRun> = runs
+        .iter()
+        .map(|r| JsonRun {
+            preset: &r.label,
+            switches: &r.switches,
+            seed: r.config.seed,
+            targets: r.config.targets.len(),
+            sessions_per_target: r.config.sessions_per_target,
+            updates: r.config.session.updates,
+            samples: r.config.session.optimizer.samples,
+            seconds: r.seconds,
+            arms: r
+                .studies
+                .iter()
+                .map(|s| {
+                    let p = paper::e1(&s.name);
+                    JsonArm {
+                        arm: &s.name,
+                        reach: s.reach,
+                        dofs: s.dofs,
+                        sessions: s.summary.sessions,
+                        peaks: &s.summary.peaks,
+                        order: &s.summary.order,
+                        total_peak_update: s.summary.total_peak.0,
+                        total_peak_value: s.summary.total_peak.1,
+                        final_error_mean: s.summary.final_error_mean,
+                        final_error_max: s.summary.final_error_max,
+                        reached_fraction: s.summary.reached,
+                        final_cost_mean: s.summary.final_cost_mean,
+                        non_finite_rollouts: s.summary.non_finite,
+                        published_order: p.map(|p| p.order),
+                        published: p.map(|p| p.statement),
+                    }
+                })
+                .collect(),
+        })
+        .collect();
+    Ok(serde_json::to_string_pretty(&runs)? + "\n")
+}
+
+fn order_string(order: &[usize]) -> String {
+    order.iter().map(|j| j.to_string()).collect::<Vec<_>>().join(", ")
+}
+
+/// The measured peaks as `j1 0.56 [0.50-0.61] @ 7 [6-8], ...` (90%
+/// bootstrap intervals in brackets).
+fn peaks_string(summary: &ArmSummary) -> String {
+    summary
+        .peaks
+        .iter()
+        .zip(&summary.peak_intervals)
+        .map(|(p, i)| {
+            format!(
+                "j{} {:.2} [{:.2}-{:.2}] @ {} [{}-{}]",
+                p.joint, p.value, i.value[0], i.value[1], p.update, i.update[0], i.update[1]
+            )
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Plain-language checks of the published claims against one measured arm.
+fn claims(study: &ArmStudy) -> Vec<String> {
+    let s = &study.summary;
+    let peak = |j: usize| s.peaks.get(j - 1);
+    let mut out = Vec::new();
+    let Some(published) = paper::e1(&study.name) else {
+        return out;
+    };
+    for p in published.peaks {
+        if let Some(m) = peak(p.joint) {
+            out.push(format!(
+                "joint {}: published {:.2} @ {}, measured {:.2} @ {} (value {:+.2}, update {:+})",
+                p.joint,
+                p.value,
+                p.update,
+                m.value,
+                m.update,
+                m.value - p.value,
+                m.update as i64 - p.update as i64
+            ));
+        }
+    }
+    let same = s.order == published.order;
+    out.push(format!(
+        "order of peaks: published {}, measured {} ({})",
+        order_string(published.order),
+        order_string(&s.order),
+        if same {
+            "same".to_string()
+        } else {
+            let prefix = s
+                .order
+                .iter()
+                .zip(published.order)
+                .take_while(|(a, b)| a == b)
+                .count();
+            format!("same first {prefix}")
+        }
+    ));
+    match study.name.as_str() {
+        "human" => {
+            let j6 = peak(6).map_or(0, |p| p.update);
+            out.push(format!(
+                "joint 6 peaks at update {j6} (published: 1); joints 1, 2, 3 peak in that order: {}",
+                yes(peak(1)
+                    .zip(peak(2))
+                    .zip(peak(3))
+                    .is_some_and(|((a, b), c)| a.update < b.update && b.update < c.update))
+            ));
+        }
+        "equidistant" => {
+            let max = s.peaks.iter().map(|p| p.value).fold(0.0, f64::max);
+            out.push(format!(
+                "largest relative peak {max:.2} (published: none above 0.3): {}",
+                yes(max <= 0.3)
+            ));
+        }
+        "inverted_human" => {
+            let others = s.peaks[..s.peaks.len() - 1]
+                .iter()
+                .map(|p| p.value)
+                .fold(0.0, f64::max);
+            if let Some(j6) = peak(6) {
+                out.push(format!(
+                    "joint 6 peaks at {:.2} @ {} (published: above 0.42 around update 50): {}; the others at most {others:.2} (published: below 0.3): {}",
+                    j6.value,
+                    j6.update,
+                    yes(j6.value > 0.42),
+                    yes(others < 0.3)
+                ));
+            }
+        }
+        _ => {}
+    }
+    let (lo, hi) = paper::E1_TOTAL_PEAK_UPDATES;
+    out.push(format!(
+        "total exploration peaks at update {} (published: around {lo}-{hi}), {:.2} from {:.2} at update 1 to {:.2} at the end",
+        s.total_peak.0,
+        s.total_peak.1,
+        s.total[0],
+        s.total[s.total.len() - 1]
+    ));
+    out
+}
+
+fn yes(b: bool) -> &'static str {
+    if b { "yes" } else { "no" }
+}
+
+/// Writes curves, sessions and figures of one run under `dir`; returns the
+/// figure paths relative to `dir`'s parent, for the report.
+pub fn write_run(dir: &Path, run: &PresetRun) -> Result<Vec<String>, OutputError> {
+    let mut figures = Vec::new();
+    for study in &run.studies {
+        write_atomic(
+            &dir.join(format!("curves_{}.csv", study.name)),
+            curves_csv(&study.summary).as_bytes(),
+        )?;
+        write_atomic(
+            &dir.join(format!("sessions_{}.csv", study.name)),
+            sessions_csv(study).as_bytes(),
+        )?;
+        let name = format!("figure_{}.svg", study.name);
+        let tmp = dir.join(format!("{name}.tmp.svg"));
+        results_figure(
+            &tmp,
+            &format!(
+                "{} arm, {} preset: relative exploration per joint and total",
+                study.name, run.label
+            ),
+            &study.summary,
+        )?;
+        std::fs::rename(&tmp, dir.join(&name)).map_err(|source| OutputError::Io {
+            path: dir.join(&name),
+            source,
+        })?;
+        let folder = dir
+            .file_name()
+            .map(|f| f.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        figures.push(format!("{folder}/{name}"));
+    }
+    Ok(figures)
+}
+
+/// `REPORT.md`: for every run and arm, the published and the measured
+/// numbers side by side, the checks of each published claim, and the figures.
+pub fn report_markdown(runs: &[PresetRun], figures: &[Vec<String>]) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "# Optimisation study (E1): published and measured\n");
+    let _ = writeln!(
+        s,
+        "Written by `pdff reproduce` (pdff {}). Every number below was measured by this run; \
+         the published ones are from Stulp & Oudeyer's text (SPEC §6).\n",
+        env!("CARGO_PKG_VERSION")
+    );
+    if let Some(r) = runs.first() {
+        let c = &r.config;
+        let _ = writeln!(
+            s,
+            "Per arm: {} targets x {} sessions = {} sessions of {} updates x K = {} rollouts; seed {}.\n",
+            c.targets.len(),
+            c.sessions_per_target,
+            c.targets.len() * c.sessions_per_target,
+            c.session.updates,
+            c.session.optimizer.samples,
+            c.seed
+        );
+    }
+    let _ = writeln!(s, "## Peaks of relative exploration\n");
+    let _ = writeln!(
+        s,
+        "In brackets: 90% bootstrap intervals over sessions ({} resamples). Joints that peak at \
+         update 1 are left out of the order, as in the paper.\n",
+        crate::experiment::BOOTSTRAP_RESAMPLES
+    );
+    let _ = writeln!(
+        s,
+        "| arm | published | preset | measured peaks (joint: value @ update) | measured order | published order |"
+    );
+    let _ = writeln!(s, "|---|---|---|---|---|---|");
+    let arms: Vec<&str> = runs
+        .first()
+        .map(|r| r.studies.iter().map(|s| s.name.as_str()).collect())
+        .unwrap_or_default();
+    for arm in &arms {
+        let p = paper::e1(arm);
+        for r in runs {
+            if let Some(st) = r.studies.iter().find(|s| s.name == *arm) {
+                let _ = writeln!(
+                    s,
+                    "| {arm} | {} | {} | {} | {} | {} |",
+                    p.map_or("-", |p| p.statement),
+                    r.label,
+                    peaks_string(&st.summary),
+                    order_string(&st.summary.order),
+                    p.map_or("-".into(), |p| order_string(p.order))
+                );
+            }
+        }
+    }
+    let _ = writeln!(s, "\n## Reaching\n");
+    let _ = writeln!(
+        s,
+        "| arm | preset | mean final error | max final error | sessions within 5% of reach | mean final cost |"
+    );
+    let _ = writeln!(s, "|---|---|---|---|---|---|");
+    for arm in &arms {
+        for r in runs {
+            if let Some(st) = r.studies.iter().find(|s| s.name == *arm) {
+                let m = &st.summary;
+                let _ = writeln!(
+                    s,
+                    "| {arm} | {} | {:.4} | {:.4} | {:.0}% | {:.4} |",
+                    r.label,
+                    m.final_error_mean,
+                    m.final_error_max,
+                    100.0 * m.reached,
+                    m.final_cost_mean
+                );
+            }
+        }
+    }
+    for (r, figs) in runs.iter().zip(figures) {
+        let _ = writeln!(s, "\n## Preset `{}`\n", r.label);
+        if !r.switches.is_empty() {
+            let _ = writeln!(s, "Switches on top of the preset: {}.\n", r.switches.join(", "));
+        }
+        let _ = writeln!(s, "Run time {:.2} s.\n", r.seconds);
+        for (st, fig) in r.studies.iter().zip(figs) {
+            let _ = writeln!(s, "### {}\n", st.name);
+            for c in claims(st) {
+                let _ = writeln!(s, "- {c}");
+            }
+            let _ = writeln!(s, "\n![{} arm, {}]({fig})\n", st.name, r.label);
+        }
+    }
+    s
+}

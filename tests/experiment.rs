@@ -1,0 +1,177 @@
+//! The optimisation study (E1): structural facts of the aggregate that can
+//! fail, reproducibility across thread counts, and the files it writes.
+
+mod common;
+
+use common::root;
+use pdff::arm::Kinematics;
+use pdff::experiment::{ArmStudy, ArmSummary, Silent, StudyConfig, quartiles, run_arm, session_seed};
+use pdff::prelude::*;
+use pdff::preset::Preset;
+
+fn human() -> Arm {
+    Arm::new(&Morphology::from_file(root().join("urdf/human.urdf")).unwrap())
+}
+
+fn study(arm: &Arm, preset: Preset, sessions: usize, updates: usize, threads: usize) -> ArmStudy {
+    let mut session = preset.config();
+    session.updates = updates;
+    session.kinematics = Kinematics::Analytic;
+    let config = StudyConfig {
+        session,
+        sessions_per_target: sessions,
+        ..StudyConfig::default()
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    pool.install(|| run_arm(arm, "human", &config, &Silent)).unwrap()
+}
+
+/// The shoulder's relative exploration peaks highest, and before every
+/// other joint that is ever freed: a joint whose peak stays within 10% of
+/// the share it starts with (1/M) is frozen throughout, and where its flat
+/// curve happens to be highest means nothing (the paper's footnote on
+/// joint 6).
+fn shoulder_first_and_highest(s: &ArmSummary) -> Result<(), String> {
+    let start = 1.0 / s.peaks.len() as f64;
+    let j1 = s.peaks[0];
+    for p in &s.peaks[1..] {
+        if p.value >= j1.value {
+            return Err(format!(
+                "joint {} peaks higher than the shoulder: {:?}",
+                p.joint, s.peaks
+            ));
+        }
+        if p.update <= j1.update && p.value > 1.1 * start {
+            return Err(format!(
+                "joint {} is freed before the shoulder: {:?}",
+                p.joint, s.peaks
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn rises_then_falls(total: &[f64]) -> Result<(), String> {
+    let (at, peak) = total
+        .iter()
+        .enumerate()
+        .fold((0, f64::MIN), |b, (i, &v)| if v > b.1 { (i, v) } else { b });
+    let end = total[total.len() - 1];
+    if peak > 5.0 * total[0] && at > 0 && at < total.len() / 2 && end < 0.5 * peak {
+        Ok(())
+    } else {
+        Err(format!(
+            "start {}, peak {peak} at update {}, end {end}",
+            total[0],
+            at + 1
+        ))
+    }
+}
+
+#[test]
+fn reduced_study_2013_preset_frees_the_shoulder_first_and_exploration_rises_then_falls() {
+    // 20 targets x 3 sessions x 50 updates of the preset that reproduces the paper.
+    let s = study(&human(), Preset::Matlab2013, 3, 50, 2);
+    assert_eq!(s.sessions.len(), 60);
+    shoulder_first_and_highest(&s.summary).unwrap();
+    rises_then_falls(&s.summary.total).unwrap();
+    // Update 1 shows lambda_init everywhere: the relative share is 1/6.
+    assert!(
+        s.summary.relative[0]
+            .iter()
+            .all(|r| (r - 1.0 / 6.0).abs() < 1e-12)
+    );
+}
+
+#[test]
+fn full_human_study_paper_preset_frees_the_shoulder_first() {
+    // The paper preset's sessions are far noisier (see the README), so its
+    // structural facts are checked on the full 200-session study.
+    let s = study(&human(), Preset::Paper, 10, 100, 2);
+    assert_eq!(s.sessions.len(), 200);
+    shoulder_first_and_highest(&s.summary).unwrap();
+    rises_then_falls(&s.summary.total).unwrap();
+    assert!(
+        s.summary.final_error_mean < 0.05,
+        "{}",
+        s.summary.final_error_mean
+    );
+}
+
+#[test]
+fn same_seed_same_study_on_one_thread_and_on_two() {
+    let arm = human();
+    let one = study(&arm, Preset::Paper, 1, 30, 1);
+    let two = study(&arm, Preset::Paper, 1, 30, 2);
+    assert_eq!(one, two);
+    let mut config = StudyConfig {
+        sessions_per_target: 1,
+        seed: 2,
+        ..StudyConfig::default()
+    };
+    config.session.updates = 30;
+    config.session.kinematics = Kinematics::Analytic;
+    let other = run_arm(&arm, "human", &config, &Silent).unwrap();
+    assert_ne!(one.summary, other.summary);
+}
+
+#[test]
+fn session_seeds_depend_on_every_part_and_nothing_else() {
+    let base = session_seed(1, "human", 3, 4);
+    assert_eq!(base, session_seed(1, "human", 3, 4));
+    for other in [
+        session_seed(2, "human", 3, 4),
+        session_seed(1, "equidistant", 3, 4),
+        session_seed(1, "human", 4, 4),
+        session_seed(1, "human", 3, 5),
+        session_seed(1, "human", 4, 3),
+    ] {
+        assert_ne!(base, other);
+    }
+}
+
+#[test]
+fn aggregation_by_hand() {
+    use pdff::experiment::SessionResult;
+    let session = |l: [f64; 2]| SessionResult {
+        target_index: 0,
+        session: 0,
+        target: [0.0, 0.5],
+        seed: 0,
+        lambdas: vec![vec![1.0, 1.0], l.to_vec(), vec![1.0, 3.0]],
+        final_error: 0.01,
+        final_cost: Cost::default(),
+        non_finite: 0,
+    };
+    let s = ArmSummary::new(&[session([3.0, 1.0]), session([1.0, 1.0])], 1.0, 1);
+    // Update 2: mean (2, 1), relative (2/3, 1/3); update 3: (1, 3) -> (1/4, 3/4).
+    assert_eq!(s.mean_lambda[1], vec![2.0, 1.0]);
+    assert!((s.relative[1][0] - 2.0 / 3.0).abs() < 1e-15);
+    assert_eq!((s.peaks[0].update, s.peaks[1].update), (2, 3));
+    assert!((s.peaks[1].value - 0.75).abs() < 1e-15);
+    assert_eq!(s.order, vec![1, 2]);
+    assert_eq!(s.total_peak, (3, 4.0));
+    assert!((s.std_lambda[1][0] - 2f64.sqrt()).abs() < 1e-15);
+    assert_eq!(s.reached, 1.0);
+    assert_eq!(quartiles(&mut [4.0, 1.0, 3.0, 2.0, 5.0]), [2.0, 3.0, 4.0]);
+}
+
+#[test]
+fn analytic_and_rapier_kinematics_give_the_same_costs_in_a_study_session() {
+    // One session's first update evaluates identical samples either way;
+    // their costs agree to rounding.
+    let arm = human();
+    let policy = Policy::new(PolicyConfig::default(), 6).unwrap();
+    let task = Task::new([0.4, 0.6]);
+    let mut a = Rollout::new(&arm, &policy, &task);
+    let mut b = Rollout::new(&arm, &policy, &task).with_kinematics(Kinematics::Analytic);
+    let theta: Vec<f64> = (0..30).map(|i| ((i * 37) % 11) as f64 - 5.0).collect();
+    let (x, y) = (a.cost(&theta), b.cost(&theta));
+    assert!(
+        (x.total() - y.total()).abs() < 1e-12 * x.total(),
+        "{x:?} vs {y:?}"
+    );
+}
