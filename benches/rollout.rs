@@ -25,6 +25,14 @@ fn rollout(c: &mut Criterion) {
     c.bench_function("kinematic rollout (human arm, 31 steps, rapier FK)", |b| {
         b.iter(|| rollout.cost(black_box(&theta)))
     });
+    let mut analytic = Rollout::new(&arm, &policy, &task).with_kinematics(pdff::arm::Kinematics::Analytic);
+    c.bench_function("kinematic rollout (human arm, analytic FK)", |b| {
+        b.iter(|| analytic.cost(black_box(&theta)))
+    });
+    c.bench_function(
+        "step-by-step reference rollout with trajectory (human arm)",
+        |b| b.iter(|| rollout.run(black_box(&theta))),
+    );
     c.bench_function("rapier end-effector FK (human arm)", |b| {
         let q = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6];
         b.iter(|| arm.end_effector(black_box(&q)))
@@ -38,6 +46,16 @@ fn session(c: &mut Criterion) {
     group.bench_function("100 updates x K=20 (human arm)", |b| {
         b.iter(|| {
             Session::new(&arm, [0.0, 0.85], SessionConfig::default(), black_box(1))
+                .unwrap()
+                .run(&mut [])
+                .unwrap()
+        })
+    });
+    let mut analytic = SessionConfig::default();
+    analytic.kinematics = pdff::arm::Kinematics::Analytic;
+    group.bench_function("100 updates x K=20 (human arm, analytic FK)", |b| {
+        b.iter(|| {
+            Session::new(&arm, [0.0, 0.85], analytic, black_box(1))
                 .unwrap()
                 .run(&mut [])
                 .unwrap()

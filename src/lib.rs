@@ -44,3 +44,8 @@ pub mod prelude {
     pub use crate::session::{Session, SessionConfig, SessionRecord};
     pub use crate::task::{Cost, CostConfig, Task, paper_targets, scaled_targets};
 }
+
+/// The README's code examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
