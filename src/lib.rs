@@ -18,6 +18,7 @@
 //! See the README for a tutorial; [`prelude`] imports the usual names.
 #![warn(missing_docs)]
 
+pub mod analysis;
 pub mod arm;
 pub mod error;
 pub mod experiment;

@@ -39,6 +39,19 @@ enum Command {
     /// (figure_ARM.svg), summary.json and REPORT.md with the published
     /// numbers beside the measured ones. By default both presets run.
     Reproduce(ReproduceArgs),
+    /// The whole paper in one folder: the E1 study of reproduce (both presets),
+    /// the sensitivity (E2) and interaction (E3) analyses, the DTW variance
+    /// figure, the task figure and the PI^BB illustration, with REPORT.md
+    /// embedding every figure and the published numbers beside ours.
+    Paper(ReproduceArgs),
+    /// Sensitivity analysis (E2): per arm and joint, the mean over the 20
+    /// targets of the reach cost of the straight arm minus that with the
+    /// joint at π/10. Writes sensitivity.csv, sensitivity.svg, analyses.md.
+    Sensitivity(AnalysisArgs),
+    /// Joint-interaction analysis (E3): per arm, the ratio of unchanged cost
+    /// rankings for every (proximal, distal) pair. Writes interactions.csv,
+    /// interactions.svg, analyses.md.
+    Interactions(AnalysisArgs),
     /// Check URDF files and print each morphology (joints, link lengths, masses).
     Inspect {
         /// URDF files to check.
@@ -171,7 +184,26 @@ impl From<PresetArg> for Preset {
 }
 
 #[derive(Args, Debug)]
+struct AnalysisArgs {
+    /// The arms' URDF files (each file's stem names the arm).
+    #[arg(long, num_args = 1.., default_values = ["urdf/human.urdf", "urdf/equidistant.urdf", "urdf/inverted_human.urdf"])]
+    urdf: Vec<PathBuf>,
+    /// Draws per target of the interaction analysis.
+    #[arg(long, default_value_t = 100)]
+    draws: usize,
+    /// Master seed.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Output folder.
+    #[arg(long, default_value = "results")]
+    out: PathBuf,
+}
+
+#[derive(Args, Debug)]
 struct ReproduceArgs {
+    /// Draws per target of the interaction analysis (pdff paper only).
+    #[arg(long, default_value_t = 100)]
+    draws: usize,
     /// The arms' URDF files (each file's stem names the arm).
     #[arg(long, num_args = 1.., default_values = ["urdf/human.urdf", "urdf/equidistant.urdf", "urdf/inverted_human.urdf"])]
     urdf: Vec<PathBuf>,
@@ -485,21 +517,65 @@ fn arm_name(path: &Path) -> String {
         .map_or_else(|| "arm".into(), |s| s.to_string_lossy().into_owned())
 }
 
-fn reproduce(args: &ReproduceArgs) -> Result<()> {
+/// Loads every arm, naming each by its file stem; refuses two equal names.
+fn load_arms(paths: &[PathBuf]) -> Result<Vec<(String, Arm)>> {
+    let mut arms: Vec<(String, Arm)> = Vec::new();
+    for path in paths {
+        let name = arm_name(path);
+        if arms.iter().any(|(n, _)| *n == name) {
+            bail!("two arms are named '{name}' (from their file names); rename one file");
+        }
+        arms.push((name, Arm::new(&load(path)?)));
+    }
+    Ok(arms)
+}
+
+fn analyses_command(args: &AnalysisArgs, interactions: bool) -> Result<()> {
+    if interactions && args.draws == 0 {
+        return Err(pdff::error::ParameterError::new("draws", 0, "need at least one draw per target").into());
+    }
+    let arms = load_arms(&args.urdf)?;
+    let a = pdff::report::analyses(&arms, args.draws.max(1), args.seed);
+    pdff::report::write_analyses(&args.out, &a, args.draws)?;
+    if interactions {
+        for (name, i) in &a.interactions {
+            println!("{name:<16} median {:.3}", i.median);
+            for (p, row) in i.ratio.iter().enumerate() {
+                let cells: Vec<String> = row
+                    .iter()
+                    .map(|v| {
+                        if v.is_finite() {
+                            format!("{v:.2}")
+                        } else {
+                            "  - ".into()
+                        }
+                    })
+                    .collect();
+                println!("  j{}: {}", p + 1, cells.join(" "));
+            }
+        }
+        println!("wrote {}", args.out.join("interactions.csv").display());
+    } else {
+        for (name, _, v) in &a.sensitivity {
+            let cells: Vec<String> = v.iter().map(|x| format!("{x:.3}")).collect();
+            println!("{name:<16} {}", cells.join(" "));
+        }
+        println!("wrote {}", args.out.join("sensitivity.csv").display());
+    }
+    Ok(())
+}
+
+fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
     let targets = pick_targets(args.targets)?;
     if args.sessions == 0 {
         return Err(
             pdff::error::ParameterError::new("sessions", 0, "need at least one session per target").into(),
         );
     }
-    let mut arms = Vec::new();
-    for path in &args.urdf {
-        let name = arm_name(path);
-        if arms.iter().any(|(n, _): &(String, Arm)| *n == name) {
-            bail!("two arms are named '{name}' (from their file names); rename one file");
-        }
-        arms.push((name, Arm::new(&load(path)?)));
+    if all && args.draws == 0 {
+        return Err(pdff::error::ParameterError::new("draws", 0, "need at least one draw per target").into());
     }
+    let arms = load_arms(&args.urdf)?;
     let presets: Vec<Preset> = match args.learning.preset {
         Some(p) => vec![p.into()],
         None => Preset::ALL.to_vec(),
@@ -568,10 +644,19 @@ fn reproduce(args: &ReproduceArgs) -> Result<()> {
         &args.out.join("summary.json"),
         pdff::report::summary_json(&runs)?.as_bytes(),
     )?;
-    write_atomic(
-        &args.out.join("REPORT.md"),
-        pdff::report::report_markdown(&runs, &figures).as_bytes(),
-    )?;
+    let mut report = pdff::report::report_markdown(&runs, &figures);
+    if all {
+        let a = pdff::report::analyses(&arms, args.draws, args.seed);
+        report.push('\n');
+        report.push_str(&pdff::report::write_analyses(&args.out, &a, args.draws)?);
+        report.push_str(&pdff::report::write_paper_figures(
+            &args.out, &arms, &runs, args.seed,
+        )?);
+        for (name, i) in &a.interactions {
+            println!("E3 {name:<16} median {:.3}", i.median);
+        }
+    }
+    write_atomic(&args.out.join("REPORT.md"), report.as_bytes())?;
     for run in &runs {
         println!("preset {} ({:.2} s):", run.label, run.seconds);
         for st in &run.studies {
@@ -658,7 +743,10 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Learn(args) => learn(args),
-        Command::Reproduce(args) => reproduce(args),
+        Command::Reproduce(args) => reproduce(args, false),
+        Command::Paper(args) => reproduce(args, true),
+        Command::Sensitivity(args) => analyses_command(args, false),
+        Command::Interactions(args) => analyses_command(args, true),
         Command::Inspect { urdf } => inspect(urdf),
         Command::Urdf {
             name,

@@ -32,6 +32,9 @@ pub enum OutputError {
     /// The summary could not be serialised.
     #[error("cannot encode the summary: {0}")]
     Json(#[from] serde_json::Error),
+    /// A session of a figure failed.
+    #[error(transparent)]
+    Study(#[from] crate::error::Error),
 }
 
 /// Writes `contents` to `path` through `path.tmp` and a rename, creating
@@ -330,19 +333,11 @@ pub fn write_run(dir: &Path, run: &PresetRun) -> Result<Vec<String>, OutputError
             sessions_csv(study).as_bytes(),
         )?;
         let name = format!("figure_{}.svg", study.name);
-        let tmp = dir.join(format!("{name}.tmp.svg"));
-        results_figure(
-            &tmp,
-            &format!(
-                "{} arm, {} preset: relative exploration per joint and total",
-                study.name, run.label
-            ),
-            &study.summary,
-        )?;
-        std::fs::rename(&tmp, dir.join(&name)).map_err(|source| OutputError::Io {
-            path: dir.join(&name),
-            source,
-        })?;
+        let title = format!(
+            "{} arm, {} preset: relative exploration per joint and total",
+            study.name, run.label
+        );
+        figure_atomic(&dir.join(&name), |p| results_figure(p, &title, &study.summary))?;
         let folder = dir
             .file_name()
             .map(|f| f.to_string_lossy().into_owned())
@@ -445,4 +440,291 @@ pub fn report_markdown(runs: &[PresetRun], figures: &[Vec<String>]) -> String {
         }
     }
     s
+}
+
+/// The paper's analyses of the arms, E2 and E3.
+#[derive(Debug, Clone)]
+pub struct Analyses {
+    /// Per arm: name, joint positions along the arm (0..1), E2 sensitivities.
+    pub sensitivity: Vec<(String, Vec<f64>, Vec<f64>)>,
+    /// Per arm: name and E3 interactions.
+    pub interactions: Vec<(String, crate::analysis::Interactions)>,
+}
+
+/// Runs E2 (perturbation π/10, the 20 targets scaled to each arm's reach)
+/// and E3 (`draws` draws per target, sigma π/10) on every arm.
+pub fn analyses(arms: &[(String, crate::arm::Arm)], draws: usize, seed: u64) -> Analyses {
+    use crate::analysis::{interactions, sensitivity};
+    let angle = std::f64::consts::PI / 10.0;
+    let mut out = Analyses {
+        sensitivity: Vec::new(),
+        interactions: Vec::new(),
+    };
+    for (name, arm) in arms {
+        let reach = arm.morphology().total_length();
+        let targets = crate::task::scaled_targets(reach);
+        let mut along = 0.0;
+        let positions = arm
+            .morphology()
+            .lengths()
+            .iter()
+            .map(|l| {
+                let p = along / reach;
+                along += l;
+                p
+            })
+            .collect();
+        out.sensitivity
+            .push((name.clone(), positions, sensitivity(arm, &targets, angle)));
+        let arm_seed = crate::experiment::session_seed(seed, name, usize::MAX - 1, 0);
+        out.interactions
+            .push((name.clone(), interactions(arm, &targets, draws, angle, arm_seed)));
+    }
+    out
+}
+
+/// E2 as CSV: `arm,joint,position,difference`.
+pub fn sensitivity_csv(a: &Analyses) -> String {
+    let mut s = String::from("arm,joint,position,difference\n");
+    for (name, pos, vals) in &a.sensitivity {
+        for (m, (p, v)) in pos.iter().zip(vals).enumerate() {
+            let _ = writeln!(s, "{name},{},{p},{v}", m + 1);
+        }
+    }
+    s
+}
+
+/// E3 as CSV: `arm,proximal,distal,ratio`.
+pub fn interactions_csv(a: &Analyses) -> String {
+    let mut s = String::from("arm,proximal,distal,ratio\n");
+    for (name, i) in &a.interactions {
+        for (p, row) in i.ratio.iter().enumerate() {
+            for (d, v) in row.iter().enumerate().filter(|(_, v)| v.is_finite()) {
+                let _ = writeln!(s, "{name},{},{},{v}", p + 1, d + 1);
+            }
+        }
+    }
+    s
+}
+
+/// E2 and E3 as Markdown, published beside measured.
+pub fn analyses_markdown(a: &Analyses, draws: usize) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "## Sensitivity analysis (E2)\n");
+    let _ = writeln!(
+        s,
+        "Mean over the 20 targets of `100 d²` at the straight posture minus the same with one joint at π/10. \
+         Published: for every arm the difference decreases from proximal to distal joints.\n"
+    );
+    let dofs = a.sensitivity.iter().map(|(_, _, v)| v.len()).max().unwrap_or(0);
+    let _ = write!(s, "| arm |");
+    for m in 1..=dofs {
+        let _ = write!(s, " j{m} |");
+    }
+    let _ = writeln!(s, " decreases proximal to distal |");
+    let _ = writeln!(s, "|---|{}---|", "---|".repeat(dofs));
+    for (name, _, v) in &a.sensitivity {
+        let _ = write!(s, "| {name} |");
+        for x in v {
+            let _ = write!(s, " {x:.3} |");
+        }
+        for _ in v.len()..dofs {
+            let _ = write!(s, " |");
+        }
+        let _ = writeln!(s, " {} |", yes(v.windows(2).all(|w| w[0] > w[1])));
+    }
+    let _ = writeln!(s, "\n![sensitivity](sensitivity.svg)\n");
+    let _ = writeln!(s, "## Joint interactions (E3)\n");
+    let _ = writeln!(
+        s,
+        "Ratio of unchanged cost rankings over {draws} draws x 20 targets per (proximal, distal) pair, \
+         perturbations N(0, (π/10)²).\n"
+    );
+    let _ = writeln!(s, "| quantity | published | measured |");
+    let _ = writeln!(s, "|---|---|---|");
+    let get = |arm: &str| a.interactions.iter().find(|(n, _)| n == arm).map(|(_, i)| i);
+    if let Some(h) = get("human") {
+        if h.ratio.len() >= 6 {
+            let _ = writeln!(s, "| human (1,3) | 0.89 | {:.3} |", h.ratio[0][2]);
+            let _ = writeln!(s, "| human (1,6) | 0.98 | {:.3} |", h.ratio[0][5]);
+        }
+    }
+    for (arm, published) in [
+        ("human", "0.89"),
+        ("equidistant", "0.79"),
+        ("inverted_human", "0.70"),
+    ] {
+        if let Some(i) = get(arm) {
+            let _ = writeln!(s, "| median, {arm} | {published} | {:.3} |", i.median);
+        }
+    }
+    for (name, i) in &a.interactions {
+        if crate::paper::e1(name).is_none() {
+            let _ = writeln!(s, "| median, {name} | - | {:.3} |", i.median);
+        }
+    }
+    let _ = writeln!(s, "\n![interactions](interactions.svg)\n");
+    s
+}
+
+/// Writes E2 and E3 (CSV, figures) into `dir` and returns their Markdown.
+pub fn write_analyses(dir: &Path, a: &Analyses, draws: usize) -> Result<String, OutputError> {
+    write_atomic(&dir.join("sensitivity.csv"), sensitivity_csv(a).as_bytes())?;
+    write_atomic(&dir.join("interactions.csv"), interactions_csv(a).as_bytes())?;
+    let md = analyses_markdown(a, draws);
+    write_atomic(&dir.join("analyses.md"), md.as_bytes())?;
+    figure_atomic(&dir.join("sensitivity.svg"), |p| {
+        crate::figures::sensitivity_figure(p, &a.sensitivity)
+    })?;
+    let heat: Vec<(String, Vec<Vec<f64>>, f64)> = a
+        .interactions
+        .iter()
+        .map(|(n, i)| (n.clone(), i.ratio.clone(), i.median))
+        .collect();
+    figure_atomic(&dir.join("interactions.svg"), |p| {
+        crate::figures::interactions_figure(p, &heat)
+    })?;
+    Ok(md)
+}
+
+/// Draws a figure into `path.tmp.svg` and renames it onto `path`.
+pub fn figure_atomic(
+    path: &Path,
+    draw: impl FnOnce(&Path) -> Result<(), FigureError>,
+) -> Result<(), OutputError> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|source| OutputError::Io {
+            path: dir.to_path_buf(),
+            source,
+        })?;
+    }
+    let mut tmp = path.as_os_str().to_owned();
+    tmp.push(".tmp.svg");
+    let tmp = PathBuf::from(tmp);
+    draw(&tmp)?;
+    std::fs::rename(&tmp, path).map_err(|source| OutputError::Io {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
+/// The remaining figures of the paper, for every preset run: the DTW
+/// variance figure of the human arm's joint 1 (if a `human` arm is in the
+/// run), the task figure (the learned movement to (0, 0.85) x reach for
+/// every arm) and the PI^BB illustration. Returns their Markdown.
+pub fn write_paper_figures(
+    dir: &Path,
+    arms: &[(String, crate::arm::Arm)],
+    runs: &[PresetRun],
+    seed: u64,
+) -> Result<String, OutputError> {
+    use crate::analysis::aligned_mean_std;
+    use crate::policy::Policy;
+    use crate::rollout::Rollout;
+    use crate::session::Session;
+    use crate::task::Task;
+    let mut md = String::new();
+    let _ = writeln!(
+        md,
+        "## Variance of the shoulder's exploration (dynamic time warping)\n"
+    );
+    let _ = writeln!(
+        md,
+        "Joint 1 of the human arm over its sessions: mean ± one standard deviation per update after \
+         aligning every session's λ1 curve onto the mean curve with dynamic time warping (band), and \
+         without alignment (lines). Published: variance is highest where exploration is.\n"
+    );
+    for run in runs {
+        let Some(human) = run.studies.iter().find(|s| s.name == "human") else {
+            continue;
+        };
+        let curves: Vec<Vec<f64>> = human
+            .sessions
+            .iter()
+            .map(|s| s.lambdas.iter().map(|l| l[0]).collect())
+            .collect();
+        let plain_mean: Vec<f64> = human.summary.mean_lambda.iter().map(|l| l[0]).collect();
+        let plain_std: Vec<f64> = human.summary.std_lambda.iter().map(|l| l[0]).collect();
+        let (mean, std) = aligned_mean_std(&curves, &plain_mean, None);
+        let peak_mean = mean
+            .iter()
+            .enumerate()
+            .fold((0, f64::MIN), |b, (i, &v)| if v > b.1 { (i, v) } else { b });
+        let peak_std = std
+            .iter()
+            .enumerate()
+            .fold((0, f64::MIN), |b, (i, &v)| if v > b.1 { (i, v) } else { b });
+        let name = format!("{}/variance_human_joint1.svg", run.label);
+        figure_atomic(&dir.join(&name), |p| {
+            crate::figures::variance_figure(
+                p,
+                &format!(
+                    "human arm, joint 1, {} preset: λ1 over {} sessions",
+                    run.label,
+                    curves.len()
+                ),
+                (&mean, &std),
+                (&plain_mean, &plain_std),
+            )
+        })?;
+        let _ = writeln!(
+            md,
+            "- `{}`: aligned mean peaks at update {} ({:.3}), aligned standard deviation peaks at update {} ({:.3}).\n\n![variance]({name})\n",
+            run.label,
+            peak_mean.0 + 1,
+            peak_mean.1,
+            peak_std.0 + 1,
+            peak_std.1
+        );
+    }
+    let _ = writeln!(md, "## The task: learned movements to (0, 0.85)\n");
+    for run in runs {
+        let mut poses_per_arm = Vec::new();
+        for (name, arm) in arms {
+            let reach = arm.morphology().total_length();
+            let target = [0.0, 0.85 * reach];
+            let arm_seed = crate::experiment::session_seed(seed, name, usize::MAX - 2, 0);
+            let record = Session::new(arm, target, run.config.session, arm_seed)?.run(&mut [])?;
+            let policy =
+                Policy::new(run.config.session.policy, arm.dofs()).map_err(crate::error::Error::from)?;
+            let task = Task {
+                target,
+                cost: run.config.session.cost,
+            };
+            let mut rollout = Rollout::new(arm, &policy, &task);
+            let (trajectory, _) = rollout.run(&record.final_mean);
+            let last = rollout.terminal_step();
+            let poses: Vec<Vec<[f64; 2]>> = (0..=last)
+                .step_by(2)
+                .chain(std::iter::once(last))
+                .map(|t| arm.joint_positions(trajectory.angles(t)))
+                .collect();
+            poses_per_arm.push((format!("{name} (error {:.3})", record.final_error), poses, target));
+        }
+        let name = format!("{}/task.svg", run.label);
+        figure_atomic(&dir.join(&name), |p| {
+            crate::figures::task_figure(p, &poses_per_arm)
+        })?;
+        let _ = writeln!(md, "![task, {}]({name})\n", run.label);
+    }
+    let _ = writeln!(md, "## PI^BB on J(θ) = ‖θ‖ (the paper's Fig. 2)\n");
+    let _ = writeln!(
+        md,
+        "K = 15, h = 10, from θ = (10, 10) with Σ = 4 I (the paper does not give λ_init; 4 makes the first \
+         samples' costs span about 8 to 20, as in its figure). Left: one update, samples sized by weight, the \
+         distribution before (blue) and after (red); right: 15 updates.\n"
+    );
+    let (first, history) = crate::analysis::pibb_illustration(4.0, 15, seed)?;
+    figure_atomic(&dir.join("pibb.svg"), |p| {
+        crate::figures::pibb_figure(p, &first, &history)
+    })?;
+    let end = history.last().map(|u| u.after.0).unwrap_or([0.0; 2]);
+    let _ = writeln!(
+        md,
+        "The mean moves from (10, 10) to ({:.2}, {:.2}) in {} updates.\n\n![PI^BB](pibb.svg)\n",
+        end[0],
+        end[1],
+        history.len()
+    );
+    Ok(md)
 }

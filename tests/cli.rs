@@ -309,3 +309,77 @@ fn reproduce_refuses_impossible_studies() {
         &["two arms"],
     );
 }
+
+#[test]
+fn paper_writes_every_study_and_figure_into_one_report() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("paper");
+    let o = pdff(&[
+        "paper",
+        "--targets",
+        "2",
+        "--sessions",
+        "1",
+        "--updates",
+        "10",
+        "--draws",
+        "5",
+        "-q",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{:?}", text(&o));
+    for f in [
+        "REPORT.md",
+        "summary.json",
+        "sensitivity.csv",
+        "sensitivity.svg",
+        "interactions.csv",
+        "interactions.svg",
+        "pibb.svg",
+        "paper/figure_human.svg",
+        "paper/variance_human_joint1.svg",
+        "paper/task.svg",
+        "matlab2013/task.svg",
+    ] {
+        assert!(out.join(f).exists(), "{f} missing");
+    }
+    let report = std::fs::read_to_string(out.join("REPORT.md")).unwrap();
+    for s in [
+        "## Sensitivity analysis (E2)",
+        "| human (1,3) | 0.89 |",
+        "median, inverted_human | 0.70",
+        "pibb.svg",
+        "task.svg",
+    ] {
+        assert!(report.contains(s), "REPORT.md lacks {s}");
+    }
+    let e3 = std::fs::read_to_string(out.join("interactions.csv")).unwrap();
+    assert_eq!(e3.lines().count(), 1 + 3 * 15, "15 pairs per 6-joint arm");
+}
+
+#[test]
+fn sensitivity_and_interactions_commands() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = pdff(&["sensitivity", "--out", dir.path().to_str().unwrap()]);
+    let (out, _) = text(&o);
+    assert!(
+        o.status.success() && out.contains("human") && out.contains("inverted_human"),
+        "{out}"
+    );
+    let csv = std::fs::read_to_string(dir.path().join("sensitivity.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 18);
+    let o = pdff(&[
+        "interactions",
+        "--draws",
+        "20",
+        "--out",
+        dir.path().to_str().unwrap(),
+    ]);
+    assert!(
+        o.status.success() && text(&o).0.contains("median"),
+        "{:?}",
+        text(&o)
+    );
+    fails_with(&pdff(&["interactions", "--draws", "0"]), 2, &["draws"]);
+}
