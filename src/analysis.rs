@@ -99,6 +99,14 @@ pub fn interactions(arm: &Arm, targets: &[[f64; 2]], draws: usize, sigma: f64, s
     }
 }
 
+/// The index and value of the first largest element (`(0, -inf)` when empty).
+pub fn argmax(values: &[f64]) -> (usize, f64) {
+    values.iter().enumerate().fold(
+        (0, f64::NEG_INFINITY),
+        |b, (i, &v)| if v > b.1 { (i, v) } else { b },
+    )
+}
+
 /// The median (mean of the middle two for an even count); NaN when empty.
 pub fn median(values: &mut [f64]) -> f64 {
     if values.is_empty() {

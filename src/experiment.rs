@@ -266,10 +266,8 @@ impl ArmSummary {
         let peaks = relative_peaks(&mean_lambda);
         let mut ordered: Vec<Peak> = peaks.iter().copied().filter(|p| p.update > 1).collect();
         ordered.sort_by_key(|p| (p.update, p.joint));
-        let total_peak = total
-            .iter()
-            .enumerate()
-            .fold((0, f64::MIN), |b, (u, &v)| if v > b.1 { (u + 1, v) } else { b });
+        let (at, top) = crate::analysis::argmax(&total);
+        let total_peak = (at + 1, top);
         let errors: Vec<f64> = sessions.iter().map(|s| s.final_error).collect();
         Self {
             sessions: sessions.len(),

@@ -458,11 +458,7 @@ fn learn(args: &LearnArgs) -> Result<()> {
     }
     let record = session.run(&mut observers)?;
     let total = record.total_exploration();
-    let (peak_at, peak) =
-        total.iter().enumerate().fold(
-            (0, f64::MIN),
-            |best, (i, &v)| if v > best.1 { (i, v) } else { best },
-        );
+    let (peak_at, peak) = pdff::analysis::argmax(&total);
     println!(
         "final: end effector ({:.4}, {:.4}), reach error {:.4}, cost {:.5} (reach {:.5}, comfort {:.5}, accel {:.5})",
         record.final_tip[0],

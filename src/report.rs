@@ -646,14 +646,8 @@ pub fn write_paper_figures(
         let plain_mean: Vec<f64> = human.summary.mean_lambda.iter().map(|l| l[0]).collect();
         let plain_std: Vec<f64> = human.summary.std_lambda.iter().map(|l| l[0]).collect();
         let (mean, std) = aligned_mean_std(&curves, &plain_mean, None);
-        let peak_mean = mean
-            .iter()
-            .enumerate()
-            .fold((0, f64::MIN), |b, (i, &v)| if v > b.1 { (i, v) } else { b });
-        let peak_std = std
-            .iter()
-            .enumerate()
-            .fold((0, f64::MIN), |b, (i, &v)| if v > b.1 { (i, v) } else { b });
+        let peak_mean = crate::analysis::argmax(&mean);
+        let peak_std = crate::analysis::argmax(&std);
         let name = format!("{}/variance_human_joint1.svg", run.label);
         figure_atomic(&dir.join(&name), |p| {
             crate::figures::variance_figure(

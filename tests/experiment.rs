@@ -55,10 +55,7 @@ fn shoulder_first_and_highest(s: &ArmSummary) -> Result<(), String> {
 }
 
 fn rises_then_falls(total: &[f64]) -> Result<(), String> {
-    let (at, peak) = total
-        .iter()
-        .enumerate()
-        .fold((0, f64::MIN), |b, (i, &v)| if v > b.1 { (i, v) } else { b });
+    let (at, peak) = pdff::analysis::argmax(total);
     let end = total[total.len() - 1];
     if peak > 5.0 * total[0] && at > 0 && at < total.len() / 2 && end < 0.5 * peak {
         Ok(())

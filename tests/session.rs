@@ -13,10 +13,7 @@ fn human() -> Arm {
 /// Total exploration rises well above its start, peaks inside the session
 /// and falls back below half its peak by the end.
 fn rises_then_falls(total: &[f64]) -> Result<(), String> {
-    let (peak_at, peak) = total
-        .iter()
-        .enumerate()
-        .fold((0, f64::MIN), |b, (i, &v)| if v > b.1 { (i, v) } else { b });
+    let (peak_at, peak) = pdff::analysis::argmax(total);
     let last = total[total.len() - 1];
     if peak > 10.0 * total[0] && (2..total.len() - 10).contains(&peak_at) && last < 0.5 * peak {
         Ok(())
