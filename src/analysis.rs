@@ -213,59 +213,6 @@ pub fn aligned_mean_std(curves: &[Vec<f64>], reference: &[f64], band: Option<usi
     (mean, std)
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn identical_sequences_cost_zero_on_the_diagonal() {
-        let a = [1.0, 3.0, 2.0, 5.0];
-        let (c, path) = dtw(&a, &a, None);
-        assert_eq!(c, 0.0);
-        assert_eq!(path, vec![(0, 0), (1, 1), (2, 2), (3, 3)]);
-    }
-
-    #[test]
-    fn a_shifted_copy_aligns_onto_the_original() {
-        let original: Vec<f64> = (0..40)
-            .map(|i| (-((i as f64 - 15.0) / 4.0).powi(2)).exp())
-            .collect();
-        let shifted: Vec<f64> = (0..40)
-            .map(|i| (-((i as f64 - 20.0) / 4.0).powi(2)).exp())
-            .collect();
-        let (cost, path) = dtw(&shifted, &original, None);
-        let euclid: f64 = shifted.iter().zip(&original).map(|(a, b)| (a - b).abs()).sum();
-        assert!(
-            cost < 0.05 * euclid,
-            "warping removes the shift: {cost} vs {euclid}"
-        );
-        // The peak of the shifted copy (index 20) is matched to the original's (15).
-        assert!(path.contains(&(20, 15)), "{path:?}");
-        let (mean, _) = aligned_mean_std(&[shifted.clone()], &original, None);
-        assert!((mean[15] - 1.0).abs() < 1e-12);
-    }
-
-    #[test]
-    fn the_band_is_respected() {
-        let a: Vec<f64> = (0..30).map(|i| if i == 25 { 1.0 } else { 0.0 }).collect();
-        let b: Vec<f64> = (0..30).map(|i| if i == 5 { 1.0 } else { 0.0 }).collect();
-        let (_, free) = dtw(&a, &b, None);
-        assert!(free.iter().any(|&(i, j)| i.abs_diff(j) > 3));
-        let (banded_cost, banded) = dtw(&a, &b, Some(3));
-        assert!(banded.iter().all(|&(i, j)| i.abs_diff(j) <= 3), "{banded:?}");
-        assert!(banded_cost >= dtw(&a, &b, None).0);
-        assert_eq!(banded.first(), Some(&(0, 0)));
-        assert_eq!(banded.last(), Some(&(29, 29)));
-    }
-
-    #[test]
-    fn median_of_odd_and_even() {
-        assert_eq!(median(&mut [3.0, 1.0, 2.0]), 2.0);
-        assert_eq!(median(&mut [4.0, 1.0, 2.0, 3.0]), 2.5);
-        assert!(median(&mut []).is_nan());
-    }
-}
-
 /// The data of the paper's PI^BB illustration (its Fig. 2): PI^BB with
 /// K = 15 and h = 10 on `J(θ) = ‖θ‖` in 2-D from `θ = (10, 10)` and
 /// `Σ = lambda_init I`; returns the first update and `updates` updates.
@@ -317,4 +264,57 @@ pub fn pibb_illustration(
         });
     }
     Ok((history[0].clone(), history))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn identical_sequences_cost_zero_on_the_diagonal() {
+        let a = [1.0, 3.0, 2.0, 5.0];
+        let (c, path) = dtw(&a, &a, None);
+        assert_eq!(c, 0.0);
+        assert_eq!(path, vec![(0, 0), (1, 1), (2, 2), (3, 3)]);
+    }
+
+    #[test]
+    fn a_shifted_copy_aligns_onto_the_original() {
+        let original: Vec<f64> = (0..40)
+            .map(|i| (-((i as f64 - 15.0) / 4.0).powi(2)).exp())
+            .collect();
+        let shifted: Vec<f64> = (0..40)
+            .map(|i| (-((i as f64 - 20.0) / 4.0).powi(2)).exp())
+            .collect();
+        let (cost, path) = dtw(&shifted, &original, None);
+        let euclid: f64 = shifted.iter().zip(&original).map(|(a, b)| (a - b).abs()).sum();
+        assert!(
+            cost < 0.05 * euclid,
+            "warping removes the shift: {cost} vs {euclid}"
+        );
+        // The peak of the shifted copy (index 20) is matched to the original's (15).
+        assert!(path.contains(&(20, 15)), "{path:?}");
+        let (mean, _) = aligned_mean_std(std::slice::from_ref(&shifted), &original, None);
+        assert!((mean[15] - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_band_is_respected() {
+        let a: Vec<f64> = (0..30).map(|i| if i == 25 { 1.0 } else { 0.0 }).collect();
+        let b: Vec<f64> = (0..30).map(|i| if i == 5 { 1.0 } else { 0.0 }).collect();
+        let (_, free) = dtw(&a, &b, None);
+        assert!(free.iter().any(|&(i, j)| i.abs_diff(j) > 3));
+        let (banded_cost, banded) = dtw(&a, &b, Some(3));
+        assert!(banded.iter().all(|&(i, j)| i.abs_diff(j) <= 3), "{banded:?}");
+        assert!(banded_cost >= dtw(&a, &b, None).0);
+        assert_eq!(banded.first(), Some(&(0, 0)));
+        assert_eq!(banded.last(), Some(&(29, 29)));
+    }
+
+    #[test]
+    fn median_of_odd_and_even() {
+        assert_eq!(median(&mut [3.0, 1.0, 2.0]), 2.0);
+        assert_eq!(median(&mut [4.0, 1.0, 2.0, 3.0]), 2.5);
+        assert!(median(&mut []).is_nan());
+    }
 }

@@ -360,7 +360,7 @@ struct Progress {
 
 impl Observer<Cost> for Progress {
     fn observe_update(&mut self, s: &UpdateState<'_, Cost>) {
-        if s.update == 1 || s.update % self.every == 0 || s.update == self.total {
+        if s.update == 1 || s.update.is_multiple_of(self.every) || s.update == self.total {
             let total: f64 = s.lambdas.iter().sum();
             let c = s.mean_evaluation;
             eprintln!(

@@ -543,11 +543,9 @@ pub fn analyses_markdown(a: &Analyses, draws: usize) -> String {
     let _ = writeln!(s, "| quantity | published | measured |");
     let _ = writeln!(s, "|---|---|---|");
     let get = |arm: &str| a.interactions.iter().find(|(n, _)| n == arm).map(|(_, i)| i);
-    if let Some(h) = get("human") {
-        if h.ratio.len() >= 6 {
-            let _ = writeln!(s, "| human (1,3) | 0.89 | {:.3} |", h.ratio[0][2]);
-            let _ = writeln!(s, "| human (1,6) | 0.98 | {:.3} |", h.ratio[0][5]);
-        }
+    if let Some(h) = get("human").filter(|h| h.ratio.len() >= 6) {
+        let _ = writeln!(s, "| human (1,3) | 0.89 | {:.3} |", h.ratio[0][2]);
+        let _ = writeln!(s, "| human (1,6) | 0.98 | {:.3} |", h.ratio[0][5]);
     }
     for (arm, published) in [
         ("human", "0.89"),
