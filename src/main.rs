@@ -204,6 +204,10 @@ struct ReproduceArgs {
     /// Draws per target of the interaction analysis (pdff paper only).
     #[arg(long, default_value_t = 100)]
     draws: usize,
+    /// Sakoe-Chiba band (in updates) of the DTW alignment of the variance figure
+    /// (pdff paper only; default: no band).
+    #[arg(long)]
+    dtw_band: Option<usize>,
     /// The arms' URDF files (each file's stem names the arm).
     #[arg(long, num_args = 1.., default_values = ["urdf/human.urdf", "urdf/equidistant.urdf", "urdf/inverted_human.urdf"])]
     urdf: Vec<PathBuf>,
@@ -646,7 +650,11 @@ fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
         report.push('\n');
         report.push_str(&pdff::report::write_analyses(&args.out, &a, args.draws)?);
         report.push_str(&pdff::report::write_paper_figures(
-            &args.out, &arms, &runs, args.seed,
+            &args.out,
+            &arms,
+            &runs,
+            args.seed,
+            args.dtw_band,
         )?);
         for (name, i) in &a.interactions {
             println!("E3 {name:<16} median {:.3}", i.median);

@@ -609,12 +609,14 @@ pub fn figure_atomic(
 /// The remaining figures of the paper, for every preset run: the DTW
 /// variance figure of the human arm's joint 1 (if a `human` arm is in the
 /// run), the task figure (the learned movement to (0, 0.85) x reach for
-/// every arm) and the PI^BB illustration. Returns their Markdown.
+/// every arm) and the PI^BB illustration. `dtw_band` is the Sakoe-Chiba
+/// band of the alignment (None: unconstrained). Returns their Markdown.
 pub fn write_paper_figures(
     dir: &Path,
     arms: &[(String, crate::arm::Arm)],
     runs: &[PresetRun],
     seed: u64,
+    dtw_band: Option<usize>,
 ) -> Result<String, OutputError> {
     use crate::analysis::aligned_mean_std;
     use crate::policy::Policy;
@@ -643,7 +645,7 @@ pub fn write_paper_figures(
             .collect();
         let plain_mean: Vec<f64> = human.summary.mean_lambda.iter().map(|l| l[0]).collect();
         let plain_std: Vec<f64> = human.summary.std_lambda.iter().map(|l| l[0]).collect();
-        let (mean, std) = aligned_mean_std(&curves, &plain_mean, None);
+        let (mean, std) = aligned_mean_std(&curves, &plain_mean, dtw_band);
         let peak_mean = crate::analysis::argmax(&mean);
         let peak_std = crate::analysis::argmax(&std);
         let name = format!("{}/variance_human_joint1.svg", run.label);

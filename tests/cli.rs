@@ -324,6 +324,8 @@ fn paper_writes_every_study_and_figure_into_one_report() {
         "10",
         "--draws",
         "5",
+        "--dtw-band",
+        "10",
         "-q",
         "--out",
         out.to_str().unwrap(),
