@@ -45,6 +45,25 @@ impl Default for StudyConfig {
     }
 }
 
+impl StudyConfig {
+    /// Checks the session configuration and that there is at least one
+    /// target and one session per target.
+    pub fn validate(&self) -> Result<(), crate::error::ParameterError> {
+        if self.targets.is_empty() || self.sessions_per_target == 0 {
+            return Err(crate::error::ParameterError::new(
+                "sessions",
+                format!(
+                    "{} targets x {} sessions",
+                    self.targets.len(),
+                    self.sessions_per_target
+                ),
+                "a study needs at least one target and one session per target",
+            ));
+        }
+        self.session.validate()
+    }
+}
+
 /// The random seed of one session: a SplitMix64 hash of the master seed,
 /// the arm's name (FNV-1a), the target's index and the session's index.
 /// Independent of the order in which sessions run and of which other arms
@@ -363,19 +382,7 @@ pub fn run_arm(
     config: &StudyConfig,
     observer: &dyn StudyObserver,
 ) -> Result<ArmStudy, Error> {
-    if config.targets.is_empty() || config.sessions_per_target == 0 {
-        return Err(crate::error::ParameterError::new(
-            "sessions",
-            format!(
-                "{} targets x {} sessions",
-                config.targets.len(),
-                config.sessions_per_target
-            ),
-            "a study needs at least one target and one session per target",
-        )
-        .into());
-    }
-    config.session.validate()?;
+    config.validate()?;
     let sessions = jobs(config)
         .into_par_iter()
         .map(|job| {

@@ -12,7 +12,7 @@ use pdff::morphology::{Morphology, planar_arm_urdf};
 use pdff::optimizer::{Observer, UpdateState, Weighting};
 use pdff::prelude::*;
 use pdff::preset::{Difference, Preset};
-use pdff::report::PresetRun;
+use pdff::report::{Analyses, PresetRun};
 
 /// Proximodistal freezing and freeing of degrees of freedom (Stulp & Oudeyer):
 /// planar URDF arms learning to reach with PI^BB.
@@ -183,10 +183,17 @@ impl From<PresetArg> for Preset {
     }
 }
 
+/// The paper's three arms, the default of every study.
+const PAPER_URDFS: [&str; 3] = [
+    "urdf/human.urdf",
+    "urdf/equidistant.urdf",
+    "urdf/inverted_human.urdf",
+];
+
 #[derive(Args, Debug)]
 struct AnalysisArgs {
     /// The arms' URDF files (each file's stem names the arm).
-    #[arg(long, num_args = 1.., default_values = ["urdf/human.urdf", "urdf/equidistant.urdf", "urdf/inverted_human.urdf"])]
+    #[arg(long, num_args = 1.., default_values = PAPER_URDFS)]
     urdf: Vec<PathBuf>,
     /// Draws per target of the interaction analysis.
     #[arg(long, default_value_t = 100)]
@@ -209,7 +216,7 @@ struct ReproduceArgs {
     #[arg(long)]
     dtw_band: Option<usize>,
     /// The arms' URDF files (each file's stem names the arm).
-    #[arg(long, num_args = 1.., default_values = ["urdf/human.urdf", "urdf/equidistant.urdf", "urdf/inverted_human.urdf"])]
+    #[arg(long, num_args = 1.., default_values = PAPER_URDFS)]
     urdf: Vec<PathBuf>,
     /// Sessions per target.
     #[arg(long, default_value_t = 10)]
@@ -531,12 +538,13 @@ fn load_arms(paths: &[PathBuf]) -> Result<Vec<(String, Arm)>> {
 }
 
 fn analyses_command(args: &AnalysisArgs, interactions: bool) -> Result<()> {
-    if interactions && args.draws == 0 {
-        return Err(pdff::error::ParameterError::new("draws", 0, "need at least one draw per target").into());
-    }
     let arms = load_arms(&args.urdf)?;
-    let a = pdff::report::analyses(&arms, args.draws.max(1), args.seed);
-    pdff::report::write_analyses(&args.out, &a, args.draws)?;
+    let a = if interactions {
+        Analyses::default().with_interactions(&arms, args.draws, args.seed)?
+    } else {
+        Analyses::default().with_sensitivity(&arms)
+    };
+    pdff::report::write_analyses(&args.out, &a)?;
     if interactions {
         for (name, i) in &a.interactions {
             println!("{name:<16} median {:.3}", i.median);
@@ -567,11 +575,7 @@ fn analyses_command(args: &AnalysisArgs, interactions: bool) -> Result<()> {
 
 fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
     let targets = pick_targets(args.targets)?;
-    if args.sessions == 0 {
-        return Err(
-            pdff::error::ParameterError::new("sessions", 0, "need at least one session per target").into(),
-        );
-    }
+    // Checked before the study runs, so that `pdff paper` fails at once.
     if all && args.draws == 0 {
         return Err(pdff::error::ParameterError::new("draws", 0, "need at least one draw per target").into());
     }
@@ -598,7 +602,7 @@ fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
         })
         .collect();
     for (_, c) in &configs {
-        c.session.validate()?;
+        c.validate()?;
     }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads)
@@ -646,9 +650,11 @@ fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
     )?;
     let mut report = pdff::report::report_markdown(&runs, &figures);
     if all {
-        let a = pdff::report::analyses(&arms, args.draws, args.seed);
+        let a = Analyses::default()
+            .with_sensitivity(&arms)
+            .with_interactions(&arms, args.draws, args.seed)?;
         report.push('\n');
-        report.push_str(&pdff::report::write_analyses(&args.out, &a, args.draws)?);
+        report.push_str(&pdff::report::write_analyses(&args.out, &a)?);
         report.push_str(&pdff::report::write_paper_figures(
             &args.out,
             &arms,

@@ -198,28 +198,26 @@ impl Morphology {
     /// the positions of every joint and of the tip, in the plane frame.
     /// `q` holds one angle per joint in the URDF's sign convention.
     pub fn joint_positions(&self, q: &[f64]) -> Vec<[f64; 2]> {
-        let mut out = Vec::with_capacity(self.links.len() + 1);
-        let (mut x, mut y, mut angle) = (0.0, 0.0, 0.0);
-        out.push([x, y]);
-        for ((link, joint), qi) in self.links.iter().zip(&self.joints).zip(q) {
-            angle += link.rest_angle + joint.sign * qi;
-            x += link.length * angle.cos();
-            y += link.length * angle.sin();
-            out.push([x, y]);
-        }
-        out
+        std::iter::once([0.0, 0.0]).chain(self.link_ends(q)).collect()
     }
 
     /// The end effector's position (analytic forward kinematics, no allocation).
     pub fn end_effector(&self, q: &[f64]) -> [f64; 2] {
-        let (mut x, mut y, mut angle) = (0.0, 0.0, 0.0);
-        for ((link, joint), qi) in self.links.iter().zip(&self.joints).zip(q) {
-            angle += link.rest_angle + joint.sign * qi;
-            let (sin, cos) = angle.sin_cos();
-            x += link.length * cos;
-            y += link.length * sin;
-        }
-        [x, y]
+        self.link_ends(q).last().unwrap_or([0.0, 0.0])
+    }
+
+    /// The far end of every link at angles `q`, proximal first.
+    fn link_ends<'a>(&'a self, q: &'a [f64]) -> impl Iterator<Item = [f64; 2]> + 'a {
+        self.links.iter().zip(&self.joints).zip(q).scan(
+            (0.0, 0.0, 0.0),
+            |(x, y, angle), ((link, joint), qi)| {
+                *angle += link.rest_angle + joint.sign * qi;
+                let (sin, cos) = angle.sin_cos();
+                *x += link.length * cos;
+                *y += link.length * sin;
+                Some([*x, *y])
+            },
+        )
     }
 }
 

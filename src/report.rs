@@ -40,21 +40,34 @@ pub enum OutputError {
 /// Writes `contents` to `path` through `path.tmp` and a rename, creating
 /// the parent folders.
 pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), OutputError> {
-    let io = |p: &Path| {
-        let p = p.to_path_buf();
-        move |source| OutputError::Io { path: p, source }
-    };
+    replace_atomic(path, ".tmp", |tmp| {
+        let mut f = std::fs::File::create(tmp).map_err(io_error(tmp))?;
+        f.write_all(contents)
+            .and_then(|_| f.sync_all())
+            .map_err(io_error(tmp))
+    })
+}
+
+fn io_error(path: &Path) -> impl FnOnce(std::io::Error) -> OutputError + use<> {
+    let path = path.to_path_buf();
+    move |source| OutputError::Io { path, source }
+}
+
+/// Creates `path`'s parent folders, lets `write` fill `path` + `suffix`,
+/// then renames that file onto `path`.
+fn replace_atomic(
+    path: &Path,
+    suffix: &str,
+    write: impl FnOnce(&Path) -> Result<(), OutputError>,
+) -> Result<(), OutputError> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(io(dir))?;
+        std::fs::create_dir_all(dir).map_err(io_error(dir))?;
     }
     let mut tmp = path.as_os_str().to_owned();
-    tmp.push(".tmp");
+    tmp.push(suffix);
     let tmp = PathBuf::from(tmp);
-    let mut f = std::fs::File::create(&tmp).map_err(io(&tmp))?;
-    f.write_all(contents)
-        .and_then(|_| f.sync_all())
-        .map_err(io(&tmp))?;
-    std::fs::rename(&tmp, path).map_err(io(path))
+    write(&tmp)?;
+    std::fs::rename(&tmp, path).map_err(io_error(path))
 }
 
 /// Per-update aggregate curves of one arm: mean `lambda_m`, total, relative,
@@ -442,45 +455,67 @@ pub fn report_markdown(runs: &[PresetRun], figures: &[Vec<String>]) -> String {
     s
 }
 
-/// The paper's analyses of the arms, E2 and E3.
-#[derive(Debug, Clone)]
+/// The paper's analyses of the arms, E2 and E3; either may be left empty.
+#[derive(Debug, Clone, Default)]
 pub struct Analyses {
     /// Per arm: name, joint positions along the arm (0..1), E2 sensitivities.
     pub sensitivity: Vec<(String, Vec<f64>, Vec<f64>)>,
     /// Per arm: name and E3 interactions.
     pub interactions: Vec<(String, crate::analysis::Interactions)>,
+    /// Draws per target behind `interactions`.
+    pub draws: usize,
 }
 
-/// Runs E2 (perturbation π/10, the 20 targets scaled to each arm's reach)
-/// and E3 (`draws` draws per target, sigma π/10) on every arm.
-pub fn analyses(arms: &[(String, crate::arm::Arm)], draws: usize, seed: u64) -> Analyses {
-    use crate::analysis::{interactions, sensitivity};
-    let angle = std::f64::consts::PI / 10.0;
-    let mut out = Analyses {
-        sensitivity: Vec::new(),
-        interactions: Vec::new(),
-    };
-    for (name, arm) in arms {
-        let reach = arm.morphology().total_length();
-        let targets = crate::task::scaled_targets(reach);
-        let mut along = 0.0;
-        let positions = arm
-            .morphology()
-            .lengths()
-            .iter()
-            .map(|l| {
-                let p = along / reach;
-                along += l;
-                p
-            })
-            .collect();
-        out.sensitivity
-            .push((name.clone(), positions, sensitivity(arm, &targets, angle)));
-        let arm_seed = crate::experiment::session_seed(seed, name, usize::MAX - 1, 0);
-        out.interactions
-            .push((name.clone(), interactions(arm, &targets, draws, angle, arm_seed)));
+/// The perturbation of both analyses, π/10.
+const PERTURBATION: f64 = std::f64::consts::PI / 10.0;
+
+impl Analyses {
+    /// E2 on every arm: perturbation π/10, the 20 targets scaled to each
+    /// arm's reach.
+    pub fn with_sensitivity(mut self, arms: &[(String, crate::arm::Arm)]) -> Self {
+        for (name, arm) in arms {
+            let reach = arm.morphology().total_length();
+            let mut along = 0.0;
+            let positions = arm
+                .morphology()
+                .lengths()
+                .iter()
+                .map(|l| {
+                    let p = along / reach;
+                    along += l;
+                    p
+                })
+                .collect();
+            let values = crate::analysis::sensitivity(arm, &crate::task::scaled_targets(reach), PERTURBATION);
+            self.sensitivity.push((name.clone(), positions, values));
+        }
+        self
     }
-    out
+
+    /// E3 on every arm: `draws` draws per target, sigma π/10, each arm's
+    /// stream derived from `seed` and its name.
+    pub fn with_interactions(
+        mut self,
+        arms: &[(String, crate::arm::Arm)],
+        draws: usize,
+        seed: u64,
+    ) -> Result<Self, crate::error::ParameterError> {
+        if draws == 0 {
+            return Err(crate::error::ParameterError::new(
+                "draws",
+                0,
+                "need at least one draw per target",
+            ));
+        }
+        for (name, arm) in arms {
+            let targets = crate::task::scaled_targets(arm.morphology().total_length());
+            let arm_seed = crate::experiment::session_seed(seed, name, usize::MAX - 1, 0);
+            let i = crate::analysis::interactions(arm, &targets, draws, PERTURBATION, arm_seed);
+            self.interactions.push((name.clone(), i));
+        }
+        self.draws = draws;
+        Ok(self)
+    }
 }
 
 /// E2 as CSV: `arm,joint,position,difference`.
@@ -507,9 +542,19 @@ pub fn interactions_csv(a: &Analyses) -> String {
     s
 }
 
-/// E2 and E3 as Markdown, published beside measured.
-pub fn analyses_markdown(a: &Analyses, draws: usize) -> String {
+/// E2 and E3 (the parts computed) as Markdown, published beside measured.
+pub fn analyses_markdown(a: &Analyses) -> String {
     let mut s = String::new();
+    if !a.sensitivity.is_empty() {
+        sensitivity_markdown(&mut s, a);
+    }
+    if !a.interactions.is_empty() {
+        interactions_markdown(&mut s, a);
+    }
+    s
+}
+
+fn sensitivity_markdown(s: &mut String, a: &Analyses) {
     let _ = writeln!(s, "## Sensitivity analysis (E2)\n");
     let _ = writeln!(
         s,
@@ -534,11 +579,15 @@ pub fn analyses_markdown(a: &Analyses, draws: usize) -> String {
         let _ = writeln!(s, " {} |", yes(v.windows(2).all(|w| w[0] > w[1])));
     }
     let _ = writeln!(s, "\n![sensitivity](sensitivity.svg)\n");
+}
+
+fn interactions_markdown(s: &mut String, a: &Analyses) {
     let _ = writeln!(s, "## Joint interactions (E3)\n");
     let _ = writeln!(
         s,
-        "Ratio of unchanged cost rankings over {draws} draws x 20 targets per (proximal, distal) pair, \
-         perturbations N(0, (π/10)²).\n"
+        "Ratio of unchanged cost rankings over {} draws x 20 targets per (proximal, distal) pair, \
+         perturbations N(0, (π/10)²).\n",
+        a.draws
     );
     let _ = writeln!(s, "| quantity | published | measured |");
     let _ = writeln!(s, "|---|---|---|");
@@ -562,26 +611,30 @@ pub fn analyses_markdown(a: &Analyses, draws: usize) -> String {
         }
     }
     let _ = writeln!(s, "\n![interactions](interactions.svg)\n");
-    s
 }
 
-/// Writes E2 and E3 (CSV, figures) into `dir` and returns their Markdown.
-pub fn write_analyses(dir: &Path, a: &Analyses, draws: usize) -> Result<String, OutputError> {
-    write_atomic(&dir.join("sensitivity.csv"), sensitivity_csv(a).as_bytes())?;
-    write_atomic(&dir.join("interactions.csv"), interactions_csv(a).as_bytes())?;
-    let md = analyses_markdown(a, draws);
+/// Writes the computed parts of E2 and E3 (CSV, figures, `analyses.md`)
+/// into `dir` and returns their Markdown.
+pub fn write_analyses(dir: &Path, a: &Analyses) -> Result<String, OutputError> {
+    if !a.sensitivity.is_empty() {
+        write_atomic(&dir.join("sensitivity.csv"), sensitivity_csv(a).as_bytes())?;
+        figure_atomic(&dir.join("sensitivity.svg"), |p| {
+            crate::figures::sensitivity_figure(p, &a.sensitivity)
+        })?;
+    }
+    if !a.interactions.is_empty() {
+        write_atomic(&dir.join("interactions.csv"), interactions_csv(a).as_bytes())?;
+        let heat: Vec<(String, Vec<Vec<f64>>, f64)> = a
+            .interactions
+            .iter()
+            .map(|(n, i)| (n.clone(), i.ratio.clone(), i.median))
+            .collect();
+        figure_atomic(&dir.join("interactions.svg"), |p| {
+            crate::figures::interactions_figure(p, &heat)
+        })?;
+    }
+    let md = analyses_markdown(a);
     write_atomic(&dir.join("analyses.md"), md.as_bytes())?;
-    figure_atomic(&dir.join("sensitivity.svg"), |p| {
-        crate::figures::sensitivity_figure(p, &a.sensitivity)
-    })?;
-    let heat: Vec<(String, Vec<Vec<f64>>, f64)> = a
-        .interactions
-        .iter()
-        .map(|(n, i)| (n.clone(), i.ratio.clone(), i.median))
-        .collect();
-    figure_atomic(&dir.join("interactions.svg"), |p| {
-        crate::figures::interactions_figure(p, &heat)
-    })?;
     Ok(md)
 }
 
@@ -590,20 +643,7 @@ pub fn figure_atomic(
     path: &Path,
     draw: impl FnOnce(&Path) -> Result<(), FigureError>,
 ) -> Result<(), OutputError> {
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|source| OutputError::Io {
-            path: dir.to_path_buf(),
-            source,
-        })?;
-    }
-    let mut tmp = path.as_os_str().to_owned();
-    tmp.push(".tmp.svg");
-    let tmp = PathBuf::from(tmp);
-    draw(&tmp)?;
-    std::fs::rename(&tmp, path).map_err(|source| OutputError::Io {
-        path: path.to_path_buf(),
-        source,
-    })
+    replace_atomic(path, ".tmp.svg", |tmp| Ok(draw(tmp)?))
 }
 
 /// The remaining figures of the paper, for every preset run: the DTW
