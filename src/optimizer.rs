@@ -236,11 +236,11 @@ impl JointDistribution {
     pub fn isotropic(dim: usize, lambda: f64) -> Self {
         let mut d = Self {
             mean: DVector::zeros(dim),
-            covariance: DMatrix::identity(dim, dim) * lambda,
-            eigenvalues: DVector::from_element(dim, lambda),
+            covariance: DMatrix::zeros(dim, dim),
+            eigenvalues: DVector::zeros(dim),
             factor_rows: Vec::new(),
         };
-        d.refresh_factor();
+        d.set_from_eigen(DVector::from_element(dim, lambda), DMatrix::identity(dim, dim));
         d
     }
 
@@ -264,13 +264,8 @@ impl JointDistribution {
         &self.eigenvalues
     }
 
-    fn refresh_factor(&mut self) {
-        let (values, vectors) = symmetric_eigen(&self.covariance);
-        self.set_from_eigen(values, vectors);
-    }
-
     fn set_from_eigen(&mut self, values: DVector<f64>, vectors: DMatrix<f64>) {
-        let mut factor = vectors.clone();
+        let mut factor = vectors;
         for (j, v) in values.iter().enumerate() {
             factor.column_mut(j).scale_mut(v.max(0.0).sqrt());
         }
