@@ -64,6 +64,14 @@ impl StudyConfig {
     }
 }
 
+/// Target indices no study uses, reserved for the other random streams
+/// derived with [`session_seed`]: the bootstrap, E3, the task figure.
+pub(crate) const STREAM_BOOTSTRAP: usize = usize::MAX;
+/// See [`STREAM_BOOTSTRAP`].
+pub(crate) const STREAM_INTERACTIONS: usize = usize::MAX - 1;
+/// See [`STREAM_BOOTSTRAP`].
+pub(crate) const STREAM_TASK_FIGURE: usize = usize::MAX - 2;
+
 /// The random seed of one session: a SplitMix64 hash of the master seed,
 /// the arm's name (FNV-1a), the target's index and the session's index.
 /// Independent of the order in which sessions run and of which other arms
@@ -399,7 +407,7 @@ pub fn run_arm(
         summary: ArmSummary::new(
             &sessions,
             reach,
-            session_seed(config.seed, name, usize::MAX, usize::MAX),
+            session_seed(config.seed, name, STREAM_BOOTSTRAP, usize::MAX),
         ),
         sessions,
     })

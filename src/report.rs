@@ -509,7 +509,8 @@ impl Analyses {
         }
         for (name, arm) in arms {
             let targets = crate::task::scaled_targets(arm.morphology().total_length());
-            let arm_seed = crate::experiment::session_seed(seed, name, usize::MAX - 1, 0);
+            let arm_seed =
+                crate::experiment::session_seed(seed, name, crate::experiment::STREAM_INTERACTIONS, 0);
             let i = crate::analysis::interactions(arm, &targets, draws, PERTURBATION, arm_seed);
             self.interactions.push((name.clone(), i));
         }
@@ -717,7 +718,8 @@ pub fn write_paper_figures(
         for (name, arm) in arms {
             let reach = arm.morphology().total_length();
             let target = [0.0, 0.85 * reach];
-            let arm_seed = crate::experiment::session_seed(seed, name, usize::MAX - 2, 0);
+            let arm_seed =
+                crate::experiment::session_seed(seed, name, crate::experiment::STREAM_TASK_FIGURE, 0);
             let record = Session::new(arm, target, run.config.session, arm_seed)?.run(&mut [])?;
             let policy =
                 Policy::new(run.config.session.policy, arm.dofs()).map_err(crate::error::Error::from)?;
