@@ -1,10 +1,20 @@
 //! Tutorial: swap in your own arm. Any planar chain of revolute joints
-//! described as a URDF file learns the same task.
+//! described as a URDF file learns the same task, and streams to rerun.
 //!
-//! `cargo run --release --example custom_urdf -- urdf/three_link.urdf 0.3,0.5`
-//! (arguments: the URDF file, and optionally the target x,y).
-//! Write your own arm with `cargo run --release -- urdf --name mine --lengths 0.5,0.3,0.2 --out mine.urdf`.
+//! ```text
+//! cargo run --release --example custom_urdf -- urdf/three_link.urdf 0.3,0.5
+//! cargo run --release --example custom_urdf -- mine.urdf 0.2,0.6 save=mine.rrd
+//! ```
+//!
+//! Arguments: the URDF file, optionally the target x,y, optionally the rerun
+//! sink (default spawn: a viewer, or `custom_urdf.rrd` without one).
+//! Write your own arm with
+//! `cargo run --release -- urdf --name mine --lengths 0.5,0.3,0.2 --out mine.urdf`.
 
+use std::path::Path;
+
+use pdff::observer::RerunSink;
+use pdff::observer::rerun::{RerunObserver, Stream, session_blueprint};
 use pdff::prelude::*;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -19,10 +29,30 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let [x, y] = target[..] else {
         return Err("the target is two numbers x,y".into());
     };
+    let sink: RerunSink = args.next().map_or(Ok(RerunSink::Spawn), |s| s.parse())?;
+
     // A bad file gets an error that names the joint or link to fix.
     let morphology = Morphology::from_file(&path)?;
     let arm = Arm::new(&morphology);
-    let record = Session::new(&arm, [x, y], SessionConfig::default(), 1)?.run(&mut [])?;
+    let session = Session::new(&arm, [x, y], SessionConfig::default(), 1)?;
+
+    // The same three steps as in human_urdf: open, lay out, observe.
+    let stream = Stream::open(&sink, &morphology.name, Path::new("custom_urdf.rrd"))?;
+    let record = match &stream {
+        Some(stream) => {
+            if let Some(notice) = stream.notice() {
+                println!("{notice}");
+            }
+            stream.send_blueprint(session_blueprint(&[String::new()]))?;
+            let mut viewer = RerunObserver::new(stream.recording(), &arm, session.policy(), [x, y], "");
+            session.run(&mut [&mut viewer])?
+        }
+        None => session.run(&mut [])?,
+    };
+    if let Some(stream) = stream {
+        stream.finish()?;
+    }
+
     println!(
         "{path}: {} joints, reach error {:.4}",
         arm.dofs(),

@@ -1,17 +1,25 @@
-//! Tutorial: the human arm learns to reach (0, 0.85), and we watch its
-//! joints being freed one after the other.
+//! Tutorial: the human arm learns to reach (0, 0.85), and we watch it in
+//! the rerun viewer, its joints freed one after the other, shoulder first.
 //!
-//! Run it with `cargo run --release --example human_urdf`.
+//! ```text
+//! cargo run --release --example human_urdf                 # spawn a viewer, or write human_urdf.rrd
+//! cargo run --release --example human_urdf -- save=me.rrd  # always write a file
+//! ```
 //!
-//! (Live streaming of this session to the rerun viewer is planned; for now
-//! the example prints what the viewer will show: the exploration magnitude
-//! `lambda_m` of every joint as learning goes on.)
+//! With no rerun viewer of the same version on your PATH, the example saves
+//! the stream to `human_urdf.rrd` and tells you how to open it
+//! (`rerun human_urdf.rrd`) and how to install the viewer.
 
+use std::path::Path;
+
+use pdff::observer::RerunSink;
+use pdff::observer::rerun::{RerunObserver, Stream, session_blueprint};
 use pdff::optimizer::{Observer, UpdateState};
 use pdff::prelude::*;
 
-/// An observer sees the optimizer's state at every update. This one keeps
-/// the relative exploration `lambda_m / Σ lambda` of every joint.
+/// An observer sees the optimizer's state at every update. Besides the
+/// viewer, this one keeps the relative exploration `lambda_m / Σ lambda` of
+/// every joint, to print a table at the end.
 #[derive(Default)]
 struct Shares(Vec<Vec<f64>>);
 
@@ -38,11 +46,45 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     // 2. One session with the paper's settings: 100 updates of K = 20
     //    rollouts, each joint exploring with its own Gaussian.
-    let session = Session::new(&arm, [0.0, 0.85], SessionConfig::default(), 1)?;
-    let mut shares = Shares::default();
-    let record = session.run(&mut [&mut shares])?;
+    let target = [0.0, 0.85];
+    let session = Session::new(&arm, target, SessionConfig::default(), 1)?;
 
-    // 3. What happened: which joint explores most, update by update.
+    // 3. Where to stream: a viewer by default (the first argument may say
+    //    otherwise: off, connect, save=FILE.rrd). The blueprint puts the arm
+    //    beside the exploration and cost plots.
+    let sink: RerunSink = match std::env::args().nth(1) {
+        Some(arg) => arg.parse()?,
+        None => RerunSink::Spawn,
+    };
+    let stream = Stream::open(&sink, "human_urdf", Path::new("human_urdf.rrd"))?;
+    if let Some(stream) = &stream {
+        if let Some(notice) = stream.notice() {
+            println!("{notice}");
+        }
+        stream.send_blueprint(session_blueprint(&[String::new()]))?;
+    }
+
+    // 4. Learn, with the viewer's observer watching every update: the mean
+    //    movement, the 20 exploratory rollouts, lambda of each joint, costs.
+    let mut shares = Shares::default();
+    let record = match &stream {
+        Some(stream) => {
+            let mut viewer = RerunObserver::new(stream.recording(), &arm, session.policy(), target, "");
+            session.run(&mut [&mut shares, &mut viewer])?
+        }
+        None => session.run(&mut [&mut shares])?,
+    };
+
+    // 5. Flush before exit, or the file may miss its end.
+    if let Some(stream) = stream {
+        let file = stream.file().map(Path::to_path_buf);
+        stream.finish()?;
+        if let Some(file) = file {
+            println!("wrote {} (view it: rerun {})", file.display(), file.display());
+        }
+    }
+
+    // 6. What the viewer shows, as a table: which joint explores most.
     println!("\nrelative exploration per joint (shoulder first):");
     println!("update  j1   j2   j3   j4   j5   j6   total lambda");
     for u in [0, 2, 4, 6, 9, 14, 19, 29, 49, 99] {

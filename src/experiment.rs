@@ -364,18 +364,33 @@ pub fn jobs(config: &StudyConfig) -> Vec<Job> {
         .collect()
 }
 
-/// Runs one session of a study.
-pub fn run_job(arm: &Arm, name: &str, config: &StudyConfig, job: Job) -> Result<SessionResult, Error> {
+/// The session of `job` in the study of arm `name`: its target scaled to
+/// the arm's reach and its own seed. Running it gives the study's numbers.
+///
+/// # Panics
+/// If `job.target_index` is not an index of `config.targets`.
+pub fn job_session<'a>(
+    arm: &'a Arm,
+    name: &str,
+    config: &StudyConfig,
+    job: Job,
+) -> Result<Session<'a>, Error> {
     let reach = arm.morphology().total_length();
     let unit = config.targets[job.target_index];
     let target = [unit[0] * reach, unit[1] * reach];
     let seed = session_seed(config.seed, name, job.target_index, job.session);
-    let record = Session::new(arm, target, config.session, seed)?.run(&mut [])?;
+    Session::new(arm, target, config.session, seed)
+}
+
+/// Runs one session of a study.
+pub fn run_job(arm: &Arm, name: &str, config: &StudyConfig, job: Job) -> Result<SessionResult, Error> {
+    let session = job_session(arm, name, config, job)?;
+    let record = session.run(&mut [])?;
     Ok(SessionResult {
         target_index: job.target_index,
         session: job.session,
-        target,
-        seed,
+        target: session.task().target,
+        seed: session.seed(),
         lambdas: record.lambdas,
         final_error: record.final_error,
         final_cost: record.final_cost,

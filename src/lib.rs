@@ -25,6 +25,7 @@ pub mod experiment;
 pub mod figures;
 mod linalg;
 pub mod morphology;
+pub mod observer;
 pub mod optimizer;
 pub mod paper;
 pub mod policy;

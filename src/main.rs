@@ -9,6 +9,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use pdff::arm::Kinematics;
 use pdff::experiment::{SessionResult, StudyConfig, StudyObserver, run_arm};
 use pdff::morphology::{Morphology, planar_arm_urdf};
+use pdff::observer::Live;
 use pdff::optimizer::{Observer, UpdateState, Weighting};
 use pdff::prelude::*;
 use pdff::preset::{Difference, Preset};
@@ -162,6 +163,16 @@ struct LearningOptions {
     dt: f64,
 }
 
+/// Live streaming to the rerun viewer, shared by the learning commands.
+#[derive(Args, Debug, Clone)]
+struct RerunArgs {
+    /// Stream learning to the rerun viewer: off, spawn (start a viewer; without a
+    /// viewer of the same version on PATH, save an .rrd file instead), connect[=URL]
+    /// (a running viewer), or save=PATH.rrd.
+    #[arg(long, default_value = "off", value_name = "SINK")]
+    rerun: pdff::observer::RerunSink,
+}
+
 #[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
 enum FkArg {
     Rapier,
@@ -236,8 +247,14 @@ struct ReproduceArgs {
     /// No progress bar, only the summary.
     #[arg(long, short)]
     quiet: bool,
+    /// With --rerun: the session streamed for every arm and preset, as
+    /// TARGET,SESSION (1-based, TARGET among those used) beside the aggregated curves.
+    #[arg(long, value_parser = parse_pair, default_value = "1,1")]
+    rerun_session: [usize; 2],
     #[command(flatten)]
     learning: LearningOptions,
+    #[command(flatten)]
+    rerun: RerunArgs,
 }
 
 impl LearningOptions {
@@ -344,6 +361,8 @@ struct LearnArgs {
     quiet: bool,
     #[command(flatten)]
     learning: LearningOptions,
+    #[command(flatten)]
+    rerun: RerunArgs,
 }
 
 /// Parses `x,y` into a point of two finite numbers.
@@ -361,6 +380,21 @@ fn parse_point(text: &str) -> Result<[f64; 2], String> {
         }
     };
     Ok([parse(x)?, parse(y)?])
+}
+
+/// Parses `a,b` into two positive integers.
+fn parse_pair(text: &str) -> Result<[usize; 2], String> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    let parse = |v: &str| match v.parse::<usize>() {
+        Ok(n) if n >= 1 => Ok(n),
+        _ => Err(format!("'{v}' is not a whole number >= 1")),
+    };
+    match parts.as_slice() {
+        [a, b] => Ok([parse(a)?, parse(b)?]),
+        _ => Err(format!(
+            "expected two numbers TARGET,SESSION (e.g. 1,1), got '{text}'"
+        )),
+    }
 }
 
 /// Prints one line every `every` updates.
@@ -423,6 +457,61 @@ fn session_csv(record: &SessionRecord) -> String {
     s
 }
 
+/// Opens the live stream asked for, telling the user where it goes.
+fn open_live(sink: &pdff::observer::RerunSink, name: &str, fallback: &Path) -> Result<Option<Live>> {
+    let live = Live::open(sink, name, fallback)?;
+    if let Some(live) = &live {
+        match (live.notice(), live.file()) {
+            (Some(notice), _) => eprintln!("rerun: {notice}"),
+            (None, Some(file)) => eprintln!("rerun: recording to {}", file.display()),
+            (None, None) => eprintln!("rerun: streaming ({sink})"),
+        }
+    }
+    Ok(live)
+}
+
+/// Flushes the live stream before exit.
+fn finish_live(live: Option<Live>) -> Result<()> {
+    if let Some(live) = live {
+        let file = live.file().map(Path::to_path_buf);
+        live.finish()?;
+        if let Some(file) = file {
+            eprintln!(
+                "rerun: wrote {} (open it with: rerun {})",
+                file.display(),
+                file.display()
+            );
+        }
+    }
+    Ok(())
+}
+
+/// Streams a finished study: per preset and arm, the aggregated curves and
+/// one session (`[target, session]`, 1-based) learning live.
+fn stream_study(live: &Live, runs: &[PresetRun], arms: &[(String, Arm)], pick: [usize; 2]) -> Result<()> {
+    let mut tabs = Vec::new();
+    let [t, s] = pick;
+    for run in runs {
+        for ((name, arm), study) in arms.iter().zip(&run.studies) {
+            let prefix = format!("{}/{name}", run.label);
+            let study_prefix = format!("{prefix}/study");
+            let session_prefix = format!("{prefix}/session");
+            live.log_summary(&study_prefix, &study.summary)?;
+            let job = pdff::experiment::Job {
+                target_index: t - 1,
+                session: s - 1,
+            };
+            let session = pdff::experiment::job_session(arm, name, &run.config, job)?;
+            let mut observer =
+                live.session_observer(arm, session.policy(), session.task().target, &session_prefix);
+            session.run(&mut [&mut *observer])?;
+            tabs.push((study_prefix, session_prefix));
+        }
+    }
+    live.show_study(&tabs)?;
+    Ok(())
+}
+
 fn load(path: &Path) -> Result<Morphology> {
     Morphology::from_file(path).with_context(|| format!("'{}' is not a usable arm", path.display()))
 }
@@ -463,11 +552,32 @@ fn learn(args: &LearnArgs) -> Result<()> {
         every: (config.updates / 10).max(1),
         total: config.updates,
     };
+    let live = open_live(
+        &args.rerun.rerun,
+        &format!(
+            "learn {} ({}, {}) seed {}",
+            morphology.name, target[0], target[1], args.seed
+        ),
+        &PathBuf::from(format!("learn_{}.rrd", morphology.name)),
+    )?;
+    let mut viewer = match &live {
+        Some(live) => {
+            live.show_sessions(&[String::new()])?;
+            Some(live.session_observer(&arm, session.policy(), target, ""))
+        }
+        None => None,
+    };
     let mut observers: Vec<&mut dyn Observer<Cost>> = Vec::new();
     if !args.quiet {
         observers.push(&mut progress);
     }
+    if let Some(v) = viewer.as_mut() {
+        observers.push(&mut **v);
+    }
     let record = session.run(&mut observers)?;
+    drop(observers);
+    drop(viewer);
+    finish_live(live)?;
     let total = record.total_exploration();
     let (peak_at, peak) = pdff::analysis::argmax(&total);
     println!(
@@ -604,6 +714,16 @@ fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
     for (_, c) in &configs {
         c.validate()?;
     }
+    let [t, s] = args.rerun_session;
+    if t > targets.len() || s > args.sessions {
+        return Err(pdff::error::ParameterError::new(
+            "--rerun-session",
+            format!("{t},{s}"),
+            "TARGET must be at most --targets and SESSION at most --sessions",
+        )
+        .into());
+    }
+    let live = open_live(&args.rerun.rerun, "study", &args.out.join("study.rrd"))?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads)
         .build()
@@ -667,6 +787,10 @@ fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
         }
     }
     write_atomic(&args.out.join("REPORT.md"), report.as_bytes())?;
+    if let Some(live) = &live {
+        stream_study(live, &runs, &arms, args.rerun_session)?;
+    }
+    finish_live(live)?;
     for run in &runs {
         println!("preset {} ({:.2} s):", run.label, run.seconds);
         for st in &run.studies {

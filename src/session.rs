@@ -180,6 +180,11 @@ impl<'a> Session<'a> {
         &self.task
     }
 
+    /// The seed of its random numbers.
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
     /// Runs all updates; `observers` see every update besides the recorder.
     pub fn run(&self, observers: &mut [&mut dyn Observer<Cost>]) -> Result<SessionRecord, Error> {
         let mut optimizer = PiBB::new(self.config.optimizer, self.arm.dofs(), self.policy.n_basis())?;
