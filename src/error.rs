@@ -23,6 +23,15 @@ pub enum MorphologyError {
         /// urdf-rs's description of the parse failure.
         message: String,
     },
+    /// The document nests its elements deeper than any URDF does.
+    #[error(
+        "the URDF nests its elements {depth} levels deep, more than the {} allowed: is it really a URDF file?",
+        crate::morphology::MAX_NESTING
+    )]
+    TooDeep {
+        /// The nesting depth found.
+        depth: usize,
+    },
     /// A joint of a type a planar revolute chain cannot contain.
     #[error(
         "joint '{joint}' has type {kind}: only revolute, continuous and fixed joints are supported (a planar chain of rotary joints)"
@@ -203,10 +212,33 @@ pub enum OptimizerError {
         expected: usize,
     },
     /// No sample had a finite cost, so there is nothing to learn from.
-    #[error("all {samples} costs of this update are NaN or infinite")]
+    #[error(
+        "all {samples} costs of this update are NaN or infinite, so there is nothing to learn from: the samples are too far out (lower lambda_init, or bound the exploration with a ceiling lambda_max) or the cost function fails"
+    )]
     NoFiniteCost {
         /// Number of samples.
         samples: usize,
+    },
+}
+
+/// Why a study folder's stored sessions or configuration record could not be used.
+#[derive(Debug, thiserror::Error)]
+pub enum StoreError {
+    /// A file of the study folder could not be read or written.
+    #[error("cannot access '{path}': {source}")]
+    Io {
+        /// The file or folder.
+        path: PathBuf,
+        /// The underlying I/O error.
+        source: std::io::Error,
+    },
+    /// A stored file is truncated, corrupt, or belongs to another configuration.
+    #[error("'{path}' cannot be used: {why}")]
+    Unusable {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong with it.
+        why: String,
     },
 }
 
@@ -222,4 +254,14 @@ pub enum Error {
     /// The optimizer refused an update.
     #[error(transparent)]
     Optimizer(#[from] OptimizerError),
+    /// A study folder could not be read or written.
+    #[error(transparent)]
+    Store(#[from] StoreError),
+    /// A study was stopped by its observer (see
+    /// [`StudyObserver::proceed`](crate::experiment::StudyObserver::proceed))
+    /// before all its sessions were computed. The sessions finished so far
+    /// are kept in the study's [`SessionFiles`](crate::store::SessionFiles),
+    /// if it has any, so that it can be resumed.
+    #[error("the study was stopped before all its sessions were computed; the finished sessions are stored")]
+    Interrupted,
 }

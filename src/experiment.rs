@@ -16,8 +16,9 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::arm::Arm;
-use crate::error::Error;
+use crate::error::{Error, StoreError};
 use crate::session::{Session, SessionConfig};
+use crate::store::{Expected, SessionFiles};
 use crate::task::Cost;
 
 /// What a study runs, for every arm.
@@ -318,8 +319,20 @@ impl ArmSummary {
 
 /// Watches a study: called from worker threads as sessions finish.
 pub trait StudyObserver: Sync {
-    /// A session of arm `arm` has finished.
+    /// A session of arm `arm` has been computed.
     fn session_done(&self, _arm: &str, _result: &SessionResult) {}
+    /// A session of arm `arm` was read from the study's [`SessionFiles`]
+    /// instead of being computed.
+    fn session_resumed(&self, _arm: &str, _result: &SessionResult) {}
+    /// A stored session of arm `arm` could not be used (damaged, or made
+    /// with another configuration) and is computed again; `why` says why.
+    fn session_discarded(&self, _arm: &str, _why: &StoreError) {}
+    /// Asked before every session that has to be computed: `false` stops
+    /// the study, which then returns [`Error::Interrupted`]. The default
+    /// always proceeds.
+    fn proceed(&self) -> bool {
+        true
+    }
 }
 
 /// An observer that does nothing.
@@ -390,16 +403,60 @@ pub fn run_arm(
     config: &StudyConfig,
     observer: &dyn StudyObserver,
 ) -> Result<ArmStudy, Error> {
+    run_arm_stored(arm, name, config, observer, None)
+}
+
+/// Runs the study of one arm on the current rayon pool, writing every
+/// session to `files` as soon as it is computed (when given). When `files`
+/// resumes, the sessions stored there under the same
+/// [`study_fingerprint`](crate::store::study_fingerprint) are read instead
+/// of computed; the result is bit for bit that of an uninterrupted run.
+pub fn run_arm_stored(
+    arm: &Arm,
+    name: &str,
+    config: &StudyConfig,
+    observer: &dyn StudyObserver,
+    files: Option<&SessionFiles>,
+) -> Result<ArmStudy, Error> {
     config.validate()?;
+    let reach = arm.morphology().total_length();
+    let fingerprint = files.map(|_| crate::store::study_fingerprint(config, name, arm.morphology()));
     let sessions = jobs(config)
         .into_par_iter()
         .map(|job| {
+            if let (Some(files), Some(fingerprint)) = (files, fingerprint) {
+                if files.resumes() {
+                    let unit = config.targets[job.target_index];
+                    let expected = Expected {
+                        fingerprint,
+                        job,
+                        seed: session_seed(config.seed, name, job.target_index, job.session),
+                        target: [unit[0] * reach, unit[1] * reach],
+                        updates: config.session.updates,
+                        dofs: arm.dofs(),
+                    };
+                    match files.load(name, &expected) {
+                        Ok(Some(r)) => {
+                            observer.session_resumed(name, &r);
+                            return Ok(r);
+                        }
+                        Ok(None) => {}
+                        Err(e @ StoreError::Unusable { .. }) => observer.session_discarded(name, &e),
+                        Err(e) => return Err(e.into()),
+                    }
+                }
+            }
+            if !observer.proceed() {
+                return Err(Error::Interrupted);
+            }
             let r = run_job(arm, name, config, job)?;
+            if let (Some(files), Some(fingerprint)) = (files, fingerprint) {
+                files.save(name, fingerprint, &r)?;
+            }
             observer.session_done(name, &r);
             Ok(r)
         })
         .collect::<Result<Vec<_>, Error>>()?;
-    let reach = arm.morphology().total_length();
     Ok(ArmStudy {
         name: name.to_string(),
         reach,

@@ -32,6 +32,7 @@ pub mod preset;
 pub mod report;
 pub mod rollout;
 pub mod session;
+pub mod store;
 pub mod task;
 
 /// The names most programs need.

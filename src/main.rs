@@ -2,17 +2,20 @@
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use anyhow::{Context, Result, bail};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use pdff::arm::Kinematics;
-use pdff::experiment::{SessionResult, StudyConfig, StudyObserver, run_arm};
+use pdff::experiment::{SessionResult, StudyConfig, StudyObserver, run_arm_stored};
 use pdff::morphology::{Morphology, planar_arm_urdf};
 use pdff::optimizer::{Observer, UpdateState, Weighting};
 use pdff::prelude::*;
 use pdff::preset::{Difference, Preset};
 use pdff::report::{Analyses, PresetRun};
+use pdff::store::{ArmRecord, PresetRecord, SessionFiles, StudyRecord};
 
 /// Proximodistal freezing and freeing of degrees of freedom (Stulp & Oudeyer):
 /// planar URDF arms learning to reach with PI^BB.
@@ -236,6 +239,23 @@ struct ReproduceArgs {
     /// No progress bar, only the summary.
     #[arg(long, short)]
     quiet: bool,
+    /// Continue an interrupted study in --out: read the sessions already stored under
+    /// PRESET/sessions/ and compute only the missing ones. The results are the same, bit
+    /// for bit, as those of an uninterrupted run.
+    #[arg(long)]
+    resume: bool,
+    /// Write into (or resume) a folder whose study.json records another configuration;
+    /// its stored sessions of another configuration are recomputed, never reused.
+    #[arg(long)]
+    force: bool,
+    /// Leave run times out of summary.json and REPORT.md, so that two runs' outputs can be
+    /// compared byte for byte.
+    #[arg(long)]
+    no_timings: bool,
+    /// Stop (exit 1) once this many sessions have been computed, as an interruption would;
+    /// for testing --resume.
+    #[arg(long, hide = true)]
+    stop_after: Option<usize>,
     #[command(flatten)]
     learning: LearningOptions,
 }
@@ -501,13 +521,86 @@ fn learn(args: &LearnArgs) -> Result<()> {
     Ok(())
 }
 
-/// A progress bar over all sessions of a study, fed from worker threads.
-struct Bar(indicatif::ProgressBar);
+/// A progress bar over all sessions of a study, fed from worker threads;
+/// sessions read from the study folder count as done. It also counts the
+/// sessions computed, resumed and discarded, and stops the study after
+/// `stop_after` computed sessions.
+struct Bar {
+    bar: indicatif::ProgressBar,
+    computed: AtomicUsize,
+    resumed: AtomicUsize,
+    discarded: AtomicUsize,
+    first_discarded: Mutex<Option<String>>,
+    stop_after: Option<usize>,
+}
 
 impl StudyObserver for Bar {
     fn session_done(&self, _arm: &str, _result: &SessionResult) {
-        self.0.inc(1);
+        self.bar.inc(1);
     }
+
+    fn session_resumed(&self, _arm: &str, _result: &SessionResult) {
+        self.resumed.fetch_add(1, Ordering::Relaxed);
+        self.bar.inc(1);
+    }
+
+    fn session_discarded(&self, _arm: &str, why: &pdff::error::StoreError) {
+        self.discarded.fetch_add(1, Ordering::Relaxed);
+        let mut first = self.first_discarded.lock().unwrap_or_else(|p| p.into_inner());
+        first.get_or_insert_with(|| why.to_string());
+    }
+
+    fn proceed(&self) -> bool {
+        let n = self.computed.fetch_add(1, Ordering::Relaxed);
+        self.stop_after.is_none_or(|limit| n < limit)
+    }
+}
+
+/// A usage error found by the binary itself (exit code 2).
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+struct UsageError(String);
+
+/// Checks `out` against the study about to run and records it there:
+/// refuses a folder whose `study.json` records another configuration
+/// unless `force`. Writing the record first also fails early, before any
+/// computation, when `out` cannot be written.
+fn prepare_folder(out: &Path, record: &StudyRecord, resume: bool, force: bool) -> Result<()> {
+    let earlier = match StudyRecord::load(out) {
+        Ok(r) => r,
+        Err(e @ pdff::error::StoreError::Unusable { .. }) if !force => {
+            return Err(UsageError(format!(
+                "{e}; choose another --out, or pass --force to replace the study in it"
+            ))
+            .into());
+        }
+        Err(pdff::error::StoreError::Unusable { .. }) => None,
+        Err(e) => return Err(e.into()),
+    };
+    match &earlier {
+        Some(old) => {
+            let differences = record.differences(old);
+            if !differences.is_empty() && !force {
+                return Err(UsageError(format!(
+                    "'{}' holds a study made with another configuration ({}); {} the same options, \
+                     choose another --out, or pass --force to replace it",
+                    out.display(),
+                    differences.join("; "),
+                    if resume { "resume it with" } else { "rerun it with" }
+                ))
+                .into());
+            }
+        }
+        None if resume => eprintln!(
+            "warning: '{}' has no {} to resume from; running the whole study",
+            out.display(),
+            StudyRecord::FILE
+        ),
+        None => {}
+    }
+    record
+        .save(out)
+        .with_context(|| format!("cannot record the study in '{}'", out.display()))
 }
 
 /// `n` of the paper's targets, spread evenly over its list.
@@ -604,6 +697,23 @@ fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
     for (_, c) in &configs {
         c.validate()?;
     }
+    let mut options = std::collections::BTreeMap::new();
+    options.insert("targets".to_string(), args.targets.to_string());
+    options.insert("sessions".to_string(), args.sessions.to_string());
+    if all {
+        options.insert("draws".to_string(), args.draws.to_string());
+        options.insert("dtw-band".to_string(), format!("{:?}", args.dtw_band));
+    }
+    let record = StudyRecord::new(
+        if all { "paper" } else { "reproduce" },
+        args.seed,
+        options,
+        configs.iter().map(|(l, c)| PresetRecord::new(l, c)).collect(),
+        arms.iter()
+            .map(|(n, a)| ArmRecord::new(n, a.morphology()))
+            .collect(),
+    );
+    prepare_folder(&args.out, &record, args.resume, args.force)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads)
         .build()
@@ -620,25 +730,65 @@ fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
             .progress_chars("=> "),
         )
     };
-    let observer = Bar(bar.clone());
+    let observer = Bar {
+        bar: bar.clone(),
+        computed: AtomicUsize::new(0),
+        resumed: AtomicUsize::new(0),
+        discarded: AtomicUsize::new(0),
+        first_discarded: Mutex::new(None),
+        stop_after: args.stop_after,
+    };
     let started = std::time::Instant::now();
     let mut runs = Vec::new();
     for (label, config) in configs {
         let t0 = std::time::Instant::now();
+        let resumed_before = observer.resumed.load(Ordering::Relaxed);
+        let files = SessionFiles::new(args.out.join(&label).join("sessions"), args.resume);
         let mut studies = Vec::new();
         for (name, arm) in &arms {
             bar.set_message(format!("{label}: {name}"));
-            studies.push(pool.install(|| run_arm(arm, name, &config, &observer))?);
+            match pool.install(|| run_arm_stored(arm, name, &config, &observer, Some(&files))) {
+                Ok(study) => studies.push(study),
+                Err(pdff::error::Error::Interrupted) => {
+                    bar.finish_and_clear();
+                    bail!(
+                        "stopped after {} computed sessions, as --stop-after asked; the finished sessions \
+                         are in '{}': run the same command with --resume to finish",
+                        args.stop_after.unwrap_or(0),
+                        args.out.display()
+                    );
+                }
+                Err(e) => {
+                    bar.finish_and_clear();
+                    return Err(e.into());
+                }
+            }
         }
         runs.push(PresetRun {
             label,
             switches: switches.clone(),
             config,
             studies,
-            seconds: t0.elapsed().as_secs_f64(),
+            seconds: (!args.no_timings).then(|| t0.elapsed().as_secs_f64()),
+            resumed: observer.resumed.load(Ordering::Relaxed) - resumed_before,
         });
     }
     bar.finish_and_clear();
+    let discarded = observer.discarded.load(Ordering::Relaxed);
+    if discarded > 0 {
+        let first = observer.first_discarded.lock().unwrap_or_else(|p| p.into_inner());
+        eprintln!(
+            "warning: {discarded} stored sessions could not be used and were computed again (the first: {})",
+            first.as_deref().unwrap_or("?")
+        );
+    }
+    let resumed = observer.resumed.load(Ordering::Relaxed);
+    if resumed > 0 {
+        println!(
+            "{resumed} of {total} sessions were read from '{}'",
+            args.out.display()
+        );
+    }
     let elapsed = started.elapsed().as_secs_f64();
     let mut figures = Vec::new();
     for run in &runs {
@@ -668,7 +818,10 @@ fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
     }
     write_atomic(&args.out.join("REPORT.md"), report.as_bytes())?;
     for run in &runs {
-        println!("preset {} ({:.2} s):", run.label, run.seconds);
+        match run.seconds {
+            Some(t) => println!("preset {} ({t:.2} s):", run.label),
+            None => println!("preset {}:", run.label),
+        }
         for st in &run.studies {
             let s = &st.summary;
             let peaks: Vec<String> = s
@@ -688,6 +841,12 @@ fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
                 s.total_peak.0,
                 s.final_error_mean
             );
+            if s.non_finite > 0 {
+                println!(
+                    "  warning: {} rollouts of {} had a NaN or infinite cost and got weight 0",
+                    s.non_finite, st.name
+                );
+            }
         }
     }
     println!(
@@ -778,6 +937,7 @@ fn main() -> ExitCode {
             // A parameter out of range is a usage error, like a bad flag.
             let usage = e.chain().any(|c| {
                 c.downcast_ref::<pdff::error::ParameterError>().is_some()
+                    || c.downcast_ref::<UsageError>().is_some()
                     || matches!(
                         c.downcast_ref::<pdff::error::Error>(),
                         Some(pdff::error::Error::Parameter(_))

@@ -144,8 +144,12 @@ pub struct PresetRun {
     pub config: StudyConfig,
     /// One study per arm.
     pub studies: Vec<ArmStudy>,
-    /// Wall time of the run (s).
-    pub seconds: f64,
+    /// Wall time of the run (s); `None` leaves run times out of the
+    /// summary and the report, so that two runs can be compared byte for byte.
+    pub seconds: Option<f64>,
+    /// How many of the run's sessions were read from the study folder
+    /// instead of computed (reported beside the run time).
+    pub resumed: usize,
 }
 
 #[derive(Serialize)]
@@ -176,7 +180,10 @@ struct JsonRun<'a> {
     sessions_per_target: usize,
     updates: usize,
     samples: usize,
-    seconds: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    seconds: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    resumed_sessions: Option<usize>,
     arms: Vec<JsonArm<'a>>,
 }
 
@@ -193,6 +200,7 @@ pub fn summary_json(runs: &[PresetRun]) -> Result<String, OutputError> {
             updates: r.config.session.updates,
             samples: r.config.session.optimizer.samples,
             seconds: r.seconds,
+            resumed_sessions: r.seconds.and(Some(r.resumed).filter(|&n| n > 0)),
             arms: r
                 .studies
                 .iter()
@@ -443,11 +451,31 @@ pub fn report_markdown(runs: &[PresetRun], figures: &[Vec<String>]) -> String {
         if !r.switches.is_empty() {
             let _ = writeln!(s, "Switches on top of the preset: {}.\n", r.switches.join(", "));
         }
-        let _ = writeln!(s, "Run time {:.2} s.\n", r.seconds);
+        if let Some(seconds) = r.seconds {
+            let sessions: usize = r.studies.iter().map(|st| st.summary.sessions).sum();
+            match r.resumed {
+                0 => {
+                    let _ = writeln!(s, "Run time {seconds:.2} s.\n");
+                }
+                n => {
+                    let _ = writeln!(
+                        s,
+                        "Run time {seconds:.2} s ({n} of {sessions} sessions read from the study folder).\n"
+                    );
+                }
+            }
+        }
         for (st, fig) in r.studies.iter().zip(figs) {
             let _ = writeln!(s, "### {}\n", st.name);
             for c in claims(st) {
                 let _ = writeln!(s, "- {c}");
+            }
+            if st.summary.non_finite > 0 {
+                let _ = writeln!(
+                    s,
+                    "- {} rollouts had a NaN or infinite cost and got weight 0.",
+                    st.summary.non_finite
+                );
             }
             let _ = writeln!(s, "\n![{} arm, {}]({fig})\n", st.name, r.label);
         }

@@ -385,3 +385,234 @@ fn sensitivity_and_interactions_commands() {
     );
     fails_with(&pdff(&["interactions", "--draws", "0"]), 2, &["draws"]);
 }
+
+/// Every file under `dir`, by path relative to it, with its bytes.
+fn tree(dir: &std::path::Path) -> std::collections::BTreeMap<String, Vec<u8>> {
+    fn walk(
+        base: &std::path::Path,
+        dir: &std::path::Path,
+        out: &mut std::collections::BTreeMap<String, Vec<u8>>,
+    ) {
+        for e in std::fs::read_dir(dir).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                walk(base, &p, out);
+            } else {
+                let rel = p.strip_prefix(base).unwrap().display().to_string();
+                out.insert(rel, std::fs::read(&p).unwrap());
+            }
+        }
+    }
+    let mut out = std::collections::BTreeMap::new();
+    walk(dir, dir, &mut out);
+    out
+}
+
+/// Asserts that two study folders hold the same files with the same bytes.
+fn same_tree(a: &std::path::Path, b: &std::path::Path) {
+    let (ta, tb) = (tree(a), tree(b));
+    assert_eq!(
+        ta.keys().collect::<Vec<_>>(),
+        tb.keys().collect::<Vec<_>>(),
+        "the same files"
+    );
+    for (name, bytes) in &ta {
+        assert!(*bytes == tb[name], "{name} differs");
+    }
+}
+
+fn session_files(dir: &std::path::Path) -> usize {
+    tree(dir)
+        .keys()
+        .filter(|k| k.contains("sessions/") && k.ends_with(".bin"))
+        .count()
+}
+
+const SMALL_STUDY: [&str; 11] = [
+    "reproduce",
+    "--urdf",
+    "urdf/human.urdf",
+    "urdf/three_link.urdf",
+    "--targets",
+    "2",
+    "--sessions",
+    "3",
+    "--updates",
+    "10",
+    "--no-timings",
+];
+
+fn small_study(out: &std::path::Path, extra: &[&str]) -> Output {
+    let mut args: Vec<&str> = SMALL_STUDY.to_vec();
+    args.extend(["-q", "--out", out.to_str().unwrap()]);
+    args.extend(extra);
+    pdff(&args)
+}
+
+#[test]
+fn a_stopped_study_resumes_to_the_same_bytes_as_an_uninterrupted_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let (whole, parts) = (dir.path().join("whole"), dir.path().join("parts"));
+    let o = small_study(&whole, &[]);
+    assert!(o.status.success(), "{:?}", text(&o));
+    // 2 presets x 2 arms x 2 targets x 3 sessions.
+    assert_eq!(session_files(&whole), 24);
+
+    fails_with(&small_study(&parts, &["--stop-after", "5"]), 1, &["--resume"]);
+    assert_eq!(
+        session_files(&parts),
+        5,
+        "exactly the computed sessions are stored"
+    );
+    assert!(!parts.join("REPORT.md").exists());
+    fails_with(
+        &small_study(&parts, &["--stop-after", "7", "--resume"]),
+        1,
+        &["--resume"],
+    );
+    assert_eq!(
+        session_files(&parts),
+        12,
+        "a resumed run adds to the stored sessions"
+    );
+    let o = small_study(&parts, &["--resume"]);
+    let (out, err) = text(&o);
+    assert!(o.status.success(), "{err}");
+    assert!(out.contains("12 of 24 sessions were read"), "{out}");
+    same_tree(&whole, &parts);
+
+    // A damaged session file is computed again, with a warning.
+    let damaged = parts.join("paper/sessions/human/t01_s002.bin");
+    let bytes = std::fs::read(&damaged).unwrap();
+    std::fs::write(&damaged, &bytes[..bytes.len() / 2]).unwrap();
+    let o = small_study(&parts, &["--resume"]);
+    let (out, err) = text(&o);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        err.contains("1 stored sessions could not be used") && err.contains("t01_s002.bin"),
+        "{err}"
+    );
+    assert!(out.contains("23 of 24 sessions were read"), "{out}");
+    same_tree(&whole, &parts);
+}
+
+#[test]
+fn a_killed_study_resumes_to_the_same_bytes_as_an_uninterrupted_one() {
+    use std::os::unix::process::ExitStatusExt;
+    let dir = tempfile::tempdir().unwrap();
+    let (whole, killed) = (dir.path().join("whole"), dir.path().join("killed"));
+    // 3 arms x 20 targets x 10 sessions of 20 updates, one preset.
+    let study = |out: &std::path::Path| -> Vec<String> {
+        [
+            "reproduce",
+            "--preset",
+            "paper",
+            "--updates",
+            "20",
+            "--no-timings",
+            "-q",
+            "--out",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .chain([out.display().to_string()])
+        .collect()
+    };
+    let mut child = Command::new(env!("CARGO_BIN_EXE_pdff"))
+        .args(study(&killed))
+        .current_dir(root())
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    // Kill it once it has stored some sessions: far fewer than the 600.
+    loop {
+        let stored = killed
+            .join("paper/sessions/human")
+            .read_dir()
+            .map_or(0, |d| d.count());
+        if stored >= 10 {
+            break;
+        }
+        if let Some(status) = child.try_wait().unwrap() {
+            panic!("the study ended before it was killed: {status}");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
+    child.kill().unwrap();
+    let status = child.wait().unwrap();
+    assert_eq!(status.signal(), Some(9), "killed, not finished");
+    assert!(!killed.join("REPORT.md").exists());
+    let stored = session_files(&killed);
+    assert!((10..600).contains(&stored), "{stored} sessions stored");
+
+    let o = pdff(&study(&whole).iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(o.status.success(), "{:?}", text(&o));
+    let mut resume = study(&killed);
+    resume.push("--resume".into());
+    let o = pdff(&resume.iter().map(String::as_str).collect::<Vec<_>>());
+    let (out, err) = text(&o);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        out.contains(&format!("{stored} of 600 sessions were read")),
+        "{out}"
+    );
+    same_tree(&whole, &killed);
+}
+
+#[test]
+fn a_folder_of_another_configuration_is_refused_unless_forced() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("study");
+    let o = small_study(&out, &[]);
+    assert!(o.status.success(), "{:?}", text(&o));
+    let before = tree(&out);
+    let record: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("study.json")).unwrap()).unwrap();
+    assert_eq!(record["command"], "reproduce");
+    assert_eq!(record["seed"], 1);
+    assert_eq!(record["arms"][1]["name"], "three_link");
+    assert_eq!(record["presets"][0]["label"], "paper");
+    assert_eq!(record["options"]["sessions"], "3");
+
+    for extra in [&["--seed", "2"][..], &["--seed", "2", "--resume"], &["--h", "5"]] {
+        fails_with(
+            &small_study(&out, extra),
+            2,
+            &["another configuration", "--force"],
+        );
+    }
+    fails_with(
+        &small_study(&out, &["--seed", "2"]),
+        2,
+        &["seed: 2 here, 1 in the folder"],
+    );
+    fails_with(&small_study(&out, &["--h", "5"]), 2, &["preset paper"]);
+    assert!(tree(&out) == before, "a refused run leaves the folder alone");
+
+    // Forced: a study of seed 2, none of whose sessions come from seed 1.
+    let forced = small_study(&out, &["--seed", "2", "--force", "--resume"]);
+    let (stdout, err) = text(&forced);
+    assert!(forced.status.success(), "{err}");
+    assert!(!stdout.contains("sessions were read"), "{stdout}");
+    assert!(err.contains("24 stored sessions could not be used"), "{err}");
+    let fresh = dir.path().join("fresh");
+    assert!(small_study(&fresh, &["--seed", "2"]).status.success());
+    same_tree(&fresh, &out);
+
+    // A damaged record is refused too; resuming an empty folder runs it all.
+    std::fs::write(out.join("study.json"), "{ not json").unwrap();
+    fails_with(
+        &small_study(&out, &["--seed", "2"]),
+        2,
+        &["study.json", "--force"],
+    );
+    let empty = dir.path().join("empty");
+    let o = small_study(&empty, &["--resume"]);
+    assert!(o.status.success(), "{:?}", text(&o));
+    assert!(
+        text(&o).1.contains("has no study.json to resume from"),
+        "{:?}",
+        text(&o)
+    );
+}
