@@ -115,8 +115,14 @@ impl Morphology {
         Self::from_urdf_str(&text)
     }
 
-    /// Parses and validates URDF text.
+    /// Parses and validates URDF text. Documents whose elements nest more
+    /// than [`MAX_NESTING`] levels deep are refused before parsing (the XML
+    /// parser's time grows with the square of the depth).
     pub fn from_urdf_str(text: &str) -> Result<Self, MorphologyError> {
+        let depth = nesting_depth(text);
+        if depth > MAX_NESTING {
+            return Err(MorphologyError::TooDeep { depth });
+        }
         let robot = urdf_rs::read_from_string(text).map_err(|e| MorphologyError::Xml {
             message: e.to_string(),
         })?;
@@ -173,6 +179,114 @@ impl Morphology {
         })
     }
 
+    /// Checks the invariants every morphology this crate builds obeys, for
+    /// one assembled by hand (the fields are public): at least one joint,
+    /// one link per joint, finite positive link lengths with a finite sum,
+    /// finite rest angles, centres of mass and collision radii, non-negative
+    /// masses and inertias, limits `lower < upper` (or a continuous joint),
+    /// non-negative effort, velocity, damping and friction, joint signs of
+    /// ±1 and a unit plane normal. The URDF loader ends with this check.
+    pub fn validate(&self) -> Result<(), MorphologyError> {
+        let bad = |element: String, value: f64, why: &'static str| {
+            Err(MorphologyError::InvalidNumber { element, value, why })
+        };
+        if self.joints.is_empty() {
+            return Err(MorphologyError::NoMovableJoint);
+        }
+        if self.links.len() != self.joints.len() {
+            return bad(
+                "the morphology's links".into(),
+                self.links.len() as f64,
+                "there must be exactly one link per joint",
+            );
+        }
+        for l in &self.links {
+            let el = |what: &str| format!("link '{}' {what}", l.name);
+            if !l.length.is_finite() {
+                return bad(
+                    el("length"),
+                    l.length,
+                    "a link length must be finite (are the <origin> coordinates too large?)",
+                );
+            }
+            if l.length <= 0.0 {
+                return Err(MorphologyError::ZeroLengthLink { link: l.name.clone() });
+            }
+            for (v, what) in [
+                (l.rest_angle, "rest angle"),
+                (l.com[0], "centre of mass x"),
+                (l.com[1], "centre of mass y"),
+            ] {
+                if !v.is_finite() {
+                    return bad(
+                        el(what),
+                        v,
+                        "must be a finite number (are the numbers too large?)",
+                    );
+                }
+            }
+            for (v, what) in [(l.mass, "mass"), (l.inertia, "inertia")] {
+                if !(v.is_finite() && v >= 0.0) {
+                    return bad(
+                        el(what),
+                        v,
+                        "must be a finite number >= 0 (are the numbers too large?)",
+                    );
+                }
+            }
+            if let Some(r) = l.collision_radius
+                && !(r.is_finite() && r > 0.0)
+            {
+                return bad(el("collision radius"), r, "must be a finite number > 0");
+            }
+        }
+        let total = self.total_length();
+        if !total.is_finite() {
+            return bad(
+                "the arm's total length".into(),
+                total,
+                "must be finite (are the <origin> coordinates too large?)",
+            );
+        }
+        for j in &self.joints {
+            let el = |what: &str| format!("joint '{}' {what}", j.name);
+            if j.continuous {
+                if j.lower != f64::NEG_INFINITY || j.upper != f64::INFINITY {
+                    return bad(
+                        el("limits"),
+                        j.lower,
+                        "a continuous joint has no limits (-inf, inf)",
+                    );
+                }
+            } else if !(j.lower.is_finite() && j.upper.is_finite() && j.lower < j.upper) {
+                return Err(MorphologyError::InvalidLimits {
+                    joint: j.name.clone(),
+                    lower: j.lower,
+                    upper: j.upper,
+                });
+            }
+            for (v, what) in [
+                (j.effort, "effort"),
+                (j.velocity, "velocity"),
+                (j.damping, "damping"),
+                (j.friction, "friction"),
+            ] {
+                if !(v.is_finite() && v >= 0.0) {
+                    return bad(el(what), v, "must be a finite number >= 0");
+                }
+            }
+            if j.sign != 1.0 && j.sign != -1.0 {
+                return bad(el("sign"), j.sign, "must be +1 or -1");
+            }
+        }
+        let n = self.normal;
+        let norm = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+        if !((norm - 1.0).abs() < 1e-9) {
+            return bad("the plane normal".into(), norm, "must be a unit vector");
+        }
+        Ok(())
+    }
+
     /// Number of movable joints (degrees of freedom).
     pub fn dofs(&self) -> usize {
         self.joints.len()
@@ -219,6 +333,32 @@ impl Morphology {
             },
         )
     }
+}
+
+/// The deepest nesting of elements a URDF document may have (a URDF needs 5).
+pub const MAX_NESTING: usize = 100;
+
+/// A cheap estimate of the nesting depth of XML `text`'s elements: every
+/// start tag `<name` opens a level, every end tag `</` and empty-element end
+/// `/>` closes one; comments, processing instructions and declarations
+/// (`<!`, `<?`) open none. Exact for documents without `<` or `/>` in
+/// their comments.
+fn nesting_depth(text: &str) -> usize {
+    let b = text.as_bytes();
+    let (mut depth, mut deepest) = (0usize, 0usize);
+    for i in 0..b.len() {
+        match (b[i], b.get(i + 1)) {
+            (b'<', Some(b'/')) => depth = depth.saturating_sub(1),
+            (b'<', Some(b'!' | b'?')) => {}
+            (b'<', Some(_)) => {
+                depth += 1;
+                deepest = deepest.max(depth);
+            }
+            (b'/', Some(b'>')) => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+    }
+    deepest
 }
 
 fn finite(value: f64, element: impl FnOnce() -> String) -> Result<f64, MorphologyError> {
@@ -494,13 +634,16 @@ fn build(robot: &urdf_rs::Robot) -> Result<Morphology, MorphologyError> {
     let mut axes = Vec::with_capacity(movable.len());
     for (j, frame) in &movable {
         let a = j.axis.xyz.0;
-        let local = Vector3::from(a);
-        if !a.iter().all(|x| x.is_finite()) || local.norm() < 1e-12 {
+        // Scaled by its largest component first, so that neither a huge
+        // nor a tiny axis over- or underflows on the way to unit length.
+        let largest = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        if !a.iter().all(|x| x.is_finite()) || largest == 0.0 {
             return Err(MorphologyError::InvalidAxis {
                 joint: j.name.clone(),
                 axis: a,
             });
         }
+        let local = Vector3::from(a) / largest;
         axes.push(frame.rotation * local.normalize());
     }
     let normal = axes[0];
@@ -654,13 +797,17 @@ fn build(robot: &urdf_rs::Robot) -> Result<Morphology, MorphologyError> {
         });
     }
 
-    Ok(Morphology {
+    let morphology = Morphology {
         name: robot.name.clone(),
         joints,
         links,
         tip_link: tip.to_string(),
         normal: [normal.x, normal.y, normal.z],
-    })
+    };
+    // Huge but finite numbers can still overflow on the way (a length of
+    // 1e300 + 1e300): the last word belongs to the invariants.
+    morphology.validate()?;
+    Ok(morphology)
 }
 
 /// Writes the URDF of a straight planar arm with the given link lengths:

@@ -1,0 +1,21 @@
+//! Any bytes into the URDF loader: it must return a morphology that obeys
+//! its invariants, and that becomes an arm, or a typed error; never panic.
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+use pdff::arm::Arm;
+use pdff::morphology::Morphology;
+
+fuzz_target!(|data: &[u8]| {
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
+    if let Ok(m) = Morphology::from_urdf_str(text) {
+        if let Err(e) = m.validate() {
+            panic!("the loader accepted an invalid morphology: {e}");
+        }
+        let arm = Arm::new(&m);
+        let tip = arm.end_effector(&vec![0.1; m.dofs()]);
+        assert!(tip.iter().all(|x| x.is_finite()), "end effector {tip:?}");
+    }
+});
