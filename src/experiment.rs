@@ -47,8 +47,9 @@ impl Default for StudyConfig {
 }
 
 impl StudyConfig {
-    /// Checks the session configuration and that there is at least one
-    /// target and one session per target.
+    /// Checks the session configuration, that the targets are finite, that
+    /// there is at least one target and one session per target, and that the
+    /// study holds at most [`MAX_SESSION_UPDATES`] session-updates.
     pub fn validate(&self) -> Result<(), crate::error::ParameterError> {
         if self.targets.is_empty() || self.sessions_per_target == 0 {
             return Err(crate::error::ParameterError::new(
@@ -61,9 +62,36 @@ impl StudyConfig {
                 "a study needs at least one target and one session per target",
             ));
         }
+        let size = self
+            .targets
+            .len()
+            .saturating_mul(self.sessions_per_target)
+            .saturating_mul(self.session.updates);
+        if size > MAX_SESSION_UPDATES {
+            return Err(crate::error::ParameterError::new(
+                "sessions",
+                format!(
+                    "{} targets x {} sessions x {} updates",
+                    self.targets.len(),
+                    self.sessions_per_target,
+                    self.session.updates
+                ),
+                "a study may hold at most 10 million session-updates per arm (targets x sessions x updates): it keeps every lambda curve in memory",
+            ));
+        }
+        if let Some(t) = self.targets.iter().find(|t| !t.iter().all(|v| v.is_finite())) {
+            return Err(crate::error::ParameterError::new(
+                "target",
+                format!("{t:?}"),
+                "both coordinates must be finite numbers",
+            ));
+        }
         self.session.validate()
     }
 }
+
+/// The most session-updates (targets x sessions x updates) one arm's study may hold.
+pub const MAX_SESSION_UPDATES: usize = 10_000_000;
 
 /// Target indices no study uses, reserved for the other random streams
 /// derived with [`session_seed`]: the bootstrap, E3, the task figure.

@@ -455,7 +455,8 @@ fn learn(args: &LearnArgs) -> Result<()> {
         args.learning.preset.map_or(Preset::Paper, Preset::from),
         Kinematics::Rapier,
     );
-    let distance = (target[0].powi(2) + target[1].powi(2)).sqrt();
+    let session = Session::new(&arm, target, config, args.seed)?;
+    let distance = target[0].hypot(target[1]);
     if distance > morphology.total_length() * (1.0 + 1e-9) {
         eprintln!(
             "warning: target ({}, {}) is {distance:.3} from the base, beyond the arm's reach {:.3}; learning runs anyway",
@@ -464,7 +465,6 @@ fn learn(args: &LearnArgs) -> Result<()> {
             morphology.total_length()
         );
     }
-    let session = Session::new(&arm, target, config, args.seed)?;
     if !args.quiet {
         eprintln!(
             "learning: arm '{}' ({} joints, reach {:.3}) from {}, target ({}, {}), {} updates x {} rollouts, seed {}",
@@ -603,6 +603,21 @@ fn prepare_folder(out: &Path, record: &StudyRecord, resume: bool, force: bool) -
         .with_context(|| format!("cannot record the study in '{}'", out.display()))
 }
 
+/// The most worker threads a study may ask for.
+const MAX_THREADS: usize = 1024;
+
+fn check_threads(threads: usize) -> Result<()> {
+    if threads > MAX_THREADS {
+        return Err(pdff::error::ParameterError::new(
+            "threads",
+            threads,
+            "at most 1024 worker threads (0: one per core)",
+        )
+        .into());
+    }
+    Ok(())
+}
+
 /// `n` of the paper's targets, spread evenly over its list.
 fn pick_targets(n: usize) -> Result<Vec<[f64; 2]>> {
     let all = paper_targets();
@@ -669,9 +684,10 @@ fn analyses_command(args: &AnalysisArgs, interactions: bool) -> Result<()> {
 fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
     let targets = pick_targets(args.targets)?;
     // Checked before the study runs, so that `pdff paper` fails at once.
-    if all && args.draws == 0 {
-        return Err(pdff::error::ParameterError::new("draws", 0, "need at least one draw per target").into());
+    if all {
+        pdff::report::check_draws(args.draws)?;
     }
+    check_threads(args.threads)?;
     let arms = load_arms(&args.urdf)?;
     let presets: Vec<Preset> = match args.learning.preset {
         Some(p) => vec![p.into()],
@@ -885,7 +901,7 @@ fn inspect(paths: &[PathBuf]) -> Result<()> {
             }
             Err(e) => {
                 failed += 1;
-                eprintln!("error: {e:#}");
+                eprintln!("error: {}", error_chain(&e));
             }
         }
     }
@@ -896,6 +912,26 @@ fn inspect(paths: &[PathBuf]) -> Result<()> {
 }
 
 fn write_urdf(name: &str, lengths: &[f64], out: Option<&Path>) -> Result<()> {
+    if name.is_empty()
+        || !name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'))
+    {
+        return Err(pdff::error::ParameterError::new(
+            "name",
+            format!("'{name}'"),
+            "use letters, digits, '_', '-' and '.' only",
+        )
+        .into());
+    }
+    if let Some(l) = lengths.iter().find(|l| !(l.is_finite() && **l > 0.0)) {
+        return Err(pdff::error::ParameterError::new(
+            "lengths",
+            l,
+            "every link length must be a finite number > 0",
+        )
+        .into());
+    }
     // Validate through the loader: the written file must load.
     let text = planar_arm_urdf(name, lengths);
     Morphology::from_urdf_str(&text).context("these lengths do not make a valid arm")?;
@@ -906,6 +942,21 @@ fn write_urdf(name: &str, lengths: &[f64], out: Option<&Path>) -> Result<()> {
             Ok(())
         }
     }
+}
+
+/// An error and its causes, each once: a library error's message often
+/// quotes its source already.
+fn error_chain(e: &anyhow::Error) -> String {
+    let mut message = String::new();
+    for cause in e.chain().map(|c| c.to_string()) {
+        if !message.contains(&cause) {
+            if !message.is_empty() {
+                message.push_str(": ");
+            }
+            message.push_str(&cause);
+        }
+    }
+    message
 }
 
 fn main() -> ExitCode {
@@ -933,7 +984,7 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e:#}");
+            eprintln!("error: {}", error_chain(&e));
             // A parameter out of range is a usage error, like a bad flag.
             let usage = e.chain().any(|c| {
                 c.downcast_ref::<pdff::error::ParameterError>().is_some()

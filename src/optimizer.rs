@@ -37,6 +37,9 @@ use rand_distr::{Distribution, StandardNormal};
 use crate::error::{OptimizerError, ParameterError, positive};
 use crate::linalg::symmetric_eigen;
 
+/// The most samples per update [`PiBBConfig::validate`] accepts.
+pub const MAX_SAMPLES: usize = 100_000;
+
 /// How sample costs become weights.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Weighting {
@@ -122,6 +125,13 @@ impl PiBBConfig {
                 "samples (K)",
                 self.samples,
                 "needs at least 2 samples per update to compare costs",
+            ));
+        }
+        if self.samples > MAX_SAMPLES {
+            return Err(ParameterError::new(
+                "samples (K)",
+                self.samples,
+                "at most 100000 samples per update",
             ));
         }
         positive("lambda_init", self.lambda_init)?;

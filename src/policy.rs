@@ -54,7 +54,7 @@ impl Timing {
                 "gives more than a million time steps; use a larger step",
             ));
         }
-        if self.n_steps() < 2 {
+        if self.dt > self.horizon || self.n_steps() < 2 {
             return Err(ParameterError::new("dt", self.dt, "must be at most the horizon"));
         }
         Ok(())
@@ -131,6 +131,13 @@ impl Policy {
                 "n_basis",
                 b.n_basis,
                 "must be between 1 and 1000",
+            ));
+        }
+        if config.timing.n_steps().saturating_mul(b.n_basis) > 10_000_000 {
+            return Err(ParameterError::new(
+                "n_basis",
+                format!("{} (x {} time steps)", b.n_basis, config.timing.n_steps()),
+                "time steps x basis functions must be at most 10 million: use fewer basis functions or a larger dt",
             ));
         }
         if dofs == 0 {

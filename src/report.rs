@@ -528,13 +528,7 @@ impl Analyses {
         draws: usize,
         seed: u64,
     ) -> Result<Self, crate::error::ParameterError> {
-        if draws == 0 {
-            return Err(crate::error::ParameterError::new(
-                "draws",
-                0,
-                "need at least one draw per target",
-            ));
-        }
+        check_draws(draws)?;
         for (name, arm) in arms {
             let targets = crate::task::scaled_targets(arm.morphology().total_length());
             let arm_seed =
@@ -545,6 +539,18 @@ impl Analyses {
         self.draws = draws;
         Ok(self)
     }
+}
+
+/// Checks the number of E3 draws per target: between 1 and 1,000,000.
+pub fn check_draws(draws: usize) -> Result<(), crate::error::ParameterError> {
+    if draws == 0 || draws > 1_000_000 {
+        return Err(crate::error::ParameterError::new(
+            "draws",
+            draws,
+            "need between 1 and 1000000 draws per target",
+        ));
+    }
+    Ok(())
 }
 
 /// E2 as CSV: `arm,joint,position,difference`.

@@ -29,6 +29,9 @@ pub fn rng_from_seed(seed: u64) -> SessionRng {
     SessionRng::seed_from_u64(seed)
 }
 
+/// The most rollouts (updates x samples) one session may have.
+pub const MAX_ROLLOUTS: usize = 10_000_000;
+
 /// Everything a session needs besides the arm, the target and the seed.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SessionConfig {
@@ -57,13 +60,21 @@ impl Default for SessionConfig {
 }
 
 impl SessionConfig {
-    /// Checks every parameter.
+    /// Checks every parameter, and that the session has at most
+    /// [`MAX_ROLLOUTS`] rollouts.
     pub fn validate(&self) -> Result<(), ParameterError> {
         self.policy.timing.validate()?;
         self.cost.validate()?;
         self.optimizer.validate()?;
         if self.updates == 0 {
             return Err(ParameterError::new("updates", 0, "need at least one update"));
+        }
+        if self.updates.saturating_mul(self.optimizer.samples) > MAX_ROLLOUTS {
+            return Err(ParameterError::new(
+                "updates",
+                format!("{} (x {} samples)", self.updates, self.optimizer.samples),
+                "a session may have at most 10 million rollouts (updates x samples): its record keeps every cost",
+            ));
         }
         Ok(())
     }

@@ -143,13 +143,21 @@ impl Task {
         }
     }
 
-    /// Checks the target is finite and the cost weights valid.
+    /// Checks the target is finite (at most 1e100 in magnitude, so that the
+    /// reach cost cannot overflow) and the cost weights valid.
     pub fn validate(&self) -> Result<(), ParameterError> {
         if !self.target.iter().all(|v| v.is_finite()) {
             return Err(ParameterError::new(
                 "target",
                 format!("{:?}", self.target),
                 "both coordinates must be finite numbers",
+            ));
+        }
+        if self.target.iter().any(|v| v.abs() > 1e100) {
+            return Err(ParameterError::new(
+                "target",
+                format!("{:?}", self.target),
+                "both coordinates must be at most 1e100 in magnitude: the squared reach error would overflow",
             ));
         }
         self.cost.validate()

@@ -224,12 +224,12 @@ fn urdf_command_writes_loadable_arms_and_refuses_bad_lengths() {
     assert!(o.status.success(), "{:?}", text(&o));
     fails_with(
         &pdff(&["urdf", "--name", "bad", "--lengths", "0.5,0,0.2"]),
-        1,
-        &["zero length"],
+        2,
+        &["lengths = 0", "finite number > 0"],
     );
     fails_with(
         &pdff(&["urdf", "--name", "bad", "--lengths", "0.5,nan"]),
-        1,
+        2,
         &["finite"],
     );
 }
@@ -615,4 +615,233 @@ fn a_folder_of_another_configuration_is_refused_unless_forced() {
         "{:?}",
         text(&o)
     );
+}
+
+/// The README's table of bad inputs, row by row: what each gets.
+#[test]
+fn every_bad_input_of_the_readme_table_gets_its_message_and_exit_code() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = |name: &str| dir.path().join(name).display().to_string();
+    let small = ["--targets", "1", "--sessions", "1", "--updates", "2", "-q"];
+    let usage: Vec<(Vec<&str>, Vec<&str>)> = vec![
+        (
+            vec!["learn", "--samples", "1"],
+            vec!["samples (K) = 1", "at least 2"],
+        ),
+        (
+            vec!["learn", "--samples", "200000"],
+            vec!["samples (K)", "at most 100000"],
+        ),
+        (vec!["learn", "--h", "0"], vec!["h = 0", "finite number > 0"]),
+        (vec!["learn", "--h", "-1"], vec!["h = -1"]),
+        (
+            vec!["learn", "--lambda-init", "0"],
+            vec!["lambda_init = 0", "> 0"],
+        ),
+        (
+            vec!["learn", "--lambda-min", "-0.1"],
+            vec!["lambda_min (floor) = -0.1"],
+        ),
+        (
+            vec!["learn", "--lambda-max", "0.01"],
+            vec!["ceiling = 0.01", ">= the floor"],
+        ),
+        (
+            vec!["learn", "--relative-floor", "2"],
+            vec!["relative floor = 2", "[0, 1]"],
+        ),
+        (
+            vec!["learn", "--updates", "0"],
+            vec!["updates = 0", "at least one update"],
+        ),
+        (
+            vec!["learn", "--updates", "1000000"],
+            vec!["updates", "10 million rollouts"],
+        ),
+        (vec!["learn", "--h", "nan"], vec!["h = NaN", "finite"]),
+        (
+            vec!["learn", "--lambda-init", "inf"],
+            vec!["lambda_init = inf", "finite"],
+        ),
+        (vec!["learn", "--dt", "nan"], vec!["dt = NaN"]),
+        (vec!["learn", "--width", "-0.05"], vec!["basis width = -0.05"]),
+        (vec!["learn", "--dt", "1"], vec!["dt = 1", "at most the horizon"]),
+        (vec!["learn", "--dt", "1e-9"], vec!["dt", "million time steps"]),
+        (vec!["learn", "--n-basis", "0"], vec!["n_basis = 0"]),
+        (
+            vec!["learn", "--weighting", "cem", "--elites", "30"],
+            vec!["elites = 30", "between 1 and K"],
+        ),
+        (
+            vec!["learn", "--target", "nan,1"],
+            vec!["'nan' is not a finite number"],
+        ),
+        (vec!["learn", "--target", "1"], vec!["two numbers x,y"]),
+        (
+            vec!["learn", "--target", "1e200,0"],
+            vec!["target", "at most 1e100"],
+        ),
+        (
+            vec!["learn", "--preset", "octave"],
+            vec!["'octave'", "possible values: paper, matlab2013"],
+        ),
+        (vec!["reproduce", "--preset", "octave"], vec!["possible values"]),
+        (vec!["learn", "--frobnicate"], vec!["--frobnicate"]),
+        (
+            vec!["reproduce", "--targets", "0"],
+            vec!["targets = 0", "between 1 and 20"],
+        ),
+        (
+            vec!["reproduce", "--sessions", "0"],
+            vec!["sessions", "at least one"],
+        ),
+        (
+            vec!["reproduce", "--sessions", "100000"],
+            vec!["sessions", "10 million session-updates"],
+        ),
+        (
+            vec!["reproduce", "--threads", "5000"],
+            vec!["threads = 5000", "at most 1024"],
+        ),
+        (vec!["reproduce", "--h", "0", "--targets", "1"], vec!["h = 0"]),
+        (
+            vec!["paper", "--draws", "0"],
+            vec!["draws = 0", "between 1 and 1000000"],
+        ),
+        (
+            vec!["interactions", "--draws", "2000000"],
+            vec!["draws = 2000000"],
+        ),
+        (
+            vec!["urdf", "--name", "a", "--lengths", "0.5,-0.3"],
+            vec!["lengths = -0.3", "finite number > 0"],
+        ),
+        (
+            vec!["urdf", "--name", "a\"<b", "--lengths", "0.5"],
+            vec!["name = 'a\"<b'", "letters, digits"],
+        ),
+    ];
+    for (args, needles) in &usage {
+        let o = pdff(args);
+        let (_, err) = text(&o);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+        for n in needles {
+            assert!(err.contains(n), "{args:?}: stderr lacks {n:?}: {err}");
+        }
+    }
+
+    // Unreadable inputs and invalid URDFs (the URDF table has one test per
+    // problem in tests/morphology.rs) are runtime failures naming the file.
+    let latin1 = d("latin1.urdf");
+    std::fs::write(&latin1, b"<robot name=\"\xe9\"/>").unwrap();
+    let deep = d("deep.urdf");
+    std::fs::write(
+        &deep,
+        format!("<robot name=\"r\">{}</robot>", "<link name=\"a\">".repeat(200)),
+    )
+    .unwrap();
+    for (args, needles) in [
+        (
+            vec!["learn", "--urdf", "urdf/nope.urdf"],
+            vec!["urdf/nope.urdf", "No such file"],
+        ),
+        (
+            vec!["learn", "--urdf", "urdf"],
+            vec!["cannot read URDF file 'urdf'", "directory"],
+        ),
+        (vec!["inspect", latin1.as_str()], vec!["latin1.urdf", "UTF-8"]),
+        (vec!["inspect", deep.as_str()], vec!["levels deep"]),
+        (
+            vec!["sensitivity", "--urdf", "urdf/nope.urdf"],
+            vec!["urdf/nope.urdf"],
+        ),
+    ] {
+        fails_with(&pdff(&args), 1, &needles);
+    }
+    // Each cause is said once.
+    let (_, err) = text(&pdff(&["learn", "--urdf", "urdf"]));
+    assert_eq!(err.matches("directory").count(), 1, "{err}");
+
+    // Unwritable outputs: a runtime failure naming the path; a study finds out
+    // before it computes anything.
+    let file = d("a_file");
+    std::fs::write(&file, "earlier results\n").unwrap();
+    let below = format!("{file}/out");
+    let mut reproduce = vec!["reproduce", "--out", below.as_str()];
+    reproduce.extend(small);
+    for args in [
+        reproduce.clone(),
+        vec!["learn", "-q", "--updates", "2", "--out", below.as_str()],
+        vec!["sensitivity", "--out", below.as_str()],
+        vec!["urdf", "--paper", "human", "--out", below.as_str()],
+    ] {
+        fails_with(&pdff(&args), 1, &["a_file"]);
+    }
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "earlier results\n");
+
+    // A target out of reach: a warning, and the session runs.
+    let o = pdff(&["learn", "-q", "--target", "2,0", "--updates", "3"]);
+    assert!(
+        o.status.success() && text(&o).1.contains("beyond the arm's reach"),
+        "{:?}",
+        text(&o)
+    );
+
+    // Costs that are all NaN or infinite: a runtime failure that says what to fix;
+    // some of them: weight 0, counted and reported.
+    fails_with(
+        &pdff(&["learn", "-q", "--lambda-init", "1e307", "--updates", "3"]),
+        1,
+        &["NaN or infinite", "lower lambda_init"],
+    );
+    let o = pdff(&["learn", "-q", "--lambda-init", "6e306", "--updates", "20"]);
+    assert!(o.status.success(), "{:?}", text(&o));
+    assert!(
+        text(&o)
+            .0
+            .contains("36 rollouts had a NaN or infinite cost and got weight 0"),
+        "{:?}",
+        text(&o)
+    );
+    let out = d("nan_study");
+    let o = pdff(&[
+        "reproduce",
+        "--preset",
+        "paper",
+        "--urdf",
+        "urdf/human.urdf",
+        "--lambda-init",
+        "6e306",
+        "--updates",
+        "20",
+        "--targets",
+        "1",
+        "--sessions",
+        "1",
+        "-q",
+        "--out",
+        out.as_str(),
+    ]);
+    let (stdout, err) = text(&o);
+    assert!(o.status.success(), "{err}");
+    let count = stdout
+        .split("warning: ")
+        .nth(1)
+        .and_then(|s| s.split(' ').next())
+        .and_then(|n| n.parse::<usize>().ok())
+        .unwrap_or_else(|| panic!("no count of non-finite rollouts in {stdout}"));
+    assert!(
+        count > 0 && stdout.contains("rollouts of human had a NaN or infinite cost"),
+        "{stdout}"
+    );
+    let summary = std::fs::read_to_string(dir.path().join("nan_study/summary.json")).unwrap();
+    assert!(
+        summary.contains(&format!("\"non_finite_rollouts\": {count}")),
+        "{summary}"
+    );
+    let report = std::fs::read_to_string(dir.path().join("nan_study/REPORT.md")).unwrap();
+    assert!(report.contains(&format!(
+        "- {count} rollouts had a NaN or infinite cost and got weight 0."
+    )));
 }

@@ -172,3 +172,102 @@ fn analytic_and_rapier_kinematics_give_the_same_costs_in_a_study_session() {
         "{x:?} vs {y:?}"
     );
 }
+
+/// Stops after `limit` computed sessions, as an interruption would.
+struct StopAfter(std::sync::atomic::AtomicUsize, usize);
+
+impl pdff::experiment::StudyObserver for StopAfter {
+    fn proceed(&self) -> bool {
+        self.0.fetch_add(1, std::sync::atomic::Ordering::Relaxed) < self.1
+    }
+}
+
+#[test]
+fn a_stored_study_resumes_to_the_same_study_bit_for_bit() {
+    use pdff::experiment::run_arm_stored;
+    use pdff::store::SessionFiles;
+    let arm = human();
+    let mut session = Preset::Matlab2013.config();
+    session.updates = 15;
+    session.kinematics = Kinematics::Analytic;
+    let config = StudyConfig {
+        session,
+        targets: pdff::task::paper_targets()[..3].to_vec(),
+        sessions_per_target: 3,
+        seed: 5,
+    };
+    let whole = run_arm(&arm, "human", &config, &Silent).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let files = SessionFiles::new(dir.path(), true);
+    for (limit, stored) in [(2, 2), (3, 5)] {
+        let stop = StopAfter(Default::default(), limit);
+        let e = run_arm_stored(&arm, "human", &config, &stop, Some(&files)).unwrap_err();
+        assert!(matches!(e, pdff::error::Error::Interrupted), "{e}");
+        assert_eq!(
+            std::fs::read_dir(dir.path().join("human")).unwrap().count(),
+            stored
+        );
+    }
+    let resumed = run_arm_stored(&arm, "human", &config, &Silent, Some(&files)).unwrap();
+    assert!(resumed == whole, "the resumed study equals the uninterrupted one");
+    // Another configuration never reuses these files: it recomputes them all.
+    let other = StudyConfig {
+        seed: 6,
+        ..config.clone()
+    };
+    let stop = StopAfter(Default::default(), 0);
+    assert!(run_arm_stored(&arm, "human", &other, &stop, Some(&files)).is_err());
+}
+
+#[test]
+fn session_files_keep_every_bit_and_refuse_damage() {
+    use pdff::store::{decode_session, encode_session};
+    let r = pdff::experiment::SessionResult {
+        target_index: 3,
+        session: 7,
+        target: [0.1 + 0.2, -0.0],
+        seed: u64::MAX,
+        lambdas: vec![
+            vec![0.05, f64::MIN_POSITIVE, 1e300],
+            vec![f64::NAN, f64::INFINITY, 5e-324],
+        ],
+        final_error: 0.012345678901234567,
+        final_cost: Cost {
+            reach: 1.0 / 3.0,
+            comfort: f64::EPSILON,
+            acceleration: 2.5e-7,
+        },
+        non_finite: 11,
+    };
+    let bytes = encode_session(42, &r);
+    assert_eq!(bytes.len(), 104 + 6 * 8 + 8);
+    let (fingerprint, back) = decode_session(&bytes).unwrap();
+    assert_eq!(fingerprint, 42);
+    let bits = |r: &pdff::experiment::SessionResult| {
+        let mut v: Vec<u64> = r.lambdas.iter().flatten().map(|x| x.to_bits()).collect();
+        v.extend(r.target.map(f64::to_bits));
+        v.extend(
+            [
+                r.final_error,
+                r.final_cost.reach,
+                r.final_cost.comfort,
+                r.final_cost.acceleration,
+            ]
+            .map(f64::to_bits),
+        );
+        v
+    };
+    assert_eq!(bits(&back), bits(&r));
+    assert_eq!(
+        (back.target_index, back.session, back.seed, back.non_finite),
+        (3, 7, u64::MAX, 11)
+    );
+    for cut in [0, 7, 8, 50, bytes.len() - 1] {
+        assert!(decode_session(&bytes[..cut]).is_err(), "truncated at {cut}");
+    }
+    for i in (0..bytes.len()).step_by(7) {
+        let mut damaged = bytes.clone();
+        damaged[i] ^= 0x10;
+        assert!(decode_session(&damaged).is_err(), "byte {i} flipped");
+    }
+}

@@ -265,3 +265,117 @@ fn bad_configurations_and_calls_are_refused() {
         Err(OptimizerError::DimensionMismatch { .. })
     ));
 }
+
+/// Numeric safety over long random runs: whatever the costs (random, tied,
+/// NaN, ±inf, all non-finite), every covariance stays exactly symmetric,
+/// finite and positive definite within its bounds, and the mean stays finite.
+/// An update whose costs are all non-finite is refused and changes nothing.
+#[test]
+fn covariances_stay_symmetric_positive_definite_over_long_random_runs() {
+    use rand::RngExt;
+    let weightings = [
+        Weighting::PiBB { h: 10.0 },
+        Weighting::PiBB { h: 1e6 },
+        Weighting::CrossEntropy { elites: 5 },
+        Weighting::CmaEs,
+    ];
+    let bounds = [
+        Bounds::default(),
+        Bounds {
+            floor: 0.05,
+            relative_floor: Some(0.05),
+            ceiling: Some(10.0),
+        },
+    ];
+    let mut refused = 0;
+    for (c, covariance) in [CovarianceForm::Full, CovarianceForm::Diagonal]
+        .into_iter()
+        .enumerate()
+    {
+        for (w, &weighting) in weightings.iter().enumerate() {
+            for (b, &bounds) in bounds.iter().enumerate() {
+                let config = PiBBConfig {
+                    samples: 20,
+                    lambda_init: 0.05,
+                    weighting,
+                    covariance,
+                    bounds,
+                    mean_as_first_sample: b == 1,
+                };
+                let mut es = PiBB::new(config, 3, 5).unwrap();
+                let seed = (c * 100 + w * 10 + b) as u64;
+                let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(seed);
+                for update in 0..2000 {
+                    let samples = es.ask(&mut rng);
+                    let mode = rng.random_range(0..20u32);
+                    let costs: Vec<f64> = (0..samples.len())
+                        .map(|_| match (mode, rng.random_range(0..20u32)) {
+                            (0, _) => f64::NAN,
+                            (1, _) => 3.0,
+                            (_, 0..=2) => f64::NAN,
+                            (_, 3) => f64::INFINITY,
+                            (_, 4) => f64::NEG_INFINITY,
+                            (_, 5) => rng.random_range(-1.0..1.0) * 1e300,
+                            _ => rng.random_range(-10.0..10.0),
+                        })
+                        .collect();
+                    let before = es.distributions().to_vec();
+                    match es.tell(&samples, &costs) {
+                        Ok(info) => {
+                            let nan = costs.iter().filter(|c| !c.is_finite()).count();
+                            assert_eq!(info.non_finite, nan);
+                            for (k, x) in info.weights.iter().enumerate() {
+                                assert!(x.is_finite() && *x >= 0.0, "weight {x}");
+                                if !costs[k].is_finite() {
+                                    assert_eq!(*x, 0.0, "a non-finite cost gets weight 0");
+                                }
+                            }
+                            assert!((info.weights.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+                        }
+                        Err(OptimizerError::NoFiniteCost { .. }) => {
+                            assert!(costs.iter().all(|c| !c.is_finite()));
+                            assert_eq!(
+                                es.distributions(),
+                                &before[..],
+                                "a refused update changes nothing"
+                            );
+                            refused += 1;
+                        }
+                        Err(e) => panic!("{e}"),
+                    }
+                    for (m, d) in es.distributions().iter().enumerate() {
+                        let cov = d.covariance();
+                        let at =
+                            format!("{covariance:?} {weighting:?} bounds {b}, update {update}, joint {m}");
+                        assert!(cov.iter().all(|x| x.is_finite()), "{at}: {cov}");
+                        assert!(d.mean().iter().all(|x| x.is_finite()), "{at}");
+                        for i in 0..5 {
+                            for j in 0..i {
+                                assert_eq!(cov[(i, j)].to_bits(), cov[(j, i)].to_bits(), "{at}: symmetric");
+                                if covariance == CovarianceForm::Diagonal {
+                                    assert_eq!(cov[(i, j)], 0.0, "{at}: diagonal");
+                                }
+                            }
+                        }
+                        assert!(cov.clone().cholesky().is_some(), "{at}: positive definite {cov}");
+                        let eig = SymmetricEigen::new(cov.clone()).eigenvalues;
+                        let (lo, hi) = (eig.min(), eig.max());
+                        assert!(
+                            lo >= bounds.floor * (1.0 - 1e-9),
+                            "{at}: smallest eigenvalue {lo}"
+                        );
+                        if let Some(ceiling) = bounds.ceiling {
+                            assert!(hi <= ceiling * (1.0 + 1e-9), "{at}: largest eigenvalue {hi}");
+                        }
+                        assert!(
+                            (d.lambda() - hi).abs() <= 1e-9 * hi,
+                            "{at}: lambda {} vs {hi}",
+                            d.lambda()
+                        );
+                    }
+                }
+            }
+        }
+    }
+    assert!(refused > 100, "all-NaN updates were exercised: {refused}");
+}
