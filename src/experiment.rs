@@ -452,26 +452,26 @@ pub fn run_arm_stored(
     let sessions = jobs(config)
         .into_par_iter()
         .map(|job| {
-            if let (Some(files), Some(fingerprint)) = (files, fingerprint) {
-                if files.resumes() {
-                    let unit = config.targets[job.target_index];
-                    let expected = Expected {
-                        fingerprint,
-                        job,
-                        seed: session_seed(config.seed, name, job.target_index, job.session),
-                        target: [unit[0] * reach, unit[1] * reach],
-                        updates: config.session.updates,
-                        dofs: arm.dofs(),
-                    };
-                    match files.load(name, &expected) {
-                        Ok(Some(r)) => {
-                            observer.session_resumed(name, &r);
-                            return Ok(r);
-                        }
-                        Ok(None) => {}
-                        Err(e @ StoreError::Unusable { .. }) => observer.session_discarded(name, &e),
-                        Err(e) => return Err(e.into()),
+            if let (Some(files), Some(fingerprint)) = (files, fingerprint)
+                && files.resumes()
+            {
+                let unit = config.targets[job.target_index];
+                let expected = Expected {
+                    fingerprint,
+                    job,
+                    seed: session_seed(config.seed, name, job.target_index, job.session),
+                    target: [unit[0] * reach, unit[1] * reach],
+                    updates: config.session.updates,
+                    dofs: arm.dofs(),
+                };
+                match files.load(name, &expected) {
+                    Ok(Some(r)) => {
+                        observer.session_resumed(name, &r);
+                        return Ok(r);
                     }
+                    Ok(None) => {}
+                    Err(e @ StoreError::Unusable { .. }) => observer.session_discarded(name, &e),
+                    Err(e) => return Err(e.into()),
                 }
             }
             if !observer.proceed() {

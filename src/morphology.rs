@@ -281,7 +281,8 @@ impl Morphology {
         }
         let n = self.normal;
         let norm = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
-        if !((norm - 1.0).abs() < 1e-9) {
+        let off = (norm - 1.0).abs();
+        if off.is_nan() || off >= 1e-9 {
             return bad("the plane normal".into(), norm, "must be a unit vector");
         }
         Ok(())

@@ -686,6 +686,10 @@ fn every_bad_input_of_the_readme_table_gets_its_message_and_exit_code() {
             vec!["'octave'", "possible values: paper, matlab2013"],
         ),
         (vec!["reproduce", "--preset", "octave"], vec!["possible values"]),
+        (
+            vec!["learn", "--covariance", "full"],
+            vec!["'full'", "possible values: paper, matlab2013"],
+        ),
         (vec!["learn", "--frobnicate"], vec!["--frobnicate"]),
         (
             vec!["reproduce", "--targets", "0"],
