@@ -849,3 +849,45 @@ fn every_bad_input_of_the_readme_table_gets_its_message_and_exit_code() {
         "- {count} rollouts had a NaN or infinite cost and got weight 0."
     )));
 }
+
+#[test]
+fn paper_resumes_its_e1_study_to_the_same_bytes() {
+    let dir = tempfile::tempdir().unwrap();
+    let (whole, parts) = (dir.path().join("whole"), dir.path().join("parts"));
+    let run = |out: &std::path::Path, extra: &[&str]| {
+        let mut args = vec![
+            "paper",
+            "--targets",
+            "1",
+            "--sessions",
+            "2",
+            "--updates",
+            "5",
+            "--draws",
+            "2",
+            "--no-timings",
+            "-q",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        args.extend(extra);
+        pdff(&args)
+    };
+    assert!(run(&whole, &[]).status.success());
+    fails_with(&run(&parts, &["--stop-after", "4"]), 1, &["--resume"]);
+    assert_eq!(session_files(&parts), 4);
+    // reproduce and paper are different studies: one cannot resume the other.
+    fails_with(
+        &small_study(&parts, &["--resume"]),
+        2,
+        &["command: reproduce here, paper in the folder"],
+    );
+    let o = run(&parts, &["--resume"]);
+    assert!(o.status.success(), "{:?}", text(&o));
+    assert!(
+        text(&o).0.contains("4 of 12 sessions were read"),
+        "{:?}",
+        text(&o)
+    );
+    same_tree(&whole, &parts);
+}
