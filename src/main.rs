@@ -866,9 +866,11 @@ fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
         }
     }
     println!(
-        "{} sessions ({} rollouts) in {elapsed:.2} s; wrote {}",
+        "{} sessions ({} rollouts computed) in {elapsed:.2} s; wrote {}",
         total,
-        total as usize * runs[0].config.session.updates * (runs[0].config.session.optimizer.samples + 1),
+        (total as usize - resumed)
+            * runs[0].config.session.updates
+            * (runs[0].config.session.optimizer.samples + 1),
         args.out.join("REPORT.md").display()
     );
     Ok(())
