@@ -148,12 +148,12 @@ pub fn decode_session(bytes: &[u8]) -> Result<(u64, SessionResult), String> {
     let lambdas = (0..updates)
         .map(|_| (0..dofs).map(|_| f64_(next(8))).collect())
         .collect();
-    let too_big = |v: u64| usize::try_from(v).map_err(|_| format!("index {v} is out of range"));
+    let index = |v: u64| usize::try_from(v).map_err(|_| format!("{v} is out of range"));
     Ok((
         fingerprint,
         SessionResult {
-            target_index: too_big(target_index)?,
-            session: too_big(session)?,
+            target_index: index(target_index)?,
+            session: index(session)?,
             target: [f[0], f[1]],
             seed,
             lambdas,
@@ -163,7 +163,7 @@ pub fn decode_session(bytes: &[u8]) -> Result<(u64, SessionResult), String> {
                 comfort: f[4],
                 acceleration: f[5],
             },
-            non_finite: too_big(non_finite)?,
+            non_finite: index(non_finite)?,
         },
     ))
 }
