@@ -16,8 +16,9 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::arm::Arm;
-use crate::error::Error;
+use crate::error::{Error, StoreError};
 use crate::session::{Session, SessionConfig};
+use crate::store::{Expected, SessionFiles};
 use crate::task::Cost;
 
 /// What a study runs, for every arm.
@@ -46,8 +47,9 @@ impl Default for StudyConfig {
 }
 
 impl StudyConfig {
-    /// Checks the session configuration and that there is at least one
-    /// target and one session per target.
+    /// Checks the session configuration, that the targets are finite, that
+    /// there is at least one target and one session per target, and that the
+    /// study holds at most [`MAX_SESSION_UPDATES`] session-updates.
     pub fn validate(&self) -> Result<(), crate::error::ParameterError> {
         if self.targets.is_empty() || self.sessions_per_target == 0 {
             return Err(crate::error::ParameterError::new(
@@ -60,9 +62,36 @@ impl StudyConfig {
                 "a study needs at least one target and one session per target",
             ));
         }
+        let size = self
+            .targets
+            .len()
+            .saturating_mul(self.sessions_per_target)
+            .saturating_mul(self.session.updates);
+        if size > MAX_SESSION_UPDATES {
+            return Err(crate::error::ParameterError::new(
+                "sessions",
+                format!(
+                    "{} targets x {} sessions x {} updates",
+                    self.targets.len(),
+                    self.sessions_per_target,
+                    self.session.updates
+                ),
+                "a study may hold at most 10 million session-updates per arm (targets x sessions x updates): it keeps every lambda curve in memory",
+            ));
+        }
+        if let Some(t) = self.targets.iter().find(|t| !t.iter().all(|v| v.is_finite())) {
+            return Err(crate::error::ParameterError::new(
+                "target",
+                format!("{t:?}"),
+                "both coordinates must be finite numbers",
+            ));
+        }
         self.session.validate()
     }
 }
+
+/// The most session-updates (targets x sessions x updates) one arm's study may hold.
+pub const MAX_SESSION_UPDATES: usize = 10_000_000;
 
 /// Target indices no study uses, reserved for the other random streams
 /// derived with [`session_seed`]: the bootstrap, E3, the task figure.
@@ -318,8 +347,20 @@ impl ArmSummary {
 
 /// Watches a study: called from worker threads as sessions finish.
 pub trait StudyObserver: Sync {
-    /// A session of arm `arm` has finished.
+    /// A session of arm `arm` has been computed.
     fn session_done(&self, _arm: &str, _result: &SessionResult) {}
+    /// A session of arm `arm` was read from the study's [`SessionFiles`]
+    /// instead of being computed.
+    fn session_resumed(&self, _arm: &str, _result: &SessionResult) {}
+    /// A stored session of arm `arm` could not be used (damaged, or made
+    /// with another configuration) and is computed again; `why` says why.
+    fn session_discarded(&self, _arm: &str, _why: &StoreError) {}
+    /// Asked before every session that has to be computed: `false` stops
+    /// the study, which then returns [`Error::Interrupted`]. The default
+    /// always proceeds.
+    fn proceed(&self) -> bool {
+        true
+    }
 }
 
 /// An observer that does nothing.
@@ -405,16 +446,60 @@ pub fn run_arm(
     config: &StudyConfig,
     observer: &dyn StudyObserver,
 ) -> Result<ArmStudy, Error> {
+    run_arm_stored(arm, name, config, observer, None)
+}
+
+/// Runs the study of one arm on the current rayon pool, writing every
+/// session to `files` as soon as it is computed (when given). When `files`
+/// resumes, the sessions stored there under the same
+/// [`study_fingerprint`](crate::store::study_fingerprint) are read instead
+/// of computed; the result is bit for bit that of an uninterrupted run.
+pub fn run_arm_stored(
+    arm: &Arm,
+    name: &str,
+    config: &StudyConfig,
+    observer: &dyn StudyObserver,
+    files: Option<&SessionFiles>,
+) -> Result<ArmStudy, Error> {
     config.validate()?;
+    let reach = arm.morphology().total_length();
+    let fingerprint = files.map(|_| crate::store::study_fingerprint(config, name, arm.morphology()));
     let sessions = jobs(config)
         .into_par_iter()
         .map(|job| {
+            if let (Some(files), Some(fingerprint)) = (files, fingerprint)
+                && files.resumes()
+            {
+                let unit = config.targets[job.target_index];
+                let expected = Expected {
+                    fingerprint,
+                    job,
+                    seed: session_seed(config.seed, name, job.target_index, job.session),
+                    target: [unit[0] * reach, unit[1] * reach],
+                    updates: config.session.updates,
+                    dofs: arm.dofs(),
+                };
+                match files.load(name, &expected) {
+                    Ok(Some(r)) => {
+                        observer.session_resumed(name, &r);
+                        return Ok(r);
+                    }
+                    Ok(None) => {}
+                    Err(e @ StoreError::Unusable { .. }) => observer.session_discarded(name, &e),
+                    Err(e) => return Err(e.into()),
+                }
+            }
+            if !observer.proceed() {
+                return Err(Error::Interrupted);
+            }
             let r = run_job(arm, name, config, job)?;
+            if let (Some(files), Some(fingerprint)) = (files, fingerprint) {
+                files.save(name, fingerprint, &r)?;
+            }
             observer.session_done(name, &r);
             Ok(r)
         })
         .collect::<Result<Vec<_>, Error>>()?;
-    let reach = arm.morphology().total_length();
     Ok(ArmStudy {
         name: name.to_string(),
         reach,

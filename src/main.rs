@@ -2,18 +2,21 @@
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use anyhow::{Context, Result, bail};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use pdff::arm::Kinematics;
-use pdff::experiment::{SessionResult, StudyConfig, StudyObserver, run_arm};
+use pdff::experiment::{SessionResult, StudyConfig, StudyObserver, run_arm_stored};
 use pdff::morphology::{Morphology, planar_arm_urdf};
 use pdff::observer::Live;
 use pdff::optimizer::{Observer, UpdateState, Weighting};
 use pdff::prelude::*;
 use pdff::preset::{Difference, Preset};
 use pdff::report::{Analyses, PresetRun};
+use pdff::store::{ArmRecord, PresetRecord, SessionFiles, StudyRecord};
 
 /// Proximodistal freezing and freeing of degrees of freedom (Stulp & Oudeyer):
 /// planar URDF arms learning to reach with PI^BB.
@@ -251,6 +254,23 @@ struct ReproduceArgs {
     /// TARGET,SESSION (1-based, TARGET among those used) beside the aggregated curves.
     #[arg(long, value_parser = parse_pair, default_value = "1,1")]
     rerun_session: [usize; 2],
+    /// Continue an interrupted study in --out: read the sessions already stored under
+    /// PRESET/sessions/ and compute only the missing ones. The results are the same, bit
+    /// for bit, as those of an uninterrupted run.
+    #[arg(long)]
+    resume: bool,
+    /// Write into (or resume) a folder whose study.json records another configuration;
+    /// its stored sessions of another configuration are recomputed, never reused.
+    #[arg(long)]
+    force: bool,
+    /// Leave run times out of summary.json and REPORT.md, so that two runs' outputs can be
+    /// compared byte for byte.
+    #[arg(long)]
+    no_timings: bool,
+    /// Stop (exit 1) once this many sessions have been computed, as an interruption would;
+    /// for testing --resume.
+    #[arg(long, hide = true)]
+    stop_after: Option<usize>,
     #[command(flatten)]
     learning: LearningOptions,
     #[command(flatten)]
@@ -524,7 +544,8 @@ fn learn(args: &LearnArgs) -> Result<()> {
         args.learning.preset.map_or(Preset::Paper, Preset::from),
         Kinematics::Rapier,
     );
-    let distance = (target[0].powi(2) + target[1].powi(2)).sqrt();
+    let session = Session::new(&arm, target, config, args.seed)?;
+    let distance = target[0].hypot(target[1]);
     if distance > morphology.total_length() * (1.0 + 1e-9) {
         eprintln!(
             "warning: target ({}, {}) is {distance:.3} from the base, beyond the arm's reach {:.3}; learning runs anyway",
@@ -533,7 +554,6 @@ fn learn(args: &LearnArgs) -> Result<()> {
             morphology.total_length()
         );
     }
-    let session = Session::new(&arm, target, config, args.seed)?;
     if !args.quiet {
         eprintln!(
             "learning: arm '{}' ({} joints, reach {:.3}) from {}, target ({}, {}), {} updates x {} rollouts, seed {}",
@@ -611,13 +631,101 @@ fn learn(args: &LearnArgs) -> Result<()> {
     Ok(())
 }
 
-/// A progress bar over all sessions of a study, fed from worker threads.
-struct Bar(indicatif::ProgressBar);
+/// A progress bar over all sessions of a study, fed from worker threads;
+/// sessions read from the study folder count as done. It also counts the
+/// sessions computed, resumed and discarded, and stops the study after
+/// `stop_after` computed sessions.
+struct Bar {
+    bar: indicatif::ProgressBar,
+    computed: AtomicUsize,
+    resumed: AtomicUsize,
+    discarded: AtomicUsize,
+    first_discarded: Mutex<Option<String>>,
+    stop_after: Option<usize>,
+}
 
 impl StudyObserver for Bar {
     fn session_done(&self, _arm: &str, _result: &SessionResult) {
-        self.0.inc(1);
+        self.bar.inc(1);
     }
+
+    fn session_resumed(&self, _arm: &str, _result: &SessionResult) {
+        self.resumed.fetch_add(1, Ordering::Relaxed);
+        self.bar.inc(1);
+    }
+
+    fn session_discarded(&self, _arm: &str, why: &pdff::error::StoreError) {
+        self.discarded.fetch_add(1, Ordering::Relaxed);
+        let mut first = self.first_discarded.lock().unwrap_or_else(|p| p.into_inner());
+        first.get_or_insert_with(|| why.to_string());
+    }
+
+    fn proceed(&self) -> bool {
+        let n = self.computed.fetch_add(1, Ordering::Relaxed);
+        self.stop_after.is_none_or(|limit| n < limit)
+    }
+}
+
+/// A usage error found by the binary itself (exit code 2).
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+struct UsageError(String);
+
+/// Checks `out` against the study about to run and records it there:
+/// refuses a folder whose `study.json` records another configuration
+/// unless `force`. Writing the record first also fails early, before any
+/// computation, when `out` cannot be written.
+fn prepare_folder(out: &Path, record: &StudyRecord, resume: bool, force: bool) -> Result<()> {
+    let earlier = match StudyRecord::load(out) {
+        Ok(r) => r,
+        Err(e @ pdff::error::StoreError::Unusable { .. }) if !force => {
+            return Err(UsageError(format!(
+                "{e}; choose another --out, or pass --force to replace the study in it"
+            ))
+            .into());
+        }
+        Err(pdff::error::StoreError::Unusable { .. }) => None,
+        Err(e) => return Err(e.into()),
+    };
+    match &earlier {
+        Some(old) => {
+            let differences = record.differences(old);
+            if !differences.is_empty() && !force {
+                return Err(UsageError(format!(
+                    "'{}' holds a study made with another configuration ({}); {} the same options, \
+                     choose another --out, or pass --force to replace it",
+                    out.display(),
+                    differences.join("; "),
+                    if resume { "resume it with" } else { "rerun it with" }
+                ))
+                .into());
+            }
+        }
+        None if resume => eprintln!(
+            "warning: '{}' has no {} to resume from; running the whole study",
+            out.display(),
+            StudyRecord::FILE
+        ),
+        None => {}
+    }
+    record
+        .save(out)
+        .with_context(|| format!("cannot record the study in '{}'", out.display()))
+}
+
+/// The most worker threads a study may ask for.
+const MAX_THREADS: usize = 1024;
+
+fn check_threads(threads: usize) -> Result<()> {
+    if threads > MAX_THREADS {
+        return Err(pdff::error::ParameterError::new(
+            "threads",
+            threads,
+            "at most 1024 worker threads (0: one per core)",
+        )
+        .into());
+    }
+    Ok(())
 }
 
 /// `n` of the paper's targets, spread evenly over its list.
@@ -686,9 +794,10 @@ fn analyses_command(args: &AnalysisArgs, interactions: bool) -> Result<()> {
 fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
     let targets = pick_targets(args.targets)?;
     // Checked before the study runs, so that `pdff paper` fails at once.
-    if all && args.draws == 0 {
-        return Err(pdff::error::ParameterError::new("draws", 0, "need at least one draw per target").into());
+    if all {
+        pdff::report::check_draws(args.draws)?;
     }
+    check_threads(args.threads)?;
     let arms = load_arms(&args.urdf)?;
     let presets: Vec<Preset> = match args.learning.preset {
         Some(p) => vec![p.into()],
@@ -723,6 +832,23 @@ fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
         )
         .into());
     }
+    let mut options = std::collections::BTreeMap::new();
+    options.insert("targets".to_string(), args.targets.to_string());
+    options.insert("sessions".to_string(), args.sessions.to_string());
+    if all {
+        options.insert("draws".to_string(), args.draws.to_string());
+        options.insert("dtw-band".to_string(), format!("{:?}", args.dtw_band));
+    }
+    let record = StudyRecord::new(
+        if all { "paper" } else { "reproduce" },
+        args.seed,
+        options,
+        configs.iter().map(|(l, c)| PresetRecord::new(l, c)).collect(),
+        arms.iter()
+            .map(|(n, a)| ArmRecord::new(n, a.morphology()))
+            .collect(),
+    );
+    prepare_folder(&args.out, &record, args.resume, args.force)?;
     let live = open_live(&args.rerun.rerun, "study", &args.out.join("study.rrd"))?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads)
@@ -740,25 +866,65 @@ fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
             .progress_chars("=> "),
         )
     };
-    let observer = Bar(bar.clone());
+    let observer = Bar {
+        bar: bar.clone(),
+        computed: AtomicUsize::new(0),
+        resumed: AtomicUsize::new(0),
+        discarded: AtomicUsize::new(0),
+        first_discarded: Mutex::new(None),
+        stop_after: args.stop_after,
+    };
     let started = std::time::Instant::now();
     let mut runs = Vec::new();
     for (label, config) in configs {
         let t0 = std::time::Instant::now();
+        let resumed_before = observer.resumed.load(Ordering::Relaxed);
+        let files = SessionFiles::new(args.out.join(&label).join("sessions"), args.resume);
         let mut studies = Vec::new();
         for (name, arm) in &arms {
             bar.set_message(format!("{label}: {name}"));
-            studies.push(pool.install(|| run_arm(arm, name, &config, &observer))?);
+            match pool.install(|| run_arm_stored(arm, name, &config, &observer, Some(&files))) {
+                Ok(study) => studies.push(study),
+                Err(pdff::error::Error::Interrupted) => {
+                    bar.finish_and_clear();
+                    bail!(
+                        "stopped after {} computed sessions, as --stop-after asked; the finished sessions \
+                         are in '{}': run the same command with --resume to finish",
+                        args.stop_after.unwrap_or(0),
+                        args.out.display()
+                    );
+                }
+                Err(e) => {
+                    bar.finish_and_clear();
+                    return Err(e.into());
+                }
+            }
         }
         runs.push(PresetRun {
             label,
             switches: switches.clone(),
             config,
             studies,
-            seconds: t0.elapsed().as_secs_f64(),
+            seconds: (!args.no_timings).then(|| t0.elapsed().as_secs_f64()),
+            resumed: observer.resumed.load(Ordering::Relaxed) - resumed_before,
         });
     }
     bar.finish_and_clear();
+    let discarded = observer.discarded.load(Ordering::Relaxed);
+    if discarded > 0 {
+        let first = observer.first_discarded.lock().unwrap_or_else(|p| p.into_inner());
+        eprintln!(
+            "warning: {discarded} stored sessions could not be used and were computed again (the first: {})",
+            first.as_deref().unwrap_or("?")
+        );
+    }
+    let resumed = observer.resumed.load(Ordering::Relaxed);
+    if resumed > 0 {
+        println!(
+            "{resumed} of {total} sessions were read from '{}'",
+            args.out.display()
+        );
+    }
     let elapsed = started.elapsed().as_secs_f64();
     let mut figures = Vec::new();
     for run in &runs {
@@ -792,7 +958,10 @@ fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
     }
     finish_live(live)?;
     for run in &runs {
-        println!("preset {} ({:.2} s):", run.label, run.seconds);
+        match run.seconds {
+            Some(t) => println!("preset {} ({t:.2} s):", run.label),
+            None => println!("preset {}:", run.label),
+        }
         for st in &run.studies {
             let s = &st.summary;
             let peaks: Vec<String> = s
@@ -812,12 +981,20 @@ fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
                 s.total_peak.0,
                 s.final_error_mean
             );
+            if s.non_finite > 0 {
+                println!(
+                    "  warning: {} rollouts of {} had a NaN or infinite cost and got weight 0",
+                    s.non_finite, st.name
+                );
+            }
         }
     }
     println!(
-        "{} sessions ({} rollouts) in {elapsed:.2} s; wrote {}",
+        "{} sessions ({} rollouts computed) in {elapsed:.2} s; wrote {}",
         total,
-        total as usize * runs[0].config.session.updates * (runs[0].config.session.optimizer.samples + 1),
+        (total as usize - resumed)
+            * runs[0].config.session.updates
+            * (runs[0].config.session.optimizer.samples + 1),
         args.out.join("REPORT.md").display()
     );
     Ok(())
@@ -850,7 +1027,7 @@ fn inspect(paths: &[PathBuf]) -> Result<()> {
             }
             Err(e) => {
                 failed += 1;
-                eprintln!("error: {e:#}");
+                eprintln!("error: {}", error_chain(&e));
             }
         }
     }
@@ -861,6 +1038,26 @@ fn inspect(paths: &[PathBuf]) -> Result<()> {
 }
 
 fn write_urdf(name: &str, lengths: &[f64], out: Option<&Path>) -> Result<()> {
+    if name.is_empty()
+        || !name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'))
+    {
+        return Err(pdff::error::ParameterError::new(
+            "name",
+            format!("'{name}'"),
+            "use letters, digits, '_', '-' and '.' only",
+        )
+        .into());
+    }
+    if let Some(l) = lengths.iter().find(|l| !(l.is_finite() && **l > 0.0)) {
+        return Err(pdff::error::ParameterError::new(
+            "lengths",
+            l,
+            "every link length must be a finite number > 0",
+        )
+        .into());
+    }
     // Validate through the loader: the written file must load.
     let text = planar_arm_urdf(name, lengths);
     Morphology::from_urdf_str(&text).context("these lengths do not make a valid arm")?;
@@ -871,6 +1068,21 @@ fn write_urdf(name: &str, lengths: &[f64], out: Option<&Path>) -> Result<()> {
             Ok(())
         }
     }
+}
+
+/// An error and its causes, each once: a library error's message often
+/// quotes its source already.
+fn error_chain(e: &anyhow::Error) -> String {
+    let mut message = String::new();
+    for cause in e.chain().map(|c| c.to_string()) {
+        if !message.contains(&cause) {
+            if !message.is_empty() {
+                message.push_str(": ");
+            }
+            message.push_str(&cause);
+        }
+    }
+    message
 }
 
 fn main() -> ExitCode {
@@ -898,10 +1110,11 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e:#}");
+            eprintln!("error: {}", error_chain(&e));
             // A parameter out of range is a usage error, like a bad flag.
             let usage = e.chain().any(|c| {
                 c.downcast_ref::<pdff::error::ParameterError>().is_some()
+                    || c.downcast_ref::<UsageError>().is_some()
                     || matches!(
                         c.downcast_ref::<pdff::error::Error>(),
                         Some(pdff::error::Error::Parameter(_))
