@@ -210,6 +210,21 @@ pub enum OptimizerError {
     },
 }
 
+/// Why an arm cannot be simulated in dynamic mode.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DynamicsError {
+    /// A link lacks the inertial data dynamics needs (kinematic mode does not need it).
+    #[error(
+        "link '{link}' cannot be simulated: {what}. Dynamic mode needs every link's <inertial> (mass > 0, inertia); kinematic mode does not"
+    )]
+    MissingInertia {
+        /// The link's URDF name.
+        link: String,
+        /// What is missing.
+        what: &'static str,
+    },
+}
+
 /// Any error the library can return.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
@@ -222,4 +237,10 @@ pub enum Error {
     /// The optimizer refused an update.
     #[error(transparent)]
     Optimizer(#[from] OptimizerError),
+    /// The arm cannot be simulated in dynamic mode.
+    #[error(transparent)]
+    Dynamics(#[from] DynamicsError),
+    /// An obstacle description was refused.
+    #[error(transparent)]
+    Obstacle(#[from] crate::obstacle::ObstacleError),
 }

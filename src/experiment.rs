@@ -370,7 +370,7 @@ pub fn run_job(arm: &Arm, name: &str, config: &StudyConfig, job: Job) -> Result<
     let unit = config.targets[job.target_index];
     let target = [unit[0] * reach, unit[1] * reach];
     let seed = session_seed(config.seed, name, job.target_index, job.session);
-    let record = Session::new(arm, target, config.session, seed)?.run(&mut [])?;
+    let record = Session::new(arm, target, config.session.clone(), seed)?.run(&mut [])?;
     Ok(SessionResult {
         target_index: job.target_index,
         session: job.session,

@@ -13,6 +13,8 @@
 //! URDF ─> morphology::Morphology ─> arm::Arm (rapier2d multibody)
 //! policy::Policy (Gaussian-basis accelerations) ─> rollout::Rollout ─> task::Cost
 //! optimizer::PiBB (ask/tell) <─ costs        session::Session = optimizer loop on one target
+//! dynamic mode: dynamics::DynamicArm (rapier world) + controller::Controller + obstacle::Obstacle
+//!               ─> dynamics::DynamicRollout (the cost of the simulated movement)
 //! ```
 //!
 //! See the README for a tutorial; [`prelude`] imports the usual names.
@@ -20,11 +22,14 @@
 
 pub mod analysis;
 pub mod arm;
+pub mod controller;
+pub mod dynamics;
 pub mod error;
 pub mod experiment;
 pub mod figures;
 mod linalg;
 pub mod morphology;
+pub mod obstacle;
 pub mod optimizer;
 pub mod paper;
 pub mod policy;
@@ -37,12 +42,15 @@ pub mod task;
 /// The names most programs need.
 pub mod prelude {
     pub use crate::arm::Arm;
+    pub use crate::controller::Controller;
+    pub use crate::dynamics::{DynamicArm, DynamicRollout, DynamicsConfig};
     pub use crate::error::Error;
     pub use crate::morphology::{Morphology, PaperArm};
+    pub use crate::obstacle::Obstacle;
     pub use crate::optimizer::{Observer, PiBB, PiBBConfig, UpdateState, Weighting};
     pub use crate::policy::{Policy, PolicyConfig};
     pub use crate::rollout::Rollout;
-    pub use crate::session::{Session, SessionConfig, SessionRecord};
+    pub use crate::session::{Mode, Session, SessionConfig, SessionRecord};
     pub use crate::task::{Cost, CostConfig, Task, paper_targets, scaled_targets};
 }
 

@@ -444,7 +444,7 @@ fn learn(args: &LearnArgs) -> Result<()> {
             morphology.total_length()
         );
     }
-    let session = Session::new(&arm, target, config, args.seed)?;
+    let session = Session::new(&arm, target, config.clone(), args.seed)?;
     if !args.quiet {
         eprintln!(
             "learning: arm '{}' ({} joints, reach {:.3}) from {}, target ({}, {}), {} updates x {} rollouts, seed {}",

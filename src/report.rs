@@ -720,7 +720,7 @@ pub fn write_paper_figures(
             let target = [0.0, 0.85 * reach];
             let arm_seed =
                 crate::experiment::session_seed(seed, name, crate::experiment::STREAM_TASK_FIGURE, 0);
-            let record = Session::new(arm, target, run.config.session, arm_seed)?.run(&mut [])?;
+            let record = Session::new(arm, target, run.config.session.clone(), arm_seed)?.run(&mut [])?;
             let policy =
                 Policy::new(run.config.session.policy, arm.dofs()).map_err(crate::error::Error::from)?;
             let task = Task {

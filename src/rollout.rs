@@ -138,6 +138,7 @@ impl<'a> Rollout<'a> {
             reach: c.reach_weight * (dx * dx + dy * dy),
             comfort: c.comfort_weight * comfort,
             acceleration: c.acceleration_weight * acceleration,
+            collision: 0.0,
         }
     }
 

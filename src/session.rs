@@ -14,6 +14,7 @@
 use rand::SeedableRng;
 
 use crate::arm::{Arm, Kinematics};
+use crate::dynamics::{DynamicArm, DynamicRollout, DynamicsConfig};
 use crate::error::{Error, ParameterError};
 use crate::optimizer::{Evaluation, Observer, PiBB, PiBBConfig, Problem, UpdateState, run};
 use crate::policy::{Policy, PolicyConfig};
@@ -29,8 +30,30 @@ pub fn rng_from_seed(seed: u64) -> SessionRng {
     SessionRng::seed_from_u64(seed)
 }
 
+/// How rollouts execute the policy.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub enum Mode {
+    /// The paper's arm: the policy's accelerations are integrated exactly
+    /// and the terminal posture goes through forward kinematics.
+    #[default]
+    Kinematic,
+    /// A rapier2d multibody simulation driven by a controller
+    /// ([`crate::dynamics`]); the cost is that of the simulated movement.
+    Dynamic(DynamicsConfig),
+}
+
+impl Mode {
+    /// `kinematic` or `dynamic`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Mode::Kinematic => "kinematic",
+            Mode::Dynamic(_) => "dynamic",
+        }
+    }
+}
+
 /// Everything a session needs besides the arm, the target and the seed.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct SessionConfig {
     /// The policy class (timing and basis).
     pub policy: PolicyConfig,
@@ -40,8 +63,10 @@ pub struct SessionConfig {
     pub optimizer: PiBBConfig,
     /// Number of updates (paper: 100).
     pub updates: usize,
-    /// Forward kinematics of the rollouts' terminal posture.
+    /// Forward kinematics of the rollouts' terminal posture (kinematic mode).
     pub kinematics: Kinematics,
+    /// Kinematic (default) or dynamic rollouts.
+    pub mode: Mode,
 }
 
 impl Default for SessionConfig {
@@ -52,6 +77,7 @@ impl Default for SessionConfig {
             optimizer: PiBBConfig::default(),
             updates: 100,
             kinematics: Kinematics::Rapier,
+            mode: Mode::Kinematic,
         }
     }
 }
@@ -65,6 +91,9 @@ impl SessionConfig {
         if self.updates == 0 {
             return Err(ParameterError::new("updates", 0, "need at least one update"));
         }
+        if let Mode::Dynamic(d) = &self.mode {
+            d.validate()?;
+        }
         Ok(())
     }
 }
@@ -76,6 +105,13 @@ impl Evaluation for Cost {
 }
 
 impl Problem for Rollout<'_> {
+    type Evaluation = Cost;
+    fn evaluate(&mut self, theta: &[f64]) -> Cost {
+        self.cost(theta)
+    }
+}
+
+impl Problem for DynamicRollout<'_> {
     type Evaluation = Cost;
     fn evaluate(&mut self, theta: &[f64]) -> Cost {
         self.cost(theta)
@@ -152,9 +188,13 @@ pub struct Session<'a> {
 }
 
 impl<'a> Session<'a> {
-    /// Prepares a session; checks the configuration and the target.
+    /// Prepares a session; checks the configuration and the target, and in
+    /// dynamic mode that the arm has the inertial data dynamics needs.
     pub fn new(arm: &'a Arm, target: [f64; 2], config: SessionConfig, seed: u64) -> Result<Self, Error> {
         config.validate()?;
+        if let Mode::Dynamic(_) = &config.mode {
+            crate::dynamics::check_inertia(arm.morphology())?;
+        }
         let policy = Policy::new(config.policy, arm.dofs())?;
         let task = Task {
             target,
@@ -182,9 +222,27 @@ impl<'a> Session<'a> {
 
     /// Runs all updates; `observers` see every update besides the recorder.
     pub fn run(&self, observers: &mut [&mut dyn Observer<Cost>]) -> Result<SessionRecord, Error> {
+        match &self.config.mode {
+            Mode::Kinematic => {
+                let rollout =
+                    Rollout::new(self.arm, &self.policy, &self.task).with_kinematics(self.config.kinematics);
+                self.run_with(rollout, observers, |r, theta| r.terminal_tip(theta))
+            }
+            Mode::Dynamic(d) => {
+                let arm = DynamicArm::new(self.arm.morphology(), d)?;
+                let rollout = DynamicRollout::new(arm, &self.policy, &self.task)?;
+                self.run_with(rollout, observers, |r, theta| r.terminal_tip(theta))
+            }
+        }
+    }
+
+    fn run_with<P: Problem<Evaluation = Cost>>(
+        &self,
+        mut rollout: P,
+        observers: &mut [&mut dyn Observer<Cost>],
+        terminal_tip: impl Fn(&mut P, &[f64]) -> [f64; 2],
+    ) -> Result<SessionRecord, Error> {
         let mut optimizer = PiBB::new(self.config.optimizer, self.arm.dofs(), self.policy.n_basis())?;
-        let mut rollout =
-            Rollout::new(self.arm, &self.policy, &self.task).with_kinematics(self.config.kinematics);
         let mut rng = rng_from_seed(self.seed);
         let mut recorder = Recorder::default();
         let mut all: Vec<&mut dyn Observer<Cost>> = Vec::with_capacity(observers.len() + 1);
@@ -200,7 +258,7 @@ impl<'a> Session<'a> {
             &mut all,
         )?;
         let mut record = recorder.record;
-        record.final_tip = rollout.terminal_tip(&record.final_mean);
+        record.final_tip = terminal_tip(&mut rollout, &record.final_mean);
         let [x, y] = record.final_tip;
         record.final_error = ((x - self.task.target[0]).powi(2) + (y - self.task.target[1]).powi(2)).sqrt();
         Ok(record)

@@ -116,12 +116,20 @@ pub struct Cost {
     pub comfort: f64,
     /// The summed, weighted squared accelerations.
     pub acceleration: f64,
+    /// Dynamic mode only: `collision_weight` x seconds of contact with an
+    /// obstacle (always 0 in kinematic mode, and then left out of JSON).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub collision: f64,
+}
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
 }
 
 impl Cost {
     /// The total cost `J`, what the optimizer minimises.
     pub fn total(&self) -> f64 {
-        self.reach + self.comfort + self.acceleration
+        self.reach + self.comfort + self.acceleration + self.collision
     }
 }
 
@@ -199,6 +207,7 @@ impl Task {
             reach,
             comfort,
             acceleration: c.acceleration_weight * acc,
+            collision: 0.0,
         }
     }
 }
