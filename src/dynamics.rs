@@ -442,16 +442,20 @@ impl DynamicArm {
         }
     }
 
-    /// Sets the PD motors' targets (URDF convention); no effect with another controller.
+    /// Sets the PD motors' targets (URDF convention), clamped to the joint
+    /// limits, with target velocity 0 there (rapier's solver would otherwise let a stiff motor beat the
+    /// limit); no effect with another controller.
     pub fn set_motor_targets(&mut self, angles: &[f64], velocities: &[f64]) {
         let Controller::Pd { kp, kd } = self.config.controller else {
             return;
         };
         for i in 0..self.dofs() {
-            let s = self.morphology.joints[i].sign;
+            let j = &self.morphology.joints[i];
+            let (s, target) = (j.sign, angles[i].clamp(j.lower, j.upper));
             let id = self.link_ids[i];
             let data = &mut self.multibody_mut().link_mut(id).expect("link exists").joint.data;
-            data.set_motor(JointAxis::AngX, s * angles[i], s * velocities[i], kp, kd);
+            let velocity = if target == angles[i] { velocities[i] } else { 0.0 };
+            data.set_motor(JointAxis::AngX, s * target, s * velocity, kp, kd);
         }
     }
 

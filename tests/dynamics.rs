@@ -253,3 +253,262 @@ fn a_urdf_without_inertia_is_refused_in_dynamic_mode_only() {
         "{err}"
     );
 }
+
+/// Weights that turn joint `joint` alone to `angle` at the terminal step.
+fn turn_joint(policy: &Policy, task: &Task, joint: usize, angle: f64) -> Vec<f64> {
+    let nb = policy.n_basis();
+    let mut theta = vec![0.0; policy.n_params()];
+    theta[joint * nb..(joint + 1) * nb].fill(1.0);
+    let unit = policy.rollout(&theta);
+    let terminal = task.cost.terminal.step(&policy.config().timing);
+    let scale = angle / unit.angles(terminal)[joint];
+    theta.iter_mut().for_each(|x| *x *= scale);
+    theta
+}
+
+#[test]
+fn position_and_effort_limits_hold() {
+    let mut m = Morphology::planar_chain("limited", &[0.5, 0.3, 0.2]).unwrap();
+    m.joints[0].lower = -0.4;
+    m.joints[0].upper = 0.4;
+    let policy = Policy::new(PolicyConfig::default(), m.dofs()).unwrap();
+    let task = Task::new([0.0, 0.85]);
+    let theta = turn_joint(&policy, &task, 0, 1.5);
+    let n = m.dofs();
+    let steps = policy.n_steps();
+    assert!(
+        policy.rollout(&theta).angles(steps - 1)[0] > 1.4,
+        "the policy asks to pass the limit"
+    );
+    {
+        let controller = Controller::default();
+        let arm = DynamicArm::new(&m, &DynamicsConfig::default()).unwrap();
+        let mut rollout = DynamicRollout::new(arm, &policy, &task).unwrap();
+        let (movement, _) = rollout.run(&theta);
+        let terminal = rollout.terminal_step();
+        let q1: Vec<f64> = (0..=terminal).map(|s| movement.trajectory.q[s * n]).collect();
+        // rapier's limit engages once the joint has crossed it: one step of
+        // overshoot (at most 0.02 rad here), then it holds the joint there.
+        let top = q1.iter().copied().fold(f64::MIN, f64::max);
+        assert!(
+            top <= 0.4 + 0.02 + 1e-9,
+            "{controller:?}: joint 1 reached {top} > limit 0.4: {q1:?}"
+        );
+        let pressed = q1
+            .iter()
+            .position(|&q| q >= 0.4 - 1e-9)
+            .expect("reaches the limit");
+        for &q in &q1[pressed + 2..] {
+            assert!(
+                (q - 0.4).abs() < 1e-3,
+                "{controller:?}: held at the limit: {q1:?}"
+            );
+        }
+    }
+    // PD motors aim at most at the limit, but at one solver iteration their
+    // momentum carries the joint past it by up to 0.036 rad before rapier's
+    // limit and the motor bring it back (README, "Dynamic mode").
+    let config = DynamicsConfig {
+        controller: Controller::pd(),
+        ..DynamicsConfig::default()
+    };
+    let mut rollout = DynamicRollout::new(DynamicArm::new(&m, &config).unwrap(), &policy, &task).unwrap();
+    let (movement, _) = rollout.run(&theta);
+    let q1: Vec<f64> = (0..steps).map(|s| movement.trajectory.q[s * n]).collect();
+    let top = q1.iter().copied().fold(f64::MIN, f64::max);
+    assert!(top <= 0.4 + 0.04, "PD: joint 1 reached {top}: {q1:?}");
+    assert!(
+        (q1[steps - 1] - 0.4).abs() < 0.05,
+        "PD: joint 1 ends at its limit: {q1:?}"
+    );
+    // Effort: joint 2 capped at 0.05 N m cannot follow a fast bend.
+    let mut m = Morphology::planar_chain("weak", &[0.5, 0.3, 0.2]).unwrap();
+    m.joints[1].effort = 0.05;
+    let theta = turn_joint(&policy, &task, 1, -1.0);
+    let arm = DynamicArm::new(&m, &DynamicsConfig::default()).unwrap();
+    let mut rollout = DynamicRollout::new(arm, &policy, &task).unwrap();
+    let (movement, _) = rollout.run(&theta);
+    let tau2 = (0..steps)
+        .map(|s| movement.torques[s * n + 1].abs())
+        .fold(0.0, f64::max);
+    assert!(tau2 <= 0.05 + 1e-12, "joint 2 torque {tau2}");
+    assert!(tau2 > 0.049, "joint 2 saturates ({tau2})");
+    let lag = (movement.desired.angles(steps - 1)[1] - movement.trajectory.angles(steps - 1)[1]).abs();
+    assert!(lag > 0.1, "the capped joint cannot follow (lag {lag})");
+}
+
+#[test]
+fn an_obstacle_stops_the_end_effector_short_of_a_target_behind_it() {
+    let m = human();
+    let policy = Policy::new(PolicyConfig::default(), m.dofs()).unwrap();
+    let task = Task::new([0.0, 1.0]);
+    let theta = turn_joint(&policy, &task, 0, std::f64::consts::FRAC_PI_2);
+    let free = DynamicArm::new(&m, &DynamicsConfig::default()).unwrap();
+    let mut rollout = DynamicRollout::new(free, &policy, &task).unwrap();
+    let tip = rollout.terminal_tip(&theta);
+    let distance = |t: [f64; 2]| ((t[0] - task.target[0]).powi(2) + (t[1] - task.target[1]).powi(2)).sqrt();
+    assert!(
+        distance(tip) < 0.01,
+        "without the obstacle the arm reaches the target: {tip:?}"
+    );
+    // A ball on the way, at 45° and half the reach.
+    let (c, s) = (
+        std::f64::consts::FRAC_PI_4.cos(),
+        std::f64::consts::FRAC_PI_4.sin(),
+    );
+    let blocked = DynamicsConfig {
+        obstacles: vec![Obstacle::ball([0.3 * c, 0.3 * s], 0.08)],
+        collision_weight: 2.0,
+        ..DynamicsConfig::default()
+    };
+    let arm = DynamicArm::new(&m, &blocked).unwrap();
+    let mut rollout = DynamicRollout::new(arm, &policy, &task).unwrap();
+    let (movement, cost) = rollout.run(&theta);
+    let tip = movement.terminal_tip;
+    let angle = tip[1].atan2(tip[0]);
+    assert!(
+        angle < std::f64::consts::FRAC_PI_4,
+        "the arm stopped before the ball: tip {tip:?}"
+    );
+    assert!(distance(tip) > 0.5, "far from the target: {tip:?}");
+    assert!(movement.contact_steps > 0);
+    assert!(cost.collision > 0.0 && cost.total() > cost.reach + cost.comfort + cost.acceleration);
+    // The same obstacle, read from TOML.
+    let toml = format!(
+        "[[obstacle]]\nshape = \"ball\"\ncenter = [{}, {}]\nradius = 0.08\n",
+        0.3 * c,
+        0.3 * s
+    );
+    assert_eq!(Obstacle::from_toml_str(&toml).unwrap(), blocked.obstacles);
+}
+
+#[test]
+fn obstacles_parse_from_toml_and_the_command_line() {
+    let text = "[[obstacle]]\nshape = \"box\"\ncenter = [0.6, 0.1]\nhalf_extents = [0.05, 0.2]\nangle = 0.3\n\n\
+                [[obstacle]]\nshape = \"ball\"\ncenter = [0.35, 0.35]\nradius = 0.05\n";
+    let v = Obstacle::from_toml_str(text).unwrap();
+    assert_eq!(
+        v,
+        vec![
+            Obstacle::cuboid([0.6, 0.1], [0.05, 0.2], 0.3),
+            Obstacle::ball([0.35, 0.35], 0.05)
+        ]
+    );
+    assert_eq!(Obstacle::parse("ball:0.35,0.35,0.05").unwrap(), v[1]);
+    assert_eq!(Obstacle::parse("box:0.6,0.1,0.05,0.2,0.3").unwrap(), v[0]);
+    for bad in [
+        "ball:1,2",
+        "cone:1,2,3",
+        "ball:1,x,3",
+        "ball:0,0,-1",
+        "box:0,0,0.1,nan",
+        "ball",
+    ] {
+        assert!(Obstacle::parse(bad).is_err(), "{bad}");
+    }
+    for bad in [
+        "[[obstacle]]\nshape = \"ball\"\ncenter = [0, 0]\n",
+        "[[obstacle]]\nshape = \"ball\"\ncenter = [0, 0]\nradius = 0.0\n",
+        "[[obstacle]]\nshape = \"box\"\ncenter = [0, 0]\nradius = 0.1\n",
+        "[[obstacle]]\nshape = \"ball\"\ncenter = [0, 0]\nradius = 0.1\ncolour = 1\n",
+        "not toml [",
+    ] {
+        assert!(Obstacle::from_toml_str(bad).is_err(), "{bad}");
+    }
+}
+
+#[test]
+fn invalid_dynamics_parameters_are_parameter_errors() {
+    let m = human();
+    let bad = [
+        DynamicsConfig {
+            controller: Controller::Pd {
+                kp: f64::NAN,
+                kd: 1.0,
+            },
+            ..DynamicsConfig::default()
+        },
+        DynamicsConfig {
+            controller: Controller::Pd { kp: 0.0, kd: 0.0 },
+            ..DynamicsConfig::default()
+        },
+        DynamicsConfig {
+            controller: Controller::Pd { kp: -1.0, kd: 1.0 },
+            ..DynamicsConfig::default()
+        },
+        DynamicsConfig {
+            controller: Controller::ComputedTorque {
+                gravity_compensation: false,
+                feedback: 2.0,
+            },
+            ..DynamicsConfig::default()
+        },
+        DynamicsConfig {
+            substeps: 0,
+            ..DynamicsConfig::default()
+        },
+        DynamicsConfig {
+            solver_iterations: 0,
+            ..DynamicsConfig::default()
+        },
+        DynamicsConfig {
+            gravity: [0.0, f64::INFINITY],
+            ..DynamicsConfig::default()
+        },
+        DynamicsConfig {
+            collision_weight: -1.0,
+            ..DynamicsConfig::default()
+        },
+    ];
+    for config in bad {
+        assert!(
+            matches!(DynamicArm::new(&m, &config), Err(Error::Parameter(_))),
+            "{config:?}"
+        );
+        let session = SessionConfig {
+            mode: Mode::Dynamic(config),
+            ..SessionConfig::default()
+        };
+        assert!(session.validate().is_err());
+    }
+}
+
+#[test]
+fn pd_motors_pull_the_joints_to_their_targets() {
+    let m = Morphology::planar_chain("two", &[0.5, 0.3]).unwrap();
+    let config = DynamicsConfig {
+        controller: Controller::Pd { kp: 100.0, kd: 10.0 },
+        ..DynamicsConfig::default()
+    };
+    let mut arm = DynamicArm::new(&m, &config).unwrap();
+    arm.set_timestep(0.02).unwrap();
+    let mut q = vec![0.0; 2];
+    for _ in 0..50 {
+        arm.set_motor_targets(&[1.0, -0.5], &[0.0, 0.0]);
+        arm.step();
+    }
+    arm.angles_into(&mut q);
+    assert!((q[0] - 1.0).abs() < 1e-3 && (q[1] + 0.5).abs() < 1e-3, "{q:?}");
+}
+
+#[test]
+fn a_dynamic_session_learns_to_reach() {
+    let m = human();
+    let arm = Arm::new(&m);
+    let config = SessionConfig {
+        mode: Mode::Dynamic(DynamicsConfig::default()),
+        updates: 40,
+        ..SessionConfig::default()
+    };
+    let a = Session::new(&arm, [0.0, 0.85], config.clone(), 3)
+        .unwrap()
+        .run(&mut [])
+        .unwrap();
+    let b = Session::new(&arm, [0.0, 0.85], config, 3)
+        .unwrap()
+        .run(&mut [])
+        .unwrap();
+    assert_eq!(a, b, "a seed fixes every number");
+    assert!(a.final_error < 0.1, "final error {}", a.final_error);
+    assert!(a.mean_costs[0].total() > 5.0 * a.final_cost.total());
+}

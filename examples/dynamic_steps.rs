@@ -1,0 +1,82 @@
+//! Measures the dynamic arm's tracking error against time per rollout for
+//! controllers, physics substeps and solver iterations: the README's table.
+//!
+//! `cargo run --release --example dynamic_steps`
+//!
+//! The movements are realistic: the final means of kinematic learning
+//! sessions (human arm, 5 of the paper's targets), each also with 10
+//! exploration samples around it (lambda 0.05, as at the start of learning).
+
+use std::time::Instant;
+
+use pdff::controller::Controller;
+use pdff::dynamics::{DynamicArm, DynamicRollout, DynamicsConfig};
+use pdff::prelude::*;
+use rand::SeedableRng;
+use rand_distr::{Distribution, Normal};
+
+fn main() -> Result<(), pdff::error::Error> {
+    let m = Morphology::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/urdf/human.urdf"))?;
+    let arm = Arm::new(&m);
+    let config = SessionConfig::default();
+    let policy = Policy::new(config.policy, m.dofs())?;
+    let mut movements = Vec::new();
+    let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(7);
+    let noise = Normal::new(0.0, 0.05f64.sqrt()).expect("valid");
+    for (i, target) in paper_targets().into_iter().step_by(4).enumerate() {
+        let record = Session::new(&arm, target, config.clone(), i as u64)?.run(&mut [])?;
+        movements.push(record.final_mean.clone());
+        for _ in 0..10 {
+            movements.push(
+                record
+                    .final_mean
+                    .iter()
+                    .map(|x| x + noise.sample(&mut rng))
+                    .collect(),
+            );
+        }
+    }
+    let task = Task::new([0.0, 0.85]);
+    let last = policy.n_steps() - 1;
+    println!(
+        "| controller | substeps | solver iterations | max tracking error (rad) | mean tracking error (rad) | µs per rollout (31 steps) |"
+    );
+    println!("|---|---|---|---|---|---|");
+    let controllers = [
+        Controller::default(),
+        Controller::Pd { kp: 200.0, kd: 5.0 },
+        Controller::Pd { kp: 2000.0, kd: 50.0 },
+        Controller::Pd {
+            kp: 20000.0,
+            kd: 200.0,
+        },
+    ];
+    for controller in controllers {
+        for substeps in [1, 2, 4] {
+            for solver_iterations in [1, 4] {
+                let dynamics = DynamicsConfig {
+                    controller,
+                    substeps,
+                    solver_iterations,
+                    ..DynamicsConfig::default()
+                };
+                let mut rollout = DynamicRollout::new(DynamicArm::new(&m, &dynamics)?, &policy, &task)?;
+                let (mut max, mut sum) = (0.0f64, 0.0);
+                let t0 = Instant::now();
+                for theta in &movements {
+                    let (movement, _) = rollout.run(theta);
+                    let e = movement.tracking_error(last);
+                    max = max.max(e);
+                    sum += e;
+                }
+                let us = t0.elapsed().as_secs_f64() * 1e6 / movements.len() as f64;
+                println!(
+                    "| {} | {substeps} | {solver_iterations} | {max:.2e} | {:.2e} | {us:.0} |",
+                    controller.label(),
+                    sum / movements.len() as f64
+                );
+            }
+        }
+    }
+    Ok(())
+}
