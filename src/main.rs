@@ -160,6 +160,107 @@ struct LearningOptions {
     /// Integration time step (s).
     #[arg(long, allow_negative_numbers = true, default_value_t = 0.02)]
     dt: f64,
+    #[command(flatten)]
+    dynamics: DynamicsOptions,
+}
+
+/// Dynamic mode: the arm simulated by rapier2d (README, "Dynamic mode").
+#[derive(Args, Debug, Clone)]
+struct DynamicsOptions {
+    /// kinematic (the paper: accelerations integrated exactly) or dynamic (a rapier2d
+    /// multibody with the URDF's inertias, driven by --controller).
+    #[arg(long, value_enum, default_value_t = ModeArg::Kinematic)]
+    mode: ModeArg,
+    /// Dynamic mode: computed-torque (inverse dynamics, exact tracking without limits or
+    /// contacts) or pd (rapier joint motors with --kp, --kd).
+    #[arg(long, value_enum, default_value_t = ControllerArg::ComputedTorque)]
+    controller: ControllerArg,
+    /// PD stiffness (N m/rad).
+    #[arg(long, allow_negative_numbers = true, default_value_t = pdff::controller::DEFAULT_KP)]
+    kp: f64,
+    /// PD damping (N m s/rad).
+    #[arg(long, allow_negative_numbers = true, default_value_t = pdff::controller::DEFAULT_KD)]
+    kd: f64,
+    /// Computed torque's error-feedback bandwidth (omega x physics step, 0..1; 0: feed-forward only).
+    #[arg(long, allow_negative_numbers = true, default_value_t = pdff::controller::CT_FEEDBACK)]
+    ct_feedback: f64,
+    /// Gravity -9.81 m/s² along the plane's -y (a vertical plane); default: off (the arm on a table).
+    #[arg(long)]
+    gravity: bool,
+    /// Computed torque compensates gravity (default: gravity is a disturbance).
+    #[arg(long)]
+    gravity_compensation: bool,
+    /// Physics steps per policy step.
+    #[arg(long, default_value_t = pdff::dynamics::DEFAULT_SUBSTEPS)]
+    substeps: usize,
+    /// rapier solver iterations per physics step.
+    #[arg(long, default_value_t = pdff::dynamics::DEFAULT_SOLVER_ITERATIONS)]
+    solver_iterations: usize,
+    /// Obstacles from a TOML file ([[obstacle]] tables: shape = "ball" | "box", center, radius | half_extents, angle).
+    #[arg(long)]
+    obstacles: Option<PathBuf>,
+    /// An obstacle: ball:x,y,r or box:x,y,hx,hy[,angle] (repeatable).
+    #[arg(long, value_parser = parse_obstacle, allow_negative_numbers = true)]
+    obstacle: Vec<Obstacle>,
+    /// Cost per second of contact between a link and an obstacle.
+    #[arg(long, allow_negative_numbers = true, default_value_t = 0.0)]
+    collision_weight: f64,
+}
+
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+enum ModeArg {
+    Kinematic,
+    Dynamic,
+}
+
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+enum ControllerArg {
+    ComputedTorque,
+    Pd,
+}
+
+fn parse_obstacle(text: &str) -> Result<Obstacle, String> {
+    Obstacle::parse(text).map_err(|e| e.to_string())
+}
+
+impl DynamicsOptions {
+    /// The session mode these options describe (obstacle files are read here).
+    fn mode(&self) -> Result<Mode> {
+        if self.mode == ModeArg::Kinematic {
+            return Ok(Mode::Kinematic);
+        }
+        let mut obstacles = match &self.obstacles {
+            Some(path) => Obstacle::from_file(path).map_err(|e| match e {
+                pdff::obstacle::ObstacleError::Parameter(p) => anyhow::Error::new(p),
+                other => anyhow::Error::new(other),
+            })?,
+            None => Vec::new(),
+        };
+        obstacles.extend(self.obstacle.iter().copied());
+        let config = DynamicsConfig {
+            controller: match self.controller {
+                ControllerArg::ComputedTorque => Controller::ComputedTorque {
+                    gravity_compensation: self.gravity_compensation,
+                    feedback: self.ct_feedback,
+                },
+                ControllerArg::Pd => Controller::Pd {
+                    kp: self.kp,
+                    kd: self.kd,
+                },
+            },
+            gravity: if self.gravity {
+                [0.0, -pdff::dynamics::STANDARD_GRAVITY]
+            } else {
+                [0.0, 0.0]
+            },
+            substeps: self.substeps,
+            solver_iterations: self.solver_iterations,
+            obstacles,
+            collision_weight: self.collision_weight,
+        };
+        config.validate()?;
+        Ok(Mode::Dynamic(config))
+    }
 }
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
@@ -265,8 +366,9 @@ impl LearningOptions {
             .collect()
     }
 
-    fn config(&self, preset: Preset, default_fk: Kinematics) -> SessionConfig {
+    fn config(&self, preset: Preset, default_fk: Kinematics, mode: &Mode) -> SessionConfig {
         let mut c = preset.config();
+        c.mode = mode.clone();
         c.kinematics = match self.fk {
             Some(FkArg::Rapier) => Kinematics::Rapier,
             Some(FkArg::Analytic) => Kinematics::Analytic,
@@ -431,9 +533,11 @@ fn learn(args: &LearnArgs) -> Result<()> {
     let morphology = load(&args.urdf)?;
     let arm = Arm::new(&morphology);
     let target = args.target;
+    let mode = args.learning.dynamics.mode()?;
     let config = args.learning.config(
         args.learning.preset.map_or(Preset::Paper, Preset::from),
         Kinematics::Rapier,
+        &mode,
     );
     let distance = (target[0].powi(2) + target[1].powi(2)).sqrt();
     if distance > morphology.total_length() * (1.0 + 1e-9) {
@@ -580,8 +684,13 @@ fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
         return Err(pdff::error::ParameterError::new("draws", 0, "need at least one draw per target").into());
     }
     let arms = load_arms(&args.urdf)?;
+    let mode = args.learning.dynamics.mode()?;
+    let dynamic = matches!(mode, Mode::Dynamic(_));
+    // Dynamic mode runs the paper preset unless told otherwise (one
+    // preset is the 1.2 million rollouts of the study).
     let presets: Vec<Preset> = match args.learning.preset {
         Some(p) => vec![p.into()],
+        None if dynamic => vec![Preset::Paper],
         None => Preset::ALL.to_vec(),
     };
     let switches = args.learning.switch_labels();
@@ -590,10 +699,11 @@ fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
         .map(|&p| {
             let label = std::iter::once(p.name().to_string())
                 .chain(switches.iter().map(|s| s.replace('=', "-")))
+                .chain(dynamic.then(|| "dynamic".to_string()))
                 .collect::<Vec<_>>()
                 .join("_");
             let config = StudyConfig {
-                session: args.learning.config(p, Kinematics::Analytic),
+                session: args.learning.config(p, Kinematics::Analytic, &mode),
                 targets: targets.clone(),
                 sessions_per_target: args.sessions,
                 seed: args.seed,
@@ -601,6 +711,20 @@ fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
             (label, config)
         })
         .collect();
+    // In dynamic mode the same study also runs kinematically (seconds), so
+    // that REPORT.md can compare the peaks.
+    let configs: Vec<(String, StudyConfig)> = if dynamic {
+        configs
+            .into_iter()
+            .flat_map(|(label, config)| {
+                let mut kinematic = config.clone();
+                kinematic.session.mode = Mode::Kinematic;
+                [(label.replace("_dynamic", ""), kinematic), (label, config)]
+            })
+            .collect()
+    } else {
+        configs
+    };
     for (_, c) in &configs {
         c.validate()?;
     }
@@ -649,6 +773,10 @@ fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
         pdff::report::summary_json(&runs)?.as_bytes(),
     )?;
     let mut report = pdff::report::report_markdown(&runs, &figures);
+    if dynamic {
+        report.push('\n');
+        report.push_str(&pdff::report::dynamic_comparison_markdown(&runs));
+    }
     if all {
         let a = Analyses::default()
             .with_sensitivity(&arms)

@@ -764,3 +764,67 @@ pub fn write_paper_figures(
     );
     Ok(md)
 }
+
+/// The REPORT.md section of a dynamic-mode study: for every arm, the peaks
+/// of the kinematic and the dynamic run side by side (runs are paired by
+/// their mode: each dynamic run is compared with the kinematic run of the
+/// same preset, if there is one).
+pub fn dynamic_comparison_markdown(runs: &[PresetRun]) -> String {
+    use crate::session::Mode;
+    let mut s = String::new();
+    let _ = writeln!(s, "## Dynamic mode: does PDFF still emerge?\n");
+    for d in runs
+        .iter()
+        .filter(|r| matches!(r.config.session.mode, Mode::Dynamic(_)))
+    {
+        let Mode::Dynamic(dc) = &d.config.session.mode else {
+            continue;
+        };
+        let _ = writeln!(
+            s,
+            "Run `{}`: rapier2d multibody, controller {}, gravity {:?} m/s², {} substep(s), {} solver \
+             iteration(s), {} obstacle(s); {:.0} s wall time. The cost is that of the simulated \
+             movement (angles reached, realised accelerations).\n",
+            d.label,
+            dc.controller.label(),
+            dc.gravity,
+            dc.substeps,
+            dc.solver_iterations,
+            dc.obstacles.len(),
+            d.seconds
+        );
+        let kinematic = runs.iter().find(|k| {
+            matches!(k.config.session.mode, Mode::Kinematic)
+                && k.config.targets == d.config.targets
+                && k.config.sessions_per_target == d.config.sessions_per_target
+                && k.config.seed == d.config.seed
+                && k.label == d.label.replace("_dynamic", "")
+        });
+        let _ = writeln!(
+            s,
+            "| arm | mode | peaks (joint: value @ update) | order | total peak | mean final error |"
+        );
+        let _ = writeln!(s, "|---|---|---|---|---|---|");
+        for st in &d.studies {
+            let rows = kinematic
+                .and_then(|k| k.studies.iter().find(|x| x.name == st.name))
+                .map(|k| ("kinematic", k))
+                .into_iter()
+                .chain(std::iter::once(("dynamic", st)));
+            for (mode, x) in rows {
+                let _ = writeln!(
+                    s,
+                    "| {} | {mode} | {} | {} | {:.2} @ {} | {:.4} |",
+                    st.name,
+                    peaks_string(&x.summary),
+                    order_string(&x.summary.order),
+                    x.summary.total_peak.1,
+                    x.summary.total_peak.0,
+                    x.summary.final_error_mean
+                );
+            }
+        }
+        let _ = writeln!(s);
+    }
+    s
+}

@@ -182,25 +182,6 @@ fn with_gravity_and_a_zero_policy_the_arm_falls_down() {
     assert!(drift < 1e-3, "compensated arm drifts by {drift}");
 }
 
-fn timed() {
-    let m = human();
-    let policy = Policy::new(PolicyConfig::default(), m.dofs()).unwrap();
-    let task = Task::new([0.0, 0.85]);
-    let theta = typical_theta(&policy);
-    let arm = DynamicArm::new(&m, &DynamicsConfig::default()).unwrap();
-    let mut rollout = DynamicRollout::new(arm, &policy, &task).unwrap();
-    let t0 = std::time::Instant::now();
-    for _ in 0..1000 {
-        std::hint::black_box(rollout.cost(&theta));
-    }
-    eprintln!("dynamic rollout: {:.1} µs", t0.elapsed().as_secs_f64() * 1e3);
-}
-
-#[test]
-fn print_timing() {
-    timed();
-}
-
 #[test]
 fn the_same_theta_gives_the_same_cost_whatever_ran_before() {
     for obstacles in [vec![], vec![Obstacle::ball([0.3, 0.45], 0.08)]] {
