@@ -51,11 +51,13 @@ fn session(c: &mut Criterion) {
                 .unwrap()
         })
     });
-    let mut analytic = SessionConfig::default();
-    analytic.kinematics = pdff::arm::Kinematics::Analytic;
+    let analytic = SessionConfig {
+        kinematics: pdff::arm::Kinematics::Analytic,
+        ..SessionConfig::default()
+    };
     group.bench_function("100 updates x K=20 (human arm, analytic FK)", |b| {
         b.iter(|| {
-            Session::new(&arm, [0.0, 0.85], analytic, black_box(1))
+            Session::new(&arm, [0.0, 0.85], analytic.clone(), black_box(1))
                 .unwrap()
                 .run(&mut [])
                 .unwrap()

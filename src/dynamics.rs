@@ -278,8 +278,10 @@ impl DynamicArm {
             }
             dof_index
         };
-        let mut params = IntegrationParameters::default();
-        params.num_solver_iterations = config.solver_iterations;
+        let params = IntegrationParameters {
+            num_solver_iterations: config.solver_iterations,
+            ..IntegrationParameters::default()
+        };
         let n = morphology.dofs();
         let mut arm = Self {
             morphology: morphology.clone(),
@@ -547,8 +549,13 @@ impl DynamicArm {
                     self.predicted.clear();
                 }
             }
-            for i in 0..n {
-                self.start_velocity[i] = self.morphology.joints[i].sign * qd[i];
+            for ((v, j), &x) in self
+                .start_velocity
+                .iter_mut()
+                .zip(&self.morphology.joints)
+                .zip(qd)
+            {
+                *v = j.sign * x;
             }
         }
     }

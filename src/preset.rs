@@ -188,7 +188,7 @@ mod tests {
     fn every_difference_changes_the_configuration_and_only_one_point() {
         let paper = Preset::Paper.config();
         for d in Difference::ALL {
-            let mut c = paper;
+            let mut c = paper.clone();
             d.apply(&mut c, Preset::Matlab2013);
             assert_ne!(c, paper, "{d:?}");
             d.apply(&mut c, Preset::Paper);
