@@ -4,15 +4,21 @@
 //! (integrated exactly as in kinematic mode); a [`Controller`] turns it into
 //! joint torques that rapier's multibody then integrates:
 //!
-//! * [`Controller::ComputedTorque`]: `τ = M(q) q̈_des + c(q, q̇⁺) + D q̇⁺ (+ g(q))`,
-//!   the inverse dynamics of the chain with the URDF's inertial data, where
-//!   `q̇⁺ = q̇ + h q̈_des` is the velocity at the end of the physics step
-//!   (rapier treats Coriolis and damping semi-implicitly, so evaluating them
-//!   there makes the feed-forward exact to first order). Without limits,
-//!   contacts or effort saturation it reproduces the desired movement; the
-//!   tests check the angles to 1e-3 rad and [`mass_matrix`] against rapier's
-//!   own multibody mass matrix. Gravity is compensated only on request: by
-//!   default gravity is a disturbance the learner has to deal with.
+//! * [`Controller::ComputedTorque`]: `τ = M(q) a + c(q, q̇⁺) + D q̇⁺ (+ g(q))`,
+//!   the inverse dynamics of the chain with the URDF's inertial data, with
+//!   `a = q̈_des + ω² (q_des − q) + 2ω (q̇_des − q̇) − δ` ([`CT_FEEDBACK`]
+//!   sets `ω h`) and `q̇⁺ = q̇ + h a` the velocity at the end of the physics
+//!   step (rapier treats Coriolis and damping semi-implicitly, so evaluating
+//!   them there makes the feed-forward exact to first order). `δ` is the
+//!   difference between the acceleration rapier realised over the previous
+//!   physics step and the one the model predicted (a one-step observer of
+//!   model error; uncompensated gravity is part of the prediction, and steps
+//!   with contact, effort saturation or a joint within 0.05 rad of a limit
+//!   give no estimate). Without limits, contacts or effort saturation it
+//!   reproduces the desired movement; the tests check the angles to 1e-3 rad
+//!   and [`mass_matrix`] against rapier's own multibody mass matrix. Gravity
+//!   is compensated only on request: by default it is a disturbance that the
+//!   feedback resists and the learner has to deal with.
 //! * [`Controller::Pd`]: rapier's force-based joint motors (solved implicitly
 //!   by the constraint solver, so stiff gains stay stable on light distal
 //!   links), pulled towards the desired angle and velocity with gains
@@ -24,13 +30,13 @@ use crate::morphology::Morphology;
 /// How the dynamic arm's joints are driven.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Controller {
-    /// Feed-forward inverse dynamics of the chain (exact tracking without
-    /// limits, contacts or effort saturation).
+    /// Inverse dynamics of the chain with error feedback (exact tracking
+    /// without limits, contacts or effort saturation).
     ComputedTorque {
         /// Add the gravity torques `g(q)` to the feed-forward (only matters with gravity on).
         gravity_compensation: bool,
-        /// Bandwidth `ω h` of the error feedback (0: pure feed-forward;
-        /// default [`CT_FEEDBACK`]; at most 1).
+        /// Bandwidth `ω h` of the error feedback (0: none; default
+        /// [`CT_FEEDBACK`]; at most 1, stable below 0.83).
         feedback: f64,
     },
     /// PD joint motors towards the desired angles and velocities.

@@ -752,7 +752,18 @@ fn reproduce(args: &ReproduceArgs, all: bool) -> Result<()> {
         let mut studies = Vec::new();
         for (name, arm) in &arms {
             bar.set_message(format!("{label}: {name}"));
-            studies.push(pool.install(|| run_arm(arm, name, &config, &observer))?);
+            let study = pool.install(|| run_arm(arm, name, &config, &observer));
+            let study = if matches!(config.session.mode, Mode::Dynamic(_)) {
+                study.with_context(|| {
+                    format!(
+                        "dynamic study of '{name}' failed (if every cost is NaN the simulation diverged: \
+                         try --substeps 4 or --gravity-compensation)"
+                    )
+                })?
+            } else {
+                study?
+            };
+            studies.push(study);
         }
         runs.push(PresetRun {
             label,
