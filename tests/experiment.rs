@@ -172,3 +172,32 @@ fn analytic_and_rapier_kinematics_give_the_same_costs_in_a_study_session() {
         "{x:?} vs {y:?}"
     );
 }
+
+#[test]
+fn a_dynamic_study_is_the_same_on_one_thread_and_on_two() {
+    let arm = human();
+    let mut config = StudyConfig {
+        sessions_per_target: 1,
+        targets: pdff::task::paper_targets().into_iter().step_by(5).collect(),
+        ..StudyConfig::default()
+    };
+    config.session.updates = 10;
+    config.session.mode = Mode::Dynamic(pdff::dynamics::DynamicsConfig {
+        obstacles: vec![Obstacle::ball([0.3, 0.3], 0.05)],
+        collision_weight: 1.0,
+        ..pdff::dynamics::DynamicsConfig::default()
+    });
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| run_arm(&arm, "human", &config, &Silent)).unwrap()
+    };
+    let (one, two) = (run(1), run(2));
+    assert_eq!(one, two);
+    let mut kinematic = config.clone();
+    kinematic.session.mode = Mode::Kinematic;
+    let k = run_arm(&arm, "human", &kinematic, &Silent).unwrap();
+    assert_ne!(k.sessions, one.sessions, "the mode matters");
+}
