@@ -551,7 +551,7 @@ fn learn(args: &LearnArgs) -> Result<()> {
     let session = Session::new(&arm, target, config.clone(), args.seed)?;
     if !args.quiet {
         eprintln!(
-            "learning: arm '{}' ({} joints, reach {:.3}) from {}, target ({}, {}), {} updates x {} rollouts, seed {}",
+            "learning: arm '{}' ({} joints, reach {:.3}) from {}, target ({}, {}), {} updates x {} rollouts, seed {}, {}",
             morphology.name,
             morphology.dofs(),
             morphology.total_length(),
@@ -560,7 +560,17 @@ fn learn(args: &LearnArgs) -> Result<()> {
             target[1],
             config.updates,
             config.optimizer.samples,
-            args.seed
+            args.seed,
+            match &config.mode {
+                Mode::Kinematic => "kinematic".to_string(),
+                Mode::Dynamic(d) => format!(
+                    "dynamic ({}, gravity {:?}, {} substep(s), {} obstacle(s))",
+                    d.controller.label(),
+                    d.gravity,
+                    d.substeps,
+                    d.obstacles.len()
+                ),
+            }
         );
     }
     let mut progress = Progress {

@@ -177,7 +177,20 @@ struct JsonRun<'a> {
     updates: usize,
     samples: usize,
     seconds: f64,
+    /// Dynamic mode only (absent from kinematic runs' JSON).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    dynamics: Option<JsonDynamics>,
     arms: Vec<JsonArm<'a>>,
+}
+
+#[derive(Serialize)]
+struct JsonDynamics {
+    controller: String,
+    gravity: [f64; 2],
+    substeps: usize,
+    solver_iterations: usize,
+    obstacles: usize,
+    collision_weight: f64,
 }
 
 /// The machine-readable summary of several preset runs.
@@ -193,6 +206,17 @@ pub fn summary_json(runs: &[PresetRun]) -> Result<String, OutputError> {
             updates: r.config.session.updates,
             samples: r.config.session.optimizer.samples,
             seconds: r.seconds,
+            dynamics: match &r.config.session.mode {
+                crate::session::Mode::Kinematic => None,
+                crate::session::Mode::Dynamic(d) => Some(JsonDynamics {
+                    controller: d.controller.label(),
+                    gravity: d.gravity,
+                    substeps: d.substeps,
+                    solver_iterations: d.solver_iterations,
+                    obstacles: d.obstacles.len(),
+                    collision_weight: d.collision_weight,
+                }),
+            },
             arms: r
                 .studies
                 .iter()
