@@ -3,6 +3,10 @@
 //!
 //! `cargo run --release --example dynamic_steps`
 //!
+//! Tracking error: the largest angle error against the desired movement,
+//! up to the terminal step `t_N` (all the cost sees) and over the whole
+//! executed 0.6 s; time: one rollout to `t_N`, as in learning.
+//!
 //! The movements are realistic: the final means of kinematic learning
 //! sessions (human arm, 5 of the paper's targets), each also with 10
 //! exploration samples around it (lambda 0.05, as at the start of learning).
@@ -39,7 +43,7 @@ fn main() -> Result<(), pdff::error::Error> {
     let task = Task::new([0.0, 0.85]);
     let last = policy.n_steps() - 1;
     println!(
-        "| controller | substeps | solver iterations | max tracking error (rad) | mean tracking error (rad) | µs per rollout (31 steps) |"
+        "| controller | substeps | solver iterations | max / mean tracking error to t_N (rad) | max / mean over 0.6 s (rad) | µs per rollout to t_N |"
     );
     println!("|---|---|---|---|---|---|");
     let controllers = [
@@ -61,19 +65,28 @@ fn main() -> Result<(), pdff::error::Error> {
                     ..DynamicsConfig::default()
                 };
                 let mut rollout = DynamicRollout::new(DynamicArm::new(&m, &dynamics)?, &policy, &task)?;
-                let (mut max, mut sum) = (0.0f64, 0.0);
-                let t0 = Instant::now();
+                let terminal = rollout.terminal_step();
+                let (mut max, mut sum, mut max_all, mut sum_all) = (0.0f64, 0.0, 0.0f64, 0.0);
                 for theta in &movements {
                     let (movement, _) = rollout.run(theta);
-                    let e = movement.tracking_error(last);
+                    let e = movement.tracking_error(terminal);
+                    let all = movement.tracking_error(last);
                     max = max.max(e);
                     sum += e;
+                    max_all = max_all.max(all);
+                    sum_all += all;
+                }
+                let t0 = Instant::now();
+                for theta in &movements {
+                    std::hint::black_box(rollout.cost(theta));
                 }
                 let us = t0.elapsed().as_secs_f64() * 1e6 / movements.len() as f64;
+                let k = movements.len() as f64;
                 println!(
-                    "| {} | {substeps} | {solver_iterations} | {max:.2e} | {:.2e} | {us:.0} |",
+                    "| {} | {substeps} | {solver_iterations} | {max:.1e} / {:.1e} | {max_all:.1e} / {:.1e} | {us:.0} |",
                     controller.label(),
-                    sum / movements.len() as f64
+                    sum / k,
+                    sum_all / k
                 );
             }
         }
