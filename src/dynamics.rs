@@ -412,6 +412,10 @@ impl DynamicArm {
     }
 
     /// Joint angles in the URDF's convention (one per joint, rad).
+    ///
+    /// # Panics
+    /// If `out` is shorter than [`DynamicArm::dofs`] (the same for every
+    /// slice argument of the methods below).
     pub fn angles_into(&self, out: &mut [f64]) {
         let mb = self.multibody();
         for (i, o) in out.iter_mut().enumerate() {
