@@ -420,7 +420,7 @@ pub fn job_session<'a>(
     let unit = config.targets[job.target_index];
     let target = [unit[0] * reach, unit[1] * reach];
     let seed = session_seed(config.seed, name, job.target_index, job.session);
-    Session::new(arm, target, config.session, seed)
+    Session::new(arm, target, config.session.clone(), seed)
 }
 
 /// Runs one session of a study.

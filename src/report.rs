@@ -184,7 +184,20 @@ struct JsonRun<'a> {
     seconds: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     resumed_sessions: Option<usize>,
+    /// Dynamic mode only (absent from kinematic runs' JSON).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    dynamics: Option<JsonDynamics>,
     arms: Vec<JsonArm<'a>>,
+}
+
+#[derive(Serialize)]
+struct JsonDynamics {
+    controller: String,
+    gravity: [f64; 2],
+    substeps: usize,
+    solver_iterations: usize,
+    obstacles: usize,
+    collision_weight: f64,
 }
 
 /// The machine-readable summary of several preset runs.
@@ -201,6 +214,17 @@ pub fn summary_json(runs: &[PresetRun]) -> Result<String, OutputError> {
             samples: r.config.session.optimizer.samples,
             seconds: r.seconds,
             resumed_sessions: r.seconds.and(Some(r.resumed).filter(|&n| n > 0)),
+            dynamics: match &r.config.session.mode {
+                crate::session::Mode::Kinematic => None,
+                crate::session::Mode::Dynamic(d) => Some(JsonDynamics {
+                    controller: d.controller.label(),
+                    gravity: d.gravity,
+                    substeps: d.substeps,
+                    solver_iterations: d.solver_iterations,
+                    obstacles: d.obstacles.len(),
+                    collision_weight: d.collision_weight,
+                }),
+            },
             arms: r
                 .studies
                 .iter()
@@ -754,7 +778,7 @@ pub fn write_paper_figures(
             let target = [0.0, 0.85 * reach];
             let arm_seed =
                 crate::experiment::session_seed(seed, name, crate::experiment::STREAM_TASK_FIGURE, 0);
-            let record = Session::new(arm, target, run.config.session, arm_seed)?.run(&mut [])?;
+            let record = Session::new(arm, target, run.config.session.clone(), arm_seed)?.run(&mut [])?;
             let policy =
                 Policy::new(run.config.session.policy, arm.dofs()).map_err(crate::error::Error::from)?;
             let task = Task {
@@ -797,4 +821,70 @@ pub fn write_paper_figures(
         history.len()
     );
     Ok(md)
+}
+
+/// The REPORT.md section of a dynamic-mode study: for every arm, the peaks
+/// of the kinematic and the dynamic run side by side (runs are paired by
+/// their mode: each dynamic run is compared with the kinematic run of the
+/// same preset, if there is one).
+pub fn dynamic_comparison_markdown(runs: &[PresetRun]) -> String {
+    use crate::session::Mode;
+    let mut s = String::new();
+    let _ = writeln!(s, "## Dynamic mode: does PDFF still emerge?\n");
+    for d in runs
+        .iter()
+        .filter(|r| matches!(r.config.session.mode, Mode::Dynamic(_)))
+    {
+        let Mode::Dynamic(dc) = &d.config.session.mode else {
+            continue;
+        };
+        let _ = writeln!(
+            s,
+            "Run `{}`: rapier2d multibody, controller {}, gravity {:?} m/s², {} substep(s), {} solver \
+             iteration(s), {} obstacle(s){}. The cost is that of the simulated \
+             movement (angles reached, realised accelerations).\n",
+            d.label,
+            dc.controller.label(),
+            dc.gravity,
+            dc.substeps,
+            dc.solver_iterations,
+            dc.obstacles.len(),
+            d.seconds
+                .map(|t| format!("; {t:.0} s wall time"))
+                .unwrap_or_default()
+        );
+        let kinematic = runs.iter().find(|k| {
+            matches!(k.config.session.mode, Mode::Kinematic)
+                && k.config.targets == d.config.targets
+                && k.config.sessions_per_target == d.config.sessions_per_target
+                && k.config.seed == d.config.seed
+                && k.label == d.label.replace("_dynamic", "")
+        });
+        let _ = writeln!(
+            s,
+            "| arm | mode | peaks (joint: value @ update) | order | total peak | mean final error |"
+        );
+        let _ = writeln!(s, "|---|---|---|---|---|---|");
+        for st in &d.studies {
+            let rows = kinematic
+                .and_then(|k| k.studies.iter().find(|x| x.name == st.name))
+                .map(|k| ("kinematic", k))
+                .into_iter()
+                .chain(std::iter::once(("dynamic", st)));
+            for (mode, x) in rows {
+                let _ = writeln!(
+                    s,
+                    "| {} | {mode} | {} | {} | {:.2} @ {} | {:.4} |",
+                    st.name,
+                    peaks_string(&x.summary),
+                    order_string(&x.summary.order),
+                    x.summary.total_peak.1,
+                    x.summary.total_peak.0,
+                    x.summary.final_error_mean
+                );
+            }
+        }
+        let _ = writeln!(s);
+    }
+    s
 }

@@ -14,13 +14,13 @@
 //! A session file holds exactly what the aggregation needs, little-endian:
 //!
 //! ```text
-//! "PDFFSES1"                      8 bytes, the format
+//! "PDFFSES2"                      8 bytes, the format
 //! fingerprint                     u64, see study_fingerprint
 //! target_index, session, seed     u64 each
 //! updates, dofs                   u32 each
 //! target x, y                     f64 each
 //! final_error                     f64
-//! final cost reach, comfort, acceleration   f64 each
+//! final cost reach, comfort, acceleration, collision   f64 each
 //! non_finite                      u64
 //! lambdas[u][m]                   updates x dofs f64, update-major
 //! checksum                        u64, FNV-1a of every byte before it
@@ -46,9 +46,9 @@ use crate::morphology::Morphology;
 use crate::task::Cost;
 
 /// The first 8 bytes of every session file.
-const MAGIC: &[u8; 8] = b"PDFFSES1";
+const MAGIC: &[u8; 8] = b"PDFFSES2";
 /// Bytes before the lambdas: magic, 4 x u64, 2 x u32, 6 x f64, u64.
-const HEADER: usize = 8 + 4 * 8 + 2 * 4 + 6 * 8 + 8;
+const HEADER: usize = 8 + 4 * 8 + 2 * 4 + 7 * 8 + 8;
 
 /// FNV-1a, 64 bits: a fast, stable hash (not cryptographic).
 pub fn fnv1a(bytes: &[u8]) -> u64 {
@@ -89,6 +89,7 @@ pub fn encode_session(fingerprint: u64, r: &SessionResult) -> Vec<u8> {
         c.reach,
         c.comfort,
         c.acceleration,
+        c.collision,
     ] {
         b.extend_from_slice(&v.to_le_bytes());
     }
@@ -130,7 +131,7 @@ pub fn decode_session(bytes: &[u8]) -> Result<(u64, SessionResult), String> {
     let seed = u64_(next(8));
     let updates = u32::from_le_bytes(next(4).try_into().expect("4 bytes")) as usize;
     let dofs = u32::from_le_bytes(next(4).try_into().expect("4 bytes")) as usize;
-    let mut f = [0.0; 6];
+    let mut f = [0.0; 7];
     for v in &mut f {
         *v = f64_(next(8));
     }
@@ -162,6 +163,7 @@ pub fn decode_session(bytes: &[u8]) -> Result<(u64, SessionResult), String> {
                 reach: f[3],
                 comfort: f[4],
                 acceleration: f[5],
+                collision: f[6],
             },
             non_finite: index(non_finite)?,
         },

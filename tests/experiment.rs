@@ -236,11 +236,12 @@ fn session_files_keep_every_bit_and_refuse_damage() {
             reach: 1.0 / 3.0,
             comfort: f64::EPSILON,
             acceleration: 2.5e-7,
+            collision: 0.75,
         },
         non_finite: 11,
     };
     let bytes = encode_session(42, &r);
-    assert_eq!(bytes.len(), 104 + 6 * 8 + 8);
+    assert_eq!(bytes.len(), 112 + 6 * 8 + 8);
     let (fingerprint, back) = decode_session(&bytes).unwrap();
     assert_eq!(fingerprint, 42);
     let bits = |r: &pdff::experiment::SessionResult| {
@@ -252,6 +253,7 @@ fn session_files_keep_every_bit_and_refuse_damage() {
                 r.final_cost.reach,
                 r.final_cost.comfort,
                 r.final_cost.acceleration,
+                r.final_cost.collision,
             ]
             .map(f64::to_bits),
         );
@@ -270,4 +272,33 @@ fn session_files_keep_every_bit_and_refuse_damage() {
         damaged[i] ^= 0x10;
         assert!(decode_session(&damaged).is_err(), "byte {i} flipped");
     }
+}
+
+#[test]
+fn a_dynamic_study_is_the_same_on_one_thread_and_on_two() {
+    let arm = human();
+    let mut config = StudyConfig {
+        sessions_per_target: 1,
+        targets: pdff::task::paper_targets().into_iter().step_by(5).collect(),
+        ..StudyConfig::default()
+    };
+    config.session.updates = 10;
+    config.session.mode = Mode::Dynamic(pdff::dynamics::DynamicsConfig {
+        obstacles: vec![Obstacle::ball([0.3, 0.3], 0.05)],
+        collision_weight: 1.0,
+        ..pdff::dynamics::DynamicsConfig::default()
+    });
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| run_arm(&arm, "human", &config, &Silent)).unwrap()
+    };
+    let (one, two) = (run(1), run(2));
+    assert_eq!(one, two);
+    let mut kinematic = config.clone();
+    kinematic.session.mode = Mode::Kinematic;
+    let k = run_arm(&arm, "human", &kinematic, &Silent).unwrap();
+    assert_ne!(k.sessions, one.sessions, "the mode matters");
 }

@@ -18,7 +18,7 @@
 //! | `PREFIX/exploration/lambda/joint_M` | `lambda_M` |
 //! | `PREFIX/exploration/relative/joint_M` | `lambda_M / Σ lambda` |
 //! | `PREFIX/exploration/total` | `Σ lambda` |
-//! | `PREFIX/cost/{total,reach,comfort,acceleration}` | the cost of the mean and its parts |
+//! | `PREFIX/cost/{total,reach,comfort,acceleration}` | the cost of the mean and its parts (`collision` too in dynamic mode when it is not 0) |
 //!
 //! [`Session::run`]: crate::session::Session::run
 
@@ -390,6 +390,7 @@ impl<'a> RerunObserver<'a> {
             ("reach", (200, 40, 40)),
             ("comfort", (40, 120, 200)),
             ("acceleration", (90, 160, 60)),
+            ("collision", (150, 80, 160)),
         ];
         for (name, (r, g, b)) in parts {
             let style = SeriesLines::new()
@@ -424,6 +425,10 @@ impl<'a> RerunObserver<'a> {
         self.log("cost/reach", &Scalars::single(c.reach));
         self.log("cost/comfort", &Scalars::single(c.comfort));
         self.log("cost/acceleration", &Scalars::single(c.acceleration));
+        if c.collision != 0.0 {
+            // Dynamic mode with obstacles and a collision cost only.
+            self.log("cost/collision", &Scalars::single(c.collision));
+        }
 
         // The mean movement, step by step, on both timelines.
         let mut trajectory = std::mem::take(&mut self.trajectory);
