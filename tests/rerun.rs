@@ -233,6 +233,18 @@ fn a_bad_file_is_refused_before_learning() {
         .unwrap();
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("save=PATH.rrd"));
+    // Not a sink.
+    let o = Command::new(env!("CARGO_BIN_EXE_pdff"))
+        .current_dir(root())
+        .args(["learn", "--rerun", "viewer"])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("use off, spawn, connect, connect=URL or save=PATH.rrd"),
+        "{err}"
+    );
 }
 
 #[test]
