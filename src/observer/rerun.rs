@@ -316,8 +316,8 @@ fn tab(prefix: &str, study: Option<&str>) -> rerun::blueprint::ContainerLike {
 
 /// Logs a session to rerun: plug into [`Session::run`](crate::session::Session::run).
 ///
-/// `Stroboscopic` poses are drawn every `strobe_every` steps of the mean
-/// movement (default: about ten poses per movement).
+/// The stroboscopic poses (`arm/strobe`) show about ten postures of each
+/// mean movement, evenly spaced in time, plus the last.
 pub struct RerunObserver<'a> {
     rec: RecordingStream,
     arm: &'a Arm,
