@@ -1229,7 +1229,20 @@ fn error_chain(e: &anyhow::Error) -> String {
     message
 }
 
+/// Output piped into a program that stops reading (`pdff learn | head`)
+/// ends pdff quietly, as it does other command-line tools, instead of
+/// making `println!` panic on the closed pipe.
+fn quiet_on_closed_pipe() {
+    #[cfg(unix)]
+    // SAFETY: restoring the default disposition of SIGPIPE, before any
+    // thread is started, has no other effect on the process.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}
+
 fn main() -> ExitCode {
+    quiet_on_closed_pipe();
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Learn(args) => learn(args),

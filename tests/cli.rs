@@ -1025,3 +1025,26 @@ fn dynamic_mode_learns_reproduces_and_refuses_bad_physics() {
     ]);
     fails_with(&o, 1, &["'l1'", "<inertial>"]);
 }
+
+/// `pdff learn | head -1`: the reader goes away early; pdff must not panic.
+#[cfg(unix)]
+#[test]
+fn a_closed_output_pipe_ends_pdff_without_a_panic() {
+    use std::process::Stdio;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_pdff"))
+        .args([
+            "inspect",
+            "urdf/human.urdf",
+            "urdf/equidistant.urdf",
+            "urdf/inverted_human.urdf",
+        ])
+        .current_dir(root())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let o = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+}
