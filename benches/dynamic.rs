@@ -1,6 +1,6 @@
 //! Speed of dynamic mode: one simulated rollout, and one 100-update session.
 //!
-//! `cargo bench --bench dynamic`; the README quotes the numbers.
+//! `cargo bench -p pdff-benches --bench dynamic`; the README quotes the numbers.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -8,7 +8,8 @@ use std::hint::black_box;
 use pdff::prelude::*;
 
 fn human() -> Morphology {
-    Morphology::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/urdf/human.urdf")).expect("human.urdf loads")
+    Morphology::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../urdf/human.urdf"))
+        .expect("human.urdf loads")
 }
 
 fn rollout(c: &mut Criterion) {
@@ -40,14 +41,13 @@ fn rollout(c: &mut Criterion) {
         let mut rollout = DynamicRollout::new(arm, &policy, &task).unwrap();
         c.bench_function(
             &format!("dynamic rollout to t_N (human arm, 25 steps, {name})"),
-            |b| b.iter(|| rollout.cost(black_box(&theta))),
+            |b| b.iter(|| rollout.cost_unchecked(black_box(&theta))),
         );
     }
 }
 
 fn session(c: &mut Criterion) {
-    let m = human();
-    let arm = Arm::new(&m);
+    let arm = human();
     let config = SessionConfig {
         mode: Mode::Dynamic(DynamicsConfig::default()),
         ..SessionConfig::default()

@@ -33,8 +33,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     // A bad file gets an error that names the joint or link to fix.
     let morphology = Morphology::from_file(&path)?;
-    let arm = Arm::new(&morphology);
-    let session = Session::new(&arm, [x, y], SessionConfig::default(), 1)?;
+    let session = Session::new(&morphology, [x, y], SessionConfig::default(), 1)?;
 
     // The same three steps as in human_urdf: open, lay out, observe.
     let stream = Stream::open(&sink, &morphology.name, Path::new("custom_urdf.rrd"))?;
@@ -44,7 +43,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 println!("{notice}");
             }
             stream.send_blueprint(session_blueprint(&[String::new()]))?;
-            let mut viewer = RerunObserver::new(stream.recording(), &arm, session.policy(), [x, y], "");
+            let mut viewer = RerunObserver::new(stream.recording(), &session, "")?;
             session.run(&mut [&mut viewer])?
         }
         None => session.run(&mut [])?,
@@ -55,7 +54,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     println!(
         "{path}: {} joints, reach error {:.4}",
-        arm.dofs(),
+        morphology.dofs(),
         record.final_error
     );
     for (m, lambda) in record.final_lambdas.iter().enumerate() {

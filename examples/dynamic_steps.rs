@@ -13,22 +13,19 @@
 
 use std::time::Instant;
 
-use pdff::controller::Controller;
-use pdff::dynamics::{DynamicArm, DynamicRollout, DynamicsConfig};
 use pdff::prelude::*;
 use rand::SeedableRng;
 use rand_distr::{Distribution, Normal};
 
 fn main() -> Result<(), pdff::error::Error> {
     let m = Morphology::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/urdf/human.urdf"))?;
-    let arm = Arm::new(&m);
     let config = SessionConfig::default();
     let policy = Policy::new(config.policy, m.dofs())?;
     let mut movements = Vec::new();
     let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(7);
     let noise = Normal::new(0.0, 0.05f64.sqrt()).expect("valid");
     for (i, target) in paper_targets().into_iter().step_by(4).enumerate() {
-        let record = Session::new(&arm, target, config.clone(), i as u64)?.run(&mut [])?;
+        let record = Session::new(&m, target, config.clone(), i as u64)?.run(&mut [])?;
         movements.push(record.final_mean.clone());
         for _ in 0..10 {
             movements.push(
@@ -68,7 +65,7 @@ fn main() -> Result<(), pdff::error::Error> {
                 let terminal = rollout.terminal_step();
                 let (mut max, mut sum, mut max_all, mut sum_all) = (0.0f64, 0.0, 0.0f64, 0.0);
                 for theta in &movements {
-                    let (movement, _) = rollout.run(theta);
+                    let (movement, _) = rollout.run(theta)?;
                     let e = movement.tracking_error(terminal);
                     let all = movement.tracking_error(last);
                     max = max.max(e);
@@ -78,7 +75,7 @@ fn main() -> Result<(), pdff::error::Error> {
                 }
                 let t0 = Instant::now();
                 for theta in &movements {
-                    std::hint::black_box(rollout.cost(theta));
+                    std::hint::black_box(rollout.cost(theta)?);
                 }
                 let us = t0.elapsed().as_secs_f64() * 1e6 / movements.len() as f64;
                 let k = movements.len() as f64;

@@ -12,9 +12,10 @@
 
 use std::path::Path;
 
+use pdff::error::ObserverError;
 use pdff::observer::RerunSink;
 use pdff::observer::rerun::{RerunObserver, Stream, session_blueprint};
-use pdff::optimizer::{Observer, UpdateState};
+use pdff::optim::{Flow, Observer, UpdateState};
 use pdff::prelude::*;
 
 /// An observer sees the optimizer's state at every update. Besides the
@@ -24,30 +25,31 @@ use pdff::prelude::*;
 struct Shares(Vec<Vec<f64>>);
 
 impl Observer<Cost> for Shares {
-    fn observe_update(&mut self, state: &UpdateState<'_, Cost>) {
+    fn observe_update(&mut self, state: &UpdateState<'_, Cost>) -> Result<Flow, ObserverError> {
         let total: f64 = state.lambdas.iter().sum();
         self.0.push(state.lambdas.iter().map(|l| l / total).collect());
+        // An observer could also stop the run here (`Flow::Stop`), or fail it.
+        Ok(Flow::Continue)
     }
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     // 1. The arm: a URDF file, validated into a planar chain of 6 revolute
-    //    joints (link lengths 0.42, 0.35, 0.11, 0.04, 0.04, 0.03), then
-    //    built as a rapier2d multibody.
+    //    joints (link lengths 0.42, 0.35, 0.11, 0.04, 0.04, 0.03). The
+    //    session builds it as a rapier2d multibody.
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/urdf/human.urdf");
     let morphology = Morphology::from_file(path)?;
-    let arm = Arm::new(&morphology);
     println!(
         "{}: {} joints, link lengths {:.3?}",
         morphology.name,
-        arm.dofs(),
+        morphology.dofs(),
         morphology.lengths()
     );
 
     // 2. One session with the paper's settings: 100 updates of K = 20
     //    rollouts, each joint exploring with its own Gaussian.
     let target = [0.0, 0.85];
-    let session = Session::new(&arm, target, SessionConfig::default(), 1)?;
+    let session = Session::new(&morphology, target, SessionConfig::default(), 1)?;
 
     // 3. Where to stream: a viewer by default (the first argument may say
     //    otherwise: off, connect, save=FILE.rrd). The blueprint puts the arm
@@ -69,7 +71,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut shares = Shares::default();
     let record = match &stream {
         Some(stream) => {
-            let mut viewer = RerunObserver::new(stream.recording(), &arm, session.policy(), target, "");
+            let mut viewer = RerunObserver::new(stream.recording(), &session, "")?;
             session.run(&mut [&mut shares, &mut viewer])?
         }
         None => session.run(&mut [&mut shares])?,

@@ -3,11 +3,15 @@
 //! Every error that can be caused by user input names what to fix: the file,
 //! the joint or link, the parameter and its bad value. The binary adds
 //! context on top; the library never panics on user input.
+//!
+//! This module is part of the foundation layer: it imports nothing from the
+//! rest of the crate, so every layer can use it.
 
 use std::path::PathBuf;
 
-/// Why a URDF file could not become a [`Morphology`](crate::morphology::Morphology).
+/// Why a URDF file could not become a [`Morphology`](crate::model::Morphology).
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum MorphologyError {
     /// The file could not be read (missing, unreadable, not UTF-8).
     #[error("cannot read URDF file '{path}': {source}")]
@@ -25,12 +29,13 @@ pub enum MorphologyError {
     },
     /// The document nests its elements deeper than any URDF does.
     #[error(
-        "the URDF nests its elements {depth} levels deep, more than the {} allowed: is it really a URDF file?",
-        crate::morphology::MAX_NESTING
+        "the URDF nests its elements {depth} levels deep, more than the {limit} allowed: is it really a URDF file?"
     )]
     TooDeep {
         /// The nesting depth found.
         depth: usize,
+        /// The deepest nesting accepted.
+        limit: usize,
     },
     /// A joint of a type a planar revolute chain cannot contain.
     #[error(
@@ -192,6 +197,7 @@ pub(crate) fn non_negative(name: &'static str, value: f64) -> Result<(), Paramet
 
 /// Why an optimizer call was refused.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum OptimizerError {
     /// `tell` got a different number of costs than samples.
     #[error("tell() got {samples} samples but {costs} costs")]
@@ -223,6 +229,7 @@ pub enum OptimizerError {
 
 /// Why a study folder's stored sessions or configuration record could not be used.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum StoreError {
     /// A file of the study folder could not be read or written.
     #[error("cannot access '{path}': {source}")]
@@ -240,10 +247,34 @@ pub enum StoreError {
         /// What is wrong with it.
         why: String,
     },
+    /// The folder holds a study made with another configuration, and was
+    /// not to be replaced.
+    #[error(
+        "'{}' holds a study made with another configuration ({}); {} the same options, choose another --out, or pass --force to replace it",
+        .dir.display(),
+        .differences.join("; "),
+        if *.resume { "resume it with" } else { "rerun it with" }
+    )]
+    OtherStudy {
+        /// The folder.
+        dir: PathBuf,
+        /// What differs, in words.
+        differences: Vec<String>,
+        /// Whether a resume was asked for.
+        resume: bool,
+    },
+    /// The folder's `study.json` is damaged or from an older pdff, and the
+    /// folder was not to be replaced.
+    #[error("{record}; choose another --out, or pass --force to replace the study in it")]
+    UnusableRecord {
+        /// Why the record cannot be used.
+        record: Box<StoreError>,
+    },
 }
 
 /// Why an arm cannot be simulated in dynamic mode.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum DynamicsError {
     /// A link lacks the inertial data dynamics needs (kinematic mode does not need it).
     #[error(
@@ -257,8 +288,99 @@ pub enum DynamicsError {
     },
 }
 
+/// Why a file could not be written (see [`crate::files`]).
+#[derive(Debug, thiserror::Error)]
+#[error("cannot write '{path}': {source}")]
+pub struct FileError {
+    /// The file or folder.
+    pub path: PathBuf,
+    /// The underlying I/O error.
+    pub source: std::io::Error,
+}
+
+impl From<FileError> for StoreError {
+    fn from(e: FileError) -> Self {
+        StoreError::Io {
+            path: e.path,
+            source: e.source,
+        }
+    }
+}
+
+/// Why an obstacle description was refused.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum ObstacleError {
+    /// The file could not be read.
+    #[error("cannot read obstacle file '{path}': {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// The text is not TOML of the expected form.
+    #[error("invalid obstacle TOML: {message}")]
+    Toml {
+        /// What the TOML parser or the schema check says.
+        message: String,
+    },
+    /// A command-line obstacle is malformed.
+    #[error("invalid obstacle '{spec}': {why} (expected ball:x,y,r or box:x,y,hx,hy[,angle])")]
+    Spec {
+        /// The text given.
+        spec: String,
+        /// What is wrong.
+        why: String,
+    },
+    /// A size or coordinate is out of range.
+    #[error(transparent)]
+    Parameter(#[from] ParameterError),
+}
+
+/// rapier refused to build an arm's multibody chain. Morphologies that pass
+/// [`Morphology::validate`](crate::model::Morphology::validate) always
+/// build; this error keeps a rapier surprise from becoming a panic.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("cannot build the rapier multibody chain of arm '{arm}': {why}")]
+pub struct ChainError {
+    /// The morphology's name.
+    pub arm: String,
+    /// What rapier refused.
+    pub why: &'static str,
+}
+
+/// Why a figure could not be drawn.
+#[derive(Debug, thiserror::Error)]
+#[error("cannot draw the {figure} figure: {message}")]
+pub struct FigureError {
+    /// Which figure.
+    pub figure: &'static str,
+    /// What plotters said.
+    pub message: String,
+}
+
+/// Why an output (a table, a figure, a report) could not be made or written.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum OutputError {
+    /// A file or folder could not be written.
+    #[error(transparent)]
+    File(#[from] FileError),
+    /// A figure failed.
+    #[error(transparent)]
+    Figure(#[from] FigureError),
+    /// A JSON document could not be encoded.
+    #[error("cannot encode JSON: {0}")]
+    Json(#[from] serde_json::Error),
+    /// A CSV table could not be encoded.
+    #[error("cannot encode CSV: {0}")]
+    Csv(String),
+}
+
 /// Any error the library can return.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum Error {
     /// Loading or validating a morphology failed.
     #[error(transparent)]
@@ -273,9 +395,9 @@ pub enum Error {
     #[error(transparent)]
     Store(#[from] StoreError),
     /// A study was stopped by its observer (see
-    /// [`StudyObserver::proceed`](crate::experiment::StudyObserver::proceed))
+    /// [`StudyObserver::proceed`](crate::study::StudyObserver::proceed))
     /// before all its sessions were computed. The sessions finished so far
-    /// are kept in the study's [`SessionFiles`](crate::store::SessionFiles),
+    /// are kept in the study's [`SessionFiles`](crate::study::SessionFiles),
     /// if it has any, so that it can be resumed.
     #[error("the study was stopped before all its sessions were computed; the finished sessions are stored")]
     Interrupted,
@@ -284,5 +406,29 @@ pub enum Error {
     Dynamics(#[from] DynamicsError),
     /// An obstacle description was refused.
     #[error(transparent)]
-    Obstacle(#[from] crate::obstacle::ObstacleError),
+    Obstacle(#[from] ObstacleError),
+    /// A file could not be written.
+    #[error(transparent)]
+    File(#[from] FileError),
+    /// rapier could not build an arm's chain.
+    #[error(transparent)]
+    Chain(#[from] ChainError),
+    /// An observer of a run failed (e.g. a stream could not be delivered).
+    #[error(transparent)]
+    Observer(#[from] ObserverError),
+    /// An output could not be made or written.
+    #[error(transparent)]
+    Output(#[from] OutputError),
+}
+
+/// Why an observer of an optimisation run failed; the run stops with it.
+#[derive(Debug, thiserror::Error)]
+#[error("observer failed: {0}")]
+pub struct ObserverError(pub Box<dyn std::error::Error + Send + Sync>);
+
+impl ObserverError {
+    /// Wraps any error.
+    pub fn new(e: impl Into<Box<dyn std::error::Error + Send + Sync>>) -> Self {
+        Self(e.into())
+    }
 }

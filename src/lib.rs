@@ -7,53 +7,57 @@
 //! strategy whose per-joint exploration freezes and frees degrees of
 //! freedom in a proximodistal order.
 //!
-//! The data flows through one module per concept:
+//! The crate is built in layers; each imports only the ones above it in
+//! this list (a test, `tests/layers.rs`, holds the code to it):
 //!
 //! ```text
-//! URDF ─> morphology::Morphology ─> arm::Arm (rapier2d multibody)
-//! policy::Policy (Gaussian-basis accelerations) ─> rollout::Rollout ─> task::Cost
-//! optimizer::PiBB (ask/tell) <─ costs        session::Session = optimizer loop on one target
-//! dynamic mode: dynamics::DynamicArm (rapier world) + controller::Controller + obstacle::Obstacle
-//!               ─> dynamics::DynamicRollout (the cost of the simulated movement)
+//! error, files   the foundation: typed errors, atomic file writes
+//! model          Morphology: URDF loading and generation
+//! sim            the rapier2d chain: kinematic Arm, DynamicArm, controllers, obstacles
+//! learn          Policy, Trajectory, Task, the one Cost, Rollout, DynamicRollout
+//! optim          PI^BB (ask/tell), run + Observer
+//! study          Session, presets, seeds, studies, statistics, resumable folders
+//! analysis       E2, E3, DTW, the figures' data, the published claims checked
+//! output         CSV, JSON, Markdown, SVG figures (render only)
+//! observer       rerun sinks and the live stream
+//! reproduce      the E1 study and the whole paper into a folder, one call
 //! ```
 //!
-//! See the README for a tutorial; [`prelude`] imports the usual names.
+//! The core (model, sim, learn, optim) never imports study, analysis,
+//! output, observer or reproduce. See the README for a tutorial; [`prelude`]
+//! imports the usual names.
 #![warn(missing_docs)]
 
-pub mod analysis;
-pub mod arm;
-pub mod controller;
-pub mod dynamics;
 pub mod error;
-pub mod experiment;
-pub mod figures;
-mod linalg;
-pub mod morphology;
+pub mod files;
+
+pub mod model;
+
+pub mod sim;
+
+pub mod learn;
+
+pub mod optim;
+
+pub mod study;
+
+pub mod analysis;
+
+pub mod output;
+
 pub mod observer;
-pub mod obstacle;
-pub mod optimizer;
-pub mod paper;
-pub mod policy;
-pub mod preset;
-pub mod report;
-pub mod rollout;
-pub mod session;
-pub mod store;
-pub mod task;
+
+pub mod reproduce;
 
 /// The names most programs need.
 pub mod prelude {
-    pub use crate::arm::Arm;
-    pub use crate::controller::Controller;
-    pub use crate::dynamics::{DynamicArm, DynamicRollout, DynamicsConfig};
     pub use crate::error::Error;
-    pub use crate::morphology::{Morphology, PaperArm};
-    pub use crate::obstacle::Obstacle;
-    pub use crate::optimizer::{Observer, PiBB, PiBBConfig, UpdateState, Weighting};
-    pub use crate::policy::{Policy, PolicyConfig};
-    pub use crate::rollout::Rollout;
-    pub use crate::session::{Mode, Session, SessionConfig, SessionRecord};
-    pub use crate::task::{Cost, CostConfig, Task, paper_targets, scaled_targets};
+    pub use crate::learn::{Cost, CostConfig, DynamicRollout, Policy, PolicyConfig, Rollout, Task};
+    pub use crate::learn::{paper_targets, scaled_targets};
+    pub use crate::model::{Morphology, PaperArm};
+    pub use crate::optim::{Flow, Observer, PiBB, PiBBConfig, UpdateState, Weighting};
+    pub use crate::sim::{Arm, Controller, DynamicArm, DynamicsConfig, Obstacle};
+    pub use crate::study::{Mode, Session, SessionConfig, SessionRecord};
 }
 
 /// The README's code examples, compiled and run as doctests.

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- equidistant: planar arm, 6 revolute joints about z, total length 0.9999999999999999. Written by pdff::morphology::planar_arm_urdf. -->
+<!-- equidistant: planar arm, 6 revolute joints about z, total length 0.9999999999999999. Written by pdff::model::planar_arm_urdf. -->
 <robot name="equidistant">
   <link name="base"/>
   <link name="link1">

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- equidistant_10dof: planar arm, 10 revolute joints about z, total length 0.9999999999999999. Written by pdff::morphology::planar_arm_urdf. -->
+<!-- equidistant_10dof: planar arm, 10 revolute joints about z, total length 0.9999999999999999. Written by pdff::model::planar_arm_urdf. -->
 <robot name="equidistant_10dof">
   <link name="base"/>
   <link name="link1">

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- human: planar arm, 6 revolute joints about z, total length 1. Written by pdff::morphology::planar_arm_urdf. -->
+<!-- human: planar arm, 6 revolute joints about z, total length 1. Written by pdff::model::planar_arm_urdf. -->
 <robot name="human">
   <link name="base"/>
   <link name="link1">

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- inverted_human: planar arm, 6 revolute joints about z, total length 1.0000000000000002. Written by pdff::morphology::planar_arm_urdf. -->
+<!-- inverted_human: planar arm, 6 revolute joints about z, total length 1.0000000000000002. Written by pdff::model::planar_arm_urdf. -->
 <robot name="inverted_human">
   <link name="base"/>
   <link name="link1">

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- three_link: planar arm, 3 revolute joints about z, total length 1. Written by pdff::morphology::planar_arm_urdf. -->
+<!-- three_link: planar arm, 3 revolute joints about z, total length 1. Written by pdff::model::planar_arm_urdf. -->
 <robot name="three_link">
   <link name="base"/>
   <link name="link1">

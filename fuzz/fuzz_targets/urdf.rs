@@ -3,8 +3,8 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use pdff::arm::Arm;
-use pdff::morphology::Morphology;
+use pdff::model::Morphology;
+use pdff::sim::Arm;
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {
@@ -14,8 +14,8 @@ fuzz_target!(|data: &[u8]| {
         if let Err(e) = m.validate() {
             panic!("the loader accepted an invalid morphology: {e}");
         }
-        let arm = Arm::new(&m);
-        let tip = arm.end_effector(&vec![0.1; m.dofs()]);
+        let arm = Arm::new(&m).expect("a valid morphology builds");
+        let tip = arm.end_effector(&vec![0.1; m.dofs()]).expect("one angle per joint");
         assert!(tip.iter().all(|x| x.is_finite()), "end effector {tip:?}");
     }
 });

@@ -20,7 +20,7 @@
 //! | `PREFIX/exploration/total` | `Σ lambda` |
 //! | `PREFIX/cost/{total,reach,comfort,acceleration}` | the cost of the mean and its parts (`collision` too in dynamic mode when it is not 0) |
 //!
-//! [`Session::run`]: crate::session::Session::run
+//! [`Session::run`]: crate::study::Session::run
 
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -29,13 +29,13 @@ use rerun::{
     Color, LineStrips2D, Points2D, Radius, RecordingStream, RecordingStreamBuilder, Scalars, SeriesLines,
 };
 
-use super::{RerunSink, StreamError};
-use crate::arm::Arm;
-use crate::experiment::ArmSummary;
-use crate::figures::joint_colour;
-use crate::optimizer::{Observer, UpdateState};
-use crate::policy::{Policy, Trajectory};
-use crate::task::Cost;
+use crate::error::{Error, ObserverError};
+use crate::learn::{Cost, Policy, Trajectory};
+use crate::observer::sink::{RerunSink, StreamError};
+use crate::optim::{Flow, Observer, UpdateState};
+use crate::output::palette::joint_colour;
+use crate::sim::Arm;
+use crate::study::{ArmSummary, Session};
 
 /// The application id of every recording (no dots or slashes: rerun forbids them).
 pub const APPLICATION_ID: &str = "pdff";
@@ -100,42 +100,42 @@ impl Stream {
                     notice: None,
                 }
             }
-            RerunSink::Spawn => match viewer_on_path() {
-                ViewerCheck::Matching => Stream {
-                    rec: builder()
-                        .spawn_opts(&rerun::SpawnOptions {
-                            executable_name: viewer_executable(),
-                            ..Default::default()
-                        })
-                        .map_err(|e| err(&e))?,
-                    file: None,
-                    remote: true,
-                    notice: None,
-                },
-                check => {
-                    let why = match check {
-                        ViewerCheck::Missing => format!("no `{}` viewer on PATH", viewer_executable()),
-                        ViewerCheck::Other(v) => {
-                            format!(
-                                "the `{}` on PATH is {v}, not {}",
-                                viewer_executable(),
-                                sdk_version()
-                            )
+            RerunSink::Spawn => {
+                let why = match viewer_on_path() {
+                    ViewerCheck::Matching => None,
+                    ViewerCheck::Missing => Some(format!("no `{}` viewer on PATH", viewer_executable())),
+                    ViewerCheck::Other(v) => Some(format!(
+                        "the `{}` on PATH is {v}, not {}",
+                        viewer_executable(),
+                        sdk_version()
+                    )),
+                };
+                match why {
+                    None => Stream {
+                        rec: builder()
+                            .spawn_opts(&rerun::SpawnOptions {
+                                executable_name: viewer_executable(),
+                                ..Default::default()
+                            })
+                            .map_err(|e| err(&e))?,
+                        file: None,
+                        remote: true,
+                        notice: None,
+                    },
+                    Some(why) => {
+                        let notice = format!(
+                            "{why}: saved the stream to {} instead.\n  view it: rerun {}\n  install the viewer: {}",
+                            fallback.display(),
+                            fallback.display(),
+                            install_hint()
+                        );
+                        if let Some(dir) = fallback.parent().filter(|d| !d.as_os_str().is_empty()) {
+                            std::fs::create_dir_all(dir).map_err(|e| err(&e))?;
                         }
-                        ViewerCheck::Matching => unreachable!(),
-                    };
-                    let notice = format!(
-                        "{why}: saved the stream to {} instead.\n  view it: rerun {}\n  install the viewer: {}",
-                        fallback.display(),
-                        fallback.display(),
-                        install_hint()
-                    );
-                    if let Some(dir) = fallback.parent().filter(|d| !d.as_os_str().is_empty()) {
-                        std::fs::create_dir_all(dir).map_err(|e| err(&e))?;
+                        save(fallback, Some(notice))?
                     }
-                    save(fallback, Some(notice))?
                 }
-            },
+            }
         };
         Ok(Some(stream))
     }
@@ -314,13 +314,13 @@ fn tab(prefix: &str, study: Option<&str>) -> rerun::blueprint::ContainerLike {
     .into()
 }
 
-/// Logs a session to rerun: plug into [`Session::run`](crate::session::Session::run).
+/// Logs a session to rerun: plug into [`Session::run`].
 ///
 /// The stroboscopic poses (`arm/strobe`) show about ten postures of each
 /// mean movement, evenly spaced in time, plus the last.
 pub struct RerunObserver<'a> {
     rec: RecordingStream,
-    arm: &'a Arm,
+    arm: Arm,
     policy: &'a Policy,
     target: [f64; 2],
     prefix: String,
@@ -330,24 +330,20 @@ pub struct RerunObserver<'a> {
 }
 
 impl<'a> RerunObserver<'a> {
-    /// An observer logging under `prefix` (`""` for the root) to `rec`.
-    pub fn new(
-        rec: &RecordingStream,
-        arm: &'a Arm,
-        policy: &'a Policy,
-        target: [f64; 2],
-        prefix: &str,
-    ) -> Self {
-        Self {
+    /// An observer logging `session` under `prefix` (`""` for the root) to
+    /// `rec`; it poses its own copy of the session's arm.
+    pub fn new(rec: &RecordingStream, session: &'a Session<'_>, prefix: &str) -> Result<Self, Error> {
+        let policy = session.policy();
+        Ok(Self {
             rec: rec.clone(),
-            arm,
+            arm: Arm::new(session.morphology())?,
             policy,
-            target,
+            target: session.task().target,
             prefix: prefix.trim_end_matches('/').to_string(),
             strobe_every: (policy.n_steps() / 10).max(1),
             rollouts: true,
             trajectory: Trajectory::default(),
-        }
+        })
     }
 
     /// Whether to draw the K exploratory rollouts (default: yes).
@@ -432,7 +428,7 @@ impl<'a> RerunObserver<'a> {
 
         // The mean movement, step by step, on both timelines.
         let mut trajectory = std::mem::take(&mut self.trajectory);
-        self.policy.rollout_into(state.mean, &mut trajectory);
+        self.policy.rollout_into_unchecked(state.mean, &mut trajectory);
         let steps = trajectory.n_steps();
         let mut path = Vec::with_capacity(steps);
         let mut strobe = Vec::new();
@@ -441,10 +437,14 @@ impl<'a> RerunObserver<'a> {
             let points: Vec<[f32; 2]> = self
                 .arm
                 .joint_positions(trajectory.angles(step))
+                .unwrap_or_default()
                 .into_iter()
                 .map(to32)
                 .collect();
-            path.push(points[dofs]);
+            let Some(&tip) = points.last() else {
+                continue;
+            };
+            path.push(tip);
             if step % self.strobe_every == 0 || step + 1 == steps {
                 strobe.push(points.clone());
             }
@@ -485,7 +485,7 @@ impl<'a> RerunObserver<'a> {
         if self.rollouts && !state.samples.is_empty() {
             let mut strips = Vec::with_capacity(state.samples.len());
             for theta in state.samples {
-                self.policy.rollout_into(theta, &mut trajectory);
+                self.policy.rollout_into_unchecked(theta, &mut trajectory);
                 let tip: Vec<[f32; 2]> = (0..steps)
                     .map(|s| to32(self.arm.morphology().end_effector(trajectory.angles(s))))
                     .collect();
@@ -503,16 +503,19 @@ impl<'a> RerunObserver<'a> {
 }
 
 impl Observer<Cost> for RerunObserver<'_> {
-    fn observe_init(&mut self, _state: &UpdateState<'_, Cost>) {
+    fn observe_init(&mut self, _state: &UpdateState<'_, Cost>) -> Result<Flow, ObserverError> {
         self.styles();
+        Ok(Flow::Continue)
     }
 
-    fn observe_update(&mut self, state: &UpdateState<'_, Cost>) {
+    fn observe_update(&mut self, state: &UpdateState<'_, Cost>) -> Result<Flow, ObserverError> {
         self.log_state(state.update, state);
+        Ok(Flow::Continue)
     }
 
-    fn observe_final(&mut self, state: &UpdateState<'_, Cost>) {
+    fn observe_final(&mut self, state: &UpdateState<'_, Cost>) -> Result<(), ObserverError> {
         self.log_state(state.update, state);
+        Ok(())
     }
 }
 

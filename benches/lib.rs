@@ -1,0 +1,1 @@
+//! Nothing but the home of pdff's benchmarks (`rollout.rs`, `dynamic.rs`).

@@ -1,0 +1,83 @@
+//! The paper's two analyses of a list of arms (E2, E3), as one value the
+//! reports and tables render.
+
+use crate::error::{Error, ParameterError};
+use crate::learn::scaled_targets;
+use crate::model::Morphology;
+use crate::sim::Arm;
+use crate::study::seeds::interactions_seed;
+
+use crate::analysis::interactions::{Interactions, interactions};
+use crate::analysis::sensitivity::sensitivity;
+
+/// The perturbation of both analyses, π/10.
+pub const PERTURBATION: f64 = std::f64::consts::PI / 10.0;
+
+/// The most E3 draws per target [`check_draws`] accepts.
+pub const MAX_DRAWS: usize = 1_000_000;
+
+/// The paper's analyses of the arms, E2 and E3; either may be left empty.
+#[derive(Debug, Clone, Default)]
+pub struct Analyses {
+    /// Per arm: name, joint positions along the arm (0..1), E2 sensitivities.
+    pub sensitivity: Vec<(String, Vec<f64>, Vec<f64>)>,
+    /// Per arm: name and E3 interactions.
+    pub interactions: Vec<(String, Interactions)>,
+    /// Draws per target behind `interactions`.
+    pub draws: usize,
+}
+
+impl Analyses {
+    /// E2 on every arm: perturbation π/10, the 20 targets scaled to each
+    /// arm's reach.
+    pub fn with_sensitivity(mut self, arms: &[(String, Morphology)]) -> Result<Self, Error> {
+        for (name, morphology) in arms {
+            let arm = Arm::new(morphology)?;
+            let reach = morphology.total_length();
+            let mut along = 0.0;
+            let positions = morphology
+                .lengths()
+                .iter()
+                .map(|l| {
+                    let p = along / reach;
+                    along += l;
+                    p
+                })
+                .collect();
+            let values = sensitivity(&arm, &scaled_targets(reach), PERTURBATION)?;
+            self.sensitivity.push((name.clone(), positions, values));
+        }
+        Ok(self)
+    }
+
+    /// E3 on every arm: `draws` draws per target, sigma π/10, each arm's
+    /// stream derived from `seed` and its name.
+    pub fn with_interactions(
+        mut self,
+        arms: &[(String, Morphology)],
+        draws: usize,
+        seed: u64,
+    ) -> Result<Self, Error> {
+        check_draws(draws)?;
+        for (name, morphology) in arms {
+            let arm = Arm::new(morphology)?;
+            let targets = scaled_targets(morphology.total_length());
+            let i = interactions(&arm, &targets, draws, PERTURBATION, interactions_seed(seed, name))?;
+            self.interactions.push((name.clone(), i));
+        }
+        self.draws = draws;
+        Ok(self)
+    }
+}
+
+/// Checks the number of E3 draws per target: between 1 and [`MAX_DRAWS`].
+pub fn check_draws(draws: usize) -> Result<(), ParameterError> {
+    if draws == 0 || draws > MAX_DRAWS {
+        return Err(ParameterError::new(
+            "draws",
+            draws,
+            "need between 1 and 1000000 draws per target",
+        ));
+    }
+    Ok(())
+}

@@ -1,0 +1,87 @@
+//! The joint-interaction analysis (SPEC §6 E3): how often perturbing a
+//! distal joint leaves the cost ranking of two proximal perturbations
+//! unchanged.
+
+use rand_distr::{Distribution, Normal};
+use serde::Serialize;
+
+use crate::error::ParameterError;
+use crate::learn::cost::distance;
+use crate::sim::{Arm, PoseScratch};
+use crate::study::seeds::{pair_seed, rng_from_seed};
+use crate::study::statistics::median;
+
+/// E3 for one arm: `ratio[p][d]` (p < d, 0-based) is the fraction of
+/// `draws x targets` trials in which the distal perturbation leaves the
+/// ranking unchanged; entries with `p >= d` are NaN.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Interactions {
+    /// The ratio matrix.
+    pub ratio: Vec<Vec<f64>>,
+    /// The median over all pairs `p < d`.
+    pub median: f64,
+}
+
+/// E3: for every pair (proximal `p` < distal `d`), all other joints at 0,
+/// draw `P1, P2 ~ N(0, sigma²)` for `p` and four independent `D_ij` for `d`;
+/// with `r_ij` the hand's distance to the target in posture `(P_i, D_ij)`,
+/// the ranking is unchanged when `sign(r_11 - r_21) == sign(r_12 - r_22)`
+/// (ties count as changed). `sigma` is π/10 in the paper. Every pair has
+/// its own random stream derived from `seed`.
+/// Refuses a `sigma` that is not finite and positive, no draws, no targets.
+pub fn interactions(
+    arm: &Arm,
+    targets: &[[f64; 2]],
+    draws: usize,
+    sigma: f64,
+    seed: u64,
+) -> Result<Interactions, ParameterError> {
+    crate::error::positive("perturbation sigma", sigma)?;
+    if draws == 0 || targets.is_empty() {
+        return Err(ParameterError::new(
+            "draws",
+            format!("{draws} draws x {} targets", targets.len()),
+            "needs at least one draw and one target",
+        ));
+    }
+    let normal = Normal::new(0.0, sigma)
+        .map_err(|_| ParameterError::new("perturbation sigma", sigma, "must be > 0"))?;
+    let m = arm.dofs();
+    let mut scratch = PoseScratch::default();
+    let mut ratio = vec![vec![f64::NAN; m]; m];
+    let mut all = Vec::new();
+    for p in 0..m {
+        for d in p + 1..m {
+            let mut rng = rng_from_seed(pair_seed(seed, p, d));
+            let mut unchanged = 0usize;
+            let mut q = vec![0.0; m];
+            for _ in 0..draws {
+                for &target in targets {
+                    let prox = [normal.sample(&mut rng), normal.sample(&mut rng)];
+                    let mut r = [[0.0; 2]; 2];
+                    for (i, &pi) in prox.iter().enumerate() {
+                        for rij in r[i].iter_mut() {
+                            q[p] = pi;
+                            q[d] = normal.sample(&mut rng);
+                            *rij = distance(arm.end_effector_unchecked(&q, &mut scratch), target);
+                        }
+                    }
+                    let a = (r[0][0] - r[1][0]).partial_cmp(&0.0);
+                    let b = (r[0][1] - r[1][1]).partial_cmp(&0.0);
+                    if a == b && a != Some(std::cmp::Ordering::Equal) {
+                        unchanged += 1;
+                    }
+                    q[p] = 0.0;
+                    q[d] = 0.0;
+                }
+            }
+            let v = unchanged as f64 / (draws * targets.len()) as f64;
+            ratio[p][d] = v;
+            all.push(v);
+        }
+    }
+    Ok(Interactions {
+        ratio,
+        median: median(&mut all),
+    })
+}

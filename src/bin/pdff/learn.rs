@@ -1,0 +1,174 @@
+//! `pdff learn`: one session.
+
+use std::path::PathBuf;
+
+use anyhow::Result;
+use clap::Args;
+
+use pdff::error::ObserverError;
+use pdff::learn::Cost;
+use pdff::optim::{Flow, Observer, UpdateState};
+use pdff::output::{session_csv, write_result};
+use pdff::sim::Kinematics;
+use pdff::study::statistics::argmax;
+use pdff::study::{Mode, Preset, Session};
+
+use crate::args::{LearningOptions, RerunArgs, load, parse_point};
+use crate::live::{finish_live, open_live};
+
+/// `pdff learn`.
+#[derive(Args, Debug)]
+pub struct LearnArgs {
+    /// The arm's URDF file.
+    #[arg(long, default_value = "urdf/human.urdf")]
+    pub urdf: PathBuf,
+    /// The target x,y in the arm's plane (metres; the paper's arms have reach 1).
+    #[arg(long, value_parser = parse_point, default_value = "0,0.85", allow_negative_numbers = true)]
+    pub target: [f64; 2],
+    /// Random seed: the same seed gives the same numbers.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Per-update CSV file to write.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print only the final result.
+    #[arg(long, short)]
+    pub quiet: bool,
+    #[command(flatten)]
+    pub learning: LearningOptions,
+    #[command(flatten)]
+    pub rerun: RerunArgs,
+}
+
+/// Prints one line every `every` updates.
+struct Progress {
+    every: usize,
+    total: usize,
+}
+
+impl Observer<Cost> for Progress {
+    fn observe_update(&mut self, s: &UpdateState<'_, Cost>) -> Result<Flow, ObserverError> {
+        if s.update == 1 || s.update.is_multiple_of(self.every) || s.update == self.total {
+            let total: f64 = s.lambdas.iter().sum();
+            let c = s.mean_evaluation;
+            eprintln!(
+                "update {:>4}/{}  sum lambda {:7.4}  cost of mean {:9.5} (reach {:.5}, comfort {:.5}, accel {:.5})",
+                s.update,
+                self.total,
+                total,
+                c.total(),
+                c.reach,
+                c.comfort,
+                c.acceleration
+            );
+        }
+        Ok(Flow::Continue)
+    }
+}
+
+/// Runs `pdff learn`.
+pub fn learn(args: &LearnArgs) -> Result<()> {
+    let morphology = load(&args.urdf)?;
+    let target = args.target;
+    let mode = args.learning.dynamics.mode()?;
+    let config = args.learning.config(
+        args.learning.preset.map_or(Preset::Paper, Preset::from),
+        Kinematics::Rapier,
+        &mode,
+    );
+    let session = Session::new(&morphology, target, config.clone(), args.seed)?;
+    let distance = target[0].hypot(target[1]);
+    if distance > morphology.total_length() * (1.0 + 1e-9) {
+        eprintln!(
+            "warning: target ({}, {}) is {distance:.3} from the base, beyond the arm's reach {:.3}; learning runs anyway",
+            target[0],
+            target[1],
+            morphology.total_length()
+        );
+    }
+    if !args.quiet {
+        eprintln!(
+            "learning: arm '{}' ({} joints, reach {:.3}) from {}, target ({}, {}), {} updates x {} rollouts, seed {}, {}",
+            morphology.name,
+            morphology.dofs(),
+            morphology.total_length(),
+            args.urdf.display(),
+            target[0],
+            target[1],
+            config.updates,
+            config.optimizer.samples,
+            args.seed,
+            match &config.mode {
+                Mode::Kinematic => "kinematic".to_string(),
+                Mode::Dynamic(d) => format!(
+                    "dynamic ({}, gravity {:?}, {} substep(s), {} obstacle(s))",
+                    d.controller.label(),
+                    d.gravity,
+                    d.substeps,
+                    d.obstacles.len()
+                ),
+            }
+        );
+    }
+    let mut progress = Progress {
+        every: (config.updates / 10).max(1),
+        total: config.updates,
+    };
+    let live = open_live(
+        &args.rerun.rerun,
+        &format!(
+            "learn {} ({}, {}) seed {}",
+            morphology.name, target[0], target[1], args.seed
+        ),
+        &PathBuf::from(format!("learn_{}.rrd", morphology.name)),
+    )?;
+    let mut viewer = match &live {
+        Some(live) => {
+            live.show_sessions(&[String::new()])?;
+            Some(live.session_observer(&session, "")?)
+        }
+        None => None,
+    };
+    let mut observers: Vec<&mut dyn Observer<Cost>> = Vec::new();
+    if !args.quiet {
+        observers.push(&mut progress);
+    }
+    if let Some(v) = viewer.as_mut() {
+        observers.push(&mut **v);
+    }
+    let record = session.run(&mut observers)?;
+    drop(observers);
+    drop(viewer);
+    finish_live(live)?;
+    let total = record.total_exploration();
+    let (peak_at, peak) = argmax(&total);
+    println!(
+        "final: end effector ({:.4}, {:.4}), reach error {:.4}, cost {:.5} (reach {:.5}, comfort {:.5}, accel {:.5})",
+        record.final_tip[0],
+        record.final_tip[1],
+        record.final_error,
+        record.final_cost.total(),
+        record.final_cost.reach,
+        record.final_cost.comfort,
+        record.final_cost.acceleration
+    );
+    println!(
+        "exploration: sum lambda {:.4} at update 1, peak {:.4} at update {}, {:.4} at update {}",
+        total[0],
+        peak,
+        peak_at + 1,
+        total[total.len() - 1],
+        total.len()
+    );
+    if record.non_finite > 0 {
+        println!(
+            "warning: {} rollouts had a NaN or infinite cost and got weight 0",
+            record.non_finite
+        );
+    }
+    if let Some(out) = &args.out {
+        write_result(out, &session_csv(&record)?)?;
+        println!("wrote {}", out.display());
+    }
+    Ok(())
+}

@@ -1,0 +1,167 @@
+//! The `pdff` command line: one module per command; this file dispatches
+//! and turns errors into messages and exit codes (0 success, 2 usage
+//! errors, 1 runtime failures).
+
+mod analyses;
+mod args;
+mod inspect;
+mod learn;
+mod live;
+mod study;
+mod urdf;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+use pdff::error::{Error, ParameterError, StoreError};
+use pdff::model::PaperArm;
+
+use crate::args::PaperArmArg;
+
+/// Proximodistal freezing and freeing of degrees of freedom (Stulp & Oudeyer):
+/// planar URDF arms learning to reach with PI^BB.
+#[derive(Parser, Debug)]
+#[command(name = "pdff", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Learn to reach one target with one arm: one PI^BB session.
+    ///
+    /// Prints progress and the final reach error and cost, and writes a
+    /// per-update CSV (update, lambda per joint, total lambda, cost parts)
+    /// when --out is given.
+    Learn(learn::LearnArgs),
+    /// Reproduce the paper's optimisation study (E1): for every arm, the 20
+    /// targets x 10 sessions of 100 updates, aggregated as in the paper.
+    ///
+    /// Writes under --out: per-update curves (curves_ARM.csv), every
+    /// session's lambda curves (sessions_ARM.csv), the results figure per arm
+    /// (figure_ARM.svg), summary.json and REPORT.md with the published
+    /// numbers beside the measured ones. By default both presets run.
+    Reproduce(study::ReproduceArgs),
+    /// The whole paper in one folder: the E1 study of reproduce (both presets),
+    /// the sensitivity (E2) and interaction (E3) analyses, the DTW variance
+    /// figure, the task figure and the PI^BB illustration, with REPORT.md
+    /// embedding every figure and the published numbers beside ours.
+    Paper(study::ReproduceArgs),
+    /// Sensitivity analysis (E2): per arm and joint, the mean over the 20
+    /// targets of the reach cost of the straight arm minus that with the
+    /// joint at π/10. Writes sensitivity.csv, sensitivity.svg, analyses.md.
+    Sensitivity(analyses::AnalysisArgs),
+    /// Joint-interaction analysis (E3): per arm, the ratio of unchanged cost
+    /// rankings for every (proximal, distal) pair. Writes interactions.csv,
+    /// interactions.svg, analyses.md.
+    Interactions(analyses::AnalysisArgs),
+    /// Check URDF files and print each morphology (joints, link lengths, masses).
+    Inspect {
+        /// URDF files to check.
+        #[arg(required = true)]
+        urdf: Vec<PathBuf>,
+    },
+    /// Write the URDF of a straight planar arm with the given link lengths
+    /// (the files in urdf/ were written by this command).
+    Urdf {
+        /// The robot's name (default: the paper arm's name).
+        #[arg(long, required_unless_present = "paper")]
+        name: Option<String>,
+        /// Link lengths, proximal first, comma separated (e.g. 0.5,0.3,0.2).
+        #[arg(
+            long,
+            value_delimiter = ',',
+            required_unless_present = "paper",
+            conflicts_with = "paper"
+        )]
+        lengths: Vec<f64>,
+        /// One of the paper's arms instead of --lengths.
+        #[arg(long, value_enum)]
+        paper: Option<PaperArmArg>,
+        /// Output file (default: standard output). An existing file is replaced only when complete.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+}
+
+/// An error and its causes, each once: a library error's message often
+/// quotes its source already.
+pub(crate) fn error_chain(e: &anyhow::Error) -> String {
+    let mut message = String::new();
+    for cause in e.chain().map(|c| c.to_string()) {
+        if !message.contains(&cause) {
+            if !message.is_empty() {
+                message.push_str(": ");
+            }
+            message.push_str(&cause);
+        }
+    }
+    message
+}
+
+/// Whether `e` is the user's to fix on the command line (exit code 2): a
+/// parameter out of range, or a study folder that holds another study.
+fn is_usage_error(e: &anyhow::Error) -> bool {
+    let store = |s: &StoreError| {
+        matches!(
+            s,
+            StoreError::OtherStudy { .. } | StoreError::UnusableRecord { .. }
+        )
+    };
+    e.chain().any(|c| {
+        c.downcast_ref::<ParameterError>().is_some()
+            || c.downcast_ref::<StoreError>().is_some_and(store)
+            || match c.downcast_ref::<Error>() {
+                Some(Error::Parameter(_)) => true,
+                Some(Error::Store(s)) => store(s),
+                _ => false,
+            }
+    })
+}
+
+/// Output piped into a program that stops reading (`pdff learn | head`)
+/// ends pdff quietly, as it does other command-line tools, instead of
+/// making `println!` panic on the closed pipe.
+fn quiet_on_closed_pipe() {
+    #[cfg(unix)]
+    // SAFETY: restoring the default disposition of SIGPIPE, before any
+    // thread is started, has no other effect on the process.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}
+
+fn main() -> ExitCode {
+    quiet_on_closed_pipe();
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::Learn(args) => learn::learn(args),
+        Command::Reproduce(args) => study::run(args, false),
+        Command::Paper(args) => study::run(args, true),
+        Command::Sensitivity(args) => analyses::run(args, false),
+        Command::Interactions(args) => analyses::run(args, true),
+        Command::Inspect { urdf } => inspect::run(urdf),
+        Command::Urdf {
+            name,
+            lengths,
+            paper,
+            out,
+        } => {
+            let (default_name, lengths) = match paper.map(PaperArm::from) {
+                Some(arm) => (arm.name(), arm.lengths()),
+                None => ("arm", lengths.clone()),
+            };
+            urdf::run(name.as_deref().unwrap_or(default_name), &lengths, out.as_deref())
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {}", error_chain(&e));
+            ExitCode::from(if is_usage_error(&e) { 2 } else { 1 })
+        }
+    }
+}

@@ -1,0 +1,281 @@
+//! `pdff reproduce` and `pdff paper`: the optimisation study (E1), and the
+//! whole paper, into one folder, through [`pdff::reproduce::reproduce`].
+
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use anyhow::{Context, Result, bail};
+use clap::Args;
+
+use pdff::error::{Error, ParameterError};
+use pdff::reproduce::{Extent, Reproduction, reproduce};
+use pdff::sim::Kinematics;
+use pdff::study::published;
+use pdff::study::{DEFAULT_SESSIONS_PER_TARGET, Mode, Preset, SessionResult, StudyObserver};
+
+use crate::args::{
+    LearningOptions, PAPER_URDFS, RerunArgs, check_threads, load_arms, parse_pair, pick_targets,
+};
+use crate::live::{finish_live, open_live};
+
+/// `pdff reproduce` and `pdff paper`.
+#[derive(Args, Debug)]
+pub struct ReproduceArgs {
+    /// Draws per target of the interaction analysis (pdff paper only).
+    #[arg(long, default_value_t = 100)]
+    pub draws: usize,
+    /// Sakoe-Chiba band (in updates) of the DTW alignment of the variance figure
+    /// (pdff paper only; default: no band).
+    #[arg(long)]
+    pub dtw_band: Option<usize>,
+    /// The arms' URDF files (each file's stem names the arm).
+    #[arg(long, num_args = 1.., default_values = PAPER_URDFS)]
+    pub urdf: Vec<PathBuf>,
+    /// Sessions per target.
+    #[arg(long, default_value_t = DEFAULT_SESSIONS_PER_TARGET)]
+    pub sessions: usize,
+    /// How many of the paper's 20 targets to use (spread evenly over the list).
+    #[arg(long, default_value_t = 20)]
+    pub targets: usize,
+    /// Master seed: every session's seed derives from it, the arm, the target and the session.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Output folder.
+    #[arg(long, default_value = "results")]
+    pub out: PathBuf,
+    /// Worker threads (0: one per core). The results do not depend on it.
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+    /// No progress bar, only the summary.
+    #[arg(long, short)]
+    pub quiet: bool,
+    /// With --rerun: the session streamed for every arm and preset, as
+    /// TARGET,SESSION (1-based, TARGET among those used) beside the aggregated curves.
+    #[arg(long, value_parser = parse_pair, default_value = "1,1")]
+    pub rerun_session: [usize; 2],
+    /// Continue an interrupted study in --out: read the sessions already stored under
+    /// PRESET/sessions/ and compute only the missing ones. The results are the same, bit
+    /// for bit, as those of an uninterrupted run.
+    #[arg(long)]
+    pub resume: bool,
+    /// Write into (or resume) a folder whose study.json records another configuration;
+    /// its stored sessions of another configuration are recomputed, never reused.
+    #[arg(long)]
+    pub force: bool,
+    /// Leave run times out of summary.json and REPORT.md, so that two runs' outputs can be
+    /// compared byte for byte.
+    #[arg(long)]
+    pub no_timings: bool,
+    /// Stop (exit 1) once this many sessions have been computed, as an interruption would;
+    /// for testing --resume.
+    #[arg(long, hide = true)]
+    pub stop_after: Option<usize>,
+    /// Stop making progress (sleep) once this many sessions are stored, until killed; for
+    /// testing that a killed study resumes.
+    #[arg(long, hide = true)]
+    pub hang_after: Option<usize>,
+    #[command(flatten)]
+    pub learning: LearningOptions,
+    #[command(flatten)]
+    pub rerun: RerunArgs,
+}
+
+/// A progress bar over all sessions of a study, fed from worker threads;
+/// sessions read from the study folder count as done. It stops the study
+/// after `stop_after` computed sessions.
+struct Bar {
+    bar: indicatif::ProgressBar,
+    computed: AtomicUsize,
+    stored: AtomicUsize,
+    stop_after: Option<usize>,
+    hang_after: Option<usize>,
+}
+
+impl StudyObserver for Bar {
+    fn session_done(&self, _arm: &str, _result: &SessionResult) {
+        self.bar.inc(1);
+        let stored = self.stored.fetch_add(1, Ordering::SeqCst) + 1;
+        if self.hang_after.is_some_and(|n| stored >= n) {
+            loop {
+                std::thread::park();
+            }
+        }
+    }
+
+    fn session_resumed(&self, _arm: &str, _result: &SessionResult) {
+        self.bar.inc(1);
+    }
+
+    fn proceed(&self) -> bool {
+        let n = self.computed.fetch_add(1, Ordering::Relaxed);
+        self.stop_after.is_none_or(|limit| n < limit)
+    }
+
+    fn starting(&self, run: &str, arm: &str) {
+        self.bar.set_message(format!("{run}: {arm}"));
+    }
+
+    fn notice(&self, message: &str) {
+        self.bar.suspend(|| eprintln!("warning: {message}"));
+    }
+}
+
+/// Runs `pdff reproduce` (`paper` false) or `pdff paper`.
+pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
+    let targets = pick_targets(args.targets)?;
+    check_threads(args.threads)?;
+    let extent = if paper {
+        Extent::Paper {
+            draws: args.draws,
+            dtw_band: args.dtw_band,
+        }
+    } else {
+        Extent::Study
+    };
+    // The draws are checked before any file is read, so that `pdff paper`
+    // fails at once.
+    if let Extent::Paper { draws, .. } = extent {
+        pdff::analysis::check_draws(draws)?;
+    }
+    let arms = load_arms(&args.urdf)?;
+    let mode = args.learning.dynamics.mode()?;
+    let dynamic = matches!(mode, Mode::Dynamic(_));
+    // Dynamic mode runs the paper preset unless told otherwise (one
+    // preset is the 1.2 million rollouts of the study).
+    let presets: Vec<Preset> = match args.learning.preset {
+        Some(p) => vec![p.into()],
+        None if dynamic => vec![Preset::Paper],
+        None => Preset::ALL.to_vec(),
+    };
+    let runs = Reproduction::plan(
+        &presets,
+        &args.learning.switches(),
+        |p| args.learning.config(p, Kinematics::Analytic, &mode),
+        &targets,
+        args.sessions,
+        args.seed,
+    );
+    let reproduction = Reproduction {
+        extent,
+        arms,
+        runs,
+        seed: args.seed,
+        out: args.out.clone(),
+        resume: args.resume,
+        force: args.force,
+        timings: !args.no_timings,
+    };
+    reproduction.validate()?;
+    let [t, s] = args.rerun_session;
+    if t > targets.len() || s > args.sessions {
+        return Err(ParameterError::new(
+            "--rerun-session",
+            format!("{t},{s}"),
+            "TARGET must be at most --targets and SESSION at most --sessions",
+        )
+        .into());
+    }
+    let live = open_live(&args.rerun.rerun, "study", &args.out.join("study.rrd"))?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads)
+        .build()
+        .context("cannot start the worker threads")?;
+    let total = reproduction.sessions();
+    let bar = if args.quiet {
+        indicatif::ProgressBar::hidden()
+    } else {
+        indicatif::ProgressBar::new(total as u64).with_style(
+            indicatif::ProgressStyle::with_template(
+                "{msg:28} [{bar:40}] {pos}/{len} sessions, {elapsed_precise} elapsed, ETA {eta}",
+            )?
+            .progress_chars("=> "),
+        )
+    };
+    let observer = Bar {
+        bar: bar.clone(),
+        computed: AtomicUsize::new(0),
+        stored: AtomicUsize::new(0),
+        stop_after: args.stop_after,
+        hang_after: args.hang_after,
+    };
+    let done = pool.install(|| reproduce(&reproduction, &observer));
+    bar.finish_and_clear();
+    let done = match done {
+        Ok(d) => d,
+        Err(Error::Interrupted) => bail!(
+            "stopped after {} computed sessions, as --stop-after asked; the finished sessions are in '{}': \
+             run the same command with --resume to finish",
+            args.stop_after.unwrap_or(0),
+            args.out.display()
+        ),
+        Err(e) if dynamic => {
+            return Err(anyhow::Error::from(e).context(
+                "the dynamic study failed (if every cost is NaN the simulation diverged: try --substeps 4 or \
+                 --gravity-compensation)",
+            ));
+        }
+        Err(e) => return Err(e.into()),
+    };
+    if let (n @ 1.., first) = &done.discarded {
+        eprintln!(
+            "warning: {n} stored sessions could not be used and were computed again (the first: {})",
+            first.as_deref().unwrap_or("?")
+        );
+    }
+    if done.resumed > 0 {
+        println!(
+            "{} of {total} sessions were read from '{}'",
+            done.resumed,
+            args.out.display()
+        );
+    }
+    if let Some(a) = &done.analyses {
+        for (name, i) in &a.interactions {
+            println!("E3 {name:<16} median {:.3}", i.median);
+        }
+    }
+    if let Some(live) = &live {
+        live.stream_study(&done.runs, &reproduction.arms, args.rerun_session)?;
+    }
+    finish_live(live)?;
+    for run in &done.runs {
+        match run.seconds {
+            Some(t) => println!("preset {} ({t:.2} s):", run.label),
+            None => println!("preset {}:", run.label),
+        }
+        for st in &run.studies {
+            let s = &st.summary;
+            let peaks: Vec<String> = s
+                .peaks
+                .iter()
+                .map(|p| format!("j{} {:.2}@{}", p.joint, p.value, p.update))
+                .collect();
+            let published = published::e1(&st.name)
+                .map(|p| format!(" (published {:?})", p.order))
+                .unwrap_or_default();
+            println!(
+                "  {:<16} peaks {}  order {:?}{published}  total peak {:.2}@{}  mean error {:.4}",
+                st.name,
+                peaks.join(" "),
+                s.order,
+                s.total_peak.1,
+                s.total_peak.0,
+                s.final_error_mean
+            );
+            if s.non_finite > 0 {
+                println!(
+                    "  warning: {} rollouts of {} had a NaN or infinite cost and got weight 0",
+                    s.non_finite, st.name
+                );
+            }
+        }
+    }
+    let first = &reproduction.runs[0].config.session;
+    let computed_rollouts = (total - done.resumed) * first.updates * (first.optimizer.samples + 1);
+    println!(
+        "{total} sessions ({computed_rollouts} rollouts computed) in {:.2} s; wrote {}",
+        done.seconds,
+        done.report.display()
+    );
+    Ok(())
+}

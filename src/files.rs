@@ -1,0 +1,107 @@
+//! Writing files so that a failed or concurrent run never leaves a half
+//! written file and never destroys an earlier result.
+//!
+//! [`write_atomic`] is the one way the crate writes a file: the contents go
+//! to a uniquely named temporary file in the destination's folder, which is
+//! then renamed onto the destination. A reader sees either the old file or
+//! the complete new one; two processes writing the same file at once each
+//! write their own temporary file, and the last rename wins.
+//!
+//! This module is part of the foundation layer: it imports nothing from the
+//! rest of the crate but [`crate::error`].
+
+use std::io::Write as _;
+use std::path::Path;
+
+use crate::error::FileError;
+
+/// Whether [`write_atomic`] waits for the data to reach the disk before the
+/// rename.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Durability {
+    /// `fsync` the file before renaming it: a power cut cannot leave an
+    /// empty file under the final name. For results (reports, figures,
+    /// tables).
+    Synced,
+    /// Rename without waiting for the disk. For data that is cheap to
+    /// recompute and checks itself when read back (session files carry a
+    /// checksum).
+    Unsynced,
+}
+
+/// Writes `contents` to `path` through a uniquely named temporary file in
+/// the same folder and a rename, creating the parent folders first.
+pub fn write_atomic(path: &Path, contents: &[u8], durability: Durability) -> Result<(), FileError> {
+    let fail = |path: &Path| {
+        let path = path.to_path_buf();
+        move |source: std::io::Error| FileError { path, source }
+    };
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    std::fs::create_dir_all(dir).map_err(fail(dir))?;
+    let name = path
+        .file_name()
+        .map_or_else(|| "file".into(), |n| n.to_string_lossy());
+    let mut tmp = tempfile::Builder::new()
+        .prefix(&format!(".{name}."))
+        .suffix(".tmp")
+        .tempfile_in(dir)
+        .map_err(fail(dir))?;
+    tmp.write_all(contents).map_err(fail(tmp.path()))?;
+    if durability == Durability::Synced {
+        tmp.as_file().sync_all().map_err(fail(tmp.path()))?;
+    }
+    tmp.persist(path).map_err(|e| FileError {
+        path: path.to_path_buf(),
+        source: e.error,
+    })?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn writes_replaces_and_leaves_no_temporary_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("a/b/report.md");
+        write_atomic(&path, b"one", Durability::Synced).unwrap();
+        write_atomic(&path, b"two", Durability::Unsynced).unwrap();
+        assert_eq!(std::fs::read(&path).unwrap(), b"two");
+        let names: Vec<_> = std::fs::read_dir(path.parent().unwrap()).unwrap().collect();
+        assert_eq!(names.len(), 1, "only the file itself: {names:?}");
+    }
+
+    #[test]
+    fn a_folder_below_a_file_is_an_error_naming_it() {
+        let dir = tempfile::tempdir().unwrap();
+        let file = dir.path().join("plain");
+        std::fs::write(&file, "earlier").unwrap();
+        let e = write_atomic(&file.join("x.csv"), b"new", Durability::Synced).unwrap_err();
+        assert!(e.to_string().contains("plain"), "{e}");
+        assert_eq!(std::fs::read_to_string(&file).unwrap(), "earlier");
+    }
+
+    #[test]
+    fn concurrent_writers_of_one_file_never_corrupt_it() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("shared.bin");
+        let contents: Vec<Vec<u8>> = (0..8u8).map(|i| vec![i; 100_000]).collect();
+        std::thread::scope(|s| {
+            for c in &contents {
+                let path = &path;
+                s.spawn(move || {
+                    for _ in 0..5 {
+                        write_atomic(path, c, Durability::Unsynced).unwrap();
+                    }
+                });
+            }
+        });
+        let got = std::fs::read(&path).unwrap();
+        assert!(contents.contains(&got), "the file is one writer's whole contents");
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+    }
+}

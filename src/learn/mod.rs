@@ -1,0 +1,27 @@
+//! The learning layer: what is learned and what it costs.
+//!
+//! * [`Policy`] (`policy.rs`): Gaussian-basis joint accelerations, integrated
+//!   into a [`Trajectory`] (`trajectory.rs`).
+//! * [`Task`] (`task.rs`): a target, and the paper's targets.
+//! * [`Cost`] and [`CostConfig`] (`cost.rs`): the one cost formula.
+//! * [`Rollout`] (`rollout.rs`): a policy on the kinematic arm;
+//!   [`DynamicRollout`] (`dynamic_rollout.rs`): on the simulated one.
+//!
+//! Imports the model and sim layers.
+
+pub mod cost;
+mod dynamic_rollout;
+mod policy;
+mod rollout;
+mod task;
+mod trajectory;
+
+pub use cost::{Comfort, Cost, CostConfig, Terminal};
+pub use dynamic_rollout::{DynamicRollout, SimulatedMovement};
+pub use policy::{
+    BasisConfig, BasisShape, DEFAULT_DT, DEFAULT_DURATION, DEFAULT_HORIZON, DEFAULT_N_BASIS, DEFAULT_WIDTH,
+    Policy, PolicyConfig, Timing,
+};
+pub use rollout::Rollout;
+pub use task::{Task, paper_targets, scaled_targets};
+pub use trajectory::Trajectory;

@@ -1,0 +1,82 @@
+//! The reaching task (SPEC §2): the targets and one target with its cost
+//! function ([`crate::learn::cost`]).
+
+use crate::error::ParameterError;
+use crate::learn::cost::{Cost, CostConfig};
+use crate::learn::trajectory::Trajectory;
+
+/// The 20 targets of the paper (SPEC §2) for an arm of reach 1: the grid
+/// `x ∈ {0, 0.2, …, 1}`, `y ∈ {0.2, …, 1}` where `‖(x, y)‖ ≤ 1`.
+pub fn paper_targets() -> Vec<[f64; 2]> {
+    let mut out = Vec::with_capacity(20);
+    for i in 0..=5 {
+        for j in 1..=5 {
+            let (x, y) = (i as f64 * 0.2, j as f64 * 0.2);
+            if (x * x + y * y).sqrt() <= 1.0 + 1e-9 {
+                out.push([x, y]);
+            }
+        }
+    }
+    out
+}
+
+/// [`paper_targets`] scaled by an arm's total length.
+pub fn scaled_targets(reach: f64) -> Vec<[f64; 2]> {
+    paper_targets()
+        .into_iter()
+        .map(|[x, y]| [x * reach, y * reach])
+        .collect()
+}
+
+/// Reaching for one target.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Task {
+    /// The target in the arm's plane frame.
+    pub target: [f64; 2],
+    /// The cost function.
+    pub cost: CostConfig,
+}
+
+impl Task {
+    /// A task with the paper's cost function.
+    pub fn new(target: [f64; 2]) -> Self {
+        Self {
+            target,
+            cost: CostConfig::default(),
+        }
+    }
+
+    /// Checks the target is finite (at most 1e100 in magnitude, so that the
+    /// reach cost cannot overflow) and the cost weights valid.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        if !self.target.iter().all(|v| v.is_finite()) {
+            return Err(ParameterError::new(
+                "target",
+                format!("{:?}", self.target),
+                "both coordinates must be finite numbers",
+            ));
+        }
+        if self.target.iter().any(|v| v.abs() > 1e100) {
+            return Err(ParameterError::new(
+                "target",
+                format!("{:?}", self.target),
+                "both coordinates must be at most 1e100 in magnitude: the squared reach error would overflow",
+            ));
+        }
+        self.cost.validate()
+    }
+
+    /// The cost of a trajectory whose terminal end effector is at `tip`
+    /// (the caller computes forward kinematics of the terminal angles):
+    /// [`CostConfig::of_trajectory`] for this task's target.
+    pub fn cost(
+        &self,
+        trajectory: &Trajectory,
+        terminal: usize,
+        tip: [f64; 2],
+        joint_weights: &[f64],
+    ) -> Cost {
+        self.cost
+            .of_trajectory(trajectory, terminal, tip, self.target, joint_weights)
+    }
+}

@@ -1,0 +1,314 @@
+//! The morphology of an arm: a planar serial chain.
+//!
+//! A [`Morphology`] is what the rest of the crate needs to know about an arm:
+//! the movable joints from shoulder to tip, each link's length in the arm's
+//! plane, its mass properties and the joint limits. It is read from a URDF
+//! file with urdf-rs and validated:
+//!
+//! * the links form one tree with a single root; the movable joints lie on
+//!   one path from the root to the tip (side branches of fixed links are
+//!   ignored);
+//! * movable joints are `revolute` (limited) or `continuous` (unlimited);
+//!   `fixed` joints are merged into their parent link; `prismatic`,
+//!   `floating`, `planar` and `spherical` joints are refused;
+//! * all movable axes are parallel to one direction `n` (either sign): the
+//!   plane of the arm is the plane through the first joint orthogonal to `n`;
+//!   a joint whose axis is `-n` turns the other way, which is taken care of;
+//! * the arm's plane frame has its origin at the first joint, its +x axis
+//!   from the first joint to the tip in the zero posture, and +y = n × x;
+//! * the link driven by joint `i` reaches from joint `i` to joint `i + 1`,
+//!   and the last one from the last joint to the tip: the origin of the last
+//!   fixed link after the last movable joint (so a URDF must end in a fixed
+//!   end-effector link). Lengths are measured in the plane; offsets along
+//!   `n` are allowed and ignored.
+//!
+//! # Limitations
+//! Visual elements, materials, meshes, `<mimic>`, `<calibration>` and
+//! `<safety_controller>` are ignored. `package://` URIs and xacro are never
+//! resolved (no ROS tools are called). The collision geometry of a link only
+//! gives the radius of the capsule the physics uses along the link.
+
+use crate::error::MorphologyError;
+
+/// Tolerance, relative to the arm's size, below which a length counts as zero.
+pub(crate) const LENGTH_EPS: f64 = 1e-9;
+/// Tolerance on |a × n| for two unit axes to count as parallel.
+pub(crate) const PARALLEL_EPS: f64 = 1e-6;
+
+/// One movable joint of the chain.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct JointSpec {
+    /// The joint's URDF name.
+    pub name: String,
+    /// `true` for a `continuous` joint (no position limits).
+    pub continuous: bool,
+    /// Lower position limit in radians (`-inf` for a continuous joint).
+    pub lower: f64,
+    /// Upper position limit in radians (`+inf` for a continuous joint).
+    pub upper: f64,
+    /// Maximum effort (torque, N m) from `<limit effort>`; 0 when not given.
+    pub effort: f64,
+    /// Maximum velocity (rad/s) from `<limit velocity>`; 0 when not given.
+    pub velocity: f64,
+    /// Viscous damping from `<dynamics damping>`; 0 when not given.
+    pub damping: f64,
+    /// Coulomb friction from `<dynamics friction>`; 0 when not given.
+    pub friction: f64,
+    /// +1 when the URDF axis is the plane normal, -1 when it is its opposite:
+    /// a positive URDF angle turns the arm by `sign * q` in the plane.
+    pub sign: f64,
+}
+
+/// One link of the chain: the rigid segment driven by one movable joint,
+/// with every fixed child merged into it.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct LinkSpec {
+    /// The URDF name of the link the joint drives.
+    pub name: String,
+    /// Length in the plane, from this link's joint to the next joint or the tip.
+    pub length: f64,
+    /// Angle of the link in the plane relative to the previous link in the
+    /// zero posture (for the first link: relative to the plane's +x).
+    /// Zero for a straight arm.
+    pub rest_angle: f64,
+    /// Total mass (kg) of the link and its merged fixed children.
+    pub mass: f64,
+    /// Centre of mass in the link frame (origin at the joint, +x along the link).
+    pub com: [f64; 2],
+    /// Moment of inertia about the plane normal through the centre of mass.
+    pub inertia: f64,
+    /// Radius of the collision capsule along the link, from the URDF's
+    /// `<collision>` geometry, if any.
+    pub collision_radius: Option<f64>,
+}
+
+/// A planar serial chain of revolute joints, validated from a URDF.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Morphology {
+    /// The robot's name from `<robot name>`.
+    pub name: String,
+    /// Movable joints, proximal (shoulder) first.
+    pub joints: Vec<JointSpec>,
+    /// Links, `links[i]` driven by `joints[i]`.
+    pub links: Vec<LinkSpec>,
+    /// The URDF link whose origin is the end effector.
+    pub tip_link: String,
+    /// The plane normal in the URDF root frame (unit vector).
+    pub normal: [f64; 3],
+}
+
+impl Morphology {
+    /// A straight planar chain with the given link lengths, for tests and
+    /// quick experiments without a file: unit mass per unit length, thin-rod
+    /// inertia, joints limited to ±π.
+    pub fn planar_chain(name: &str, lengths: &[f64]) -> Result<Self, MorphologyError> {
+        if lengths.is_empty() {
+            return Err(MorphologyError::NoMovableJoint);
+        }
+        let mut joints = Vec::new();
+        let mut links = Vec::new();
+        for (i, &l) in lengths.iter().enumerate() {
+            let link = format!("link{}", i + 1);
+            finite(l, || format!("link '{link}' length"))?;
+            if l <= LENGTH_EPS {
+                return Err(MorphologyError::ZeroLengthLink { link });
+            }
+            joints.push(JointSpec {
+                name: format!("joint{}", i + 1),
+                continuous: false,
+                lower: -std::f64::consts::PI,
+                upper: std::f64::consts::PI,
+                effort: 100.0,
+                velocity: 100.0,
+                damping: 0.0,
+                friction: 0.0,
+                sign: 1.0,
+            });
+            links.push(LinkSpec {
+                name: link,
+                length: l,
+                rest_angle: 0.0,
+                mass: l,
+                com: [l / 2.0, 0.0],
+                inertia: l * l * l / 12.0,
+                collision_radius: None,
+            });
+        }
+        Ok(Self {
+            name: name.to_string(),
+            joints,
+            links,
+            tip_link: "tip".into(),
+            normal: [0.0, 0.0, 1.0],
+        })
+    }
+
+    /// Checks the invariants every morphology this crate builds obeys, for
+    /// one assembled by hand (the fields are public): at least one joint,
+    /// one link per joint, finite positive link lengths with a finite sum,
+    /// finite rest angles, centres of mass and collision radii, non-negative
+    /// masses and inertias, limits `lower < upper` (or a continuous joint),
+    /// non-negative effort, velocity, damping and friction, joint signs of
+    /// ±1 and a unit plane normal. The URDF loader ends with this check.
+    pub fn validate(&self) -> Result<(), MorphologyError> {
+        let bad = |element: String, value: f64, why: &'static str| {
+            Err(MorphologyError::InvalidNumber { element, value, why })
+        };
+        if self.joints.is_empty() {
+            return Err(MorphologyError::NoMovableJoint);
+        }
+        if self.links.len() != self.joints.len() {
+            return bad(
+                "the morphology's links".into(),
+                self.links.len() as f64,
+                "there must be exactly one link per joint",
+            );
+        }
+        for l in &self.links {
+            let el = |what: &str| format!("link '{}' {what}", l.name);
+            if !l.length.is_finite() {
+                return bad(
+                    el("length"),
+                    l.length,
+                    "a link length must be finite (are the <origin> coordinates too large?)",
+                );
+            }
+            if l.length <= 0.0 {
+                return Err(MorphologyError::ZeroLengthLink { link: l.name.clone() });
+            }
+            for (v, what) in [
+                (l.rest_angle, "rest angle"),
+                (l.com[0], "centre of mass x"),
+                (l.com[1], "centre of mass y"),
+            ] {
+                if !v.is_finite() {
+                    return bad(
+                        el(what),
+                        v,
+                        "must be a finite number (are the numbers too large?)",
+                    );
+                }
+            }
+            for (v, what) in [(l.mass, "mass"), (l.inertia, "inertia")] {
+                if !(v.is_finite() && v >= 0.0) {
+                    return bad(
+                        el(what),
+                        v,
+                        "must be a finite number >= 0 (are the numbers too large?)",
+                    );
+                }
+            }
+            if let Some(r) = l.collision_radius
+                && !(r.is_finite() && r > 0.0)
+            {
+                return bad(el("collision radius"), r, "must be a finite number > 0");
+            }
+        }
+        let total = self.total_length();
+        if !total.is_finite() {
+            return bad(
+                "the arm's total length".into(),
+                total,
+                "must be finite (are the <origin> coordinates too large?)",
+            );
+        }
+        for j in &self.joints {
+            let el = |what: &str| format!("joint '{}' {what}", j.name);
+            if j.continuous {
+                if j.lower != f64::NEG_INFINITY || j.upper != f64::INFINITY {
+                    return bad(
+                        el("limits"),
+                        j.lower,
+                        "a continuous joint has no limits (-inf, inf)",
+                    );
+                }
+            } else if !(j.lower.is_finite() && j.upper.is_finite() && j.lower < j.upper) {
+                return Err(MorphologyError::InvalidLimits {
+                    joint: j.name.clone(),
+                    lower: j.lower,
+                    upper: j.upper,
+                });
+            }
+            for (v, what) in [
+                (j.effort, "effort"),
+                (j.velocity, "velocity"),
+                (j.damping, "damping"),
+                (j.friction, "friction"),
+            ] {
+                if !(v.is_finite() && v >= 0.0) {
+                    return bad(el(what), v, "must be a finite number >= 0");
+                }
+            }
+            if j.sign != 1.0 && j.sign != -1.0 {
+                return bad(el("sign"), j.sign, "must be +1 or -1");
+            }
+        }
+        let n = self.normal;
+        let norm = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+        let off = (norm - 1.0).abs();
+        if off.is_nan() || off >= 1e-9 {
+            return bad("the plane normal".into(), norm, "must be a unit vector");
+        }
+        Ok(())
+    }
+
+    /// Number of movable joints (degrees of freedom).
+    pub fn dofs(&self) -> usize {
+        self.joints.len()
+    }
+
+    /// Link lengths in the plane, proximal first.
+    pub fn lengths(&self) -> Vec<f64> {
+        self.links.iter().map(|l| l.length).collect()
+    }
+
+    /// Sum of the link lengths: the reach of the straight arm.
+    pub fn total_length(&self) -> f64 {
+        self.links.iter().map(|l| l.length).sum()
+    }
+
+    /// `true` when every link rests straight along its predecessor (the
+    /// paper's arms), so that the zero posture is a straight line along +x.
+    pub fn is_straight(&self) -> bool {
+        self.links.iter().all(|l| l.rest_angle.abs() < 1e-12)
+    }
+
+    /// Planar forward kinematics computed analytically (no physics engine):
+    /// the positions of every joint and of the tip, in the plane frame.
+    /// `q` holds one angle per joint in the URDF's sign convention.
+    pub fn joint_positions(&self, q: &[f64]) -> Vec<[f64; 2]> {
+        std::iter::once([0.0, 0.0]).chain(self.link_ends(q)).collect()
+    }
+
+    /// The end effector's position (analytic forward kinematics, no allocation).
+    pub fn end_effector(&self, q: &[f64]) -> [f64; 2] {
+        self.link_ends(q).last().unwrap_or([0.0, 0.0])
+    }
+
+    /// The far end of every link at angles `q`, proximal first.
+    fn link_ends<'a>(&'a self, q: &'a [f64]) -> impl Iterator<Item = [f64; 2]> + 'a {
+        self.links.iter().zip(&self.joints).zip(q).scan(
+            (0.0, 0.0, 0.0),
+            |(x, y, angle), ((link, joint), qi)| {
+                *angle += link.rest_angle + joint.sign * qi;
+                let (sin, cos) = angle.sin_cos();
+                *x += link.length * cos;
+                *y += link.length * sin;
+                Some([*x, *y])
+            },
+        )
+    }
+}
+
+/// `value` if it is finite, else an [`MorphologyError::InvalidNumber`] naming `element`.
+pub(crate) fn finite(value: f64, element: impl FnOnce() -> String) -> Result<f64, MorphologyError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(MorphologyError::InvalidNumber {
+            element: element(),
+            value,
+            why: "must be a finite number",
+        })
+    }
+}

@@ -1,0 +1,24 @@
+//! The optimisation layer: PI^BB, an evolution strategy with one
+//! covariance-adapting Gaussian per joint (SPEC §5), in the ask/tell style.
+//!
+//! * [`PiBB`] and its configuration (`pibb.rs`): ask, tell, update, bounds.
+//! * [`JointDistribution`] (`distribution.rs`): one joint's Gaussian.
+//! * [`Weighting`] and [`weights`] (`weighting.rs`): costs into weights.
+//! * [`run`], [`Problem`], [`Observer`] (`run.rs`): the loop and its hooks.
+//! * `eigen.rs`: the symmetric eigen-decomposition the bounds need.
+//!
+//! Knows nothing of arms: it imports only the foundation.
+
+mod distribution;
+mod eigen;
+mod pibb;
+mod run;
+mod weighting;
+
+pub use distribution::{Bounds, DEFAULT_FLOOR, JointDistribution};
+pub use pibb::{
+    CovarianceForm, DEFAULT_H, DEFAULT_LAMBDA_INIT, DEFAULT_SAMPLES, MAX_SAMPLES, PiBB, PiBBConfig,
+    UpdateInfo,
+};
+pub use run::{Evaluation, Flow, Observer, Problem, UpdateState, run};
+pub use weighting::{DEFAULT_ELITES, Weighting, weights};

@@ -1,0 +1,89 @@
+//! How sample costs become weights: PI^BB's exponentiated normalised costs,
+//! the cross-entropy method's elites, or CMA-ES's rank weights.
+
+/// The number of elites of the cross-entropy weighting when none is
+/// given: half the paper's K.
+pub const DEFAULT_ELITES: usize = 10;
+
+/// How sample costs become weights.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub enum Weighting {
+    /// `P_k ∝ exp(-h (J_k - min J) / (max J - min J))` (PI^BB, PI², paper: h = 10).
+    PiBB {
+        /// Eliteness parameter `h`; larger is greedier.
+        h: f64,
+    },
+    /// The `elites` cheapest samples get equal weight (cross-entropy method).
+    CrossEntropy {
+        /// How many samples are kept.
+        elites: usize,
+    },
+    /// CMA-ES rank weights: `w_i ∝ ln(μ + 1/2) - ln i` for the `μ = K/2` best.
+    CmaEs,
+}
+
+/// The weights of `costs` under `weighting`, summing to 1. Costs that are NaN
+/// or infinite get weight 0; if all finite costs are equal, they share the
+/// weight uniformly. Returns `None` when no cost is finite.
+pub fn weights(weighting: Weighting, costs: &[f64]) -> Option<Vec<f64>> {
+    let finite: Vec<usize> = (0..costs.len()).filter(|&k| costs[k].is_finite()).collect();
+    if finite.is_empty() {
+        return None;
+    }
+    let mut w = vec![0.0; costs.len()];
+    match weighting {
+        Weighting::PiBB { h } => {
+            let (lo, hi) = finite
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &k| {
+                    (lo.min(costs[k]), hi.max(costs[k]))
+                });
+            let range = hi - lo;
+            for &k in &finite {
+                w[k] = if range > 0.0 {
+                    (-h * (costs[k] - lo) / range).exp()
+                } else {
+                    1.0
+                };
+            }
+        }
+        Weighting::CrossEntropy { .. } | Weighting::CmaEs => {
+            let mut order = finite;
+            order.sort_by(|&a, &b| costs[a].total_cmp(&costs[b]));
+            match weighting {
+                Weighting::CrossEntropy { elites } => {
+                    for &k in order.iter().take(elites) {
+                        w[k] = 1.0;
+                    }
+                }
+                _ => {
+                    let mu = (costs.len() / 2).max(1).min(order.len());
+                    for (rank, &k) in order.iter().take(mu).enumerate() {
+                        w[k] = (mu as f64 + 0.5).ln() - ((rank + 1) as f64).ln();
+                    }
+                }
+            }
+            // Equal costs carry equal information: give tied samples the
+            // mean of their weights, so that all-equal costs are uniform.
+            let mut i = 0;
+            while i < order.len() {
+                let mut j = i;
+                while j + 1 < order.len() && costs[order[j + 1]] == costs[order[i]] {
+                    j += 1;
+                }
+                if j > i {
+                    let mean = order[i..=j].iter().map(|&k| w[k]).sum::<f64>() / (j - i + 1) as f64;
+                    for &k in &order[i..=j] {
+                        w[k] = mean;
+                    }
+                }
+                i = j + 1;
+            }
+        }
+    }
+    let sum: f64 = w.iter().sum();
+    for x in &mut w {
+        *x /= sum;
+    }
+    Some(w)
+}

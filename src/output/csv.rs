@@ -1,0 +1,177 @@
+//! Tables as CSV text, written with the `csv` crate (so a name with a comma
+//! or a quote stays one field).
+
+use crate::analysis::Analyses;
+use crate::error::OutputError;
+use crate::study::{ArmStudy, ArmSummary, SessionRecord};
+
+/// A CSV table being written: a header, then rows of already formatted fields.
+struct Table(csv::Writer<Vec<u8>>);
+
+impl Table {
+    fn new<S: AsRef<str>>(header: impl IntoIterator<Item = S>) -> Result<Self, OutputError> {
+        let mut t = Table(csv::WriterBuilder::new().from_writer(Vec::new()));
+        t.row(header)?;
+        Ok(t)
+    }
+
+    fn row<S: AsRef<str>>(&mut self, fields: impl IntoIterator<Item = S>) -> Result<(), OutputError> {
+        self.0
+            .write_record(fields.into_iter().map(|f| f.as_ref().to_owned()))
+            .map_err(|e| OutputError::Csv(e.to_string()))
+    }
+
+    fn finish(self) -> Result<String, OutputError> {
+        let bytes = self.0.into_inner().map_err(|e| OutputError::Csv(e.to_string()))?;
+        String::from_utf8(bytes).map_err(|e| OutputError::Csv(e.to_string()))
+    }
+}
+
+/// Per-update aggregate curves of one arm: mean `lambda_m`, total, relative,
+/// standard deviation and quartiles of `lambda_m` over sessions.
+pub fn curves_csv(summary: &ArmSummary) -> Result<String, OutputError> {
+    let dofs = summary.peaks.len();
+    let mut header = vec!["update".to_string(), "total".to_string()];
+    for prefix in ["lambda", "relative", "std", "q1", "median", "q3"] {
+        header.extend((1..=dofs).map(|m| format!("{prefix}_{m}")));
+    }
+    let mut t = Table::new(header)?;
+    for u in 0..summary.total.len() {
+        let mut row = vec![(u + 1).to_string(), summary.total[u].to_string()];
+        row.extend(
+            summary.mean_lambda[u]
+                .iter()
+                .chain(&summary.relative[u])
+                .chain(&summary.std_lambda[u])
+                .map(f64::to_string),
+        );
+        for k in 0..3 {
+            row.extend(summary.quartiles[u].iter().map(|q| q[k].to_string()));
+        }
+        t.row(row)?;
+    }
+    t.finish()
+}
+
+/// Every session's raw `lambda_m` curves, one row per (session, joint):
+/// `target_index,target_x,target_y,session,seed,final_error,joint,u1,...,uN`
+/// with 6 significant digits.
+pub fn sessions_csv(study: &ArmStudy) -> Result<String, OutputError> {
+    let updates = study.sessions.first().map_or(0, |s| s.lambdas.len());
+    let mut header: Vec<String> = [
+        "target_index",
+        "target_x",
+        "target_y",
+        "session",
+        "seed",
+        "final_error",
+        "joint",
+    ]
+    .map(String::from)
+    .to_vec();
+    header.extend((1..=updates).map(|u| format!("u{u}")));
+    let mut t = Table::new(header)?;
+    for r in &study.sessions {
+        for m in 0..study.dofs {
+            let mut row = vec![
+                r.target_index.to_string(),
+                r.target[0].to_string(),
+                r.target[1].to_string(),
+                r.session.to_string(),
+                r.seed.to_string(),
+                format!("{:.6e}", r.final_error),
+                (m + 1).to_string(),
+            ];
+            row.extend(r.lambdas.iter().map(|l| format!("{:.6e}", l[m])));
+            t.row(row)?;
+        }
+    }
+    t.finish()
+}
+
+/// One session, per update: `lambda_m` per joint, their total, the cost of
+/// the mean and its parts, the samples' minimum and mean cost.
+pub fn session_csv(record: &SessionRecord) -> Result<String, OutputError> {
+    let dofs = record.final_lambdas.len();
+    let mut header = vec!["update".to_string()];
+    header.extend((1..=dofs).map(|m| format!("lambda_{m}")));
+    header.extend(
+        [
+            "lambda_total",
+            "cost_total",
+            "cost_reach",
+            "cost_comfort",
+            "cost_acceleration",
+            "samples_min",
+            "samples_mean",
+        ]
+        .map(String::from),
+    );
+    let mut t = Table::new(header)?;
+    for (u, (lambdas, cost)) in record.lambdas.iter().zip(&record.mean_costs).enumerate() {
+        let samples = &record.sample_costs[u];
+        let min = samples.iter().copied().fold(f64::INFINITY, f64::min);
+        let mean = samples.iter().sum::<f64>() / samples.len() as f64;
+        let mut row = vec![(u + 1).to_string()];
+        row.extend(lambdas.iter().map(f64::to_string));
+        row.extend(
+            [
+                lambdas.iter().sum::<f64>(),
+                cost.total(),
+                cost.reach,
+                cost.comfort,
+                cost.acceleration,
+                min,
+                mean,
+            ]
+            .map(|v| v.to_string()),
+        );
+        t.row(row)?;
+    }
+    t.finish()
+}
+
+/// E2 as CSV: `arm,joint,position,difference`.
+pub fn sensitivity_csv(a: &Analyses) -> Result<String, OutputError> {
+    let mut t = Table::new(["arm", "joint", "position", "difference"])?;
+    for (name, pos, vals) in &a.sensitivity {
+        for (m, (p, v)) in pos.iter().zip(vals).enumerate() {
+            t.row([name.clone(), (m + 1).to_string(), p.to_string(), v.to_string()])?;
+        }
+    }
+    t.finish()
+}
+
+/// E3 as CSV: `arm,proximal,distal,ratio`.
+pub fn interactions_csv(a: &Analyses) -> Result<String, OutputError> {
+    let mut t = Table::new(["arm", "proximal", "distal", "ratio"])?;
+    for (name, i) in &a.interactions {
+        for (p, row) in i.ratio.iter().enumerate() {
+            for (d, v) in row.iter().enumerate().filter(|(_, v)| v.is_finite()) {
+                t.row([
+                    name.clone(),
+                    (p + 1).to_string(),
+                    (d + 1).to_string(),
+                    v.to_string(),
+                ])?;
+            }
+        }
+    }
+    t.finish()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_name_with_a_comma_or_a_quote_stays_one_field() {
+        let mut t = Table::new(["arm", "value"]).unwrap();
+        t.row(["my,arm \"v2\"", "1"]).unwrap();
+        let text = t.finish().unwrap();
+        assert_eq!(text, "arm,value\n\"my,arm \"\"v2\"\"\",1\n");
+        let mut r = csv::Reader::from_reader(text.as_bytes());
+        let row = r.records().next().unwrap().unwrap();
+        assert_eq!(&row[0], "my,arm \"v2\"");
+    }
+}

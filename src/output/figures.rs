@@ -1,0 +1,484 @@
+//! Figures as SVG text, drawn with plotters (no system fonts needed).
+//!
+//! Every function renders plain data (numbers, names, points) and returns
+//! the SVG; it computes nothing and imports nothing from the study or
+//! analysis layers. Joints are coloured by [`joint_colour`], the palette
+//! the rerun stream shares.
+
+use plotters::prelude::*;
+
+use crate::error::FigureError;
+use crate::output::palette::joint_colour;
+
+fn fail(figure: &'static str) -> impl Fn(String) -> FigureError {
+    move |message| FigureError { figure, message }
+}
+
+fn rgb(joint: usize) -> RGBColor {
+    let (r, g, b) = joint_colour(joint);
+    RGBColor(r, g, b)
+}
+
+/// One arm of the task figure: its caption, its poses (each the joint
+/// positions from the base to the tip), and its target.
+pub type ArmPoses = (String, Vec<Vec<[f64; 2]>>, [f64; 2]);
+
+/// The curves of a results figure: per update the relative exploration of
+/// every joint and the total, and each joint's peak as `(joint from 1,
+/// update from 1, value)`.
+#[derive(Debug, Clone, Copy)]
+pub struct ExplorationCurves<'a> {
+    /// `relative[u][m]`: `lambda_m / Σ lambda` at update `u + 1`.
+    pub relative: &'a [Vec<f64>],
+    /// `Σ lambda` per update.
+    pub total: &'a [f64],
+    /// Each joint's peak.
+    pub peaks: &'a [(usize, usize, f64)],
+}
+
+/// The paper's results figure for one arm: the relative exploration
+/// `lambda_m / Σ lambda` of every joint stacked (joint 1 at the bottom), the
+/// total exploration `Σ lambda` as a thick black line on the right axis,
+/// and at each joint's peak a vertical bar as high as the peak value.
+pub fn results_figure(title: &str, curves: &ExplorationCurves<'_>) -> Result<String, FigureError> {
+    let err = fail("results");
+    let mut svg = String::new();
+    {
+        let updates = curves.total.len();
+        let dofs = curves.peaks.len();
+        let total_max = curves.total.iter().copied().fold(0.0, f64::max) * 1.05;
+        let root = SVGBackend::with_string(&mut svg, (900, 480)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 20))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(55)
+            .right_y_label_area_size(60)
+            .build_cartesian_2d(1f64..updates as f64, 0f64..1f64)
+            .map_err(|e| err(e.to_string()))?
+            .set_secondary_coord(1f64..updates as f64, 0f64..total_max.max(1e-9));
+        chart
+            .configure_mesh()
+            .x_desc("update")
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .y_desc("relative exploration λm / Σλ")
+            .light_line_style(WHITE)
+            .draw()
+            .map_err(|e| err(e.to_string()))?;
+        chart
+            .configure_secondary_axes()
+            .y_desc("total exploration Σλ")
+            .draw()
+            .map_err(|e| err(e.to_string()))?;
+        // Stacked areas: draw the cumulative sum up to joint m, from the top
+        // joint down, so that each lower band paints over the one above.
+        for m in (0..dofs).rev() {
+            let points: Vec<(f64, f64)> = curves
+                .relative
+                .iter()
+                .enumerate()
+                .map(|(u, r)| ((u + 1) as f64, r[..=m].iter().sum()))
+                .collect();
+            chart
+                .draw_series(AreaSeries::new(points, 0.0, rgb(m).mix(0.85)).border_style(rgb(m)))
+                .map_err(|e| err(e.to_string()))?
+                .label(format!("joint {}", m + 1))
+                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], rgb(m).filled()));
+        }
+        for &(joint, update, value) in curves.peaks {
+            let x = update as f64;
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(x - 0.45, 0.0), (x + 0.45, value)],
+                    ShapeStyle::from(&BLACK).filled(),
+                )))
+                .map_err(|e| err(e.to_string()))?;
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(x - 0.3, 0.0), (x + 0.3, value)],
+                    rgb(joint.saturating_sub(1)).filled(),
+                )))
+                .map_err(|e| err(e.to_string()))?;
+        }
+        chart
+            .draw_secondary_series(LineSeries::new(
+                curves.total.iter().enumerate().map(|(u, &t)| ((u + 1) as f64, t)),
+                BLACK.stroke_width(3),
+            ))
+            .map_err(|e| err(e.to_string()))?
+            .label("Σλ (right axis)")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 12, y)], BLACK.stroke_width(3)));
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()
+            .map_err(|e| err(e.to_string()))?;
+        root.present().map_err(|e| err(e.to_string()))?;
+    }
+    Ok(svg)
+}
+
+/// E2's figure: for each arm, a bar per joint at the joint's position along
+/// the arm (0 = shoulder, 1 = the tip), as high as the joint's sensitivity.
+/// `arms` holds (name, joint positions along the arm, sensitivities).
+pub fn sensitivity_figure(arms: &[(String, Vec<f64>, Vec<f64>)]) -> Result<String, FigureError> {
+    let err = fail("sensitivity");
+    let mut svg = String::new();
+    {
+        let root =
+            SVGBackend::with_string(&mut svg, (800, 260 * arms.len().max(1) as u32)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
+        let max = arms
+            .iter()
+            .flat_map(|(_, _, s)| s.iter().copied())
+            .fold(0.0, f64::max)
+            .max(1e-9)
+            * 1.1;
+        for (area, (name, positions, values)) in root.split_evenly((arms.len().max(1), 1)).iter().zip(arms) {
+            let mut chart = ChartBuilder::on(area)
+                .caption(
+                    format!("{name}: cost decrease when one joint turns by π/10"),
+                    ("sans-serif", 16),
+                )
+                .margin(10)
+                .x_label_area_size(35)
+                .y_label_area_size(55)
+                .build_cartesian_2d(-0.02f64..1.02f64, 0f64..max)
+                .map_err(|e| err(e.to_string()))?;
+            chart
+                .configure_mesh()
+                .x_desc("joint position along the arm")
+                .y_desc("Δ cost")
+                .draw()
+                .map_err(|e| err(e.to_string()))?;
+            // The arm itself along the x axis, joints as dots.
+            chart
+                .draw_series(LineSeries::new([(0.0, 0.0), (1.0, 0.0)], BLACK.stroke_width(3)))
+                .map_err(|e| err(e.to_string()))?;
+            for (m, (&x, &v)) in positions.iter().zip(values).enumerate() {
+                chart
+                    .draw_series(std::iter::once(Rectangle::new(
+                        [(x - 0.008, 0.0), (x + 0.008, v)],
+                        rgb(m).filled(),
+                    )))
+                    .map_err(|e| err(e.to_string()))?;
+                chart
+                    .draw_series(std::iter::once(Circle::new((x, 0.0), 4, rgb(m).filled())))
+                    .map_err(|e| err(e.to_string()))?;
+            }
+        }
+        root.present().map_err(|e| err(e.to_string()))?;
+    }
+    Ok(svg)
+}
+
+/// E3's figure: per arm, a heat map of the ratio of unchanged rankings for
+/// every (proximal, distal) pair, the value written in each cell.
+pub fn interactions_figure(arms: &[(String, Vec<Vec<f64>>, f64)]) -> Result<String, FigureError> {
+    let err = fail("interactions");
+    let mut svg = String::new();
+    {
+        let n = arms.len().max(1) as u32;
+        let root = SVGBackend::with_string(&mut svg, (360 * n, 380)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
+        for (area, (name, ratio, median)) in root.split_evenly((1, arms.len().max(1))).iter().zip(arms) {
+            let m = ratio.len();
+            let mut chart = ChartBuilder::on(area)
+                .caption(format!("{name} (median {median:.2})"), ("sans-serif", 16))
+                .margin(10)
+                .x_label_area_size(35)
+                .y_label_area_size(35)
+                .build_cartesian_2d(0.5f64..m as f64 + 0.5, m as f64 + 0.5..0.5f64)
+                .map_err(|e| err(e.to_string()))?;
+            chart
+                .configure_mesh()
+                .disable_mesh()
+                .x_desc("distal joint")
+                .y_desc("proximal joint")
+                .x_labels(m)
+                .y_labels(m)
+                .x_label_formatter(&|x| format!("{x:.0}"))
+                .y_label_formatter(&|y| format!("{y:.0}"))
+                .draw()
+                .map_err(|e| err(e.to_string()))?;
+            for (p, row) in ratio.iter().enumerate() {
+                for (d, &v) in row.iter().enumerate() {
+                    if !v.is_finite() {
+                        continue;
+                    }
+                    // 0.5 -> white, 1.0 -> dark blue.
+                    let k = ((v - 0.5) * 2.0).clamp(0.0, 1.0);
+                    let shade = RGBColor(
+                        (255.0 * (1.0 - 0.8 * k)) as u8,
+                        (255.0 * (1.0 - 0.6 * k)) as u8,
+                        255,
+                    );
+                    let (x, y) = ((d + 1) as f64, (p + 1) as f64);
+                    chart
+                        .draw_series(std::iter::once(Rectangle::new(
+                            [(x - 0.5, y - 0.5), (x + 0.5, y + 0.5)],
+                            shade.filled(),
+                        )))
+                        .map_err(|e| err(e.to_string()))?;
+                    chart
+                        .draw_series(std::iter::once(Text::new(
+                            format!("{v:.2}"),
+                            (x - 0.3, y - 0.1),
+                            ("sans-serif", 12),
+                        )))
+                        .map_err(|e| err(e.to_string()))?;
+                }
+            }
+        }
+        root.present().map_err(|e| err(e.to_string()))?;
+    }
+    Ok(svg)
+}
+
+/// The variance figure: mean ± one standard deviation per update of one
+/// joint's `lambda`, after aligning the sessions' curves with dynamic time
+/// warping (filled band) and without (dashed lines).
+pub fn variance_figure(
+    title: &str,
+    aligned: (&[f64], &[f64]),
+    plain: (&[f64], &[f64]),
+) -> Result<String, FigureError> {
+    let err = fail("variance");
+    let mut svg = String::new();
+    {
+        let n = aligned.0.len();
+        let top = aligned
+            .0
+            .iter()
+            .zip(aligned.1)
+            .chain(plain.0.iter().zip(plain.1))
+            .map(|(m, s)| m + s)
+            .fold(0.0, f64::max)
+            .max(1e-9)
+            * 1.05;
+        let root = SVGBackend::with_string(&mut svg, (900, 420)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 18))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(55)
+            .build_cartesian_2d(1f64..n as f64, 0f64..top)
+            .map_err(|e| err(e.to_string()))?;
+        chart
+            .configure_mesh()
+            .x_desc("update")
+            .y_desc("λ1")
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .draw()
+            .map_err(|e| err(e.to_string()))?;
+        let band: Vec<(f64, f64)> = (0..n)
+            .map(|u| ((u + 1) as f64, aligned.0[u] + aligned.1[u]))
+            .chain(
+                (0..n)
+                    .rev()
+                    .map(|u| ((u + 1) as f64, (aligned.0[u] - aligned.1[u]).max(0.0))),
+            )
+            .collect();
+        chart
+            .draw_series(std::iter::once(Polygon::new(band, rgb(0).mix(0.3))))
+            .map_err(|e| err(e.to_string()))?
+            .label("aligned: mean ± std")
+            .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], rgb(0).mix(0.3).filled()));
+        chart
+            .draw_series(LineSeries::new(
+                (0..n).map(|u| ((u + 1) as f64, aligned.0[u])),
+                rgb(0).stroke_width(3),
+            ))
+            .map_err(|e| err(e.to_string()))?;
+        for sign in [1.0, -1.0] {
+            chart
+                .draw_series(LineSeries::new(
+                    (0..n).map(|u| ((u + 1) as f64, (plain.0[u] + sign * plain.1[u]).max(0.0))),
+                    BLACK.mix(0.5),
+                ))
+                .map_err(|e| err(e.to_string()))?;
+        }
+        chart
+            .draw_series(LineSeries::new(
+                (0..n).map(|u| ((u + 1) as f64, plain.0[u])),
+                BLACK.stroke_width(1),
+            ))
+            .map_err(|e| err(e.to_string()))?
+            .label("not aligned: mean, mean ± std")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 12, y)], BLACK));
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(|e| err(e.to_string()))?;
+        root.present().map_err(|e| err(e.to_string()))?;
+    }
+    Ok(svg)
+}
+
+/// The task figure: for each arm, the learned movement as stroboscopic arm
+/// poses (link segments coloured by joint, lighter for earlier poses), the
+/// end-effector path and the target. `arms` holds (name, poses as joint
+/// positions, target).
+pub fn task_figure(arms: &[ArmPoses]) -> Result<String, FigureError> {
+    let err = fail("task");
+    let mut svg = String::new();
+    {
+        let n = arms.len().max(1) as u32;
+        let root = SVGBackend::with_string(&mut svg, (340 * n, 380)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
+        for (area, (name, poses, target)) in root.split_evenly((1, arms.len().max(1))).iter().zip(arms) {
+            let mut chart = ChartBuilder::on(area)
+                .caption(name, ("sans-serif", 16))
+                .margin(10)
+                .x_label_area_size(30)
+                .y_label_area_size(35)
+                .build_cartesian_2d(-0.6f64..1.1f64, -0.3f64..1.1f64)
+                .map_err(|e| err(e.to_string()))?;
+            chart
+                .configure_mesh()
+                .disable_mesh()
+                .draw()
+                .map_err(|e| err(e.to_string()))?;
+            let k = poses.len().max(2) as f64 - 1.0;
+            for (i, pose) in poses.iter().enumerate() {
+                let fade = 0.25 + 0.75 * i as f64 / k;
+                for (m, seg) in pose.windows(2).enumerate() {
+                    chart
+                        .draw_series(LineSeries::new(
+                            [(seg[0][0], seg[0][1]), (seg[1][0], seg[1][1])],
+                            rgb(m).mix(fade).stroke_width(2),
+                        ))
+                        .map_err(|e| err(e.to_string()))?;
+                }
+            }
+            chart
+                .draw_series(LineSeries::new(
+                    poses.iter().filter_map(|p| p.last()).map(|t| (t[0], t[1])),
+                    BLACK.stroke_width(1),
+                ))
+                .map_err(|e| err(e.to_string()))?;
+            chart
+                .draw_series(std::iter::once(Cross::new(
+                    (target[0], target[1]),
+                    6,
+                    BLACK.stroke_width(2),
+                )))
+                .map_err(|e| err(e.to_string()))?;
+        }
+        root.present().map_err(|e| err(e.to_string()))?;
+    }
+    Ok(svg)
+}
+
+/// A 2-D Gaussian: mean and covariance `[[a, b], [b, c]]`.
+pub type Gaussian2 = ([f64; 2], [[f64; 2]; 2]);
+
+/// One PI^BB update, as the illustration draws it.
+#[derive(Debug, Clone, Copy)]
+pub struct PibbUpdate<'a> {
+    /// The samples.
+    pub samples: &'a [[f64; 2]],
+    /// Their weights.
+    pub weights: &'a [f64],
+    /// The distribution before the update.
+    pub before: Gaussian2,
+    /// The distribution after it.
+    pub after: Gaussian2,
+}
+
+fn ellipse(mean: [f64; 2], cov: [[f64; 2]; 2]) -> Vec<(f64, f64)> {
+    // One standard deviation: mean + L (cos t, sin t) with L L' = cov.
+    let l11 = cov[0][0].max(0.0).sqrt();
+    let l21 = if l11 > 0.0 { cov[1][0] / l11 } else { 0.0 };
+    let l22 = (cov[1][1] - l21 * l21).max(0.0).sqrt();
+    (0..=64)
+        .map(|i| {
+            let t = i as f64 / 64.0 * std::f64::consts::TAU;
+            let (c, s) = (t.cos(), t.sin());
+            (mean[0] + l11 * c, mean[1] + l21 * c + l22 * s)
+        })
+        .collect()
+}
+
+/// The paper's PI^BB illustration (its Fig. 2) on `J(θ) = ‖θ‖`: left, one
+/// update (samples sized by weight, the distribution before in blue and
+/// after in red); right, the means and covariances of several updates
+/// converging to the origin.
+pub fn pibb_figure(first: &PibbUpdate<'_>, history: &[Gaussian2]) -> Result<String, FigureError> {
+    let err = fail("pibb");
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (1000, 480)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
+        let areas = root.split_evenly((1, 2));
+        let blue = RGBColor(33, 102, 172);
+        let red = RGBColor(178, 24, 43);
+        let green = RGBColor(27, 158, 119);
+        {
+            let mut chart = ChartBuilder::on(&areas[0])
+                .caption("one update: samples sized by weight", ("sans-serif", 16))
+                .margin(10)
+                .x_label_area_size(30)
+                .y_label_area_size(35)
+                .build_cartesian_2d(0f64..20f64, 0f64..20f64)
+                .map_err(|e| err(e.to_string()))?;
+            chart.configure_mesh().draw().map_err(|e| err(e.to_string()))?;
+            let wmax = first.weights.iter().copied().fold(0.0, f64::max).max(1e-12);
+            for (s, w) in first.samples.iter().zip(first.weights) {
+                let r = (2.0 + 10.0 * (w / wmax).sqrt()) as i32;
+                chart
+                    .draw_series(std::iter::once(Circle::new(
+                        (s[0], s[1]),
+                        r,
+                        green.mix(0.6).filled(),
+                    )))
+                    .map_err(|e| err(e.to_string()))?;
+            }
+            for ((m, c), colour) in [(first.before, blue), (first.after, red)] {
+                chart
+                    .draw_series(LineSeries::new(ellipse(m, c), colour.stroke_width(2)))
+                    .map_err(|e| err(e.to_string()))?;
+                chart
+                    .draw_series(std::iter::once(Circle::new((m[0], m[1]), 5, colour.filled())))
+                    .map_err(|e| err(e.to_string()))?;
+            }
+        }
+        let mut chart = ChartBuilder::on(&areas[1])
+            .caption("several updates converge to θ* = (0, 0)", ("sans-serif", 16))
+            .margin(10)
+            .x_label_area_size(30)
+            .y_label_area_size(35)
+            .build_cartesian_2d(-4f64..16f64, -4f64..16f64)
+            .map_err(|e| err(e.to_string()))?;
+        chart.configure_mesh().draw().map_err(|e| err(e.to_string()))?;
+        let k = history.len().max(2) as f64 - 1.0;
+        for (i, u) in history.iter().enumerate() {
+            let f = i as f64 / k;
+            let colour = RGBColor(
+                (33.0 + f * 145.0) as u8,
+                (102.0 - f * 78.0) as u8,
+                (172.0 - f * 129.0) as u8,
+            );
+            chart
+                .draw_series(LineSeries::new(ellipse(u.0, u.1), colour.stroke_width(1)))
+                .map_err(|e| err(e.to_string()))?;
+        }
+        chart
+            .draw_series(LineSeries::new(
+                history.iter().map(|u| (u.0[0], u.0[1])),
+                BLACK.stroke_width(2),
+            ))
+            .map_err(|e| err(e.to_string()))?;
+        chart
+            .draw_series(std::iter::once(Cross::new((0.0, 0.0), 6, BLACK.stroke_width(2))))
+            .map_err(|e| err(e.to_string()))?;
+        root.present().map_err(|e| err(e.to_string()))?;
+    }
+    Ok(svg)
+}

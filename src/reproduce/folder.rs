@@ -1,0 +1,47 @@
+//! The study folder's policy: what a run may do with a folder that already
+//! holds a study.
+
+use std::path::Path;
+
+use crate::error::StoreError;
+use crate::study::{StudyObserver, StudyRecord};
+
+/// Checks `out` against the study about to run and records it there:
+/// refuses a folder whose `study.json` records another configuration (or is
+/// damaged, or older) unless `force`. Writing the record first also fails
+/// early, before any computation, when `out` cannot be written.
+pub fn prepare_folder(
+    out: &Path,
+    record: &StudyRecord,
+    resume: bool,
+    force: bool,
+    observer: &dyn StudyObserver,
+) -> Result<(), StoreError> {
+    let earlier = match StudyRecord::load(out) {
+        Ok(r) => r,
+        Err(e @ StoreError::Unusable { .. }) if !force => {
+            return Err(StoreError::UnusableRecord { record: Box::new(e) });
+        }
+        Err(StoreError::Unusable { .. }) => None,
+        Err(e) => return Err(e),
+    };
+    match &earlier {
+        Some(old) => {
+            let differences = record.differences(old);
+            if !differences.is_empty() && !force {
+                return Err(StoreError::OtherStudy {
+                    dir: out.to_path_buf(),
+                    differences,
+                    resume,
+                });
+            }
+        }
+        None if resume => observer.notice(&format!(
+            "'{}' has no {} to resume from; running the whole study",
+            out.display(),
+            StudyRecord::FILE
+        )),
+        None => {}
+    }
+    record.save(out)
+}

@@ -1,0 +1,385 @@
+//! The optimisation study (E1) into a folder, and with it, for `pdff
+//! paper`, the rest of the paper: what the `reproduce` and `paper` commands
+//! do, as one library call.
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+use crate::analysis::{Analyses, check_draws, joint_variance, learned_movements, pibb_illustration};
+use crate::error::{Error, StoreError};
+use crate::learn::paper_targets;
+use crate::model::Morphology;
+use crate::output::markdown::{task_intro, variance_intro};
+use crate::output::{
+    dynamic_comparison_markdown, report_markdown, summary_json, write_analyses, write_pibb, write_result,
+    write_run, write_task, write_variance,
+};
+use crate::reproduce::folder::prepare_folder;
+use crate::sim::Kinematics;
+use crate::study::{
+    ArmRecord, DEFAULT_SESSIONS_PER_TARGET, Difference, Mode, Preset, PresetRecord, PresetRun, SessionConfig,
+    SessionFiles, SessionResult, StudyConfig, StudyObserver, StudyRecord, run_arm_stored,
+};
+
+/// The PI^BB illustration's `lambda_init` (the paper gives none; see the README).
+pub const ILLUSTRATION_LAMBDA_INIT: f64 = 4.0;
+/// The PI^BB illustration's number of updates.
+pub const ILLUSTRATION_UPDATES: usize = 15;
+
+/// What is run besides the E1 study.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Extent {
+    /// The optimisation study (E1) only: `pdff reproduce`.
+    #[default]
+    Study,
+    /// The whole paper: E1, the analyses E2 and E3 with `draws` draws per
+    /// target, the variance figure (DTW with Sakoe-Chiba `dtw_band`), the
+    /// task figure and the PI^BB illustration: `pdff paper`.
+    Paper {
+        /// E3 draws per target.
+        draws: usize,
+        /// The DTW band of the variance figure (None: unconstrained).
+        dtw_band: Option<usize>,
+    },
+}
+
+/// One run of the study: a preset's configuration over all arms.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlannedRun {
+    /// Its label, which is also its folder: the preset, the switches, `dynamic`.
+    pub label: String,
+    /// The switches applied on top of the preset, as `name=preset`.
+    pub switches: Vec<String>,
+    /// The study configuration.
+    pub config: StudyConfig,
+    /// For a dynamic run, the index of the same study run kinematically.
+    pub kinematic_twin: Option<usize>,
+}
+
+/// Everything `pdff reproduce` and `pdff paper` need: the arms, the runs,
+/// the folder and what may be done with it.
+#[derive(Debug, Clone)]
+pub struct Reproduction {
+    /// The study alone, or the whole paper.
+    pub extent: Extent,
+    /// The arms, each with its name (file names and seeds derive from it).
+    pub arms: Vec<(String, Morphology)>,
+    /// The runs, in order.
+    pub runs: Vec<PlannedRun>,
+    /// The master seed (also of the analyses and the figures).
+    pub seed: u64,
+    /// The output folder.
+    pub out: PathBuf,
+    /// Read sessions already stored in `out` instead of computing them.
+    pub resume: bool,
+    /// Replace a study of another configuration in `out`.
+    pub force: bool,
+    /// Put run times in `summary.json` and `REPORT.md` (off: byte-comparable outputs).
+    pub timings: bool,
+}
+
+/// A preset's run label: the preset, each switch as `name-preset`, and `dynamic`.
+pub fn run_label(preset: Preset, switches: &[(Difference, Preset)], dynamic: bool) -> String {
+    std::iter::once(preset.name().to_string())
+        .chain(switches.iter().map(|(d, p)| format!("{}-{}", d.name(), p.name())))
+        .chain(dynamic.then(|| "dynamic".to_string()))
+        .collect::<Vec<_>>()
+        .join("_")
+}
+
+impl Reproduction {
+    /// What `pdff reproduce` (or, with [`Extent::Paper`], `pdff paper`)
+    /// runs with its defaults: both presets, the paper's 20 targets x 10
+    /// sessions, seed 1, the closed-form forward kinematics, into `out`
+    /// (not resumed, not forced, with run times).
+    pub fn new(extent: Extent, arms: Vec<(String, Morphology)>, out: impl Into<PathBuf>) -> Self {
+        let runs = Self::plan(
+            &Preset::ALL,
+            &[],
+            |p| SessionConfig {
+                kinematics: Kinematics::Analytic,
+                ..p.config()
+            },
+            &paper_targets(),
+            DEFAULT_SESSIONS_PER_TARGET,
+            1,
+        );
+        Self {
+            extent,
+            arms,
+            runs,
+            seed: 1,
+            out: out.into(),
+            resume: false,
+            force: false,
+            timings: true,
+        }
+    }
+
+    /// The runs of `presets` with `switches` applied, each built by
+    /// `session` from its preset, over `targets` (for reach 1) x
+    /// `sessions_per_target` with master seed `seed`. A dynamic run is
+    /// preceded by its kinematic twin (the same study with kinematic
+    /// rollouts) so that the report can compare the two.
+    pub fn plan(
+        presets: &[Preset],
+        switches: &[(Difference, Preset)],
+        session: impl Fn(Preset) -> SessionConfig,
+        targets: &[[f64; 2]],
+        sessions_per_target: usize,
+        seed: u64,
+    ) -> Vec<PlannedRun> {
+        let labels: Vec<String> = switches
+            .iter()
+            .map(|(d, p)| format!("{}={}", d.name(), p.name()))
+            .collect();
+        let mut runs = Vec::new();
+        for &preset in presets {
+            let config = StudyConfig {
+                session: session(preset),
+                targets: targets.to_vec(),
+                sessions_per_target,
+                seed,
+            };
+            let dynamic = matches!(config.session.mode, Mode::Dynamic(_));
+            let kinematic_twin = if dynamic {
+                let mut kinematic = config.clone();
+                kinematic.session.mode = Mode::Kinematic;
+                runs.push(PlannedRun {
+                    label: run_label(preset, switches, false),
+                    switches: labels.clone(),
+                    config: kinematic,
+                    kinematic_twin: None,
+                });
+                Some(runs.len() - 1)
+            } else {
+                None
+            };
+            runs.push(PlannedRun {
+                label: run_label(preset, switches, dynamic),
+                switches: labels.clone(),
+                config,
+                kinematic_twin,
+            });
+        }
+        runs
+    }
+
+    /// Checks every run's configuration (and the E3 draws of the paper)
+    /// before anything is computed.
+    pub fn validate(&self) -> Result<(), Error> {
+        if let Extent::Paper { draws, .. } = self.extent {
+            check_draws(draws)?;
+        }
+        for r in &self.runs {
+            r.config.validate()?;
+        }
+        Ok(())
+    }
+
+    /// The `study.json` this reproduction writes.
+    pub fn record(&self) -> Result<StudyRecord, StoreError> {
+        let command = match self.extent {
+            Extent::Study => "reproduce",
+            Extent::Paper { .. } => "paper",
+        };
+        let mut options = BTreeMap::new();
+        if let Some(first) = self.runs.first() {
+            options.insert("targets".to_string(), first.config.targets.len().to_string());
+            options.insert(
+                "sessions".to_string(),
+                first.config.sessions_per_target.to_string(),
+            );
+        }
+        if let Extent::Paper { draws, dtw_band } = self.extent {
+            options.insert("draws".to_string(), draws.to_string());
+            options.insert("dtw-band".to_string(), format!("{dtw_band:?}"));
+        }
+        Ok(StudyRecord::new(
+            command,
+            self.seed,
+            options,
+            self.runs
+                .iter()
+                .map(|r| PresetRecord::new(&r.label, &r.config))
+                .collect::<Result<_, _>>()?,
+            self.arms
+                .iter()
+                .map(|(n, m)| ArmRecord::new(n, m))
+                .collect::<Result<_, _>>()?,
+        ))
+    }
+
+    /// Total number of sessions over all runs and arms.
+    pub fn sessions(&self) -> usize {
+        self.runs
+            .iter()
+            .map(|r| r.config.targets.len() * r.config.sessions_per_target * self.arms.len())
+            .sum()
+    }
+}
+
+/// What [`reproduce`] did.
+#[derive(Debug, Clone)]
+pub struct Reproduced {
+    /// Every run, with its studies.
+    pub runs: Vec<PresetRun>,
+    /// E2 and E3 (the paper only).
+    pub analyses: Option<Analyses>,
+    /// Sessions read from the folder instead of computed.
+    pub resumed: usize,
+    /// Stored sessions that could not be used and were computed again, and
+    /// why the first one could not.
+    pub discarded: (usize, Option<String>),
+    /// Wall time of the studies (s).
+    pub seconds: f64,
+    /// The report written.
+    pub report: PathBuf,
+}
+
+/// Counts resumed and discarded sessions for the report, passing every
+/// event on to the caller's observer.
+struct Counting<'a> {
+    inner: &'a dyn StudyObserver,
+    resumed: AtomicUsize,
+    discarded: AtomicUsize,
+    first_discarded: Mutex<Option<String>>,
+}
+
+impl StudyObserver for Counting<'_> {
+    fn session_done(&self, arm: &str, result: &SessionResult) {
+        self.inner.session_done(arm, result);
+    }
+
+    fn session_resumed(&self, arm: &str, result: &SessionResult) {
+        self.resumed.fetch_add(1, Ordering::Relaxed);
+        self.inner.session_resumed(arm, result);
+    }
+
+    fn session_discarded(&self, arm: &str, why: &StoreError) {
+        self.discarded.fetch_add(1, Ordering::Relaxed);
+        let mut first = self.first_discarded.lock().unwrap_or_else(|p| p.into_inner());
+        first.get_or_insert_with(|| why.to_string());
+        self.inner.session_discarded(arm, why);
+    }
+
+    fn proceed(&self) -> bool {
+        self.inner.proceed()
+    }
+
+    fn starting(&self, run: &str, arm: &str) {
+        self.inner.starting(run, arm);
+    }
+
+    fn notice(&self, message: &str) {
+        self.inner.notice(message);
+    }
+}
+
+/// Runs `r` on the current rayon pool: records the study in its folder
+/// (refusing a folder of another study unless forced), runs every run's
+/// study of every arm, storing each session as it finishes (so an
+/// interrupted run can be resumed), and writes the curves, sessions,
+/// figures, `summary.json` and `REPORT.md` (with the paper: E2, E3 and the
+/// remaining figures). `observer` sees every session.
+pub fn reproduce(r: &Reproduction, observer: &dyn StudyObserver) -> Result<Reproduced, Error> {
+    r.validate()?;
+    prepare_folder(&r.out, &r.record()?, r.resume, r.force, observer)?;
+    let counting = Counting {
+        inner: observer,
+        resumed: AtomicUsize::new(0),
+        discarded: AtomicUsize::new(0),
+        first_discarded: Mutex::new(None),
+    };
+    let started = Instant::now();
+    let mut runs = Vec::with_capacity(r.runs.len());
+    for plan in &r.runs {
+        let t0 = Instant::now();
+        let resumed_before = counting.resumed.load(Ordering::Relaxed);
+        let files = SessionFiles::new(r.out.join(&plan.label).join("sessions"), r.resume);
+        let mut studies = Vec::with_capacity(r.arms.len());
+        for (name, morphology) in &r.arms {
+            counting.starting(&plan.label, name);
+            studies.push(run_arm_stored(
+                morphology,
+                name,
+                &plan.config,
+                &counting,
+                Some(&files),
+            )?);
+        }
+        runs.push(PresetRun {
+            label: plan.label.clone(),
+            switches: plan.switches.clone(),
+            config: plan.config.clone(),
+            studies,
+            seconds: r.timings.then(|| t0.elapsed().as_secs_f64()),
+            resumed: counting.resumed.load(Ordering::Relaxed) - resumed_before,
+            kinematic_twin: plan.kinematic_twin,
+        });
+    }
+    let seconds = started.elapsed().as_secs_f64();
+    let mut figures = Vec::with_capacity(runs.len());
+    for run in &runs {
+        figures.push(write_run(&r.out.join(&run.label), run)?);
+    }
+    write_result(&r.out.join("summary.json"), &summary_json(&runs)?)?;
+    let mut report = report_markdown(&runs, &figures);
+    if runs.iter().any(|run| run.kinematic_twin.is_some()) {
+        report.push('\n');
+        report.push_str(&dynamic_comparison_markdown(&runs));
+    }
+    let analyses = match r.extent {
+        Extent::Study => None,
+        Extent::Paper { draws, dtw_band } => {
+            let a = Analyses::default()
+                .with_sensitivity(&r.arms)?
+                .with_interactions(&r.arms, draws, r.seed)?;
+            report.push('\n');
+            report.push_str(&write_analyses(&r.out, &a)?);
+            report.push_str(&paper_figures(r, &runs, dtw_band)?);
+            Some(a)
+        }
+    };
+    let path = r.out.join("REPORT.md");
+    write_result(&path, &report)?;
+    let first_discarded = counting
+        .first_discarded
+        .into_inner()
+        .unwrap_or_else(|p| p.into_inner());
+    Ok(Reproduced {
+        runs,
+        analyses,
+        resumed: counting.resumed.into_inner(),
+        discarded: (counting.discarded.into_inner(), first_discarded),
+        seconds,
+        report: path,
+    })
+}
+
+/// The paper's remaining figures for every run: the variance of the human
+/// arm's shoulder (if a `human` arm is in the run), the learned movements
+/// to (0, 0.85) x reach of every arm, and the PI^BB illustration. Returns
+/// their Markdown.
+fn paper_figures(r: &Reproduction, runs: &[PresetRun], dtw_band: Option<usize>) -> Result<String, Error> {
+    let mut md = variance_intro();
+    for run in runs {
+        let Some(human) = run.studies.iter().find(|s| s.name == "human") else {
+            continue;
+        };
+        if let Some(v) = joint_variance(human, 0, dtw_band) {
+            md.push_str(&write_variance(&r.out, &run.label, "human", &v)?);
+        }
+    }
+    md.push_str(&task_intro());
+    for run in runs {
+        let movements = learned_movements(&r.arms, &run.config.session, r.seed)?;
+        md.push_str(&write_task(&r.out, &run.label, &movements)?);
+    }
+    let (first, history) = pibb_illustration(ILLUSTRATION_LAMBDA_INIT, ILLUSTRATION_UPDATES, r.seed)?;
+    md.push_str(&write_pibb(&r.out, &first, &history)?);
+    Ok(md)
+}

@@ -1,0 +1,283 @@
+//! Joint controllers of the dynamic arm: every control law in one place.
+//!
+//! In dynamic mode the policy's accelerations define the *desired* movement
+//! (integrated exactly as in kinematic mode); a [`Controller`] turns it into
+//! joint torques that rapier's multibody then integrates:
+//!
+//! * [`Controller::ComputedTorque`]: `τ = M(q) a + c(q, q̇⁺) + D q̇⁺ (+ g(q))`,
+//!   the inverse dynamics of the chain with the URDF's inertial data, with
+//!   `a = q̈_des + ω² (q_des − q) + 2ω (q̇_des − q̇) − δ` ([`CT_FEEDBACK`]
+//!   sets `ω h`) and `q̇⁺ = q̇ + h a` the velocity at the end of the physics
+//!   step (rapier treats Coriolis and damping semi-implicitly, so evaluating
+//!   them there makes the feed-forward exact to first order). `δ` is the
+//!   difference between the acceleration rapier realised over the previous
+//!   physics step and the one the model predicted (a one-step observer of
+//!   model error; uncompensated gravity is part of the prediction, and steps
+//!   with contact, effort saturation or a joint within 0.05 rad of a limit
+//!   give no estimate). Without limits, contacts or effort saturation it
+//!   reproduces the desired movement; the tests check the angles to 1e-3 rad
+//!   and [`mass_matrix`] against rapier's own multibody mass matrix. Gravity
+//!   is compensated only on request: by default it is a disturbance that the
+//!   feedback resists and the learner has to deal with.
+//! * [`Controller::Pd`]: rapier's force-based joint motors (solved implicitly
+//!   by the constraint solver, so stiff gains stay stable on light distal
+//!   links), pulled towards the desired angle and velocity with gains
+//!   `kp` (N m/rad) and `kd` (N m s/rad), capped at the joint's effort limit.
+
+use crate::error::ParameterError;
+use crate::model::Morphology;
+use crate::sim::inverse_dynamics::{inverse_dynamics, mass_matrix};
+
+/// How the dynamic arm's joints are driven.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub enum Controller {
+    /// Inverse dynamics of the chain with error feedback (exact tracking
+    /// without limits, contacts or effort saturation).
+    ComputedTorque {
+        /// Add the gravity torques `g(q)` to the feed-forward (only matters with gravity on).
+        gravity_compensation: bool,
+        /// Bandwidth `ω h` of the error feedback (0: none; default
+        /// [`CT_FEEDBACK`]; at most 1, stable below 0.83).
+        feedback: f64,
+    },
+    /// PD joint motors towards the desired angles and velocities.
+    Pd {
+        /// Stiffness (N m/rad), the same for every joint.
+        kp: f64,
+        /// Damping (N m s/rad), the same for every joint.
+        kd: f64,
+    },
+}
+
+impl Default for Controller {
+    fn default() -> Self {
+        Controller::ComputedTorque {
+            gravity_compensation: false,
+            feedback: CT_FEEDBACK,
+        }
+    }
+}
+
+/// Bandwidth of computed torque's error feedback, as `ω h` for a physics
+/// step `h`: the commanded acceleration is `q̈_des + ω² e + 2 ω ė`
+/// (critically damped). rapier integrates Coriolis forces semi-implicitly
+/// with its own linearisation, so pure feed-forward drifts by a few 1e-3 rad
+/// over a movement of the human arm (6e-2 for the inverted human arm); this
+/// feedback and the mismatch observer remove the drift. The discrete loop is
+/// stable for `ω h < 0.83`; 0.5 leaves it well damped.
+pub const CT_FEEDBACK: f64 = 0.5;
+
+/// Default PD stiffness (N m/rad), chosen by measurement (README, "Dynamic mode").
+pub const DEFAULT_KP: f64 = 2000.0;
+/// Default PD damping (N m s/rad), chosen by measurement (README, "Dynamic mode").
+pub const DEFAULT_KD: f64 = 50.0;
+
+impl Controller {
+    /// The PD controller with the default gains.
+    pub fn pd() -> Self {
+        Controller::Pd {
+            kp: DEFAULT_KP,
+            kd: DEFAULT_KD,
+        }
+    }
+
+    /// Checks that the gains are finite and not negative, PD gains not both
+    /// zero, the computed-torque feedback at most 1.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        if let Controller::ComputedTorque { feedback, .. } = *self
+            && !(0.0..=1.0).contains(&feedback)
+        {
+            return Err(ParameterError::new(
+                "ct-feedback",
+                feedback,
+                "must be between 0 (pure feed-forward) and 1",
+            ));
+        }
+        if let Controller::Pd { kp, kd } = *self {
+            crate::error::non_negative("kp", kp)?;
+            crate::error::non_negative("kd", kd)?;
+            if kp == 0.0 && kd == 0.0 {
+                return Err(ParameterError::new(
+                    "kp",
+                    kp,
+                    "a PD controller needs kp > 0 or kd > 0",
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// A short name for reports, e.g. `computed-torque (feedback 0.5)`,
+    /// `computed-torque+g (feedback 0)` or `pd (kp 2000, kd 50)`.
+    pub fn label(&self) -> String {
+        match *self {
+            Controller::ComputedTorque {
+                gravity_compensation,
+                feedback,
+            } => format!(
+                "computed-torque{} (feedback {feedback})",
+                if gravity_compensation { "+g" } else { "" }
+            ),
+            Controller::Pd { kp, kd } => format!("pd (kp {kp}, kd {kd})"),
+        }
+    }
+}
+
+/// The reference a controller tracks over one physics step (URDF convention).
+#[derive(Debug, Clone, Copy)]
+pub struct Reference<'a> {
+    /// Desired angles (rad).
+    pub q: &'a [f64],
+    /// Desired velocities (rad/s).
+    pub qd: &'a [f64],
+    /// Desired accelerations (rad/s²), the policy's.
+    pub acc: &'a [f64],
+}
+
+/// The computed-torque law of [`Controller::ComputedTorque`] with its
+/// one-step observer of model mismatch: the state it keeps from one physics
+/// step to the next. All slices are per joint.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ComputedTorque {
+    gravity_compensation: bool,
+    feedback: f64,
+    /// Angles, velocities at the end of the step, commanded accelerations
+    /// (plane convention).
+    scratch: Vec<f64>,
+    /// The estimate of the acceleration rapier adds to the model's (plane
+    /// convention), from the previous physics step.
+    mismatch: Vec<f64>,
+    /// The acceleration the model predicted for the last physics step;
+    /// empty when that step gives no usable estimate (saturated torque,
+    /// a joint near a limit, a singular model).
+    predicted: Vec<f64>,
+    /// The velocities (plane convention) the last physics step started from.
+    start_velocity: Vec<f64>,
+}
+
+impl ComputedTorque {
+    /// The law for an arm of `dofs` joints, with the parameters of
+    /// [`Controller::ComputedTorque`].
+    pub fn new(gravity_compensation: bool, feedback: f64, dofs: usize) -> Self {
+        Self {
+            gravity_compensation,
+            feedback,
+            scratch: vec![0.0; 3 * dofs],
+            mismatch: vec![0.0; dofs],
+            predicted: Vec::with_capacity(dofs),
+            start_velocity: vec![0.0; dofs],
+        }
+    }
+
+    /// Forgets the observer's estimate (a new movement starts at rest).
+    pub fn reset(&mut self) {
+        self.mismatch.fill(0.0);
+        self.predicted.clear();
+    }
+
+    /// The torques (URDF convention) for the physics step of length `h`
+    /// that starts at `(q, qd)`, tracking `reference`:
+    /// `τ = M(q) a + c(q, q̇⁺) + D q̇⁺ (+ g(q))` with
+    /// `a = acc + ω² (q_ref − q) + 2ω (qd_ref − qd) − δ`, `ω h = feedback`,
+    /// `q̇⁺ = q̇ + h a`, clamped to `effort`. `realised` holds the plane
+    /// velocities rapier reached at the end of the previous physics step
+    /// (`None` when a contact makes them useless), from which the observer
+    /// updates `δ`. `gravity` is the world's (plane frame); it is
+    /// compensated only on request, otherwise it is part of the prediction.
+    #[allow(clippy::too_many_arguments)]
+    pub fn torques(
+        &mut self,
+        morphology: &Morphology,
+        gravity: [f64; 2],
+        effort: &[f64],
+        realised: Option<&[f64]>,
+        (q, qd): (&[f64], &[f64]),
+        reference: &Reference<'_>,
+        h: f64,
+        out: &mut [f64],
+    ) {
+        let n = morphology.dofs();
+        self.observe(realised, h);
+        let compensated = if self.gravity_compensation {
+            gravity
+        } else {
+            [0.0, 0.0]
+        };
+        let w = self.feedback / h;
+        let (kp, kd) = (w * w, 2.0 * w);
+        let (angles, rest) = self.scratch.split_at_mut(n);
+        let (vel, rest) = rest.split_at_mut(n);
+        let (a, _) = rest.split_at_mut(n);
+        for i in 0..n {
+            let s = morphology.joints[i].sign;
+            let commanded = s
+                * (reference.acc[i] + kp * (reference.q[i] - q[i]) + kd * (reference.qd[i] - qd[i]))
+                - self.mismatch[i];
+            angles[i] = s * q[i];
+            vel[i] = s * qd[i] + h * commanded;
+            a[i] = commanded;
+        }
+        if inverse_dynamics(morphology, angles, vel, a, compensated, out).is_err() {
+            // Only a caller's mis-sized `out` gets here: no torque, no estimate.
+            out.fill(0.0);
+            self.predicted.clear();
+            return;
+        }
+        let mut usable = true;
+        for i in 0..n {
+            let j = &morphology.joints[i];
+            let tau = out[i] + j.damping * vel[i];
+            let e = effort[i];
+            usable &= tau.abs() <= e;
+            // Within 0.05 rad of a position limit the limit may push back.
+            usable &= j.continuous || (q[i] > j.lower + 0.05 && q[i] < j.upper - 0.05);
+            out[i] = j.sign * tau.clamp(-e, e);
+        }
+        self.predicted.clear();
+        if usable {
+            // What the model predicts for this step: the commanded
+            // acceleration, plus gravity's if it is not compensated.
+            self.predicted.extend_from_slice(a);
+            if gravity != [0.0, 0.0] && !self.gravity_compensation {
+                let zero = vec![0.0; n];
+                let mut g = vec![0.0; n];
+                let fall = inverse_dynamics(morphology, angles, &zero, &zero, gravity, &mut g)
+                    .and_then(|()| mass_matrix(morphology, angles))
+                    .ok()
+                    .and_then(|m| {
+                        nalgebra::DMatrix::from_row_slice(n, n, &m)
+                            .lu()
+                            .solve(&nalgebra::DVector::from_column_slice(&g))
+                    });
+                if let Some(fall) = fall {
+                    for (p, f) in self.predicted.iter_mut().zip(fall.iter()) {
+                        *p -= f;
+                    }
+                } else {
+                    self.predicted.clear();
+                }
+            }
+            for ((v, j), &x) in self.start_velocity.iter_mut().zip(&morphology.joints).zip(qd) {
+                *v = j.sign * x;
+            }
+        }
+    }
+
+    /// Updates the mismatch estimate from the last physics step, if usable.
+    fn observe(&mut self, realised: Option<&[f64]>, h: f64) {
+        match realised {
+            Some(v) if !self.predicted.is_empty() => {
+                for (((m, &v), &start), &predicted) in self
+                    .mismatch
+                    .iter_mut()
+                    .zip(v)
+                    .zip(&self.start_velocity)
+                    .zip(&self.predicted)
+                {
+                    *m = (v - start) / h - predicted;
+                }
+            }
+            _ => self.mismatch.fill(0.0),
+        }
+    }
+}

@@ -1,0 +1,30 @@
+//! The simulation layer: an arm's morphology as a rapier2d multibody chain.
+//!
+//! * [`Chain`] (`chain.rs`): the one builder of the rapier chain, inserting
+//!   into sets the caller owns.
+//! * [`Arm`] (`arm.rs`): the kinematic arm, posed by rapier's forward
+//!   kinematics (the paper's mode).
+//! * [`DynamicArm`] (`world.rs`): a whole rapier world stepping the chain
+//!   under gravity, limits, effort limits and contacts with [`Obstacle`]s
+//!   (`obstacle.rs`), driven by a [`Controller`] (`controller.rs`: every
+//!   control law, including computed torque and its observer), whose model
+//!   is the chain's [`inverse_dynamics`] (`inverse_dynamics.rs`).
+//!
+//! Imports only the model layer (and the foundation).
+
+mod arm;
+mod chain;
+mod controller;
+mod inverse_dynamics;
+mod obstacle;
+mod world;
+
+pub use arm::{Arm, Kinematics, PoseScratch};
+pub use chain::{Chain, ChainOptions, DEFAULT_LINK_RADIUS};
+pub use controller::{CT_FEEDBACK, ComputedTorque, Controller, DEFAULT_KD, DEFAULT_KP, Reference};
+pub use inverse_dynamics::{inverse_dynamics, mass_matrix};
+pub use obstacle::{Obstacle, Shape};
+pub use world::{
+    DEFAULT_SOLVER_ITERATIONS, DEFAULT_SUBSTEPS, DynamicArm, DynamicsConfig, STANDARD_GRAVITY, check_inertia,
+    effort_limit,
+};

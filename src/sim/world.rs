@@ -1,0 +1,533 @@
+//! Dynamic mode: the arm as a physics-simulated rapier2d multibody.
+//!
+//! [`DynamicArm`] owns a whole rapier world: the chain of link bodies with
+//! the URDF's masses, centres of mass and inertias, revolute multibody joints
+//! with the URDF's position limits and viscous damping (rapier's default
+//! damping of 0.1 per dof is replaced by the URDF value, 0 when absent),
+//! optional static [`Obstacle`]s, and the physics pipeline. The world is
+//! built once and *reset in place* between rollouts, so one rollout costs
+//! only its physics steps. Link colliders exist only when there are
+//! obstacles (without them the collision pipeline has nothing to do), and the
+//! multibody never collides with itself.
+//!
+//! The chain is built by [`Chain::insert`], the same builder as the
+//! kinematic arm's; the joints are driven by a [`Controller`]. Executing a
+//! policy on the simulated arm, and its cost, is
+//! [`DynamicRollout`](crate::learn::DynamicRollout)'s job.
+//!
+//! # Limitations
+//! `<limit velocity>` and `<dynamics friction>` are not simulated. An effort
+//! limit of 0 (the URDF default when the attribute is missing) means no limit.
+
+use rapier2d_f64::prelude::*;
+
+use crate::error::{DynamicsError, Error, ParameterError};
+use crate::model::{JointSpec, Morphology};
+use crate::sim::chain::{Chain, ChainOptions};
+use crate::sim::controller::{ComputedTorque, Controller, Reference};
+use crate::sim::obstacle::{Obstacle, Shape};
+
+/// Standard gravity (m/s²) used by `--gravity`.
+pub const STANDARD_GRAVITY: f64 = 9.81;
+
+/// Everything that defines the simulated arm besides its morphology.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct DynamicsConfig {
+    /// The joint controller.
+    pub controller: Controller,
+    /// Gravity in the arm's plane frame (m/s²). Default `[0, 0]`: the arm
+    /// lies on a table. `[0, -9.81]` is a vertical plane with +y up.
+    pub gravity: [f64; 2],
+    /// Physics steps per policy step (the physics step is `dt / substeps`).
+    /// The controller acts at every physics step.
+    pub substeps: usize,
+    /// rapier's `num_solver_iterations`: the solver's internal substeps of
+    /// each physics step (constraints: limits, PD motors, contacts).
+    pub solver_iterations: usize,
+    /// Static obstacles in the plane.
+    pub obstacles: Vec<Obstacle>,
+    /// Cost per second of contact between a link and an obstacle.
+    pub collision_weight: f64,
+}
+
+/// Default physics substeps per policy step, chosen by measurement (README).
+pub const DEFAULT_SUBSTEPS: usize = 1;
+/// Default solver iterations, chosen by measurement (README).
+pub const DEFAULT_SOLVER_ITERATIONS: usize = 1;
+
+impl Default for DynamicsConfig {
+    fn default() -> Self {
+        Self {
+            controller: Controller::default(),
+            gravity: [0.0, 0.0],
+            substeps: DEFAULT_SUBSTEPS,
+            solver_iterations: DEFAULT_SOLVER_ITERATIONS,
+            obstacles: Vec::new(),
+            collision_weight: 0.0,
+        }
+    }
+}
+
+impl DynamicsConfig {
+    /// Checks every number.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        self.controller.validate()?;
+        if !self.gravity.iter().all(|g| g.is_finite()) {
+            return Err(ParameterError::new(
+                "gravity",
+                format!("{:?}", self.gravity),
+                "must be finite",
+            ));
+        }
+        if self.substeps == 0 || self.substeps > 1000 {
+            return Err(ParameterError::new(
+                "substeps",
+                self.substeps,
+                "must be between 1 and 1000",
+            ));
+        }
+        if self.solver_iterations == 0 || self.solver_iterations > 1000 {
+            return Err(ParameterError::new(
+                "solver iterations",
+                self.solver_iterations,
+                "must be between 1 and 1000",
+            ));
+        }
+        crate::error::non_negative("collision weight", self.collision_weight)?;
+        for o in &self.obstacles {
+            o.validate()?;
+        }
+        Ok(())
+    }
+}
+
+/// The arm's multibody in its set (a field of its own, so that the bodies
+/// can be borrowed beside it).
+fn multibody_mut(multibodies: &mut MultibodyJointSet, index: MultibodyIndex) -> &mut Multibody {
+    multibodies
+        .get_multibody_mut(index)
+        .expect("Chain::insert created this multibody; the set is never changed")
+}
+
+/// The effort limit of a joint (N m): the URDF's `<limit effort>`, or no
+/// limit (`inf`) where it is 0 or missing.
+pub fn effort_limit(joint: &JointSpec) -> f64 {
+    if joint.effort > 0.0 {
+        joint.effort
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// Checks that every link has the inertial data dynamics needs: a positive
+/// mass and a positive moment of inertia about its joint.
+pub fn check_inertia(morphology: &Morphology) -> Result<(), DynamicsError> {
+    for link in &morphology.links {
+        let about_joint = link.inertia + link.mass * (link.com[0].powi(2) + link.com[1].powi(2));
+        if link.mass <= 0.0 {
+            return Err(DynamicsError::MissingInertia {
+                link: link.name.clone(),
+                what: "its mass is 0",
+            });
+        }
+        if about_joint <= 0.0 {
+            return Err(DynamicsError::MissingInertia {
+                link: link.name.clone(),
+                what: "its moment of inertia about its joint is 0",
+            });
+        }
+    }
+    Ok(())
+}
+
+/// A planar arm simulated by rapier2d: one multibody chain in its own world.
+pub struct DynamicArm {
+    morphology: Morphology,
+    config: DynamicsConfig,
+    bodies: RigidBodySet,
+    colliders: ColliderSet,
+    multibodies: MultibodyJointSet,
+    impulse_joints: ImpulseJointSet,
+    soft_bodies: SoftBodySet,
+    islands: IslandManager,
+    broad_phase: BroadPhaseBvh,
+    narrow_phase: NarrowPhase,
+    ccd: CCDSolver,
+    pipeline: PhysicsPipeline,
+    params: IntegrationParameters,
+    chain: Chain,
+    /// Plane-coordinate effort limit per joint (`inf` when none).
+    effort: Vec<f64>,
+    /// The computed-torque law and its observer (None with a PD controller).
+    computed_torque: Option<ComputedTorque>,
+    /// The joint velocities rapier reached (plane convention), for the observer.
+    realised: Vec<f64>,
+}
+
+impl std::fmt::Debug for DynamicArm {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("DynamicArm")
+            .field("morphology", &self.morphology.name)
+            .field("config", &self.config)
+            .finish_non_exhaustive()
+    }
+}
+
+impl DynamicArm {
+    /// Builds the world for `morphology`; refuses links without inertial
+    /// data ([`DynamicsError::MissingInertia`]) and invalid parameters.
+    pub fn new(morphology: &Morphology, config: &DynamicsConfig) -> Result<Self, Error> {
+        config.validate()?;
+        morphology.validate()?;
+        check_inertia(morphology)?;
+        let mut bodies = RigidBodySet::new();
+        let mut colliders = ColliderSet::new();
+        let mut multibodies = MultibodyJointSet::new();
+        let options = ChainOptions {
+            colliders: !config.obstacles.is_empty(),
+            limits: true,
+        };
+        let chain = Chain::insert(morphology, options, &mut bodies, &mut colliders, &mut multibodies)?;
+        for o in &config.obstacles {
+            let builder = match o.shape {
+                Shape::Ball { radius } => ColliderBuilder::ball(radius),
+                Shape::Box { half_extents } => ColliderBuilder::cuboid(half_extents[0], half_extents[1]),
+            };
+            colliders.insert(
+                builder
+                    .position(Pose::new(Vector::new(o.center[0], o.center[1]), o.angle))
+                    .friction(0.0)
+                    .build(),
+            );
+        }
+        let effort: Vec<f64> = morphology.joints.iter().map(effort_limit).collect();
+        let params = IntegrationParameters {
+            num_solver_iterations: config.solver_iterations,
+            ..IntegrationParameters::default()
+        };
+        let n = morphology.dofs();
+        let computed_torque = match config.controller {
+            Controller::ComputedTorque {
+                gravity_compensation,
+                feedback,
+            } => Some(ComputedTorque::new(gravity_compensation, feedback, n)),
+            Controller::Pd { .. } => None,
+        };
+        let mut arm = Self {
+            morphology: morphology.clone(),
+            config: config.clone(),
+            bodies,
+            colliders,
+            multibodies,
+            impulse_joints: ImpulseJointSet::new(),
+            soft_bodies: SoftBodySet::new(),
+            islands: IslandManager::new(),
+            broad_phase: BroadPhaseBvh::new(),
+            narrow_phase: NarrowPhase::new(),
+            ccd: CCDSolver::new(),
+            pipeline: PhysicsPipeline::new(),
+            params,
+            chain,
+            effort,
+            computed_torque,
+            realised: vec![0.0; n],
+        };
+        if let Controller::Pd { kp, kd } = config.controller {
+            for i in 0..n {
+                let max = arm.effort[i];
+                let data = arm.joint_data_mut(i);
+                data.set_motor_model(JointAxis::AngX, MotorModel::ForceBased);
+                data.set_motor(JointAxis::AngX, 0.0, 0.0, kp, kd);
+                if max.is_finite() {
+                    data.set_motor_max_force(JointAxis::AngX, max);
+                }
+            }
+        }
+        Ok(arm)
+    }
+
+    /// The morphology.
+    pub fn morphology(&self) -> &Morphology {
+        &self.morphology
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &DynamicsConfig {
+        &self.config
+    }
+
+    /// Number of joints.
+    pub fn dofs(&self) -> usize {
+        self.chain.link_bodies.len()
+    }
+
+    /// The handles of the chain: base, link bodies and colliders, multibody.
+    pub fn chain(&self) -> &Chain {
+        &self.chain
+    }
+
+    /// Each joint's effort limit (N m; `inf` where the URDF gives none or 0).
+    pub fn effort_limits(&self) -> &[f64] {
+        &self.effort
+    }
+
+    /// The physics step (s).
+    pub fn timestep(&self) -> f64 {
+        self.params.dt
+    }
+
+    /// Sets the physics step (s).
+    pub fn set_timestep(&mut self, dt: f64) -> Result<(), ParameterError> {
+        crate::error::positive("physics step", dt)?;
+        self.params.dt = dt;
+        Ok(())
+    }
+
+    fn multibody(&self) -> &Multibody {
+        // `new` built the multibody; the sets are never changed afterwards.
+        &self.multibodies[self.chain.multibody]
+    }
+
+    fn multibody_mut(&mut self) -> &mut Multibody {
+        multibody_mut(&mut self.multibodies, self.chain.multibody)
+    }
+
+    /// The multibody link of joint `i`.
+    fn link(&self, i: usize) -> &MultibodyLink {
+        let id = self.chain.link_ids[i];
+        self.multibody()
+            .link(id)
+            .expect("Chain::insert returned the id of a link of this multibody")
+    }
+
+    /// The joint data of joint `i`, to set its motor.
+    fn joint_data_mut(&mut self, i: usize) -> &mut GenericJoint {
+        let id = self.chain.link_ids[i];
+        &mut self
+            .multibody_mut()
+            .link_mut(id)
+            .expect("Chain::insert returned the id of a link of this multibody")
+            .joint
+            .data
+    }
+
+    /// Puts the arm back at rest in the zero posture, removes every applied
+    /// torque and forgets contacts: the next rollout does not depend on the
+    /// previous one.
+    pub fn reset(&mut self) {
+        let n = self.dofs();
+        let mut disp = vec![0.0; self.multibody().ndofs()];
+        for i in 0..n {
+            disp[self.chain.dof_index[i]] = -self.link(i).joint.coords()[2];
+        }
+        if let Some(ct) = &mut self.computed_torque {
+            ct.reset();
+        }
+        let bodies = &mut self.bodies;
+        let mb = multibody_mut(&mut self.multibodies, self.chain.multibody);
+        mb.apply_displacements(&disp);
+        mb.generalized_velocity_mut().fill(0.0);
+        mb.forward_kinematics(bodies, false);
+        mb.update_rigid_bodies(bodies, false);
+        for &h in &self.chain.link_bodies {
+            let rb = &mut bodies[h];
+            rb.reset_torques(false);
+            rb.reset_forces(false);
+            rb.set_linvel(Vector::ZERO, false);
+            rb.set_angvel(0.0, false);
+        }
+        if !self.chain.link_colliders.is_empty() {
+            // Fresh collision structures: no contact (or its warm-start
+            // impulse) survives from the previous rollout.
+            self.broad_phase = BroadPhaseBvh::new();
+            self.narrow_phase = NarrowPhase::new();
+            let handles: Vec<ColliderHandle> = self.colliders.iter().map(|(h, _)| h).collect();
+            for h in handles {
+                // Mark every collider as changed so the new broad phase sees it.
+                let c = &mut self.colliders[h];
+                let pose = *c.position();
+                c.set_position(pose);
+            }
+        }
+    }
+
+    /// Joint angles in the URDF's convention (one per joint, rad).
+    ///
+    /// # Panics
+    /// If `out` is shorter than [`DynamicArm::dofs`] (the same for every
+    /// slice argument of the methods below: they are the per-step inner
+    /// loop of a dynamic rollout).
+    pub fn angles_into(&self, out: &mut [f64]) {
+        for (i, o) in out.iter_mut().enumerate().take(self.dofs()) {
+            *o = self.morphology.joints[i].sign * self.link(i).joint.coords()[2];
+        }
+    }
+
+    /// Joint velocities in the URDF's convention (rad/s).
+    pub fn velocities_into(&self, out: &mut [f64]) {
+        let v = self.multibody().generalized_velocity();
+        for (i, o) in out.iter_mut().enumerate().take(self.dofs()) {
+            *o = self.morphology.joints[i].sign * v[self.chain.dof_index[i]];
+        }
+    }
+
+    /// Applies joint torques (URDF convention, N m) until the next call:
+    /// each joint's torque acts on its link and, opposite, on its parent.
+    pub fn set_torques(&mut self, torques: &[f64]) {
+        let n = self.dofs();
+        for k in 0..n {
+            let own = self.morphology.joints[k].sign * torques[k];
+            let child = if k + 1 < n {
+                self.morphology.joints[k + 1].sign * torques[k + 1]
+            } else {
+                0.0
+            };
+            let rb = &mut self.bodies[self.chain.link_bodies[k]];
+            rb.reset_torques(false);
+            rb.add_torque(own - child, false);
+        }
+    }
+
+    /// Sets the PD motors' targets (URDF convention), clamped to the joint
+    /// limits, with target velocity 0 there (rapier's solver would otherwise let a stiff motor beat the
+    /// limit); no effect with another controller.
+    pub fn set_motor_targets(&mut self, angles: &[f64], velocities: &[f64]) {
+        let Controller::Pd { kp, kd } = self.config.controller else {
+            return;
+        };
+        for i in 0..self.dofs() {
+            let j = &self.morphology.joints[i];
+            let (s, target) = (j.sign, angles[i].clamp(j.lower, j.upper));
+            let velocity = if target == angles[i] { velocities[i] } else { 0.0 };
+            self.joint_data_mut(i)
+                .set_motor(JointAxis::AngX, s * target, s * velocity, kp, kd);
+        }
+    }
+
+    /// The computed torques (URDF convention) for the physics step of length
+    /// `h` that starts at angles `q`, velocities `qd`, with reference state
+    /// `q_ref`, `qd_ref` and desired acceleration `acc`: see
+    /// [`ComputedTorque::torques`]; the observer sees the velocities rapier
+    /// reached over the previous physics step unless a link touches an
+    /// obstacle. All zero with a PD controller.
+    #[allow(clippy::too_many_arguments)]
+    pub fn computed_torques(
+        &mut self,
+        q: &[f64],
+        qd: &[f64],
+        q_ref: &[f64],
+        qd_ref: &[f64],
+        acc: &[f64],
+        h: f64,
+        out: &mut [f64],
+    ) {
+        let contact = self.in_contact();
+        let Some(ct) = self.computed_torque.as_mut() else {
+            out.fill(0.0);
+            return;
+        };
+        let mb = &self.multibodies[self.chain.multibody];
+        let v = mb.generalized_velocity();
+        for (r, &i) in self.realised.iter_mut().zip(&self.chain.dof_index) {
+            *r = v[i];
+        }
+        let reference = Reference {
+            q: q_ref,
+            qd: qd_ref,
+            acc,
+        };
+        ct.torques(
+            &self.morphology,
+            self.config.gravity,
+            &self.effort,
+            (!contact).then_some(&self.realised[..]),
+            (q, qd),
+            &reference,
+            h,
+            out,
+        );
+    }
+
+    /// Advances the world by one physics step.
+    pub fn step(&mut self) {
+        let g = Vector::new(self.config.gravity[0], self.config.gravity[1]);
+        self.pipeline.step(
+            g,
+            &self.params,
+            &mut self.islands,
+            &mut self.broad_phase,
+            &mut self.narrow_phase,
+            &mut self.bodies,
+            &mut self.colliders,
+            &mut self.impulse_joints,
+            &mut self.multibodies,
+            &mut self.soft_bodies,
+            &mut self.ccd,
+            &(),
+            &(),
+        );
+    }
+
+    /// The end effector of the simulated arm (plane frame).
+    pub fn tip(&self) -> [f64; 2] {
+        let last = self.dofs() - 1;
+        let pose = self.bodies[self.chain.link_bodies[last]].position();
+        let p = pose.transform_point(Vector::new(self.morphology.links[last].length, 0.0));
+        [p.x, p.y]
+    }
+
+    /// Positions of every joint and of the tip of the simulated arm.
+    pub fn joint_positions(&self) -> Vec<[f64; 2]> {
+        let mut out: Vec<[f64; 2]> = self
+            .chain
+            .link_bodies
+            .iter()
+            .map(|h| {
+                let t = self.bodies[*h].position().translation;
+                [t.x, t.y]
+            })
+            .collect();
+        out.push(self.tip());
+        out
+    }
+
+    /// `true` when some link touches an obstacle.
+    pub fn in_contact(&self) -> bool {
+        self.chain.link_colliders.iter().any(|&c| {
+            self.narrow_phase
+                .contact_pairs_with(c)
+                .any(|p| p.has_any_active_contact())
+        })
+    }
+
+    /// The mass matrix of rapier's multibody at the current posture
+    /// (row-major, joints in the plane convention), reassembled by rapier
+    /// itself; for checking the controller's model.
+    pub fn rapier_mass_matrix(&mut self) -> Vec<f64> {
+        let n = self.dofs();
+        let dof_index = self.chain.dof_index.clone();
+        let bodies = &self.bodies;
+        let mb = multibody_mut(&mut self.multibodies, self.chain.multibody);
+        // Reassembles M at the current posture (dt = 0: no damping term).
+        mb.dof_inverse_inertia(bodies);
+        let lu = mb.inv_augmented_mass();
+        let total = mb.ndofs();
+        let mut inverse = nalgebra::DMatrix::zeros(total, total);
+        for j in 0..total {
+            let mut e = nalgebra::DVector::zeros(total);
+            e[j] = 1.0;
+            lu.solve_mut(&mut e);
+            inverse.set_column(j, &e);
+        }
+        let m = inverse
+            .try_inverse()
+            .unwrap_or_else(|| nalgebra::DMatrix::zeros(total, total));
+        let mut out = vec![0.0; n * n];
+        for i in 0..n {
+            for j in 0..n {
+                out[i * n + j] = m[(dof_index[i], dof_index[j])];
+            }
+        }
+        out
+    }
+}

@@ -1,0 +1,163 @@
+//! Experiments: many sessions in parallel, aggregated as in the paper.
+//!
+//! The optimisation study (SPEC §6 E1) runs, for one arm, every target of
+//! the grid scaled to the arm's reach, several sessions per target, and
+//! averages `lambda_m` over all sessions at each update. From the averages
+//! come the total exploration `Σ_m lambda_m`, the relative exploration
+//! `lambda_m / Σ lambda`, and for every joint the update at which its
+//! relative exploration peaks.
+//!
+//! Sessions run in parallel with rayon. Each session's random stream is
+//! derived from `(seed, arm name, target index, session index)` by
+//! [`session_seed`](crate::study::session_seed), and results are stored in job order, so the numbers
+//! are the same for any number of threads.
+
+use rayon::prelude::*;
+
+use crate::error::{Error, StoreError};
+use crate::model::Morphology;
+use crate::study::config::StudyConfig;
+use crate::study::job::{SessionResult, jobs, run_job};
+use crate::study::seeds::bootstrap_seed;
+use crate::study::store::{Expected, SessionFiles, study_fingerprint};
+use crate::study::summary::ArmSummary;
+
+/// Watches a study: called from worker threads as sessions finish.
+pub trait StudyObserver: Sync {
+    /// A session of arm `arm` has been computed.
+    fn session_done(&self, _arm: &str, _result: &SessionResult) {}
+    /// A session of arm `arm` was read from the study's [`SessionFiles`]
+    /// instead of being computed.
+    fn session_resumed(&self, _arm: &str, _result: &SessionResult) {}
+    /// A stored session of arm `arm` could not be used (damaged, or made
+    /// with another configuration) and is computed again; `why` says why.
+    fn session_discarded(&self, _arm: &str, _why: &StoreError) {}
+    /// Asked before every session that has to be computed: `false` stops
+    /// the study, which then returns [`Error::Interrupted`]. The default
+    /// always proceeds.
+    fn proceed(&self) -> bool {
+        true
+    }
+    /// A front end starts the study of arm `arm` in run `run` (for progress).
+    fn starting(&self, _run: &str, _arm: &str) {}
+    /// Something the user should know that is not an error (e.g. a resume
+    /// that finds nothing to resume from).
+    fn notice(&self, _message: &str) {}
+}
+
+/// An observer that does nothing.
+#[derive(Debug, Default, Clone, Copy)]
+pub struct Silent;
+
+impl StudyObserver for Silent {}
+
+/// The study of one arm: every session and their aggregate.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArmStudy {
+    /// The arm's name (used in file names and seeds).
+    pub name: String,
+    /// Its total length.
+    pub reach: f64,
+    /// Its number of joints.
+    pub dofs: usize,
+    /// Every session, ordered by target then session.
+    pub sessions: Vec<SessionResult>,
+    /// The aggregate.
+    pub summary: ArmSummary,
+}
+
+/// Runs the study of one arm on the current rayon pool.
+pub fn run_arm(
+    morphology: &Morphology,
+    name: &str,
+    config: &StudyConfig,
+    observer: &dyn StudyObserver,
+) -> Result<ArmStudy, Error> {
+    run_arm_stored(morphology, name, config, observer, None)
+}
+
+/// Runs the study of one arm on the current rayon pool, writing every
+/// session to `files` as soon as it is computed (when given). When `files`
+/// resumes, the sessions stored there under the same
+/// [`study_fingerprint`] are read instead of computed; the result is bit
+/// for bit that of an uninterrupted run.
+pub fn run_arm_stored(
+    morphology: &Morphology,
+    name: &str,
+    config: &StudyConfig,
+    observer: &dyn StudyObserver,
+    files: Option<&SessionFiles>,
+) -> Result<ArmStudy, Error> {
+    config.validate()?;
+    morphology.validate()?;
+    let reach = morphology.total_length();
+    let fingerprint = match files {
+        Some(_) => Some(study_fingerprint(config, name, morphology)?),
+        None => None,
+    };
+    let sessions = jobs(config)
+        .into_par_iter()
+        .map(|job| {
+            if let (Some(files), Some(fingerprint)) = (files, fingerprint)
+                && files.resumes()
+                && let Some(target) = job.target(config, reach)
+            {
+                let expected = Expected {
+                    fingerprint,
+                    job,
+                    seed: job.seed(config, name),
+                    target,
+                    updates: config.session.updates,
+                    dofs: morphology.dofs(),
+                };
+                match files.load(name, &expected) {
+                    Ok(Some(r)) => {
+                        observer.session_resumed(name, &r);
+                        return Ok(r);
+                    }
+                    Ok(None) => {}
+                    Err(e @ StoreError::Unusable { .. }) => observer.session_discarded(name, &e),
+                    Err(e) => return Err(e.into()),
+                }
+            }
+            if !observer.proceed() {
+                return Err(Error::Interrupted);
+            }
+            let r = run_job(morphology, name, config, job)?;
+            if let (Some(files), Some(fingerprint)) = (files, fingerprint) {
+                files.save(name, fingerprint, &r)?;
+            }
+            observer.session_done(name, &r);
+            Ok(r)
+        })
+        .collect::<Result<Vec<_>, Error>>()?;
+    Ok(ArmStudy {
+        name: name.to_string(),
+        reach,
+        dofs: morphology.dofs(),
+        summary: ArmSummary::new(&sessions, reach, bootstrap_seed(config.seed, name))?,
+        sessions,
+    })
+}
+
+/// One preset's run of the study over several arms.
+#[derive(Debug, Clone)]
+pub struct PresetRun {
+    /// `paper` or `matlab2013`, with the switches and the mode (its folder).
+    pub label: String,
+    /// The switches applied on top of the preset, e.g. `basis=matlab2013`.
+    pub switches: Vec<String>,
+    /// The configuration.
+    pub config: StudyConfig,
+    /// One study per arm.
+    pub studies: Vec<ArmStudy>,
+    /// Wall time of the run (s); `None` leaves run times out of the
+    /// summary and the report, so that two runs can be compared byte for byte.
+    pub seconds: Option<f64>,
+    /// How many of the run's sessions were read from the study folder
+    /// instead of computed (reported beside the run time).
+    pub resumed: usize,
+    /// For a dynamic run, the index (in the list of runs) of the same study
+    /// run kinematically, to compare them.
+    pub kinematic_twin: Option<usize>,
+}

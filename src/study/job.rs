@@ -1,0 +1,106 @@
+//! One session of a study: which it is, and what it gave.
+
+use serde::Serialize;
+
+use crate::error::{Error, ParameterError};
+use crate::learn::Cost;
+use crate::model::Morphology;
+use crate::study::config::StudyConfig;
+use crate::study::seeds::session_seed;
+use crate::study::session::Session;
+
+/// One finished session of a study.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SessionResult {
+    /// Index of the target in [`StudyConfig::targets`].
+    pub target_index: usize,
+    /// Index of the session for that target.
+    pub session: usize,
+    /// The (scaled) target.
+    pub target: [f64; 2],
+    /// The seed the session ran with.
+    pub seed: u64,
+    /// `lambdas[u][m]` before update `u + 1`.
+    pub lambdas: Vec<Vec<f64>>,
+    /// Distance of the final mean movement's end effector to the target.
+    pub final_error: f64,
+    /// Cost of the final mean.
+    pub final_cost: Cost,
+    /// Rollouts with a non-finite cost.
+    pub non_finite: usize,
+}
+
+/// One job of a study: which target, which session.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Job {
+    /// Index into the targets.
+    pub target_index: usize,
+    /// Session index for that target.
+    pub session: usize,
+}
+
+/// All jobs of a study for one arm, in the order results are stored.
+pub fn jobs(config: &StudyConfig) -> Vec<Job> {
+    (0..config.targets.len())
+        .flat_map(|t| {
+            (0..config.sessions_per_target).map(move |s| Job {
+                target_index: t,
+                session: s,
+            })
+        })
+        .collect()
+}
+
+impl Job {
+    /// The job's target, scaled to an arm of reach `reach`; `None` when
+    /// its index is not one of the study's targets.
+    pub fn target(&self, config: &StudyConfig, reach: f64) -> Option<[f64; 2]> {
+        let unit = config.targets.get(self.target_index)?;
+        Some([unit[0] * reach, unit[1] * reach])
+    }
+
+    /// The job's seed in the study of arm `arm`.
+    pub fn seed(&self, config: &StudyConfig, arm: &str) -> u64 {
+        session_seed(config.seed, arm, self.target_index, self.session)
+    }
+}
+
+/// The session of `job` in the study of arm `name`: its target scaled to
+/// the arm's reach and its own seed. Running it gives the study's numbers.
+/// A job whose target index is not one of the study's is refused.
+pub fn job_session<'a>(
+    morphology: &'a Morphology,
+    name: &str,
+    config: &StudyConfig,
+    job: Job,
+) -> Result<Session<'a>, Error> {
+    let target = job.target(config, morphology.total_length()).ok_or_else(|| {
+        ParameterError::new(
+            "job",
+            format!("target {}", job.target_index + 1),
+            "is not one of the study's targets",
+        )
+    })?;
+    Session::new(morphology, target, config.session.clone(), job.seed(config, name))
+}
+
+/// Runs one session of a study.
+pub fn run_job(
+    morphology: &Morphology,
+    name: &str,
+    config: &StudyConfig,
+    job: Job,
+) -> Result<SessionResult, Error> {
+    let session = job_session(morphology, name, config, job)?;
+    let record = session.run(&mut [])?;
+    Ok(SessionResult {
+        target_index: job.target_index,
+        session: job.session,
+        target: session.task().target,
+        seed: session.seed(),
+        lambdas: record.lambdas,
+        final_error: record.final_error,
+        final_cost: record.final_cost,
+        non_finite: record.non_finite,
+    })
+}

@@ -1,0 +1,40 @@
+//! The study layer: learning sessions and many of them, as the paper runs
+//! them.
+//!
+//! * [`Session`] (`session.rs`): PI^BB on one (arm, target, seed), kinematic
+//!   or dynamic ([`Mode`]).
+//! * [`Preset`] and [`Difference`] (`preset.rs`): the paper's settings and
+//!   the authors' 2013 code's, switch by switch; `published.rs`: the
+//!   numbers the paper publishes.
+//! * `seeds.rs`: every random stream, derived in one place.
+//! * [`StudyConfig`] (`config.rs`), [`Job`] and [`SessionResult`]
+//!   (`job.rs`), [`run_arm`] (`experiment.rs`): many sessions in parallel.
+//! * [`ArmSummary`] (`summary.rs`) and `statistics.rs`: aggregates, peaks,
+//!   quartiles, bootstrap intervals.
+//! * [`SessionFiles`] (`store.rs`) and [`StudyRecord`] (`record.rs`):
+//!   resumable study folders.
+//!
+//! Imports the model, sim, learn and optim layers.
+
+mod config;
+mod experiment;
+mod job;
+mod preset;
+pub mod published;
+mod record;
+pub mod seeds;
+mod session;
+pub mod statistics;
+mod store;
+mod summary;
+
+pub use config::{DEFAULT_SESSIONS_PER_TARGET, MAX_SESSION_UPDATES, StudyConfig};
+pub use experiment::{ArmStudy, PresetRun, Silent, StudyObserver, run_arm, run_arm_stored};
+pub use job::{Job, SessionResult, job_session, jobs, run_job};
+pub use preset::{Difference, Preset};
+pub use record::{ArmRecord, PresetRecord, STUDY_FORMAT, StudyRecord};
+pub use seeds::{SessionRng, rng_from_seed, session_seed};
+pub use session::{DEFAULT_UPDATES, MAX_ROLLOUTS, Mode, Recorder, Session, SessionConfig, SessionRecord};
+pub use statistics::{BOOTSTRAP_RESAMPLES, Peak, PeakInterval};
+pub use store::{Expected, SessionFiles, decode_session, encode_session, study_fingerprint};
+pub use summary::{ArmSummary, REACHED_FRACTION};

@@ -1,0 +1,154 @@
+//! Statistics of a study: quartiles, medians, argmax, the peaks of relative
+//! exploration and their bootstrap intervals.
+
+use rand::RngExt;
+use serde::Serialize;
+
+use crate::error::ParameterError;
+use crate::study::job::SessionResult;
+use crate::study::seeds::rng_from_seed;
+
+fn empty(what: &'static str) -> ParameterError {
+    ParameterError::new(what, "none", "needs at least one value")
+}
+
+/// The peak of one joint's relative exploration.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Peak {
+    /// Joint number, from 1 (the shoulder).
+    pub joint: usize,
+    /// Update at which the peak occurs, from 1.
+    pub update: usize,
+    /// The peak value of `lambda_m / Σ lambda`.
+    pub value: f64,
+}
+
+/// Quartiles of a sample: first, median, third (linear interpolation);
+/// refuses an empty sample.
+pub fn quartiles(values: &mut [f64]) -> Result<[f64; 3], ParameterError> {
+    if values.is_empty() {
+        return Err(empty("values"));
+    }
+    values.sort_by(f64::total_cmp);
+    let at = |p: f64| {
+        let x = p * (values.len() - 1) as f64;
+        let (i, f) = (x.floor() as usize, x - x.floor());
+        if i + 1 < values.len() {
+            values[i] * (1.0 - f) + values[i + 1] * f
+        } else {
+            values[i]
+        }
+    };
+    Ok([at(0.25), at(0.5), at(0.75)])
+}
+
+/// The index and value of the first largest element (`(0, -inf)` when empty).
+pub fn argmax(values: &[f64]) -> (usize, f64) {
+    values.iter().enumerate().fold(
+        (0, f64::NEG_INFINITY),
+        |b, (i, &v)| if v > b.1 { (i, v) } else { b },
+    )
+}
+
+/// The median (mean of the middle two for an even count); NaN when empty.
+pub fn median(values: &mut [f64]) -> f64 {
+    if values.is_empty() {
+        return f64::NAN;
+    }
+    values.sort_by(f64::total_cmp);
+    let n = values.len();
+    if n % 2 == 1 {
+        values[n / 2]
+    } else {
+        0.5 * (values[n / 2 - 1] + values[n / 2])
+    }
+}
+
+/// A 90% bootstrap interval of one joint's peak (sessions resampled with
+/// replacement, the aggregate and its peak recomputed each time).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PeakInterval {
+    /// Joint number, from 1.
+    pub joint: usize,
+    /// 5th and 95th percentile of the peak value.
+    pub value: [f64; 2],
+    /// 5th and 95th percentile of the peak update.
+    pub update: [usize; 2],
+}
+
+/// Number of bootstrap resamples behind [`PeakInterval`]s.
+pub const BOOTSTRAP_RESAMPLES: usize = 200;
+
+/// Per joint, the update and value of the first maximum of the relative
+/// exploration `lambda_m / Σ lambda` of the averaged curves `mean`.
+pub fn relative_peaks(mean: &[Vec<f64>]) -> Vec<Peak> {
+    let dofs = mean.first().map_or(0, Vec::len);
+    let mut best = vec![(0usize, f64::MIN); dofs];
+    for (u, l) in mean.iter().enumerate() {
+        let total: f64 = l.iter().sum();
+        for (m, b) in best.iter_mut().enumerate() {
+            let r = l[m] / total;
+            if r > b.1 {
+                *b = (u, r);
+            }
+        }
+    }
+    best.iter()
+        .enumerate()
+        .map(|(m, &(u, v))| Peak {
+            joint: m + 1,
+            update: u + 1,
+            value: v,
+        })
+        .collect()
+}
+
+/// Bootstrap intervals of every joint's peak, from `resamples` resamples of
+/// the sessions drawn with a generator seeded by `seed`; refuses no
+/// sessions, no resamples, or sessions with no update.
+pub fn bootstrap_peaks(
+    sessions: &[SessionResult],
+    resamples: usize,
+    seed: u64,
+) -> Result<Vec<PeakInterval>, ParameterError> {
+    let first = sessions.first().ok_or_else(|| empty("sessions"))?;
+    let dofs = first.lambdas.first().ok_or_else(|| empty("updates"))?.len();
+    if resamples == 0 {
+        return Err(empty("bootstrap resamples"));
+    }
+    let mut rng = rng_from_seed(seed);
+    let (n, updates) = (sessions.len(), first.lambdas.len());
+    let mut mean = vec![vec![0.0; dofs]; updates];
+    let mut values = vec![Vec::with_capacity(resamples); dofs];
+    let mut at = vec![Vec::with_capacity(resamples); dofs];
+    for _ in 0..resamples {
+        mean.iter_mut().for_each(|l| l.fill(0.0));
+        for _ in 0..n {
+            let s = &sessions[rng.random_range(0..n)];
+            for (acc, l) in mean.iter_mut().zip(&s.lambdas) {
+                for (a, x) in acc.iter_mut().zip(l) {
+                    *a += x;
+                }
+            }
+        }
+        for p in relative_peaks(&mean) {
+            values[p.joint - 1].push(p.value);
+            at[p.joint - 1].push(p.update as f64);
+        }
+    }
+    let interval = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        let pick = |q: f64| v[((v.len() - 1) as f64 * q).round() as usize];
+        [pick(0.05), pick(0.95)]
+    };
+    Ok((0..dofs)
+        .map(|m| {
+            let u = interval(&mut at[m]);
+            PeakInterval {
+                joint: m + 1,
+                value: interval(&mut values[m]),
+                update: [u[0] as usize, u[1] as usize],
+            }
+        })
+        .collect())
+}

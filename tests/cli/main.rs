@@ -1,0 +1,17 @@
+//! The `pdff` binary, one module per command: the main commands work, bad
+//! input exits non-zero with a message that names what to fix, and never
+//! panics. One test binary (one link).
+
+#[path = "../library/common.rs"]
+mod common;
+
+mod analyses;
+mod bad_input;
+mod dynamic;
+mod helpers;
+mod inspect;
+mod learn;
+mod paper;
+mod reproduce;
+mod resume;
+mod urdf;

@@ -1,0 +1,95 @@
+//! `pdff paper`: the whole paper in one folder, resumable.
+
+use crate::helpers::*;
+
+#[test]
+fn paper_writes_every_study_and_figure_into_one_report() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("paper");
+    let o = pdff(&[
+        "paper",
+        "--targets",
+        "2",
+        "--sessions",
+        "1",
+        "--updates",
+        "10",
+        "--draws",
+        "5",
+        "--dtw-band",
+        "10",
+        "-q",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{:?}", text(&o));
+    for f in [
+        "REPORT.md",
+        "summary.json",
+        "sensitivity.csv",
+        "sensitivity.svg",
+        "interactions.csv",
+        "interactions.svg",
+        "pibb.svg",
+        "paper/figure_human.svg",
+        "paper/variance_human_joint1.svg",
+        "paper/task.svg",
+        "matlab2013/task.svg",
+    ] {
+        assert!(out.join(f).exists(), "{f} missing");
+    }
+    let report = std::fs::read_to_string(out.join("REPORT.md")).unwrap();
+    for s in [
+        "## Sensitivity analysis (E2)",
+        "| human (1,3) | 0.89 |",
+        "median, inverted_human | 0.70",
+        "pibb.svg",
+        "task.svg",
+    ] {
+        assert!(report.contains(s), "REPORT.md lacks {s}");
+    }
+    let e3 = std::fs::read_to_string(out.join("interactions.csv")).unwrap();
+    assert_eq!(e3.lines().count(), 1 + 3 * 15, "15 pairs per 6-joint arm");
+}
+
+#[test]
+fn paper_resumes_its_e1_study_to_the_same_bytes() {
+    let dir = tempfile::tempdir().unwrap();
+    let (whole, parts) = (dir.path().join("whole"), dir.path().join("parts"));
+    let run = |out: &std::path::Path, extra: &[&str]| {
+        let mut args = vec![
+            "paper",
+            "--targets",
+            "1",
+            "--sessions",
+            "2",
+            "--updates",
+            "5",
+            "--draws",
+            "2",
+            "--no-timings",
+            "-q",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        args.extend(extra);
+        pdff(&args)
+    };
+    assert!(run(&whole, &[]).status.success());
+    fails_with(&run(&parts, &["--stop-after", "4"]), 1, &["--resume"]);
+    assert_eq!(session_files(&parts), 4);
+    // reproduce and paper are different studies: one cannot resume the other.
+    fails_with(
+        &small_study(&parts, &["--resume"]),
+        2,
+        &["command: reproduce here, paper in the folder"],
+    );
+    let o = run(&parts, &["--resume"]);
+    assert!(o.status.success(), "{:?}", text(&o));
+    assert!(
+        text(&o).0.contains("4 of 12 sessions were read"),
+        "{:?}",
+        text(&o)
+    );
+    same_tree(&whole, &parts);
+}

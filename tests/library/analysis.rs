@@ -1,0 +1,54 @@
+//! The paper's analyses E2 (sensitivity) and E3 (interactions) on the
+//! shipped arms.
+
+use crate::common::root;
+use pdff::analysis::{interactions, sensitivity};
+use pdff::prelude::*;
+
+fn arm(name: &str) -> Arm {
+    Arm::new(&Morphology::from_file(root().join(format!("urdf/{name}.urdf"))).unwrap()).unwrap()
+}
+
+#[test]
+fn sensitivity_decreases_from_proximal_to_distal_on_every_paper_arm() {
+    for name in ["human", "equidistant", "inverted_human"] {
+        let s = sensitivity(&arm(name), &paper_targets(), std::f64::consts::PI / 10.0).unwrap();
+        eprintln!("{name}: {s:?}");
+        assert!(s.windows(2).all(|w| w[0] > w[1]), "{name}: {s:?}");
+        assert!(
+            s[5] > 0.0,
+            "{name}: turning towards the targets always helps: {s:?}"
+        );
+    }
+}
+
+#[test]
+fn interaction_medians_are_ordered_human_equidistant_inverted() {
+    let medians: Vec<f64> = ["human", "equidistant", "inverted_human"]
+        .iter()
+        .map(|n| {
+            let r = interactions(&arm(n), &paper_targets(), 100, std::f64::consts::PI / 10.0, 1).unwrap();
+            eprintln!(
+                "{n}: median {:.3}, (1,3) {:.3}, (1,6) {:.3}",
+                r.median, r.ratio[0][2], r.ratio[0][5]
+            );
+            r.median
+        })
+        .collect();
+    assert!(medians[0] > medians[1] && medians[1] > medians[2], "{medians:?}");
+}
+
+#[test]
+fn impossible_analysis_parameters_are_errors_not_panics() {
+    let human = arm("human");
+    for sigma in [-0.1, 0.0, f64::NAN, f64::INFINITY] {
+        assert!(
+            interactions(&human, &paper_targets(), 10, sigma, 1).is_err(),
+            "sigma {sigma}"
+        );
+    }
+    assert!(interactions(&human, &[], 10, 0.3, 1).is_err());
+    assert!(interactions(&human, &paper_targets(), 0, 0.3, 1).is_err());
+    assert!(sensitivity(&human, &[], 0.3).is_err());
+    assert!(sensitivity(&human, &paper_targets(), f64::NAN).is_err());
+}

@@ -1,0 +1,199 @@
+//! Whole learning sessions: the arm reaches, exploration rises then falls,
+//! a seed fixes every number.
+
+use crate::common::root;
+use pdff::prelude::*;
+
+fn human() -> Morphology {
+    Morphology::from_file(root().join("urdf/human.urdf")).unwrap()
+}
+
+/// Total exploration rises well above its start, peaks inside the session
+/// and falls back below half its peak by the end.
+fn rises_then_falls(total: &[f64]) -> Result<(), String> {
+    let (peak_at, peak) = pdff::study::statistics::argmax(total);
+    let last = total[total.len() - 1];
+    if peak > 10.0 * total[0] && (2..total.len() - 10).contains(&peak_at) && last < 0.5 * peak {
+        Ok(())
+    } else {
+        Err(format!(
+            "start {}, peak {peak} at {}, end {last}",
+            total[0],
+            peak_at + 1
+        ))
+    }
+}
+
+#[test]
+fn human_arm_reaches_the_paper_targets_and_exploration_rises_then_falls() {
+    let arm = human();
+    for target in [[0.0, 0.85], [0.4, 0.6], [0.2, 0.4], [0.8, 0.2]] {
+        let record = Session::new(&arm, target, SessionConfig::default(), 1)
+            .unwrap()
+            .run(&mut [])
+            .unwrap();
+        assert!(
+            record.final_error < 0.05,
+            "{target:?}: reach error {}",
+            record.final_error
+        );
+        assert_eq!(record.lambdas.len(), 100);
+        assert!(
+            record.lambdas[0].iter().all(|&l| l == 0.05),
+            "update 1 shows lambda_init"
+        );
+        if let Err(e) = rises_then_falls(&record.total_exploration()) {
+            panic!("{target:?}: total exploration does not rise then fall: {e}");
+        }
+        assert!(record.mean_costs[99].total() < 0.1 * record.mean_costs[0].total());
+        assert_eq!(record.sample_costs[0].len(), 20);
+    }
+}
+
+#[test]
+fn same_seed_same_record_different_seed_different_record() {
+    let arm = human();
+    let run = |seed| {
+        Session::new(&arm, [0.2, 0.6], SessionConfig::default(), seed)
+            .unwrap()
+            .run(&mut [])
+            .unwrap()
+    };
+    let (a, b, c) = (run(3), run(3), run(4));
+    assert_eq!(a, b);
+    assert_ne!(a.lambdas, c.lambdas);
+}
+
+#[test]
+fn observers_see_every_update_in_order() {
+    use pdff::error::ObserverError;
+    use pdff::optim::{Flow, Observer, UpdateState};
+    #[derive(Default)]
+    struct Log(Vec<(char, usize, f64)>);
+    impl Observer<Cost> for Log {
+        fn observe_init(&mut self, s: &UpdateState<'_, Cost>) -> Result<Flow, ObserverError> {
+            self.0.push(('i', s.update, s.lambdas[0]));
+            Ok(Flow::Continue)
+        }
+        fn observe_update(&mut self, s: &UpdateState<'_, Cost>) -> Result<Flow, ObserverError> {
+            assert_eq!(s.samples.len(), 20);
+            assert!((s.weights.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+            self.0.push(('u', s.update, s.lambdas[0]));
+            Ok(Flow::Continue)
+        }
+        fn observe_final(&mut self, s: &UpdateState<'_, Cost>) -> Result<(), ObserverError> {
+            self.0.push(('f', s.update, s.lambdas[0]));
+            Ok(())
+        }
+    }
+    let arm = human();
+    let config = SessionConfig {
+        updates: 5,
+        ..SessionConfig::default()
+    };
+    let mut log = Log::default();
+    let record = Session::new(&arm, [0.0, 0.85], config, 1)
+        .unwrap()
+        .run(&mut [&mut log])
+        .unwrap();
+    let kinds: Vec<(char, usize)> = log.0.iter().map(|(k, u, _)| (*k, *u)).collect();
+    assert_eq!(
+        kinds,
+        vec![
+            ('i', 1),
+            ('u', 1),
+            ('u', 2),
+            ('u', 3),
+            ('u', 4),
+            ('u', 5),
+            ('f', 6)
+        ]
+    );
+    assert_eq!(log.0[1].2, 0.05);
+    assert_eq!(log.0[6].2, record.final_lambdas[0]);
+    assert_eq!(
+        record.lambda_of(0),
+        log.0[1..6].iter().map(|x| x.2).collect::<Vec<_>>()
+    );
+}
+
+#[test]
+fn any_chain_learns_ten_and_three_joints() {
+    for (file, target) in [
+        ("urdf/equidistant_10dof.urdf", [0.2, 0.6]),
+        ("urdf/three_link.urdf", [0.4, 0.4]),
+    ] {
+        let arm = Morphology::from_file(root().join(file)).unwrap();
+        let record = Session::new(&arm, target, SessionConfig::default(), 2)
+            .unwrap()
+            .run(&mut [])
+            .unwrap();
+        assert!(record.final_error < 0.05, "{file}: {}", record.final_error);
+        assert_eq!(record.final_lambdas.len(), arm.dofs());
+    }
+}
+
+#[test]
+fn bad_session_parameters_are_refused() {
+    let arm = human();
+    let zero_updates = SessionConfig {
+        updates: 0,
+        ..SessionConfig::default()
+    };
+    assert!(Session::new(&arm, [0.0, 0.85], zero_updates, 1).is_err());
+    assert!(Session::new(&arm, [f64::NAN, 0.85], SessionConfig::default(), 1).is_err());
+    let mut negative_weight = SessionConfig::default();
+    negative_weight.cost.reach_weight = -1.0;
+    assert!(Session::new(&arm, [0.0, 0.85], negative_weight, 1).is_err());
+}
+
+#[test]
+fn an_observer_can_stop_a_run_and_a_failing_one_stops_it_with_its_error() {
+    use pdff::error::{Error, ObserverError};
+    use pdff::optim::{Flow, Observer, UpdateState};
+    struct StopAt(usize);
+    impl Observer<Cost> for StopAt {
+        fn observe_update(&mut self, s: &UpdateState<'_, Cost>) -> Result<Flow, ObserverError> {
+            Ok(if s.update == self.0 {
+                Flow::Stop
+            } else {
+                Flow::Continue
+            })
+        }
+    }
+    let arm = human();
+    let session = Session::new(&arm, [0.0, 0.85], SessionConfig::default(), 1).unwrap();
+    let record = session.run(&mut [&mut StopAt(7)]).unwrap();
+    assert_eq!(record.lambdas.len(), 7, "update 7 is the last");
+    let full = session.run(&mut []).unwrap();
+    assert_eq!(
+        record.lambdas[..],
+        full.lambdas[..7],
+        "stopping changes nothing before"
+    );
+    struct Fail;
+    impl Observer<Cost> for Fail {
+        fn observe_update(&mut self, s: &UpdateState<'_, Cost>) -> Result<Flow, ObserverError> {
+            if s.update == 3 {
+                return Err(ObserverError::new("the disk is full"));
+            }
+            Ok(Flow::Continue)
+        }
+    }
+    match session.run(&mut [&mut Fail]) {
+        Err(Error::Observer(e)) => assert!(e.to_string().contains("the disk is full"), "{e}"),
+        other => panic!("expected the observer's error, got {other:?}"),
+    }
+}
+
+#[test]
+fn a_hand_built_morphology_without_joints_is_an_error_not_a_panic() {
+    let mut empty = human();
+    empty.joints.clear();
+    empty.links.clear();
+    assert!(Arm::new(&empty).is_err());
+    assert!(Session::new(&empty, [0.0, 0.5], SessionConfig::default(), 1).is_err());
+    let mut mismatched = human();
+    mismatched.links.pop();
+    assert!(Arm::new(&mismatched).is_err());
+}
