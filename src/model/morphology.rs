@@ -23,12 +23,15 @@
 //!   `n` are allowed and ignored.
 //!
 //! # Limitations
-//! Visual elements, materials, meshes, `<mimic>`, `<calibration>` and
-//! `<safety_controller>` are ignored. `package://` URIs and xacro are never
-//! resolved (no ROS tools are called). The collision geometry of a link only
-//! gives the radius of the capsule the physics uses along the link.
+//! `<mimic>`, `<calibration>` and `<safety_controller>` are ignored.
+//! `package://` URIs and xacro are never resolved (no ROS tools are called).
+//! The collision geometry of a link only gives the radius of the capsule the
+//! physics uses along the link; visual (or collision) shapes and material
+//! colours are kept for viewers ([`LinkSpec::shapes`], [`Morphology::base_shapes`])
+//! and used by nothing else.
 
 use crate::error::MorphologyError;
+use crate::model::shapes::LinkShape;
 
 /// Tolerance, relative to the arm's size, below which a length counts as zero.
 pub(crate) const LENGTH_EPS: f64 = 1e-9;
@@ -80,6 +83,11 @@ pub struct LinkSpec {
     /// Radius of the collision capsule along the link, from the URDF's
     /// `<collision>` geometry, if any.
     pub collision_radius: Option<f64>,
+    /// The URDF's shapes of this link and the fixed links merged into it,
+    /// in the link frame, for viewers (see [`crate::model::shapes`]); not
+    /// part of the morphology's fingerprint.
+    #[serde(skip)]
+    pub shapes: Vec<LinkShape>,
 }
 
 /// A planar serial chain of revolute joints, validated from a URDF.
@@ -95,6 +103,10 @@ pub struct Morphology {
     pub tip_link: String,
     /// The plane normal in the URDF root frame (unit vector).
     pub normal: [f64; 3],
+    /// The URDF's shapes of the fixed base (the links before the first
+    /// joint), in the plane frame, for viewers; not part of the fingerprint.
+    #[serde(skip)]
+    pub base_shapes: Vec<LinkShape>,
 }
 
 impl Morphology {
@@ -132,6 +144,7 @@ impl Morphology {
                 com: [l / 2.0, 0.0],
                 inertia: l * l * l / 12.0,
                 collision_radius: None,
+                shapes: Vec::new(),
             });
         }
         Ok(Self {
@@ -140,6 +153,7 @@ impl Morphology {
             links,
             tip_link: "tip".into(),
             normal: [0.0, 0.0, 1.0],
+            base_shapes: Vec::new(),
         })
     }
 

@@ -22,6 +22,7 @@ use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 
 use crate::error::MorphologyError;
 use crate::model::morphology::{JointSpec, LENGTH_EPS, LinkSpec, Morphology, PARALLEL_EPS, finite};
+use crate::model::shapes::{LinkShape, ShapeGeometry, material_colours, resolve_mesh, shapes_of};
 
 impl Morphology {
     /// Reads and validates a URDF file.
@@ -31,7 +32,24 @@ impl Morphology {
             path: path.to_path_buf(),
             source,
         })?;
-        Self::from_urdf_str(&text)
+        let mut morphology = Self::from_urdf_str(&text)?;
+        morphology.resolve_meshes(path.parent().unwrap_or(Path::new("")));
+        Ok(morphology)
+    }
+
+    /// Finds the files of the mesh shapes, relative to `folder` (the URDF
+    /// file's folder; [`Morphology::from_file`] does this): see
+    /// [`ShapeGeometry::Mesh`].
+    pub fn resolve_meshes(&mut self, folder: &Path) {
+        let shapes = self
+            .base_shapes
+            .iter_mut()
+            .chain(self.links.iter_mut().flat_map(|l| &mut l.shapes));
+        for shape in shapes {
+            if let ShapeGeometry::Mesh { filename, file, .. } = &mut shape.geometry {
+                *file = resolve_mesh(filename, folder);
+            }
+        }
     }
 
     /// Parses and validates URDF text. Documents whose elements nest more
@@ -215,13 +233,15 @@ fn build(robot: &urdf_rs::Robot) -> Result<Morphology, MorphologyError> {
     let (normal, signs) = axes(&path.movable)?;
     let plane = PlaneFrame::new(&path, normal)?;
     let joints = joint_specs(&path.movable, &signs)?;
-    let links = link_specs(&tree, &path, &plane)?;
+    let mut links = link_specs(&tree, &path, &plane)?;
+    let base_shapes = attach_shapes(robot, &tree, &path, &plane, &mut links);
     let morphology = Morphology {
         name: robot.name.clone(),
         joints,
         links,
         tip_link: path.tip.to_string(),
         normal: [normal.x, normal.y, normal.z],
+        base_shapes,
     };
     // Huge but finite numbers can still overflow on the way (a length of
     // 1e300 + 1e300): the last word belongs to the invariants.
@@ -600,7 +620,53 @@ fn link_specs(
             com,
             inertia,
             collision_radius: radius,
+            shapes: Vec::new(),
         });
     }
     Ok(links)
+}
+
+/// The URDF's shapes (see [`crate::model::shapes`]) of every link on the
+/// main path, each in the frame of the movable link it is merged into
+/// (origin at its joint in the plane, +x along the link, +z the normal);
+/// returns those of the fixed base, in the plane frame.
+fn attach_shapes(
+    robot: &urdf_rs::Robot,
+    tree: &Tree<'_>,
+    path: &MainPath<'_>,
+    plane: &PlaneFrame,
+    links: &mut [LinkSpec],
+) -> Vec<LinkShape> {
+    let materials = material_colours(robot);
+    let rotation = nalgebra::Rotation3::from_basis_unchecked(&[plane.x_axis, plane.y_axis, plane.normal]);
+    let plane_frame = Isometry3::from_parts(
+        Translation3::from(plane.origin),
+        UnitQuaternion::from_rotation_matrix(&rotation),
+    );
+    let mut absolute = 0.0;
+    let bodies: Vec<Isometry3<f64>> = links
+        .iter()
+        .enumerate()
+        .map(|(i, l)| {
+            absolute += l.rest_angle;
+            let [x, y] = plane.to_plane(&plane.points[i]);
+            plane_frame
+                * Isometry3::from_parts(
+                    Translation3::new(x, y, 0.0),
+                    UnitQuaternion::from_axis_angle(&Vector3::z_axis(), absolute),
+                )
+        })
+        .collect();
+    let mut base = Vec::new();
+    for &(name, body) in &path.links {
+        let link = tree.by_name[name];
+        let frame = &path.frames[name];
+        match body {
+            Some(i) => links[i]
+                .shapes
+                .extend(shapes_of(link, frame, &bodies[i], &materials)),
+            None => base.extend(shapes_of(link, frame, &plane_frame, &materials)),
+        }
+    }
+    base
 }
