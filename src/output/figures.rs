@@ -8,14 +8,17 @@
 use plotters::prelude::*;
 
 use crate::error::FigureError;
-use crate::output::palette::joint_colour;
+use crate::output::palette::{NEUTRAL, PIBB_AFTER, PIBB_BEFORE, PIBB_SAMPLES, Rgb, blend, joint_colour};
 
 fn fail(figure: &'static str) -> impl Fn(String) -> FigureError {
     move |message| FigureError { figure, message }
 }
 
 fn rgb(joint: usize) -> RGBColor {
-    let (r, g, b) = joint_colour(joint);
+    colour(joint_colour(joint))
+}
+
+fn colour((r, g, b): Rgb) -> RGBColor {
     RGBColor(r, g, b)
 }
 
@@ -38,7 +41,7 @@ pub struct ExplorationCurves<'a> {
 
 /// The paper's results figure for one arm: the relative exploration
 /// `lambda_m / Σ lambda` of every joint stacked (joint 1 at the bottom), the
-/// total exploration `Σ lambda` as a thick black line on the right axis,
+/// total exploration `Σ lambda` as a thick line in the palette's neutral on the right axis,
 /// and at each joint's peak a vertical bar as high as the peak value.
 pub fn results_figure(title: &str, curves: &ExplorationCurves<'_>) -> Result<String, FigureError> {
     let err = fail("results");
@@ -104,11 +107,11 @@ pub fn results_figure(title: &str, curves: &ExplorationCurves<'_>) -> Result<Str
         chart
             .draw_secondary_series(LineSeries::new(
                 curves.total.iter().enumerate().map(|(u, &t)| ((u + 1) as f64, t)),
-                BLACK.stroke_width(3),
+                colour(NEUTRAL).stroke_width(3),
             ))
             .map_err(|e| err(e.to_string()))?
             .label("Σλ (right axis)")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 12, y)], BLACK.stroke_width(3)));
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 12, y)], colour(NEUTRAL).stroke_width(3)));
         chart
             .configure_series_labels()
             .background_style(WHITE.mix(0.8))
@@ -156,7 +159,10 @@ pub fn sensitivity_figure(arms: &[(String, Vec<f64>, Vec<f64>)]) -> Result<Strin
                 .map_err(|e| err(e.to_string()))?;
             // The arm itself along the x axis, joints as dots.
             chart
-                .draw_series(LineSeries::new([(0.0, 0.0), (1.0, 0.0)], BLACK.stroke_width(3)))
+                .draw_series(LineSeries::new(
+                    [(0.0, 0.0), (1.0, 0.0)],
+                    colour(NEUTRAL).stroke_width(3),
+                ))
                 .map_err(|e| err(e.to_string()))?;
             for (m, (&x, &v)) in positions.iter().zip(values).enumerate() {
                 chart
@@ -298,18 +304,18 @@ pub fn variance_figure(
             chart
                 .draw_series(LineSeries::new(
                     (0..n).map(|u| ((u + 1) as f64, (plain.0[u] + sign * plain.1[u]).max(0.0))),
-                    BLACK.mix(0.5),
+                    colour(NEUTRAL).mix(0.6),
                 ))
                 .map_err(|e| err(e.to_string()))?;
         }
         chart
             .draw_series(LineSeries::new(
                 (0..n).map(|u| ((u + 1) as f64, plain.0[u])),
-                BLACK.stroke_width(1),
+                colour(NEUTRAL).stroke_width(1),
             ))
             .map_err(|e| err(e.to_string()))?
             .label("not aligned: mean, mean ± std")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 12, y)], BLACK));
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 12, y)], colour(NEUTRAL)));
         chart
             .configure_series_labels()
             .background_style(WHITE.mix(0.8))
@@ -360,14 +366,14 @@ pub fn task_figure(arms: &[ArmPoses]) -> Result<String, FigureError> {
             chart
                 .draw_series(LineSeries::new(
                     poses.iter().filter_map(|p| p.last()).map(|t| (t[0], t[1])),
-                    BLACK.stroke_width(1),
+                    colour(NEUTRAL).stroke_width(1),
                 ))
                 .map_err(|e| err(e.to_string()))?;
             chart
                 .draw_series(std::iter::once(Cross::new(
                     (target[0], target[1]),
                     6,
-                    BLACK.stroke_width(2),
+                    colour(NEUTRAL).stroke_width(2),
                 )))
                 .map_err(|e| err(e.to_string()))?;
         }
@@ -417,9 +423,9 @@ pub fn pibb_figure(first: &PibbUpdate<'_>, history: &[Gaussian2]) -> Result<Stri
         let root = SVGBackend::with_string(&mut svg, (1000, 480)).into_drawing_area();
         root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
         let areas = root.split_evenly((1, 2));
-        let blue = RGBColor(33, 102, 172);
-        let red = RGBColor(178, 24, 43);
-        let green = RGBColor(27, 158, 119);
+        let blue = colour(PIBB_BEFORE);
+        let red = colour(PIBB_AFTER);
+        let green = colour(PIBB_SAMPLES);
         {
             let mut chart = ChartBuilder::on(&areas[0])
                 .caption("one update: samples sized by weight", ("sans-serif", 16))
@@ -460,23 +466,23 @@ pub fn pibb_figure(first: &PibbUpdate<'_>, history: &[Gaussian2]) -> Result<Stri
         let k = history.len().max(2) as f64 - 1.0;
         for (i, u) in history.iter().enumerate() {
             let f = i as f64 / k;
-            let colour = RGBColor(
-                (33.0 + f * 145.0) as u8,
-                (102.0 - f * 78.0) as u8,
-                (172.0 - f * 129.0) as u8,
-            );
+            let shade = colour(blend(PIBB_BEFORE, PIBB_AFTER, f));
             chart
-                .draw_series(LineSeries::new(ellipse(u.0, u.1), colour.stroke_width(1)))
+                .draw_series(LineSeries::new(ellipse(u.0, u.1), shade.stroke_width(1)))
                 .map_err(|e| err(e.to_string()))?;
         }
         chart
             .draw_series(LineSeries::new(
                 history.iter().map(|u| (u.0[0], u.0[1])),
-                BLACK.stroke_width(2),
+                colour(NEUTRAL).stroke_width(2),
             ))
             .map_err(|e| err(e.to_string()))?;
         chart
-            .draw_series(std::iter::once(Cross::new((0.0, 0.0), 6, BLACK.stroke_width(2))))
+            .draw_series(std::iter::once(Cross::new(
+                (0.0, 0.0),
+                6,
+                colour(NEUTRAL).stroke_width(2),
+            )))
             .map_err(|e| err(e.to_string()))?;
         root.present().map_err(|e| err(e.to_string()))?;
     }
