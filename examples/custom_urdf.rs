@@ -13,8 +13,8 @@
 
 use std::path::Path;
 
-use pdff::observer::RerunSink;
-use pdff::observer::rerun::{RerunObserver, Stream, session_blueprint};
+use pdff::observer::rerun::{RerunObserver, Stream, session_layout, shape_notes};
+use pdff::observer::{Delivery, RerunSink};
 use pdff::prelude::*;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -42,14 +42,23 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             if let Some(notice) = stream.notice() {
                 println!("{notice}");
             }
-            stream.send_blueprint(session_blueprint(&[String::new()]))?;
+            // The arm is drawn with its own URDF shapes; what cannot be drawn is said.
+            for note in shape_notes(&morphology) {
+                println!("{note}");
+            }
+            let radius = morphology.total_length().max(x.hypot(y));
+            stream.send_layout(&session_layout(&morphology.name, "", radius))?;
             let mut viewer = RerunObserver::new(stream.recording(), &session, "")?;
             session.run(&mut [&mut viewer])?
         }
         None => session.run(&mut [])?,
     };
     if let Some(stream) = stream {
-        stream.finish()?;
+        match stream.finish()? {
+            Delivery::Viewer(url) => println!("the viewer at {url} has the recording"),
+            Delivery::File(file) => println!("wrote {}", file.display()),
+            Delivery::Fallback { file, why } => println!("{why}: saved the recording to {}", file.display()),
+        }
     }
 
     println!(

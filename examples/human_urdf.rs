@@ -13,8 +13,8 @@
 use std::path::Path;
 
 use pdff::error::ObserverError;
-use pdff::observer::RerunSink;
-use pdff::observer::rerun::{RerunObserver, Stream, session_blueprint};
+use pdff::observer::rerun::{RerunObserver, Stream, session_layout};
+use pdff::observer::{Delivery, RerunSink};
 use pdff::optim::{Flow, Observer, UpdateState};
 use pdff::prelude::*;
 
@@ -52,8 +52,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let session = Session::new(&morphology, target, SessionConfig::default(), 1)?;
 
     // 3. Where to stream: a viewer by default (the first argument may say
-    //    otherwise: off, connect, save=FILE.rrd). The blueprint puts the arm
-    //    beside the exploration and cost plots.
+    //    otherwise: off, connect, save=FILE.rrd). The layout puts the arm
+    //    (seen down the plane's normal, y up, the reach disc in view) beside
+    //    the exploration and cost plots.
     let sink: RerunSink = match std::env::args().nth(1) {
         Some(arg) => arg.parse()?,
         None => RerunSink::Spawn,
@@ -63,7 +64,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         if let Some(notice) = stream.notice() {
             println!("{notice}");
         }
-        stream.send_blueprint(session_blueprint(&[String::new()]))?;
+        stream.send_layout(&session_layout("human_urdf", "", morphology.total_length()))?;
     }
 
     // 4. Learn, with the viewer's observer watching every update: the mean
@@ -77,12 +78,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         None => session.run(&mut [&mut shares])?,
     };
 
-    // 5. Flush before exit, or the file may miss its end.
+    // 5. Deliver before exit, or the file may miss its end. A viewer gets
+    //    5 s to take the recording; if it does not, the recording is saved
+    //    to human_urdf.rrd instead.
     if let Some(stream) = stream {
-        let file = stream.file().map(Path::to_path_buf);
-        stream.finish()?;
-        if let Some(file) = file {
-            println!("wrote {} (view it: rerun {})", file.display(), file.display());
+        match stream.finish()? {
+            Delivery::Viewer(url) => println!("the viewer at {url} has the recording"),
+            Delivery::File(file) => println!("wrote {} (view it: rerun {})", file.display(), file.display()),
+            Delivery::Fallback { file, why } => {
+                println!(
+                    "{why}: saved the recording to {} (view it: rerun {})",
+                    file.display(),
+                    file.display()
+                )
+            }
         }
     }
 

@@ -2,15 +2,16 @@
 //! program has one code path with or without the `rerun` feature.
 
 use std::path::Path;
+use std::time::Duration;
 
 use crate::error::{Error, ObserverError};
 use crate::learn::Cost;
 use crate::model::Morphology;
 #[cfg(feature = "rerun")]
 use crate::observer::rerun;
-use crate::observer::sink::{RerunSink, StreamError};
+use crate::observer::sink::{Delivery, RerunSink, StreamError};
 use crate::optim::Observer;
-use crate::study::{ArmSummary, Job, PresetRun, Session, job_session};
+use crate::study::{Job, PresetRun, Session, job_session};
 
 /// A live stream, whatever the build: with the `rerun` feature it wraps a
 /// [`rerun::Stream`]; without it, it cannot exist and [`Live::open`] refuses
@@ -18,7 +19,7 @@ use crate::study::{ArmSummary, Job, PresetRun, Session, job_session};
 ///
 /// ```no_run
 /// use std::path::Path;
-/// use pdff::observer::{Live, RerunSink};
+/// use pdff::observer::{Delivery, Live, RerunSink};
 /// use pdff::prelude::*;
 ///
 /// let morphology = Morphology::from_file("urdf/human.urdf")?;
@@ -26,13 +27,18 @@ use crate::study::{ArmSummary, Job, PresetRun, Session, job_session};
 /// let live = Live::open(&RerunSink::Spawn, "human", Path::new("human.rrd"))?;
 /// let mut observers = Vec::new();
 /// if let Some(live) = &live {
-///     live.show_sessions(&[String::new()])?;
+///     live.show_session(&session, "", "human")?;
 ///     observers.push(live.session_observer(&session, "")?);
 /// }
 /// let mut refs: Vec<&mut dyn Observer<Cost>> = observers.iter_mut().map(|o| &mut **o as _).collect();
-/// session.run(&mut refs)?;
+/// let record = session.run(&mut refs)?;
+/// drop(refs);
+/// drop(observers);
+/// println!("reach error {:.4}", record.final_error); // results first, then the stream
 /// if let Some(live) = live {
-///     live.finish()?;
+///     if let Delivery::Fallback { file, why } = live.finish()? {
+///         eprintln!("{why}: the recording is in {}", file.display());
+///     }
 /// }
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
@@ -45,9 +51,10 @@ pub struct Live {
 }
 
 impl Live {
-    /// Opens `sink` for a recording called `name` (`None` for off). With
-    /// [`RerunSink::Spawn`] and no matching viewer, the stream goes to
-    /// `fallback` and [`Live::notice`] says how to view it.
+    /// Opens `sink` for a recording called `name` (`None` for off). A
+    /// recording that cannot go to a viewer goes to `fallback`: at once for
+    /// [`RerunSink::Spawn`] without a viewer or a display ([`Live::notice`]
+    /// says so), at [`Live::finish`] for a viewer that did not take it.
     pub fn open(sink: &RerunSink, name: &str, fallback: &Path) -> Result<Option<Live>, StreamError> {
         #[cfg(feature = "rerun")]
         {
@@ -61,6 +68,17 @@ impl Live {
                 other => Err(StreamError::NotBuilt(other.to_string())),
             }
         }
+    }
+
+    /// How long [`Live::finish`] waits for a viewer to connect and take the
+    /// recording (default 5 s).
+    pub fn with_timeout(self, timeout: Duration) -> Self {
+        #[cfg(feature = "rerun")]
+        return Live {
+            stream: self.stream.with_timeout(timeout),
+        };
+        #[cfg(not(feature = "rerun"))]
+        match (self.never, timeout).0 {}
     }
 
     /// What the user should know about where the stream went, if anything.
@@ -79,20 +97,47 @@ impl Live {
         match self.never {}
     }
 
-    /// Lays the viewer out for sessions logged under `prefixes`.
-    pub fn show_sessions(&self, prefixes: &[String]) -> Result<(), StreamError> {
+    /// The viewer's URL, if the stream goes to a viewer.
+    pub fn url(&self) -> Option<&str> {
         #[cfg(feature = "rerun")]
-        return self.stream.send_blueprint(rerun::session_blueprint(prefixes));
+        return self.stream.url();
         #[cfg(not(feature = "rerun"))]
-        match (self.never, prefixes).0 {}
+        match self.never {}
     }
 
-    /// Lays the viewer out for a study: one tab per `(study prefix, session prefix)`.
-    pub fn show_study(&self, pairs: &[(String, String)]) -> Result<(), StreamError> {
+    /// The file the recording goes to if a viewer does not take it.
+    pub fn fallback(&self) -> &Path {
         #[cfg(feature = "rerun")]
-        return self.stream.send_blueprint(rerun::study_blueprint(pairs));
+        return self.stream.fallback();
         #[cfg(not(feature = "rerun"))]
-        match (self.never, pairs).0 {}
+        match self.never {}
+    }
+
+    /// How long [`Live::finish`] waits for a viewer.
+    pub fn timeout(&self) -> Duration {
+        #[cfg(feature = "rerun")]
+        return self.stream.timeout();
+        #[cfg(not(feature = "rerun"))]
+        match self.never {}
+    }
+
+    /// What of `morphology`'s URDF shapes the viewer cannot draw (meshes
+    /// not found or of a kind rerun cannot read), one line each.
+    pub fn shape_notes(&self, morphology: &Morphology) -> Vec<String> {
+        #[cfg(feature = "rerun")]
+        return rerun::shape_notes(morphology);
+        #[cfg(not(feature = "rerun"))]
+        match (self.never, morphology).0 {}
+    }
+
+    /// Lays the viewer out for `session`, logged under `prefix`, in a tab called `title`.
+    pub fn show_session(&self, session: &Session<'_>, prefix: &str, title: &str) -> Result<(), StreamError> {
+        #[cfg(feature = "rerun")]
+        return self
+            .stream
+            .send_layout(&rerun::session_layout(title, prefix, view_radius(session)));
+        #[cfg(not(feature = "rerun"))]
+        match (self.never, session, prefix, title).0 {}
     }
 
     /// An observer that logs `session` under `prefix`.
@@ -111,51 +156,98 @@ impl Live {
         match (self.never, session, prefix).0 {}
     }
 
-    /// Streams a finished study: per preset and arm, the aggregated curves
-    /// and one session (`pick` = `[target, session]`, 1-based) learning
-    /// live, one tab each. `arms` are the study's arms, in its order.
+    /// Streams a finished study: per preset and arm, a tab of the study's
+    /// aggregated curves (`PRESET/ARM/study/...`) and a tab of one session
+    /// (`pick` = `[target, session]`, 1-based) learning
+    /// (`PRESET/ARM/session/...`). `arms` are the study's arms, in its order.
     pub fn stream_study(
         &self,
         runs: &[PresetRun],
         arms: &[(String, Morphology)],
         pick: [usize; 2],
     ) -> Result<(), Error> {
-        let mut tabs = Vec::new();
-        let [t, s] = pick;
-        for run in runs {
-            for ((name, morphology), study) in arms.iter().zip(&run.studies) {
-                let prefix = format!("{}/{name}", run.label);
-                let study_prefix = format!("{prefix}/study");
-                let session_prefix = format!("{prefix}/session");
-                self.log_summary(&study_prefix, &study.summary)
-                    .map_err(ObserverError::new)?;
-                let job = Job {
-                    target_index: t.saturating_sub(1),
-                    session: s.saturating_sub(1),
-                };
-                let session = job_session(morphology, name, &run.config, job)?;
-                let mut observer = self.session_observer(&session, &session_prefix)?;
-                session.run(&mut [&mut *observer])?;
-                tabs.push((study_prefix, session_prefix));
-            }
-        }
-        self.show_study(&tabs).map_err(ObserverError::new)?;
-        Ok(())
-    }
-
-    /// Logs a study's aggregated exploration curves under `prefix`.
-    pub fn log_summary(&self, prefix: &str, summary: &ArmSummary) -> Result<(), StreamError> {
         #[cfg(feature = "rerun")]
-        return rerun::log_summary(self.stream.recording(), prefix, summary);
+        {
+            let [t, s] = pick;
+            let job = Job {
+                target_index: t.saturating_sub(1),
+                session: s.saturating_sub(1),
+            };
+            // The layout first, so that a viewer arranges the data as it comes.
+            let mut tabs = Vec::new();
+            let mut work = Vec::new();
+            for run in runs {
+                for ((name, morphology), study) in arms.iter().zip(&run.studies) {
+                    let prefix = format!("{}/{name}", run.label);
+                    let session = job_session(morphology, name, &run.config, job)?;
+                    let [x, y] = session.task().target;
+                    tabs.push(rerun::study_part(&rerun::StudyTab {
+                        title: format!(
+                            "{} {name}: study of {} sessions",
+                            run.label, study.summary.sessions
+                        ),
+                        prefix: format!("{prefix}/study"),
+                        joints: morphology.joints.iter().map(|j| j.name.clone()).collect(),
+                    }));
+                    tabs.push(rerun::session_part(
+                        &format!(
+                            "{} {name}: session {t},{s}, target ({}, {})",
+                            run.label,
+                            short(x),
+                            short(y)
+                        ),
+                        &format!("{prefix}/session"),
+                        view_radius(&session),
+                    ));
+                    work.push((prefix, morphology, study, session));
+                }
+            }
+            self.stream
+                .send_layout(&rerun::tabs_layout(tabs))
+                .map_err(ObserverError::new)?;
+            for (prefix, morphology, study, session) in &work {
+                let policy = session.policy();
+                let period = rerun::movement_period(policy.time(policy.n_steps().saturating_sub(1)));
+                rerun::log_summary(
+                    self.stream.recording(),
+                    &format!("{prefix}/study"),
+                    &study.summary,
+                    morphology,
+                    period,
+                )
+                .map_err(ObserverError::new)?;
+                let mut observer = self.session_observer(session, &format!("{prefix}/session"))?;
+                session.run(&mut [&mut *observer])?;
+            }
+            Ok(())
+        }
         #[cfg(not(feature = "rerun"))]
-        match (self.never, prefix, summary).0 {}
+        match (self.never, runs, arms, pick).0 {}
     }
 
-    /// Delivers everything (a file is complete afterwards).
-    pub fn finish(self) -> Result<(), StreamError> {
+    /// Delivers everything, waiting at most [`Live::timeout`] for a viewer;
+    /// where it went. A viewer that did not take the whole recording gets
+    /// it as the fallback file instead ([`Delivery::Fallback`]); an error
+    /// only when even that file cannot be written.
+    pub fn finish(self) -> Result<Delivery, StreamError> {
         #[cfg(feature = "rerun")]
         return self.stream.finish();
         #[cfg(not(feature = "rerun"))]
         match self.never {}
     }
+}
+
+/// A coordinate for a title: at most six decimals (0.2, not 0.19999999999999998).
+#[cfg(feature = "rerun")]
+fn short(x: f64) -> String {
+    let r = (x * 1e6).round() / 1e6;
+    format!("{}", if r == 0.0 { 0.0 } else { r })
+}
+
+/// The radius the arm's view must show: the reach, or the target if it is
+/// farther.
+#[cfg(feature = "rerun")]
+fn view_radius(session: &Session<'_>) -> f64 {
+    let [x, y] = session.task().target;
+    session.morphology().total_length().max(x.hypot(y))
 }

@@ -24,4 +24,4 @@ pub mod rerun;
 mod sink;
 
 pub use live::Live;
-pub use sink::{RerunSink, StreamError};
+pub use sink::{Delivery, RerunSink, StreamError, URL_FORM, check_viewer_url};

@@ -11,5 +11,10 @@ mod morphology;
 mod optimizer;
 #[cfg(feature = "rerun")]
 mod rerun;
+#[cfg(feature = "rerun")]
+mod rerun_stream;
 mod session;
+mod shapes;
 mod urdf_property;
+#[cfg(feature = "rerun")]
+mod viewer_server;

@@ -225,6 +225,26 @@ pub struct RerunArgs {
     /// (a running viewer), or save=PATH.rrd.
     #[arg(long, default_value = "off", value_name = "SINK")]
     pub rerun: pdff::observer::RerunSink,
+    /// Seconds a viewer (spawn, connect) gets at the end to connect and take the whole
+    /// recording; after that it is saved to an .rrd file instead, with a warning.
+    #[arg(long, default_value_t = 5.0, value_name = "SECONDS")]
+    pub rerun_timeout: f64,
+}
+
+impl RerunArgs {
+    /// `--rerun-timeout` as a duration (a finite number of seconds > 0, at most a day).
+    pub fn timeout(&self) -> Result<std::time::Duration, ParameterError> {
+        let t = self.rerun_timeout;
+        if t.is_finite() && t > 0.0 && t <= 86_400.0 {
+            Ok(std::time::Duration::from_secs_f64(t))
+        } else {
+            Err(ParameterError::new(
+                "--rerun-timeout",
+                t,
+                "must be a number of seconds > 0 and at most 86400",
+            ))
+        }
+    }
 }
 
 /// `--fk`.

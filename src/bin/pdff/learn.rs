@@ -114,17 +114,21 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
         every: (config.updates / 10).max(1),
         total: config.updates,
     };
+    let title = format!(
+        "learn {} ({}, {}) seed {}",
+        morphology.name, target[0], target[1], args.seed
+    );
     let live = open_live(
-        &args.rerun.rerun,
-        &format!(
-            "learn {} ({}, {}) seed {}",
-            morphology.name, target[0], target[1], args.seed
-        ),
+        &args.rerun,
+        &title,
         &PathBuf::from(format!("learn_{}.rrd", morphology.name)),
     )?;
     let mut viewer = match &live {
         Some(live) => {
-            live.show_sessions(&[String::new()])?;
+            for note in live.shape_notes(&morphology) {
+                eprintln!("rerun: {note}");
+            }
+            live.show_session(&session, "", &title)?;
             Some(live.session_observer(&session, "")?)
         }
         None => None,
@@ -139,7 +143,7 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
     let record = session.run(&mut observers)?;
     drop(observers);
     drop(viewer);
-    finish_live(live)?;
+    // Results first: a viewer problem must never cost them.
     let total = record.total_exploration();
     let (peak_at, peak) = argmax(&total);
     println!(
@@ -170,5 +174,5 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
         write_result(out, &session_csv(&record)?)?;
         println!("wrote {}", out.display());
     }
-    Ok(())
+    finish_live(live)
 }

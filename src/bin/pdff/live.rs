@@ -1,36 +1,57 @@
 //! Opening and closing the live stream, telling the user where it goes.
+//!
+//! The commands write their results (CSV, printed summary, reports) before
+//! [`finish_live`]: a viewer problem never costs a result. A recording that
+//! cannot be delivered to a viewer is saved to a file with a warning, and
+//! the command still exits 0; only a file that cannot be written at all is
+//! an error (exit 1, after the results).
 
 use std::path::Path;
 
 use anyhow::Result;
 
-use pdff::observer::{Live, RerunSink};
+use pdff::observer::{Delivery, Live};
+
+use crate::args::RerunArgs;
 
 /// Opens the live stream asked for, telling the user where it goes.
-pub fn open_live(sink: &RerunSink, name: &str, fallback: &Path) -> Result<Option<Live>> {
-    let live = Live::open(sink, name, fallback)?;
+pub fn open_live(args: &RerunArgs, name: &str, fallback: &Path) -> Result<Option<Live>> {
+    let timeout = args.timeout()?;
+    let live = Live::open(&args.rerun, name, fallback)?.map(|l| l.with_timeout(timeout));
     if let Some(live) = &live {
-        match (live.notice(), live.file()) {
-            (Some(notice), _) => eprintln!("rerun: {notice}"),
-            (None, Some(file)) => eprintln!("rerun: recording to {}", file.display()),
-            (None, None) => eprintln!("rerun: streaming ({sink})"),
+        if let Some(notice) = live.notice() {
+            eprintln!("rerun: {notice}");
+        }
+        match (live.file(), live.url()) {
+            (Some(file), _) if live.notice().is_none() => eprintln!("rerun: recording to {}", file.display()),
+            (None, Some(url)) => eprintln!(
+                "rerun: streaming to {url} (a viewer has until {} s after the end to take it, else it is saved to {})",
+                timeout.as_secs_f64(),
+                live.fallback().display()
+            ),
+            _ => {}
         }
     }
     Ok(live)
 }
 
-/// Flushes the live stream before exit.
+/// Delivers the live stream, after the results are written; says where it went.
 pub fn finish_live(live: Option<Live>) -> Result<()> {
-    if let Some(live) = live {
-        let file = live.file().map(Path::to_path_buf);
-        live.finish()?;
-        if let Some(file) = file {
-            eprintln!(
-                "rerun: wrote {} (open it with: rerun {})",
-                file.display(),
-                file.display()
-            );
-        }
+    let Some(live) = live else {
+        return Ok(());
+    };
+    match live.finish()? {
+        Delivery::Viewer(url) => eprintln!("rerun: the viewer at {url} has the whole recording"),
+        Delivery::File(file) => eprintln!(
+            "rerun: wrote {} (open it with: rerun {})",
+            file.display(),
+            file.display()
+        ),
+        Delivery::Fallback { file, why } => eprintln!(
+            "warning: rerun: {why}; saved the whole recording to {} instead (open it with: rerun {})",
+            file.display(),
+            file.display()
+        ),
     }
     Ok(())
 }

@@ -175,7 +175,7 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
         )
         .into());
     }
-    let live = open_live(&args.rerun.rerun, "study", &args.out.join("study.rrd"))?;
+    let live = open_live(&args.rerun, "study", &args.out.join("study.rrd"))?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads)
         .build()
@@ -234,10 +234,6 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
             println!("E3 {name:<16} median {:.3}", i.median);
         }
     }
-    if let Some(live) = &live {
-        live.stream_study(&done.runs, &reproduction.arms, args.rerun_session)?;
-    }
-    finish_live(live)?;
     for run in &done.runs {
         match run.seconds {
             Some(t) => println!("preset {} ({t:.2} s):", run.label),
@@ -277,5 +273,15 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
         done.seconds,
         done.report.display()
     );
-    Ok(())
+    // The results are written and printed: only now the stream, whose
+    // viewer may be slow or absent.
+    if let Some(live) = &live {
+        for (_, morphology) in &reproduction.arms {
+            for note in live.shape_notes(morphology) {
+                eprintln!("rerun: {note}");
+            }
+        }
+        live.stream_study(&done.runs, &reproduction.arms, args.rerun_session)?;
+    }
+    finish_live(live)
 }
