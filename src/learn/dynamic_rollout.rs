@@ -228,6 +228,14 @@ impl<'a> DynamicRollout<'a> {
         Ok((self.movement.clone(), cost))
     }
 
+    /// Simulates `theta` over the whole horizon, once: the movement of
+    /// [`DynamicRollout::run`] without its cost (for viewers).
+    pub fn movement(&mut self, theta: &[f64]) -> Result<&SimulatedMovement, ParameterError> {
+        self.policy.check(theta)?;
+        self.simulate(theta, self.policy.n_steps() - 1);
+        Ok(&self.movement)
+    }
+
     /// The simulated end effector at the terminal step of `theta`'s movement.
     pub fn terminal_tip(&mut self, theta: &[f64]) -> Result<[f64; 2], ParameterError> {
         self.policy.check(theta)?;

@@ -562,6 +562,33 @@ fn dynamic_mode_streams_the_simulated_movement_with_the_desired_as_a_ghost() {
     assert!((ghost_hand[1] as f64 - expected[1]).abs() < 1e-5);
 }
 
+/// The README's obstacle command, drawn: the viewer simulates each update's
+/// whole movement (past t_N) with the arm pressed on the ball, then the next
+/// rollout; rapier's own consistency check once stopped this at an early
+/// update (a contact left behind by the reset).
+#[test]
+fn a_dynamic_session_against_an_obstacle_streams_every_update() {
+    let arm = human();
+    let config = SessionConfig {
+        mode: Mode::Dynamic(pdff::sim::DynamicsConfig {
+            obstacles: vec![pdff::sim::Obstacle::ball([0.3, 0.5], 0.05)],
+            collision_weight: 1.0,
+            ..pdff::sim::DynamicsConfig::default()
+        }),
+        ..SessionConfig::default()
+    };
+    let (record, _, readback) = in_memory_with(&arm, [0.0, 0.85], config.clone(), "");
+    assert_eq!(record.lambdas.len(), config.updates);
+    let paths = readback.entity_paths();
+    assert!(
+        paths.iter().any(|p| p.starts_with("/arm/obstacles/")),
+        "the obstacle is drawn: {paths:?}"
+    );
+    // The learned movement is there, after the last update.
+    let hand = readback.points_at_time("arm/joints", UPDATE_TIMELINE, config.updates as i64 + 1);
+    assert_eq!(hand.len(), 7);
+}
+
 #[test]
 fn a_saved_file_decodes_to_the_same_stream() {
     let dir = tempfile::tempdir().unwrap();
