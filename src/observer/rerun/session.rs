@@ -274,15 +274,17 @@ impl<'a> RerunObserver<'a> {
         self.log_static(
             "arm/rollout_hands",
             &Points3D::update_fields()
-                .with_radii([Radius::new_ui_points(2.0)])
-                .with_colors([colour(ROLLOUT, 200)]),
+                .with_radii([Radius::new_ui_points(3.0)])
+                .with_colors([colour(ROLLOUT, 230)]),
         );
-        self.log_static(
-            "arm/desired/links",
-            &LineStrips3D::update_fields()
-                .with_radii([Radius::new_ui_points(1.5)])
-                .with_colors([colour(NEUTRAL, 110)]),
-        );
+        if self.dynamic.is_some() {
+            self.log_static(
+                "arm/desired/links",
+                &LineStrips3D::update_fields()
+                    .with_radii([Radius::new_ui_points(1.5)])
+                    .with_colors([colour(NEUTRAL, 110)]),
+            );
+        }
         for (k, shape) in morphology.base_shapes.iter().enumerate() {
             self.log_shape(&format!("arm/base/shape_{}", k + 1), shape, NEUTRAL);
         }
@@ -461,8 +463,8 @@ impl<'a> RerunObserver<'a> {
                 .collect()
         };
         if let Some(d) = self.dynamic.as_mut() {
-            return match d.run(theta) {
-                Ok((m, _)) => (poses(&m.trajectory), Some(poses(&m.desired))),
+            return match d.movement(theta) {
+                Ok(m) => (poses(&m.trajectory), Some(poses(&m.desired))),
                 Err(_) => (Vec::new(), None),
             };
         }
@@ -479,10 +481,9 @@ impl<'a> RerunObserver<'a> {
     /// The hand's position at every step of `theta`'s movement.
     fn hand_path(&mut self, theta: &[f64]) -> Vec<[f64; 2]> {
         if let Some(d) = self.dynamic.as_mut() {
-            let morphology = d.arm().morphology().clone();
-            return match d.run(theta) {
-                Ok((m, _)) => (0..m.trajectory.n_steps())
-                    .map(|s| morphology.end_effector(m.trajectory.angles(s)))
+            return match d.movement(theta) {
+                Ok(m) => (0..m.trajectory.n_steps())
+                    .map(|s| self.arm.morphology().end_effector(m.trajectory.angles(s)))
                     .collect(),
                 Err(_) => Vec::new(),
             };
@@ -731,8 +732,8 @@ impl<'a> RerunObserver<'a> {
             self.log(
                 "arm/rollouts",
                 &LineStrips3D::new(strips)
-                    .with_colors([colour(ROLLOUT, 90)])
-                    .with_radii([Radius::new_ui_points(0.75)]),
+                    .with_colors([colour(ROLLOUT, 130)])
+                    .with_radii([Radius::new_ui_points(1.0)]),
             );
         }
         self.log_poses(update, &poses, &rollout_paths, desired.as_deref(), terminal);
