@@ -39,7 +39,7 @@ pub enum MorphologyError {
     },
     /// A joint of a type a planar revolute chain cannot contain.
     #[error(
-        "joint '{joint}' has type {kind}: only revolute, continuous and fixed joints are supported (a planar chain of rotary joints)"
+        "joint '{joint}' has type {kind} and lies between the base and the tip: only revolute, continuous and fixed joints can be there (a planar chain of rotary joints; prismatic and other joints off the chain, such as a gripper's fingers, are ignored)"
     )]
     UnsupportedJoint {
         /// The joint's name.
@@ -61,6 +61,22 @@ pub enum MorphologyError {
         /// The root candidates, comma separated (empty if there is a cycle).
         roots: String,
     },
+    /// Links that the root does not reach: their joints form a cycle.
+    #[error(
+        "links {links} are not reached from the root link: their joints form a cycle; the URDF must be a tree"
+    )]
+    Cycle {
+        /// The links, capped.
+        links: String,
+    },
+    /// Two links or two joints with the same name.
+    #[error("the URDF has two {kind}s named '{name}': names must be unique")]
+    DuplicateName {
+        /// `link` or `joint`.
+        kind: &'static str,
+        /// The name.
+        name: String,
+    },
     /// A link is the child of more than one joint, or the joints form a cycle.
     #[error("link '{link}' is the child of more than one joint ({joints}); the URDF must be a tree")]
     LinkWithTwoParents {
@@ -79,15 +95,92 @@ pub enum MorphologyError {
         /// The joints that start the competing branches.
         joints: String,
     },
-    /// After the last movable joint the fixed links branch, so the tip is ambiguous.
+    /// After the last joint of the arm the fixed links end in several places
+    /// that do not coincide in the plane, and the last link has no geometry
+    /// that would end it: the tip is ambiguous.
     #[error(
-        "after the last movable joint, link '{link}' has several fixed children ({joints}); keep one end-effector link"
+        "after the last joint of the arm, link '{link}' branches into several end links ({candidates}) that lie at different points of the plane, and it has no box, cylinder, capsule or sphere to end the arm: choose the tip with --tip LINK (Selection::tip)"
     )]
     AmbiguousTip {
-        /// The link with several fixed children.
+        /// The last link of the arm.
         link: String,
-        /// Its child joints.
-        joints: String,
+        /// The candidate end links, capped.
+        candidates: String,
+    },
+    /// The tip asked for is not after the last joint of the arm.
+    #[error(
+        "tip link '{link}' is not the last link of the arm nor linked to it by fixed (or locked) joints; candidates: {candidates}"
+    )]
+    UnknownTip {
+        /// The link asked for.
+        link: String,
+        /// The links that could be the tip, capped.
+        candidates: String,
+    },
+    /// A joint named in a selection (`--joints`, `--lock`) is not in the URDF.
+    #[error(
+        "{role} names joint '{joint}', which the URDF does not have; its revolute and continuous joints: {candidates}"
+    )]
+    UnknownJoint {
+        /// The name asked for.
+        joint: String,
+        /// `--joints` or `--lock`.
+        role: &'static str,
+        /// The revolute and continuous joints, capped.
+        candidates: String,
+    },
+    /// A joint named in a selection is not revolute or continuous.
+    #[error(
+        "{role} names joint '{joint}' of type {kind}: only revolute and continuous joints can be joints of the arm or locked"
+    )]
+    NotRevolute {
+        /// The joint.
+        joint: String,
+        /// Its type.
+        kind: String,
+        /// `--joints` or `--lock`.
+        role: &'static str,
+    },
+    /// A joint both selected and locked.
+    #[error("joint '{joint}' is both a joint of the arm (--joints) and locked (--lock): choose one")]
+    LockedAndSelected {
+        /// The joint.
+        joint: String,
+    },
+    /// A locked joint's angle is not finite or outside its limits.
+    #[error(
+        "joint '{joint}' would be locked at {angle} rad, outside its limits [{lower}, {upper}]: give --lock {joint}=ANGLE with an angle within them"
+    )]
+    BadLockAngle {
+        /// The joint.
+        joint: String,
+        /// The angle asked for (0 by default).
+        angle: f64,
+        /// Its lower limit.
+        lower: f64,
+        /// Its upper limit.
+        upper: f64,
+    },
+    /// The file is larger than the limit, refused before reading it.
+    #[error(
+        "'{path}' has {size}, more than the {limit} bytes a URDF file may have: is it really a URDF? (raise the limit with --max-urdf-bytes)"
+    )]
+    TooLarge {
+        /// The file.
+        path: PathBuf,
+        /// Its size (`N bytes`, or `more bytes` when it is not a regular file).
+        size: String,
+        /// The limit in bytes.
+        limit: u64,
+    },
+    /// Several problems at once, the most fundamental first (structure,
+    /// selection, joint types, branching, axes, tip, numbers).
+    #[error("{count} problems, the most fundamental first:{list}{hint}", count = .problems.len(), list = list_problems(.problems))]
+    Several {
+        /// Every problem found.
+        problems: Vec<MorphologyError>,
+        /// What to do about them, if there is advice (starts with a newline).
+        hint: String,
     },
     /// The chain has no revolute or continuous joint.
     #[error("the URDF has no revolute or continuous joint: nothing to move")]
@@ -124,7 +217,7 @@ pub enum MorphologyError {
     },
     /// The last movable joint's link has no fixed child that marks the end effector.
     #[error(
-        "link '{link}' ends the chain but nothing marks where its end effector is: add a fixed joint from it to a tip link whose <origin> is the end of the link"
+        "link '{link}' ends the chain but nothing marks where its end effector is: add a fixed joint from it to a tip link whose <origin> is the end of the link, or give it a <collision> or <visual> box, cylinder, capsule or sphere that reaches along the link"
     )]
     MissingTip {
         /// The last link of the chain.
@@ -153,6 +246,23 @@ pub enum MorphologyError {
         why: &'static str,
     },
 }
+
+/// The problems of [`MorphologyError::Several`], one a line, the first
+/// [`LISTED_PROBLEMS`] and how many more.
+fn list_problems(problems: &[MorphologyError]) -> String {
+    let mut out = String::new();
+    for p in problems.iter().take(LISTED_PROBLEMS) {
+        out.push_str("\n  - ");
+        out.push_str(&p.to_string());
+    }
+    if problems.len() > LISTED_PROBLEMS {
+        out.push_str(&format!("\n  - and {} more", problems.len() - LISTED_PROBLEMS));
+    }
+    out
+}
+
+/// How many problems a [`MorphologyError::Several`] message lists.
+pub const LISTED_PROBLEMS: usize = 10;
 
 /// A parameter outside its allowed range (policy, task, optimizer, session).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -29,6 +29,7 @@
 //! gives the radius of the capsule the physics uses along the link.
 
 use crate::error::MorphologyError;
+use crate::model::selection::LoadInfo;
 
 /// Tolerance, relative to the arm's size, below which a length counts as zero.
 pub(crate) const LENGTH_EPS: f64 = 1e-9;
@@ -40,7 +41,8 @@ pub(crate) const PARALLEL_EPS: f64 = 1e-6;
 pub struct JointSpec {
     /// The joint's URDF name.
     pub name: String,
-    /// `true` for a `continuous` joint (no position limits).
+    /// `true` for a joint without position limits: a `continuous` joint, or
+    /// a `revolute` one whose limits are missing or 0/0 (a loader note says so).
     pub continuous: bool,
     /// Lower position limit in radians (`-inf` for a continuous joint).
     pub lower: f64,
@@ -95,6 +97,11 @@ pub struct Morphology {
     pub tip_link: String,
     /// The plane normal in the URDF root frame (unit vector).
     pub normal: [f64; 3],
+    /// What the URDF loader found and assumed (base, plane axes, locked
+    /// joints, out-of-plane offsets, notes). Descriptive only: left out of
+    /// serialisation (and so of study fingerprints).
+    #[serde(skip)]
+    pub info: LoadInfo,
 }
 
 impl Morphology {
@@ -140,6 +147,12 @@ impl Morphology {
             links,
             tip_link: "tip".into(),
             normal: [0.0, 0.0, 1.0],
+            info: LoadInfo {
+                base_link: "base".into(),
+                plane_x: [1.0, 0.0, 0.0],
+                out_of_plane: vec![0.0; lengths.len() + 1],
+                ..LoadInfo::default()
+            },
         })
     }
 

@@ -184,15 +184,16 @@ fn invalid_xml_is_an_xml_error() {
 }
 
 #[test]
-fn prismatic_floating_planar_and_spherical_joints_are_refused_by_name() {
+fn prismatic_floating_planar_and_spherical_joints_between_base_and_tip_are_refused_by_name() {
+    // The slider carries the revolute joint j2: it is part of the chain.
     for kind in ["prismatic", "floating", "planar", "spherical"] {
         let mut e = two_link_elements();
-        e[5] = joint(
+        e[4] = joint(
             "slider",
             kind,
+            "base",
             "a",
-            "b",
-            "0.3 0 0",
+            "0 0 0",
             r#"<axis xyz="1 0 0"/><limit lower="0" upper="1" effort="1" velocity="1"/>"#,
         );
         match load(&e) {

@@ -1,0 +1,199 @@
+//! A first pass over the URDF text, before urdf-rs sees it.
+//!
+//! urdf-rs 0.9 parses with two DOM parsers whose time grows with the square
+//! of the nesting depth, reports a missing attribute as a serde error without
+//! element or line (`custom: missing field name`), and cannot tell a missing
+//! `lower`/`upper` from a written 0. This pass reads the text once with
+//! quick-xml (linear time, constant memory besides the text) and:
+//!
+//! * refuses malformed XML, xacro macros and documents nested deeper than
+//!   [`MAX_NESTING`], with the line;
+//! * completes what real files leave out and urdf-rs requires, and says so in
+//!   a [`Note`]: a `<material>` without `name` gets an empty one, a `<limit>`
+//!   without `velocity` gets `velocity="0"` (not given);
+//! * records, per joint, whether `<axis>` and `<limit lower/upper>` were
+//!   written, and each joint's and link's line.
+
+use std::collections::HashMap;
+
+use quick_xml::events::{BytesStart, Event};
+
+use crate::error::MorphologyError;
+use crate::model::selection::{Note, capped_list};
+
+/// The deepest nesting of elements a URDF document may have (a URDF needs 5).
+pub const MAX_NESTING: usize = 100;
+
+/// What the first pass learnt about one `<joint>`.
+#[derive(Debug, Default, Clone)]
+pub(crate) struct JointText {
+    /// `<axis>` was written.
+    pub axis: bool,
+    /// `<limit lower=...>` was written.
+    pub lower: bool,
+    /// `<limit upper=...>` was written.
+    pub upper: bool,
+}
+
+/// The text urdf-rs is given, and what the first pass found.
+#[derive(Debug, Default)]
+pub(crate) struct Prepared {
+    /// The document with the completed attributes, if anything was completed.
+    pub text: Option<String>,
+    /// What was completed.
+    pub notes: Vec<Note>,
+    /// Per joint name.
+    pub joints: HashMap<String, JointText>,
+}
+
+/// A byte offset and the text inserted there.
+type Insertion = (usize, &'static str);
+
+/// Counts lines up to a byte offset incrementally (offsets only grow).
+struct Lines<'a> {
+    text: &'a [u8],
+    offset: usize,
+    line: usize,
+}
+
+impl Lines<'_> {
+    fn at(&mut self, offset: usize) -> usize {
+        let offset = offset.min(self.text.len());
+        if offset > self.offset {
+            self.line += self.text[self.offset..offset]
+                .iter()
+                .filter(|&&b| b == b'\n')
+                .count();
+            self.offset = offset;
+        }
+        self.line
+    }
+}
+
+fn attribute(e: &BytesStart<'_>, key: &[u8]) -> Option<String> {
+    e.attributes()
+        .flatten()
+        .find(|a| a.key.as_ref() == key)
+        .map(|a| String::from_utf8_lossy(&a.value).into_owned())
+}
+
+fn has_attribute(e: &BytesStart<'_>, key: &[u8]) -> bool {
+    e.attributes().flatten().any(|a| a.key.as_ref() == key)
+}
+
+/// The first pass (see the module documentation).
+pub(crate) fn prepare(text: &str) -> Result<Prepared, MorphologyError> {
+    let mut reader = quick_xml::Reader::from_str(text);
+    let mut lines = Lines {
+        text: text.as_bytes(),
+        offset: 0,
+        line: 1,
+    };
+    let mut prepared = Prepared::default();
+    let mut insertions: Vec<Insertion> = Vec::new();
+    let mut unnamed_materials = Vec::new();
+    let mut without_velocity = Vec::new();
+    // The open elements' names, and the joint we are in.
+    let mut stack: Vec<Vec<u8>> = Vec::new();
+    let mut joint: Option<String> = None;
+    loop {
+        let start = reader.buffer_position() as usize;
+        let event = reader.read_event().map_err(|e| {
+            let at = reader.error_position() as usize;
+            MorphologyError::Xml {
+                message: format!("line {}: {e}", lines.at(at)),
+            }
+        })?;
+        let (e, empty) = match &event {
+            Event::Start(e) => (e, false),
+            Event::Empty(e) => (e, true),
+            Event::End(_) => {
+                if stack.pop().as_deref() == Some(b"joint".as_slice()) {
+                    joint = None;
+                }
+                continue;
+            }
+            Event::Eof => break,
+            _ => continue,
+        };
+        let name = e.name().as_ref().to_vec();
+        // The tag starts at the first '<' at or after `start` (text events
+        // are separate, so this is `start` itself in practice).
+        let tag = start + text[start..].find('<').unwrap_or(0);
+        let line = lines.at(tag);
+        if name.starts_with(b"xacro:") {
+            return Err(MorphologyError::Xml {
+                message: format!(
+                    "line {line}: <{}> is a xacro macro: expand the file first (`xacro arm.urdf.xacro > arm.urdf`)",
+                    String::from_utf8_lossy(&name)
+                ),
+            });
+        }
+        let depth = stack.len() + 1;
+        if depth > MAX_NESTING {
+            return Err(MorphologyError::TooDeep {
+                depth,
+                limit: MAX_NESTING,
+            });
+        }
+        let after_name = tag + 1 + name.len();
+        match name.as_slice() {
+            b"joint" if stack.last().map(Vec::as_slice) == Some(b"robot".as_slice()) => {
+                let n = attribute(e, b"name").unwrap_or_default();
+                prepared.joints.insert(n.clone(), JointText::default());
+                joint = if empty { None } else { Some(n) };
+            }
+            b"material" if !has_attribute(e, b"name") => {
+                insertions.push((after_name, " name=\"\""));
+                unnamed_materials.push(line);
+            }
+            b"axis" => {
+                if let Some(j) = joint.as_ref().and_then(|j| prepared.joints.get_mut(j)) {
+                    j.axis = true;
+                }
+            }
+            b"limit" if joint.is_some() => {
+                let j = joint.clone().unwrap_or_default();
+                if let Some(jt) = prepared.joints.get_mut(&j) {
+                    jt.lower = has_attribute(e, b"lower");
+                    jt.upper = has_attribute(e, b"upper");
+                }
+                if !has_attribute(e, b"velocity") {
+                    insertions.push((after_name, " velocity=\"0\""));
+                    without_velocity.push(j);
+                }
+            }
+            _ => {}
+        }
+        if !empty {
+            stack.push(name);
+        }
+    }
+    if !unnamed_materials.is_empty() {
+        prepared.notes.push(Note::UnnamedMaterial {
+            lines: capped_list(unnamed_materials.iter().map(|l| l.to_string()), ""),
+            count: unnamed_materials.len(),
+        });
+    }
+    if !without_velocity.is_empty() {
+        prepared.notes.push(Note::LimitWithoutVelocity {
+            joints: capped_list(without_velocity.iter().map(String::as_str), "'"),
+            count: without_velocity.len(),
+        });
+    }
+    prepared.text = if insertions.is_empty() {
+        None
+    } else {
+        let extra: usize = insertions.iter().map(|(_, s)| s.len()).sum();
+        let mut out = String::with_capacity(text.len() + extra);
+        let mut from = 0;
+        for (at, s) in insertions {
+            out.push_str(&text[from..at]);
+            out.push_str(s);
+            from = at;
+        }
+        out.push_str(&text[from..]);
+        Some(out)
+    };
+    Ok(prepared)
+}
