@@ -264,5 +264,10 @@ pub fn read_urdf(path: &Path, max_bytes: u64) -> Result<String, MorphologyError>
             limit: max_bytes,
         });
     }
-    String::from_utf8(bytes).map_err(|e| io(std::io::Error::new(std::io::ErrorKind::InvalidData, e)))
+    String::from_utf8(bytes).map_err(|e| {
+        io(std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            format!("it is not UTF-8 text ({e})"),
+        ))
+    })
 }

@@ -726,21 +726,27 @@ fn axes(
             .iter()
             .filter_map(|j| world_axis(j).map(|a| (*j, a)))
             .collect();
-        let best = candidates
-            .iter()
-            .map(|(_, a)| {
-                candidates
-                    .iter()
-                    .filter(|(_, b)| b.cross(a).norm() <= PARALLEL_EPS)
-                    .map(|(j, _)| j.name.as_str())
-                    .collect::<Vec<_>>()
-            })
-            .max_by_key(Vec::len)
-            .unwrap_or_default();
-        if best.len() >= 2 {
+        let mut groups: Vec<Vec<&str>> = Vec::new();
+        let mut grouped: HashSet<&str> = HashSet::new();
+        for (j, a) in &candidates {
+            if grouped.contains(j.name.as_str()) {
+                continue;
+            }
+            let group: Vec<&str> = candidates
+                .iter()
+                .filter(|(_, b)| b.cross(a).norm() <= PARALLEL_EPS)
+                .map(|(k, _)| k.name.as_str())
+                .collect();
+            grouped.extend(group.iter().copied());
+            if group.len() >= 2 {
+                groups.push(group);
+            }
+        }
+        if !groups.is_empty() {
+            let listed: Vec<String> = groups.iter().map(|g| capped_list(g.iter().copied(), "")).collect();
             problems.hint = format!(
-                "\nan arm needs parallel axes: carve a planar sub-chain out of it with --joints (Selection::joints); these joints have parallel axes here: {}",
-                best.join(",")
+                "\n  an arm needs parallel axes: carve a planar sub-chain out of it with --joints (Selection::joints); joints with parallel axes here: {}",
+                listed.join("; ")
             );
         }
     }

@@ -16,12 +16,12 @@ fn every_shipped_urdf_passes_inspect() {
 fn bad_urdfs_exit_1_naming_the_joint_or_link() {
     let dir = tempfile::tempdir().unwrap();
     let mut slider = two_link_elements();
-    slider[5] = joint(
+    slider[4] = joint(
         "slider",
         "prismatic",
+        "base",
         "a",
-        "b",
-        "0.3 0 0",
+        "0 0 0",
         r#"<axis xyz="1 0 0"/><limit lower="0" upper="1" effort="1" velocity="1"/>"#,
     );
     let mut tilted = two_link_elements();

@@ -8,7 +8,7 @@ use clap::Args;
 use pdff::analysis::Analyses;
 use pdff::output::write_analyses;
 
-use crate::args::{PAPER_URDFS, load_arms};
+use crate::args::{PAPER_URDFS, UrdfOptions, load_arms};
 
 /// `pdff sensitivity` and `pdff interactions`.
 #[derive(Args, Debug)]
@@ -16,6 +16,8 @@ pub struct AnalysisArgs {
     /// The arms' URDF files (each file's stem names the arm).
     #[arg(long, num_args = 1.., default_values = PAPER_URDFS)]
     pub urdf: Vec<PathBuf>,
+    #[command(flatten)]
+    pub urdf_options: UrdfOptions,
     /// Draws per target of the interaction analysis.
     #[arg(long, default_value_t = 100)]
     pub draws: usize,
@@ -29,7 +31,7 @@ pub struct AnalysisArgs {
 
 /// Runs E3 (`interactions`) or E2 and writes its files.
 pub fn run(args: &AnalysisArgs, interactions: bool) -> Result<()> {
-    let arms = load_arms(&args.urdf)?;
+    let arms = load_arms(&args.urdf, &args.urdf_options)?;
     let a = if interactions {
         Analyses::default().with_interactions(&arms, args.draws, args.seed)?
     } else {

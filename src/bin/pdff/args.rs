@@ -12,7 +12,7 @@ use pdff::error::ParameterError;
 use pdff::learn::{
     DEFAULT_DT, DEFAULT_DURATION, DEFAULT_HORIZON, DEFAULT_N_BASIS, DEFAULT_WIDTH, paper_targets,
 };
-use pdff::model::{Morphology, PaperArm};
+use pdff::model::{MAX_URDF_BYTES, Morphology, PaperArm, Selection};
 use pdff::optim::{
     DEFAULT_ELITES, DEFAULT_FLOOR, DEFAULT_H, DEFAULT_LAMBDA_INIT, DEFAULT_SAMPLES, Weighting,
 };
@@ -397,9 +397,57 @@ pub const PAPER_URDFS: [&str; 3] = [
     "urdf/inverted_human.urdf",
 ];
 
+/// Which planar chain to carve out of each URDF file, and how large a file
+/// may be (every command that reads URDF files).
+#[derive(Args, Debug, Clone)]
+pub struct UrdfOptions {
+    /// The joints of the arm, comma separated (default: every revolute and continuous
+    /// joint). Every other revolute or continuous joint between the base and the tip is
+    /// locked (see --lock); prismatic joints and branches beyond the tip are ignored.
+    #[arg(long, value_delimiter = ',')]
+    pub joints: Option<Vec<String>>,
+    /// Angles of locked joints in radians, NAME=ANGLE, comma separated (default: 0; an
+    /// angle must lie within the joint's limits).
+    #[arg(long, value_delimiter = ',', value_parser = parse_lock, allow_negative_numbers = true)]
+    pub lock: Vec<(String, f64)>,
+    /// The end-effector link (default: the rule of the README, "Bringing your own robot").
+    #[arg(long)]
+    pub tip: Option<String>,
+    /// The largest URDF file read, in bytes (16 MiB); larger ones are refused unread.
+    #[arg(long, default_value_t = MAX_URDF_BYTES)]
+    pub max_urdf_bytes: u64,
+}
+
+impl UrdfOptions {
+    /// The library's selection.
+    pub fn selection(&self) -> Selection {
+        Selection {
+            joints: self.joints.clone(),
+            locks: self.lock.clone(),
+            tip: self.tip.clone(),
+        }
+    }
+}
+
+/// Parses `NAME=ANGLE` (radians).
+pub fn parse_lock(text: &str) -> std::result::Result<(String, f64), String> {
+    let Some((name, angle)) = text.split_once('=') else {
+        return Err(format!("expected NAME=ANGLE (radians), got '{text}'"));
+    };
+    let angle: f64 = angle
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{angle}' is not a number of radians"))?;
+    if !angle.is_finite() {
+        return Err(format!("'{angle}' is not a finite angle"));
+    }
+    Ok((name.trim().to_string(), angle))
+}
+
 /// Loads one arm, saying which file is not usable.
-pub fn load(path: &Path) -> Result<Morphology> {
-    Morphology::from_file(path).with_context(|| format!("'{}' is not a usable arm", path.display()))
+pub fn load(path: &Path, urdf: &UrdfOptions) -> Result<Morphology> {
+    Morphology::from_file_limited(path, &urdf.selection(), urdf.max_urdf_bytes)
+        .with_context(|| format!("'{}' is not a usable arm", path.display()))
 }
 
 fn arm_name(path: &Path) -> String {
@@ -408,14 +456,15 @@ fn arm_name(path: &Path) -> String {
 }
 
 /// Loads every arm, naming each by its file stem; refuses two equal names.
-pub fn load_arms(paths: &[PathBuf]) -> Result<Vec<(String, Morphology)>> {
+/// The same selection applies to every file.
+pub fn load_arms(paths: &[PathBuf], urdf: &UrdfOptions) -> Result<Vec<(String, Morphology)>> {
     let mut arms: Vec<(String, Morphology)> = Vec::new();
     for path in paths {
         let name = arm_name(path);
         if arms.iter().any(|(n, _)| *n == name) {
             bail!("two arms are named '{name}' (from their file names); rename one file");
         }
-        arms.push((name, load(path)?));
+        arms.push((name, load(path, urdf)?));
     }
     Ok(arms)
 }

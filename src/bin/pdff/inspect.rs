@@ -1,38 +1,110 @@
-//! `pdff inspect`: check URDF files and print each morphology.
+//! `pdff inspect`: check URDF files and print each morphology, with
+//! everything the loader found and assumed.
 
 use std::path::PathBuf;
 
 use anyhow::{Result, bail};
+use clap::Args;
 
-use crate::args::load;
+use pdff::model::{Morphology, Note};
+
+use crate::args::{UrdfOptions, load};
 use crate::error_chain;
 
+/// `pdff inspect`.
+#[derive(Args, Debug)]
+pub struct InspectArgs {
+    /// URDF files to check.
+    pub files: Vec<PathBuf>,
+    /// More URDF files to check (as for learn).
+    #[arg(long, num_args = 1..)]
+    pub urdf: Vec<PathBuf>,
+    #[command(flatten)]
+    pub urdf_options: UrdfOptions,
+}
+
+/// A vector of the root frame, rounded for reading.
+fn vector(v: [f64; 3]) -> String {
+    let r = v.map(|c| {
+        let c = (c * 1e6).round() / 1e6;
+        if c == 0.0 { 0.0 } else { c }
+    });
+    format!("({}, {}, {})", r[0], r[1], r[2])
+}
+
+/// Prints one morphology.
+fn print(path: &std::path::Path, m: &Morphology) {
+    let info = &m.info;
+    println!(
+        "{}: '{}', {} joints, reach {:.6}, base link '{}', tip link '{}'",
+        path.display(),
+        m.name,
+        m.dofs(),
+        m.total_length(),
+        info.base_link,
+        m.tip_link
+    );
+    println!(
+        "  plane: normal {} and +x {} in the root frame (+x: from the first joint towards the tip)",
+        vector(m.normal),
+        vector(info.plane_x)
+    );
+    for (i, (j, l)) in m.joints.iter().zip(&m.links).enumerate() {
+        let limits = if j.continuous {
+            "unlimited".to_string()
+        } else {
+            format!("[{:.3}, {:.3}]", j.lower, j.upper)
+        };
+        println!(
+            "  {:<12} -> {:<12} length {:.6}  rest {:+.4}  axis {}n  mass {:.4}  inertia {:.3e}  limits {}  effort {}  out of plane {:+.6}",
+            j.name,
+            l.name,
+            l.length,
+            l.rest_angle,
+            if j.sign > 0.0 { "+" } else { "-" },
+            l.mass,
+            l.inertia,
+            limits,
+            if j.effort > 0.0 {
+                format!("{}", j.effort)
+            } else {
+                "none".into()
+            },
+            info.out_of_plane.get(i).copied().unwrap_or(0.0)
+        );
+    }
+    println!(
+        "  tip '{}' out of plane {:+.6}",
+        m.tip_link,
+        info.out_of_plane.last().copied().unwrap_or(0.0)
+    );
+    if info.locked.is_empty() {
+        println!("  locked: none");
+    } else {
+        let locked: Vec<String> = info.locked.iter().map(|(n, a)| format!("{n}={a}")).collect();
+        println!("  locked: {}", locked.join(", "));
+    }
+    // (The locked joints are listed above.)
+    for note in info.notes.iter().filter(|n| !matches!(n, Note::Locked { .. })) {
+        println!("  note: {note}");
+    }
+}
+
 /// Runs `pdff inspect` on every file; fails when one does.
-pub fn run(paths: &[PathBuf]) -> Result<()> {
+pub fn run(args: &InspectArgs) -> Result<()> {
+    let paths: Vec<&PathBuf> = args.files.iter().chain(&args.urdf).collect();
+    if paths.is_empty() {
+        return Err(pdff::error::ParameterError::new(
+            "urdf",
+            "none",
+            "give at least one URDF file (pdff inspect FILE... or --urdf FILE...)",
+        )
+        .into());
+    }
     let mut failed = 0;
-    for path in paths {
-        match load(path) {
-            Ok(m) => {
-                println!(
-                    "{}: '{}', {} joints, reach {:.6}, tip link '{}'",
-                    path.display(),
-                    m.name,
-                    m.dofs(),
-                    m.total_length(),
-                    m.tip_link
-                );
-                for (j, l) in m.joints.iter().zip(&m.links) {
-                    let limits = if j.continuous {
-                        "continuous".to_string()
-                    } else {
-                        format!("[{:.3}, {:.3}]", j.lower, j.upper)
-                    };
-                    println!(
-                        "  {:<12} -> {:<12} length {:.6}  mass {:.4}  inertia {:.3e}  limits {}",
-                        j.name, l.name, l.length, l.mass, l.inertia, limits
-                    );
-                }
-            }
+    for path in &paths {
+        match load(path, &args.urdf_options) {
+            Ok(m) => print(path, &m),
             Err(e) => {
                 failed += 1;
                 eprintln!("error: {}", error_chain(&e));

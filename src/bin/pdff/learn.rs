@@ -13,7 +13,7 @@ use pdff::sim::Kinematics;
 use pdff::study::statistics::argmax;
 use pdff::study::{Mode, Preset, Session};
 
-use crate::args::{LearningOptions, RerunArgs, load, parse_point};
+use crate::args::{LearningOptions, RerunArgs, UrdfOptions, load, parse_point};
 use crate::live::{finish_live, open_live};
 
 /// `pdff learn`.
@@ -22,6 +22,8 @@ pub struct LearnArgs {
     /// The arm's URDF file.
     #[arg(long, default_value = "urdf/human.urdf")]
     pub urdf: PathBuf,
+    #[command(flatten)]
+    pub urdf_options: UrdfOptions,
     /// The target x,y in the arm's plane (metres; the paper's arms have reach 1).
     #[arg(long, value_parser = parse_point, default_value = "0,0.85", allow_negative_numbers = true)]
     pub target: [f64; 2],
@@ -68,7 +70,7 @@ impl Observer<Cost> for Progress {
 
 /// Runs `pdff learn`.
 pub fn learn(args: &LearnArgs) -> Result<()> {
-    let morphology = load(&args.urdf)?;
+    let morphology = load(&args.urdf, &args.urdf_options)?;
     let target = args.target;
     let mode = args.learning.dynamics.mode()?;
     let config = args.learning.config(

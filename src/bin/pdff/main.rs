@@ -58,12 +58,10 @@ enum Command {
     /// rankings for every (proximal, distal) pair. Writes interactions.csv,
     /// interactions.svg, analyses.md.
     Interactions(analyses::AnalysisArgs),
-    /// Check URDF files and print each morphology (joints, link lengths, masses).
-    Inspect {
-        /// URDF files to check.
-        #[arg(required = true)]
-        urdf: Vec<PathBuf>,
-    },
+    /// Check URDF files and print each morphology: joints, link lengths, masses,
+    /// the plane, axis signs, base and tip links, locked joints, out-of-plane offsets
+    /// and every assumption the loader made (notes).
+    Inspect(inspect::InspectArgs),
     /// Write the URDF of a straight planar arm with the given link lengths
     /// (the files in urdf/ were written by this command).
     Urdf {
@@ -143,7 +141,7 @@ fn main() -> ExitCode {
         Command::Paper(args) => study::run(args, true),
         Command::Sensitivity(args) => analyses::run(args, false),
         Command::Interactions(args) => analyses::run(args, true),
-        Command::Inspect { urdf } => inspect::run(urdf),
+        Command::Inspect(args) => inspect::run(args),
         Command::Urdf {
             name,
             lengths,

@@ -14,7 +14,7 @@ use pdff::study::published;
 use pdff::study::{DEFAULT_SESSIONS_PER_TARGET, Mode, Preset, SessionResult, StudyObserver};
 
 use crate::args::{
-    LearningOptions, PAPER_URDFS, RerunArgs, check_threads, load_arms, parse_pair, pick_targets,
+    LearningOptions, PAPER_URDFS, RerunArgs, UrdfOptions, check_threads, load_arms, parse_pair, pick_targets,
 };
 use crate::live::{finish_live, open_live};
 
@@ -31,6 +31,8 @@ pub struct ReproduceArgs {
     /// The arms' URDF files (each file's stem names the arm).
     #[arg(long, num_args = 1.., default_values = PAPER_URDFS)]
     pub urdf: Vec<PathBuf>,
+    #[command(flatten)]
+    pub urdf_options: UrdfOptions,
     /// Sessions per target.
     #[arg(long, default_value_t = DEFAULT_SESSIONS_PER_TARGET)]
     pub sessions: usize,
@@ -137,7 +139,7 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
     if let Extent::Paper { draws, .. } = extent {
         pdff::analysis::check_draws(draws)?;
     }
-    let arms = load_arms(&args.urdf)?;
+    let arms = load_arms(&args.urdf, &args.urdf_options)?;
     let mode = args.learning.dynamics.mode()?;
     let dynamic = matches!(mode, Mode::Dynamic(_));
     // Dynamic mode runs the paper preset unless told otherwise (one
