@@ -41,10 +41,7 @@ pub fn learned_movements(
             Session::new(morphology, target, config.clone(), task_figure_seed(seed, name))?.run(&mut [])?;
         let arm = Arm::new(morphology)?;
         let policy = Policy::new(config.policy, arm.dofs())?;
-        let task = Task {
-            target,
-            cost: config.cost,
-        };
+        let task = Task::for_arm(morphology, target, config.cost);
         let mut rollout = Rollout::new(&arm, &policy, &task)?;
         let (trajectory, _) = rollout.run(&record.final_mean)?;
         let last = rollout.terminal_step();

@@ -27,7 +27,9 @@ pub fn sensitivity(arm: &Arm, targets: &[[f64; 2]], angle: f64) -> Result<Vec<f6
     }
     let cost = CostConfig::default();
     let mut scratch = PoseScratch::default();
-    let mut reach_cost = |q: &[f64], t: [f64; 2]| cost.reach(arm.end_effector_unchecked(q, &mut scratch), t);
+    let scale = arm.morphology().length_scale();
+    let mut reach_cost =
+        |q: &[f64], t: [f64; 2]| cost.reach(arm.end_effector_unchecked(q, &mut scratch), t, scale);
     let m = arm.dofs();
     let zero = vec![0.0; m];
     Ok((0..m)

@@ -1,10 +1,15 @@
 //! The cost of one rollout (SPEC §4), written once.
 //!
 //! ```text
-//! J = 100 ||x_tN - x_goal||²                                  reach
+//! J = 100 ||x_tN - x_goal||² / L²                             reach
 //!   + max_m |q_tN,m|                                          comfort
 //!   + Σ_t 1e-5 Σ_m (M+1-m) qdd[m,t]² / Σ_m (M+1-m)            acceleration
 //! ```
+//! `L` is the arm's length scale ([`Morphology::length_scale`](crate::model::Morphology::length_scale),
+//! its reach): distances count relative to the arm's size, so that the same
+//! arm at 0.2 m, 2 m or 20 m learns the same movement. For the paper's
+//! arms `L = 1` exactly and the formula is SPEC §4's, bit for bit.
+//!
 //! The three parts are kept apart in [`Cost`]. The sum over `t` runs over
 //! the steps `t = 0 .. t_N`, up to and including the terminal step (see
 //! [`Terminal`]); steps executed after `t_N` cost nothing.
@@ -122,12 +127,15 @@ impl CostConfig {
         non_negative("comfort weight", self.comfort_weight)
     }
 
-    /// The reach cost of an end effector at `tip` for `target`.
-    pub fn reach(&self, tip: [f64; 2], target: [f64; 2]) -> f64 {
-        self.reach_weight * squared_distance(tip, target)
+    /// The reach cost of an end effector at `tip` for `target`, with
+    /// distances relative to the arm's length scale `scale` (metres; 1 for
+    /// the paper's arms, for which this is exactly `100 d²`).
+    pub fn reach(&self, tip: [f64; 2], target: [f64; 2], scale: f64) -> f64 {
+        self.reach_weight * squared_distance(tip, target) / (scale * scale)
     }
 
-    /// The cost formula: the reach cost of `tip` for `target`, the comfort
+    /// The cost formula: the reach cost of `tip` for `target` (relative to
+    /// the length scale `scale`, see [`CostConfig::reach`]), the comfort
     /// term from the angle `comfort` measures (see [`Comfort`]), and the
     /// acceleration term from `Σ_t Σ_m w_m qdd[m,t]²` (with
     /// [`joint_weights`] `w_m`) over `t = 0 .. t_N`.
@@ -135,11 +143,12 @@ impl CostConfig {
         &self,
         tip: [f64; 2],
         target: [f64; 2],
+        scale: f64,
         comfort: f64,
         weighted_squared_accelerations: f64,
     ) -> Cost {
         Cost {
-            reach: self.reach(tip, target),
+            reach: self.reach(tip, target, scale),
             comfort: self.comfort_weight * comfort,
             acceleration: self.acceleration_weight * weighted_squared_accelerations,
             collision: 0.0,
@@ -148,13 +157,16 @@ impl CostConfig {
 
     /// The cost of a whole trajectory whose end effector at the terminal
     /// step `terminal` is at `tip` (the caller computes the forward
-    /// kinematics), with acceleration `joint_weights` ([`joint_weights`]).
+    /// kinematics), with acceleration `joint_weights` ([`joint_weights`])
+    /// and the arm's length scale `scale`.
+    #[allow(clippy::too_many_arguments)]
     pub fn of_trajectory(
         &self,
         trajectory: &Trajectory,
         terminal: usize,
         tip: [f64; 2],
         target: [f64; 2],
+        scale: f64,
         joint_weights: &[f64],
     ) -> Cost {
         let m = trajectory.dofs;
@@ -173,14 +185,14 @@ impl CostConfig {
                 .map(|(a, w)| w * a * a)
                 .sum::<f64>();
         }
-        self.assemble(tip, target, comfort, acc)
+        self.assemble(tip, target, scale, comfort, acc)
     }
 }
 
 /// The cost of one rollout, its three parts apart.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
 pub struct Cost {
-    /// `100 ‖x_tN - x_goal‖²`.
+    /// `100 ‖x_tN - x_goal‖² / L²` (`L` the arm's length scale).
     pub reach: f64,
     /// The comfort term (see [`Comfort`]).
     pub comfort: f64,

@@ -142,7 +142,13 @@ impl<'a> Rollout<'a> {
             Comfort::FinalMaxAngle => largest_angle(&self.terminal_angles),
             Comfort::LastJointOverMovement => last_joint_max,
         };
-        c.assemble(tip, self.task.target, comfort, acceleration)
+        c.assemble(
+            tip,
+            self.task.target,
+            self.task.length_scale,
+            comfort,
+            acceleration,
+        )
     }
 
     /// Executes `theta` step by step into the full trajectory, poses the

@@ -4,6 +4,7 @@
 use crate::error::ParameterError;
 use crate::learn::cost::{Cost, CostConfig};
 use crate::learn::trajectory::Trajectory;
+use crate::model::Morphology;
 
 /// The 20 targets of the paper (SPEC §2) for an arm of reach 1: the grid
 /// `x ∈ {0, 0.2, …, 1}`, `y ∈ {0.2, …, 1}` where `‖(x, y)‖ ≤ 1`.
@@ -35,14 +36,27 @@ pub struct Task {
     pub target: [f64; 2],
     /// The cost function.
     pub cost: CostConfig,
+    /// The unit of distances in the reach cost: the arm's length scale
+    /// ([`Morphology::length_scale`](crate::model::Morphology::length_scale)), 1 for the paper's arms.
+    pub length_scale: f64,
 }
 
 impl Task {
-    /// A task with the paper's cost function.
+    /// A task with the paper's cost function, for an arm of length scale 1.
     pub fn new(target: [f64; 2]) -> Self {
         Self {
             target,
             cost: CostConfig::default(),
+            length_scale: 1.0,
+        }
+    }
+
+    /// A task for `morphology`: distances relative to its length scale.
+    pub fn for_arm(morphology: &Morphology, target: [f64; 2], cost: CostConfig) -> Self {
+        Self {
+            target,
+            cost,
+            length_scale: morphology.length_scale(),
         }
     }
 
@@ -63,6 +77,13 @@ impl Task {
                 "both coordinates must be at most 1e100 in magnitude: the squared reach error would overflow",
             ));
         }
+        if !(self.length_scale.is_finite() && self.length_scale > 0.0) {
+            return Err(ParameterError::new(
+                "length scale",
+                self.length_scale,
+                "must be a finite number > 0 (the arm's reach)",
+            ));
+        }
         self.cost.validate()
     }
 
@@ -76,7 +97,13 @@ impl Task {
         tip: [f64; 2],
         joint_weights: &[f64],
     ) -> Cost {
-        self.cost
-            .of_trajectory(trajectory, terminal, tip, self.target, joint_weights)
+        self.cost.of_trajectory(
+            trajectory,
+            terminal,
+            tip,
+            self.target,
+            self.length_scale,
+            joint_weights,
+        )
     }
 }

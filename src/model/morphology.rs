@@ -280,6 +280,28 @@ impl Morphology {
         self.links.iter().map(|l| l.length).sum()
     }
 
+    /// The arm's length scale: its reach ([`Morphology::total_length`])
+    /// rounded to 12 significant digits, the unit of distances in the reach
+    /// cost. The rounding makes an arm whose links add up to 1 up to
+    /// floating-point rounding (the paper's arms: their lengths are
+    /// normalised in the file) have a scale of exactly 1, so that their costs
+    /// are SPEC §4's formula bit for bit; it changes any other scale by less
+    /// than 5e-13 of itself.
+    pub fn length_scale(&self) -> f64 {
+        let reach = self.total_length();
+        if !(reach.is_finite() && reach > 0.0) {
+            return reach;
+        }
+        let digits = 11 - reach.log10().floor() as i32;
+        let factor = 10f64.powi(digits);
+        let rounded = (reach * factor).round() / factor;
+        if rounded.is_finite() && rounded > 0.0 {
+            rounded
+        } else {
+            reach
+        }
+    }
+
     /// `true` when every link rests straight along its predecessor (the
     /// paper's arms), so that the zero posture is a straight line along +x.
     pub fn is_straight(&self) -> bool {

@@ -743,7 +743,10 @@ fn axes(
             }
         }
         if !groups.is_empty() {
-            let listed: Vec<String> = groups.iter().map(|g| capped_list(g.iter().copied(), "")).collect();
+            let listed: Vec<String> = groups
+                .iter()
+                .map(|g| capped_list(g.iter().copied(), ""))
+                .collect();
             problems.hint = format!(
                 "\n  an arm needs parallel axes: carve a planar sub-chain out of it with --joints (Selection::joints); joints with parallel axes here: {}",
                 listed.join("; ")

@@ -208,10 +208,7 @@ impl<'a> Session<'a> {
             check_inertia(morphology)?;
         }
         let policy = Policy::new(config.policy, morphology.dofs())?;
-        let task = Task {
-            target,
-            cost: config.cost,
-        };
+        let task = Task::for_arm(morphology, target, config.cost);
         task.validate()?;
         Ok(Self {
             morphology,
