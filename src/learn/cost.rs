@@ -152,6 +152,7 @@ impl CostConfig {
             comfort: self.comfort_weight * comfort,
             acceleration: self.acceleration_weight * weighted_squared_accelerations,
             collision: 0.0,
+            saturated: 0,
         }
     }
 
@@ -202,10 +203,20 @@ pub struct Cost {
     /// obstacle (always 0 in kinematic mode, and then left out of JSON).
     #[serde(skip_serializing_if = "is_zero")]
     pub collision: f64,
+    /// Dynamic mode only: torque saturation, the (step, joint) pairs of the
+    /// movement whose torque is at the joint's effort limit. Not a cost (it
+    /// is not in [`Cost::total`]); always 0 in kinematic mode, and then left
+    /// out of JSON.
+    #[serde(skip_serializing_if = "is_zero_count")]
+    pub saturated: usize,
 }
 
 fn is_zero(x: &f64) -> bool {
     *x == 0.0
+}
+
+fn is_zero_count(x: &usize) -> bool {
+    *x == 0
 }
 
 impl Cost {

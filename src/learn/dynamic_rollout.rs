@@ -32,6 +32,9 @@ pub struct SimulatedMovement {
     pub torques: Vec<f64>,
     /// Policy steps (up to the simulated horizon) ending with a link in contact.
     pub contact_steps: usize,
+    /// Torque saturation: (policy step, joint) pairs, up to the simulated
+    /// horizon, whose torque is at the joint's effort limit.
+    pub saturated: usize,
     /// The end effector at the terminal step.
     pub terminal_tip: [f64; 2],
 }
@@ -185,6 +188,16 @@ impl<'a> DynamicRollout<'a> {
         if self.terminal == 0 {
             m.terminal_tip = self.arm.tip();
         }
+        let effort = self.arm.effort_limits();
+        m.saturated = m.torques[n..(last + 1) * n]
+            .chunks_exact(n)
+            .map(|t| {
+                t.iter()
+                    .zip(effort)
+                    .filter(|(t, e)| e.is_finite() && t.abs() >= **e)
+                    .count()
+            })
+            .sum();
     }
 
     fn cost_of_movement(&self) -> Cost {
@@ -194,6 +207,7 @@ impl<'a> DynamicRollout<'a> {
             .cost(&m.trajectory, self.terminal, m.terminal_tip, &self.joint_weights);
         cost.collision =
             self.arm.config().collision_weight * m.contact_steps as f64 * self.policy.config().timing.dt;
+        cost.saturated = m.saturated;
         cost
     }
 

@@ -91,6 +91,9 @@ pub fn sessions_csv(study: &ArmStudy) -> Result<String, OutputError> {
 
 /// One session, per update: `lambda_m` per joint, their total, the cost of
 /// the mean and its parts, the samples' minimum and mean cost.
+///
+/// A dynamic-mode record has one more column, `saturated`: the torque
+/// saturation of the mean's movement ((step, joint) pairs at the effort limit).
 pub fn session_csv(record: &SessionRecord) -> Result<String, OutputError> {
     let dofs = record.final_lambdas.len();
     let mut header = vec!["update".to_string()];
@@ -107,6 +110,9 @@ pub fn session_csv(record: &SessionRecord) -> Result<String, OutputError> {
         ]
         .map(String::from),
     );
+    if record.dynamic {
+        header.push("saturated".into());
+    }
     let mut t = Table::new(header)?;
     for (u, (lambdas, cost)) in record.lambdas.iter().zip(&record.mean_costs).enumerate() {
         let samples = &record.sample_costs[u];
@@ -126,6 +132,9 @@ pub fn session_csv(record: &SessionRecord) -> Result<String, OutputError> {
             ]
             .map(|v| v.to_string()),
         );
+        if record.dynamic {
+            row.push(cost.saturated.to_string());
+        }
         t.row(row)?;
     }
     t.finish()

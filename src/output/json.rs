@@ -20,6 +20,13 @@ struct JsonArm<'a> {
     reached_fraction: f64,
     final_cost_mean: f64,
     non_finite_rollouts: usize,
+    /// Dynamic mode only: mean torque saturation of the final movements
+    /// ((step, joint) pairs at the effort limit).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    saturated_mean: Option<f64>,
+    /// Dynamic mode only: the fraction of sessions whose final movement saturates.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    saturated_sessions: Option<f64>,
     published_order: Option<&'a [usize]>,
     published: Option<&'a str>,
 }
@@ -57,7 +64,8 @@ struct JsonDynamics {
 pub fn summary_json(runs: &[PresetRun]) -> Result<String, OutputError> {
     let runs: Vec<JsonRun> = runs
         .iter()
-        .map(|r| JsonRun {
+        .map(|r| (r, matches!(r.config.session.mode, Mode::Dynamic(_))))
+        .map(|(r, dynamic)| JsonRun {
             preset: &r.label,
             switches: &r.switches,
             seed: r.config.seed,
@@ -97,6 +105,8 @@ pub fn summary_json(runs: &[PresetRun]) -> Result<String, OutputError> {
                         reached_fraction: s.summary.reached,
                         final_cost_mean: s.summary.final_cost_mean,
                         non_finite_rollouts: s.summary.non_finite,
+                        saturated_mean: dynamic.then_some(s.summary.saturated_mean),
+                        saturated_sessions: dynamic.then_some(s.summary.saturated_sessions),
                         published_order: p.map(|p| p.order),
                         published: p.map(|p| p.statement),
                     }

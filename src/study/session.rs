@@ -142,6 +142,8 @@ pub struct SessionRecord {
     pub final_tip: [f64; 2],
     /// Distance from `final_tip` to the target.
     pub final_error: f64,
+    /// `true` for a dynamic-mode session (its costs count torque saturation).
+    pub dynamic: bool,
 }
 
 impl SessionRecord {
@@ -291,6 +293,7 @@ impl<'a> Session<'a> {
         let mut record = recorder.record;
         record.final_tip = terminal_tip(&mut rollout, &record.final_mean)?;
         record.final_error = distance(record.final_tip, self.task.target);
+        record.dynamic = matches!(self.config.mode, Mode::Dynamic(_));
         Ok(record)
     }
 }

@@ -21,9 +21,15 @@
 //! final_error                     f64
 //! final cost reach, comfort, acceleration, collision   f64 each
 //! non_finite                      u64
+//! saturated                       u64, format 4 only (see below)
 //! lambdas[u][m]                   updates x dofs f64, update-major
 //! checksum                        u64, FNV-1a of every byte before it
 //! ```
+//!
+//! A session whose final movement has no torque saturation (every
+//! kinematic session) is written in format 3, `"PDFFSES3"`, without the
+//! `saturated` field; one with saturation in format 4, `"PDFFSES4"`, with it.
+//! Both are read.
 //!
 //! A file that is truncated, fails its checksum, or carries another
 //! fingerprint (another configuration, arm or crate version) is not used:
@@ -46,6 +52,8 @@ use crate::study::seeds::fnv1a;
 /// The first 8 bytes of every session file: format 3 (fingerprints from
 /// serde, not `Debug` strings).
 const MAGIC: &[u8; 8] = b"PDFFSES3";
+/// Format 4: format 3 with the final movement's torque saturation.
+const MAGIC_SATURATED: &[u8; 8] = b"PDFFSES4";
 /// The magic of files written before format 3, recognised to say so.
 const OLDER_MAGICS: [&[u8; 8]; 2] = [b"PDFFSES1", b"PDFFSES2"];
 /// Bytes before the lambdas: magic, 4 x u64, 2 x u32, 6 x f64, u64.
@@ -92,8 +100,9 @@ pub(crate) fn canonical_json(value: &impl Serialize) -> Result<String, StoreErro
 /// The bytes of one session file (see the module documentation).
 pub fn encode_session(fingerprint: u64, r: &SessionResult) -> Vec<u8> {
     let dofs = r.lambdas.first().map_or(0, Vec::len);
-    let mut b = Vec::with_capacity(HEADER + 8 * r.lambdas.len() * dofs + 8);
-    b.extend_from_slice(MAGIC);
+    let saturated = r.final_cost.saturated;
+    let mut b = Vec::with_capacity(HEADER + 8 + 8 * r.lambdas.len() * dofs + 8);
+    b.extend_from_slice(if saturated > 0 { MAGIC_SATURATED } else { MAGIC });
     for v in [fingerprint, r.target_index as u64, r.session as u64, r.seed] {
         b.extend_from_slice(&v.to_le_bytes());
     }
@@ -112,6 +121,9 @@ pub fn encode_session(fingerprint: u64, r: &SessionResult) -> Vec<u8> {
         b.extend_from_slice(&v.to_le_bytes());
     }
     b.extend_from_slice(&(r.non_finite as u64).to_le_bytes());
+    if saturated > 0 {
+        b.extend_from_slice(&(saturated as u64).to_le_bytes());
+    }
     for l in &r.lambdas {
         for v in l {
             b.extend_from_slice(&v.to_le_bytes());
@@ -131,9 +143,11 @@ pub fn decode_session(bytes: &[u8]) -> Result<(u64, SessionResult), String> {
     if OLDER_MAGICS.iter().any(|m| &bytes[..8] == *m) {
         return Err("it was written by an older pdff (session format 1 or 2)".into());
     }
-    if &bytes[..8] != MAGIC {
+    let with_saturation = &bytes[..8] == MAGIC_SATURATED;
+    if &bytes[..8] != MAGIC && !with_saturation {
         return Err("not a pdff session file (wrong format marker)".into());
     }
+    let header = HEADER + if with_saturation { 8 } else { 0 };
     let (body, sum) = bytes.split_at(bytes.len() - 8);
     if fnv1a(body) != u64_(sum) {
         return Err("the checksum does not match: the file is damaged".into());
@@ -155,10 +169,11 @@ pub fn decode_session(bytes: &[u8]) -> Result<(u64, SessionResult), String> {
         *v = f64_(next(8));
     }
     let non_finite = u64_(next(8));
+    let saturated = if with_saturation { u64_(next(8)) } else { 0 };
     let expected = updates
         .checked_mul(dofs)
         .and_then(|n| n.checked_mul(8))
-        .and_then(|n| n.checked_add(HEADER));
+        .and_then(|n| n.checked_add(header));
     if expected != Some(body.len()) {
         return Err(format!(
             "{updates} updates x {dofs} joints do not fit its {} bytes",
@@ -183,6 +198,7 @@ pub fn decode_session(bytes: &[u8]) -> Result<(u64, SessionResult), String> {
                 comfort: f[4],
                 acceleration: f[5],
                 collision: f[6],
+                saturated: index(saturated)?,
             },
             non_finite: index(non_finite)?,
         },

@@ -47,6 +47,11 @@ pub struct ArmSummary {
     pub final_cost_mean: f64,
     /// Rollouts with a non-finite cost, over all sessions.
     pub non_finite: usize,
+    /// Dynamic mode: the mean over sessions of the final movement's torque
+    /// saturation ((step, joint) pairs at the effort limit; 0 in kinematic mode).
+    pub saturated_mean: f64,
+    /// Dynamic mode: the fraction of sessions whose final movement saturates.
+    pub saturated_sessions: f64,
 }
 
 impl ArmSummary {
@@ -111,6 +116,12 @@ impl ArmSummary {
             final_error_max: errors.iter().copied().fold(0.0, f64::max),
             reached: errors.iter().filter(|&&e| e < REACHED_FRACTION * reach).count() as f64 / n,
             final_cost_mean: sessions.iter().map(|s| s.final_cost.total()).sum::<f64>() / n,
+            saturated_mean: sessions
+                .iter()
+                .map(|s| s.final_cost.saturated as f64)
+                .sum::<f64>()
+                / n,
+            saturated_sessions: sessions.iter().filter(|s| s.final_cost.saturated > 0).count() as f64 / n,
             non_finite: sessions.iter().map(|s| s.non_finite).sum(),
         })
     }

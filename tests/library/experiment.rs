@@ -269,6 +269,7 @@ fn session_files_keep_every_bit_and_refuse_damage() {
             comfort: f64::EPSILON,
             acceleration: 2.5e-7,
             collision: 0.75,
+            saturated: 0,
         },
         non_finite: 11,
     };

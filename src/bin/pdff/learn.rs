@@ -7,11 +7,12 @@ use clap::Args;
 
 use pdff::error::ObserverError;
 use pdff::learn::Cost;
+use pdff::model::Note;
 use pdff::optim::{Flow, Observer, UpdateState};
 use pdff::output::{session_csv, write_result};
 use pdff::sim::Kinematics;
 use pdff::study::statistics::argmax;
-use pdff::study::{Mode, Preset, Session};
+use pdff::study::{Mode, Preset, REACHED_FRACTION, Session};
 
 use crate::args::{LearningOptions, RerunArgs, UrdfOptions, load, parse_point};
 use crate::live::{finish_live, open_live};
@@ -79,6 +80,15 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
         &mode,
     );
     let session = Session::new(&morphology, target, config.clone(), args.seed)?;
+    let dynamic = matches!(config.mode, Mode::Dynamic(_));
+    for note in &morphology.info.notes {
+        // Unlimited joints matter in dynamic mode only: there they are a warning.
+        if dynamic && matches!(note, Note::UnlimitedRevolute { .. }) {
+            eprintln!("warning: {note}");
+        } else if !args.quiet {
+            eprintln!("note: {note}");
+        }
+    }
     let distance = target[0].hypot(target[1]);
     if distance > morphology.total_length() * (1.0 + 1e-9) {
         eprintln!(
@@ -166,6 +176,28 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
         println!(
             "warning: {} rollouts had a NaN or infinite cost and got weight 0",
             record.non_finite
+        );
+    }
+    let reach = morphology.total_length();
+    if record.dynamic {
+        let terminal = config.cost.terminal.step(&config.policy.timing);
+        let pairs = terminal * morphology.dofs();
+        let saturated = record.final_cost.saturated;
+        println!(
+            "torque saturation: {saturated} of the final movement's {pairs} (step, joint) pairs at the effort limit"
+        );
+        if saturated > 0 {
+            eprintln!(
+                "warning: the learned movement saturates the torque ({saturated} of {pairs} (step, joint) pairs at <limit effort>): the arm cannot follow the policy; expect a larger reach error"
+            );
+        }
+    }
+    if record.final_error > REACHED_FRACTION * reach {
+        eprintln!(
+            "warning: the final reach error {:.4} is more than {}% of the arm's reach {:.4}",
+            record.final_error,
+            100.0 * REACHED_FRACTION,
+            reach
         );
     }
     if let Some(out) = &args.out {
