@@ -37,6 +37,16 @@ pub enum MorphologyError {
         /// The deepest nesting accepted.
         limit: usize,
     },
+    /// The document has more elements than any URDF does.
+    #[error(
+        "the URDF has more than {limit} elements (the first one over the limit is at line {line}): is it really a URDF file?"
+    )]
+    TooManyElements {
+        /// The line where the limit was passed.
+        line: usize,
+        /// The most elements accepted.
+        limit: usize,
+    },
     /// A joint of a type a planar revolute chain cannot contain.
     #[error(
         "joint '{joint}' has type {kind} and lies between the base and the tip: only revolute, continuous and fixed joints can be there (a planar chain of rotary joints; prismatic and other joints off the chain, such as a gripper's fingers, are ignored)"
@@ -163,12 +173,12 @@ pub enum MorphologyError {
     },
     /// The file is larger than the limit, refused before reading it.
     #[error(
-        "'{path}' has {size}, more than the {limit} bytes a URDF file may have: is it really a URDF? (raise the limit with --max-urdf-bytes)"
+        "'{path}' is larger than the {limit} bytes a URDF file may have ({size}): is it really a URDF? (raise the limit with --max-urdf-bytes)"
     )]
     TooLarge {
         /// The file.
         path: PathBuf,
-        /// Its size (`N bytes`, or `more bytes` when it is not a regular file).
+        /// Its size (`N bytes`), or what was read of a file that is not a regular one.
         size: String,
         /// The limit in bytes.
         limit: u64,
@@ -236,7 +246,7 @@ pub enum MorphologyError {
         upper: f64,
     },
     /// A number in the URDF is NaN, infinite, or negative where it must not be.
-    #[error("{element} has an invalid value {value}: {why}")]
+    #[error("{element} has an invalid value {value:?}: {why}")]
     InvalidNumber {
         /// Where the number is, e.g. `joint 'j1' <origin xyz>`.
         element: String,

@@ -27,4 +27,4 @@ pub use paper_arm::PaperArm;
 pub use selection::{LISTED_NAMES, LoadInfo, MAX_URDF_BYTES, Note, Selection, capped_list, read_urdf};
 pub use urdf::MAX_COORDINATE;
 pub use urdf_rs;
-pub use urdf_xml::MAX_NESTING;
+pub use urdf_xml::{MAX_ELEMENTS, MAX_NESTING};

@@ -260,7 +260,7 @@ pub fn read_urdf(path: &Path, max_bytes: u64) -> Result<String, MorphologyError>
     if bytes.len() as u64 > max_bytes {
         return Err(MorphologyError::TooLarge {
             path: path.to_path_buf(),
-            size: "more bytes".into(),
+            size: "not a regular file; read until the limit".into(),
             limit: max_bytes,
         });
     }

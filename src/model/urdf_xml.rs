@@ -7,7 +7,8 @@
 //! quick-xml (linear time, constant memory besides the text) and:
 //!
 //! * refuses malformed XML, xacro macros and documents nested deeper than
-//!   [`MAX_NESTING`], with the line;
+//!   [`MAX_NESTING`], with the line, and documents of more than
+//!   [`MAX_ELEMENTS`] elements;
 //! * completes what real files leave out and urdf-rs requires, and says so in
 //!   a [`Note`]: a `<material>` without `name` gets an empty one, a `<limit>`
 //!   without `velocity` gets `velocity="0"` (not given);
@@ -23,6 +24,11 @@ use crate::model::selection::{Note, capped_list};
 
 /// The deepest nesting of elements a URDF document may have (a URDF needs 5).
 pub const MAX_NESTING: usize = 100;
+
+/// The most elements a URDF document may have. Published robots have a few
+/// thousand; urdf-rs needs about 1.3 kB of memory and 20 µs per element, so
+/// this bounds it near 150 MB and 2 s.
+pub const MAX_ELEMENTS: usize = 100_000;
 
 /// What the first pass learnt about one `<joint>`.
 #[derive(Debug, Default, Clone)]
@@ -96,6 +102,7 @@ pub(crate) fn prepare(text: &str) -> Result<Prepared, MorphologyError> {
     // The open elements' names, and the joint we are in.
     let mut stack: Vec<Vec<u8>> = Vec::new();
     let mut joint: Option<String> = None;
+    let mut elements = 0usize;
     loop {
         let start = reader.buffer_position() as usize;
         let event = reader.read_event().map_err(|e| {
@@ -127,6 +134,13 @@ pub(crate) fn prepare(text: &str) -> Result<Prepared, MorphologyError> {
                     "line {line}: <{}> is a xacro macro: expand the file first (`xacro arm.urdf.xacro > arm.urdf`)",
                     String::from_utf8_lossy(&name)
                 ),
+            });
+        }
+        elements += 1;
+        if elements > MAX_ELEMENTS {
+            return Err(MorphologyError::TooManyElements {
+                line,
+                limit: MAX_ELEMENTS,
             });
         }
         let depth = stack.len() + 1;
