@@ -542,8 +542,8 @@ fn select<'a>(
     frames: &Frames<'a>,
     selection: &Selection,
     prepared: &Prepared,
+    problems: &mut Problems,
 ) -> Result<Chain<'a>, MorphologyError> {
-    let mut problems = Problems::default();
     let movable_names = || {
         capped_list(
             robot
@@ -572,7 +572,7 @@ fn select<'a>(
     };
     let locked_names: HashSet<&str> = selection.locks.iter().map(|(n, _)| n.as_str()).collect();
     for (name, angle) in &selection.locks {
-        if check_name(name, "--lock", &mut problems)
+        if check_name(name, "--lock", problems)
             && let Err(e) = check_lock(tree.joints[name.as_str()], *angle, prepared)
         {
             problems.push(e);
@@ -581,7 +581,7 @@ fn select<'a>(
     let driven_names: HashSet<&str> = match &selection.joints {
         Some(names) => {
             for n in names {
-                if check_name(n, "--joints", &mut problems) && locked_names.contains(n.as_str()) {
+                if check_name(n, "--joints", problems) && locked_names.contains(n.as_str()) {
                     problems.push(MorphologyError::LockedAndSelected { joint: n.clone() });
                 }
             }
@@ -654,6 +654,14 @@ fn select<'a>(
             joints: capped_list(joints, "'"),
         });
     }
+    if problems
+        .list
+        .iter()
+        .any(|p| matches!(p, MorphologyError::BranchingChain { .. }))
+    {
+        // Without one path there are no axes or tip to check.
+        problems.check()?;
+    }
     let mut driven = Vec::new();
     let mut locked = Vec::new();
     for j in path_joints {
@@ -672,7 +680,6 @@ fn select<'a>(
             locked.push((j, angle));
         }
     }
-    problems.check()?;
     Ok(Chain {
         driven,
         links,
@@ -970,9 +977,9 @@ fn build(
     let mut notes = prepared.notes.clone();
     let tree = structure(robot, &mut notes)?;
     let frames = frames(&tree, selection)?;
-    let chain = select(&tree, robot, &frames, selection, prepared)?;
-    let driven: HashSet<&str> = chain.driven.iter().map(|j| j.name.as_str()).collect();
     let mut problems = Problems::default();
+    let chain = select(&tree, robot, &frames, selection, prepared, &mut problems)?;
+    let driven: HashSet<&str> = chain.driven.iter().map(|j| j.name.as_str()).collect();
     let others: Vec<&urdf_rs::Joint> = chain.links[1..]
         .iter()
         .map(|l| tree.parent[l])

@@ -11,5 +11,6 @@ mod morphology;
 mod optimizer;
 #[cfg(feature = "rerun")]
 mod rerun;
+mod robots;
 mod session;
 mod urdf_property;
