@@ -239,7 +239,7 @@ pub fn read_urdf(path: &Path, max_bytes: u64) -> Result<String, MorphologyError>
     let file = std::fs::File::open(path).map_err(io)?;
     let meta = file.metadata().map_err(io)?;
     if meta.is_dir() {
-        return Err(io(std::io::Error::other("it is a folder")));
+        return Err(io(std::io::Error::other("it is a directory, not a file")));
     }
     if meta.is_file() && meta.len() > max_bytes {
         return Err(MorphologyError::TooLarge {
