@@ -5,26 +5,32 @@
 //! plane, its mass properties and the joint limits. It is read from a URDF
 //! file with urdf-rs and validated:
 //!
-//! * the links form one tree with a single root; the movable joints lie on
-//!   one path from the root to the tip (side branches of fixed links are
-//!   ignored);
-//! * movable joints are `revolute` (limited) or `continuous` (unlimited);
-//!   `fixed` joints are merged into their parent link; `prismatic`,
-//!   `floating`, `planar` and `spherical` joints are refused;
-//! * all movable axes are parallel to one direction `n` (either sign): the
+//! * the links form one tree with a single root (an undeclared parent link
+//!   such as `world` is the fixed base); the joints of the arm lie on one
+//!   path from the root (side branches of fixed links are ignored);
+//! * the joints of the arm are `revolute` or `continuous` ones, all of them
+//!   or those a [`Selection`](crate::model::Selection) picks (the others are
+//!   locked); a revolute joint without limits is unlimited; `fixed` and
+//!   locked joints are merged into their parent link; `prismatic`,
+//!   `floating`, `planar` and `spherical` joints are refused between the
+//!   base and the tip and ignored elsewhere;
+//! * all axes of the arm are parallel to one direction `n` (either sign): the
 //!   plane of the arm is the plane through the first joint orthogonal to `n`;
 //!   a joint whose axis is `-n` turns the other way, which is taken care of;
 //! * the arm's plane frame has its origin at the first joint, its +x axis
 //!   from the first joint to the tip in the zero posture, and +y = n × x;
 //! * the link driven by joint `i` reaches from joint `i` to joint `i + 1`,
-//!   and the last one from the last joint to the tip: the origin of the last
-//!   fixed link after the last movable joint (so a URDF must end in a fixed
-//!   end-effector link). Lengths are measured in the plane; offsets along
-//!   `n` are allowed and ignored.
+//!   and the last one from the last joint to the tip (the rule of
+//!   [`Morphology::from_urdf_str_with`]: an end-effector link, or the far
+//!   end of the last link's shape). Lengths are measured in the plane;
+//!   offsets along `n` are allowed and reported in [`LoadInfo`].
+//!
+//! What the loader assumed is in [`Morphology::info`] ([`LoadInfo`], its
+//! [`Note`](crate::model::Note)s).
 //!
 //! # Limitations
-//! Visual elements, materials, meshes, `<mimic>`, `<calibration>` and
-//! `<safety_controller>` are ignored. `package://` URIs and xacro are never
+//! Visual elements (except as the tip's shape), materials, meshes,
+//! `<mimic>`, `<calibration>` and `<safety_controller>` are ignored. `package://` URIs and xacro are never
 //! resolved (no ROS tools are called). The collision geometry of a link only
 //! gives the radius of the capsule the physics uses along the link.
 

@@ -370,7 +370,7 @@ fn files_above_the_size_limit_are_refused_unread() {
         matches!(e, MorphologyError::TooLarge { limit: 100, ref size, .. } if size.ends_with(" bytes")),
         "{e}"
     );
-    assert!(MAX_URDF_BYTES == 16 << 20);
+    assert_eq!(MAX_URDF_BYTES, 16 << 20, "the documented default");
     #[cfg(unix)]
     {
         let e = Morphology::from_file("/dev/zero").unwrap_err();
