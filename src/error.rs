@@ -37,6 +37,16 @@ pub enum MorphologyError {
         /// The deepest nesting accepted.
         limit: usize,
     },
+    /// An attribute or a child element that a URDF requires is missing.
+    #[error("line {line}: <{element}> has no {part}, which a URDF requires")]
+    MissingPart {
+        /// The element's line (1-based).
+        line: usize,
+        /// The element.
+        element: String,
+        /// What is missing (`size="..." attribute`, `<mass> element`).
+        part: String,
+    },
     /// The document has more elements than any URDF does.
     #[error(
         "the URDF has more than {limit} elements (the first one over the limit is at line {line}): is it really a URDF file?"

@@ -9,6 +9,10 @@
 //! * refuses malformed XML, xacro macros and documents nested deeper than
 //!   [`MAX_NESTING`], with the line, and documents of more than
 //!   [`MAX_ELEMENTS`] elements;
+//! * refuses, with the line, what urdf-rs would refuse without one: a
+//!   missing attribute or element it requires (a link's name, a box's size,
+//!   an inertial's mass...) and unknown joint types, every such problem at
+//!   once (up to 10);
 //! * completes what real files leave out and urdf-rs requires, and says so in
 //!   a [`Note`]: a `<material>` without `name` gets an empty one, a `<limit>`
 //!   without `velocity` gets `velocity="0"` (not given);
@@ -50,6 +54,71 @@ pub(crate) struct Prepared {
     pub notes: Vec<Note>,
     /// Per joint name.
     pub joints: HashMap<String, JointText>,
+}
+
+/// Attributes urdf-rs requires, by element and the element it must be in
+/// (`None`: anywhere).
+const REQUIRED_ATTRIBUTES: [(&str, &str, &[&str]); 16] = [
+    ("link", "robot", &["name"]),
+    ("joint", "robot", &["name", "type"]),
+    ("parent", "joint", &["link"]),
+    ("child", "joint", &["link"]),
+    ("axis", "joint", &["xyz"]),
+    ("mimic", "joint", &["joint"]),
+    ("safety_controller", "joint", &["k_velocity"]),
+    ("mass", "inertial", &["value"]),
+    ("inertia", "inertial", &["ixx", "ixy", "ixz", "iyy", "iyz", "izz"]),
+    ("box", "geometry", &["size"]),
+    ("cylinder", "geometry", &["radius", "length"]),
+    ("capsule", "geometry", &["radius", "length"]),
+    ("sphere", "geometry", &["radius"]),
+    ("mesh", "geometry", &["filename"]),
+    ("color", "material", &["rgba"]),
+    ("texture", "material", &["filename"]),
+];
+
+/// Child elements urdf-rs requires, by element and the element it is in.
+const REQUIRED_CHILDREN: [(&str, &str, &[&str]); 4] = [
+    ("joint", "robot", &["parent", "child"]),
+    ("inertial", "link", &["mass", "inertia"]),
+    ("visual", "link", &["geometry"]),
+    ("collision", "link", &["geometry"]),
+];
+
+/// The joint types of the URDF specification.
+const JOINT_TYPES: [&str; 7] = [
+    "revolute",
+    "continuous",
+    "prismatic",
+    "fixed",
+    "floating",
+    "planar",
+    "spherical",
+];
+
+/// An open element: its name, line, parent's name and children seen.
+struct Open {
+    name: Vec<u8>,
+    line: usize,
+    parent: Vec<u8>,
+    children: Vec<Vec<u8>>,
+}
+
+/// The required children `open` lacks, as problems.
+fn missing_children(open: &Open, problems: &mut Vec<MorphologyError>) {
+    for (element, parent, children) in REQUIRED_CHILDREN {
+        if open.name == element.as_bytes() && open.parent == parent.as_bytes() {
+            for child in children {
+                if !open.children.iter().any(|c| c == child.as_bytes()) {
+                    problems.push(MorphologyError::MissingPart {
+                        line: open.line,
+                        element: element.to_string(),
+                        part: format!("<{child}> element"),
+                    });
+                }
+            }
+        }
+    }
 }
 
 /// A byte offset and the text inserted there.
@@ -99,8 +168,9 @@ pub(crate) fn prepare(text: &str) -> Result<Prepared, MorphologyError> {
     let mut insertions: Vec<Insertion> = Vec::new();
     let mut unnamed_materials = Vec::new();
     let mut without_velocity = Vec::new();
-    // The open elements' names, and the joint we are in.
-    let mut stack: Vec<Vec<u8>> = Vec::new();
+    // The open elements, and the joint we are in.
+    let mut stack: Vec<Open> = Vec::new();
+    let mut problems: Vec<MorphologyError> = Vec::new();
     let mut joint: Option<String> = None;
     let mut elements = 0usize;
     loop {
@@ -115,8 +185,11 @@ pub(crate) fn prepare(text: &str) -> Result<Prepared, MorphologyError> {
             Event::Start(e) => (e, false),
             Event::Empty(e) => (e, true),
             Event::End(_) => {
-                if stack.pop().as_deref() == Some(b"joint".as_slice()) {
-                    joint = None;
+                if let Some(open) = stack.pop() {
+                    if open.name == b"joint" {
+                        joint = None;
+                    }
+                    missing_children(&open, &mut problems);
                 }
                 continue;
             }
@@ -151,8 +224,43 @@ pub(crate) fn prepare(text: &str) -> Result<Prepared, MorphologyError> {
             });
         }
         let after_name = tag + 1 + name.len();
+        let parent: Vec<u8> = stack.last().map_or(Vec::new(), |o| o.name.clone());
+        let parent = parent.as_slice();
+        for (element, inside, attributes) in REQUIRED_ATTRIBUTES {
+            if name == element.as_bytes() && parent == inside.as_bytes() {
+                for a in attributes {
+                    if !has_attribute(e, a.as_bytes()) {
+                        problems.push(MorphologyError::MissingPart {
+                            line,
+                            element: element.to_string(),
+                            part: format!("{a}=\"...\" attribute"),
+                        });
+                    }
+                }
+            }
+        }
+        if name == b"joint"
+            && parent == b"robot"
+            && let Some(t) = attribute(e, b"type")
+            && !JOINT_TYPES.contains(&t.as_str())
+        {
+            problems.push(MorphologyError::Xml {
+                message: format!(
+                    "line {line}: joint type '{t}' is not a URDF joint type ({})",
+                    JOINT_TYPES.join(", ")
+                ),
+            });
+        }
+        // Only the elements with required children keep theirs.
+        if let Some(open) = stack.last_mut()
+            && REQUIRED_CHILDREN
+                .iter()
+                .any(|(e, _, _)| open.name == e.as_bytes())
+        {
+            open.children.push(name.clone());
+        }
         match name.as_slice() {
-            b"joint" if stack.last().map(Vec::as_slice) == Some(b"robot".as_slice()) => {
+            b"joint" if parent == b"robot" => {
                 let n = attribute(e, b"name").unwrap_or_default();
                 prepared.joints.insert(n.clone(), JointText::default());
                 joint = if empty { None } else { Some(n) };
@@ -179,8 +287,29 @@ pub(crate) fn prepare(text: &str) -> Result<Prepared, MorphologyError> {
             }
             _ => {}
         }
-        if !empty {
-            stack.push(name);
+        let open = Open {
+            name,
+            line,
+            parent: parent.to_vec(),
+            children: Vec::new(),
+        };
+        if empty {
+            missing_children(&open, &mut problems);
+        } else {
+            stack.push(open);
+        }
+        if problems.len() >= crate::model::selection::LISTED_NAMES {
+            break;
+        }
+    }
+    match problems.len() {
+        0 => {}
+        1 => return Err(problems.remove(0)),
+        _ => {
+            return Err(MorphologyError::Several {
+                problems,
+                hint: String::new(),
+            });
         }
     }
     if !unnamed_materials.is_empty() {

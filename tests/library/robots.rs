@@ -528,3 +528,26 @@ fn saturated_sessions_keep_their_count_in_session_files() {
     let (_, back) = decode_session(&bytes).unwrap();
     assert_eq!(back.final_cost.saturated, 17);
 }
+
+#[test]
+fn missing_required_attributes_and_elements_are_refused_with_their_lines() {
+    let text = "<robot name=\"m\">\n<link name=\"base\"/>\n<link>\n<inertial><mass/></inertial>\n\
+                <collision><geometry><box/></geometry></collision>\n</link>\n\
+                <joint name=\"j1\" type=\"hinge\"><parent link=\"base\"/><child link=\"a\"/></joint>\n</robot>";
+    let e = Morphology::from_urdf_str(text).unwrap_err();
+    let msg = e.to_string();
+    for needle in [
+        "line 3: <link> has no name=\"...\" attribute",
+        "line 4: <mass> has no value=\"...\" attribute",
+        "line 4: <inertial> has no <inertia> element",
+        "line 5: <box> has no size=\"...\" attribute",
+        "line 7: joint type 'hinge' is not a URDF joint type",
+    ] {
+        assert!(msg.contains(needle), "no {needle:?} in {msg}");
+    }
+    assert_eq!(problems(&e).len(), 5, "{msg}");
+    // A transmission's <joint> has no type and is not a URDF joint.
+    let mut e = two_link_elements();
+    e.push(r#"<transmission name="t"><joint name="j1"><hardwareInterface>x</hardwareInterface></joint></transmission>"#.into());
+    assert!(Morphology::from_urdf_str(&robot(&e)).is_ok());
+}
