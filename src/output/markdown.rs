@@ -299,6 +299,17 @@ pub fn dynamic_comparison_markdown(runs: &[PresetRun]) -> String {
             }
         }
         let _ = writeln!(s);
+        for st in d.studies.iter().filter(|st| st.summary.saturated_sessions > 0.0) {
+            let _ = writeln!(
+                s,
+                "Torque saturation, {}: in {:.0} % of the sessions the learned movement reaches the \
+                 joints' effort limits (mean {:.1} (step, joint) pairs at the limit): the arm cannot \
+                 follow the policy there.\n",
+                st.name,
+                100.0 * st.summary.saturated_sessions,
+                st.summary.saturated_mean
+            );
+        }
     }
     s
 }

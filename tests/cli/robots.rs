@@ -244,3 +244,47 @@ fn dev_zero_and_a_1_gb_file_are_refused_unread() {
         &["larger than the 100 bytes"],
     );
 }
+
+#[test]
+fn a_dynamic_study_reports_torque_saturation_in_summary_json_and_report() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sat");
+    let o = pdff(&[
+        "reproduce",
+        "--urdf",
+        "urdf/robots/saturating_arm.urdf",
+        "--mode",
+        "dynamic",
+        "--targets",
+        "2",
+        "--sessions",
+        "1",
+        "--updates",
+        "10",
+        "--preset",
+        "paper",
+        "--no-timings",
+        "-q",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let (stdout, err) = text(&o);
+    assert!(o.status.success(), "{stdout}{err}");
+    assert!(
+        stdout.contains("the learned movement saturates the torque"),
+        "{stdout}"
+    );
+    let summary = std::fs::read_to_string(out.join("summary.json")).unwrap();
+    // The kinematic twin has no saturation fields, the dynamic run has both.
+    assert_eq!(
+        summary.matches("\"saturated_sessions\": 1.0").count(),
+        1,
+        "{summary}"
+    );
+    assert_eq!(summary.matches("\"saturated_mean\"").count(), 1, "{summary}");
+    let report = std::fs::read_to_string(out.join("REPORT.md")).unwrap();
+    assert!(
+        report.contains("Torque saturation, saturating_arm: in 100 % of the sessions"),
+        "{report}"
+    );
+}

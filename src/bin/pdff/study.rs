@@ -270,6 +270,14 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
                     s.non_finite, st.name
                 );
             }
+            if s.saturated_sessions > 0.0 {
+                println!(
+                    "  warning: in {:.0}% of the sessions of {} the learned movement saturates the torque (mean {:.1} (step, joint) pairs at <limit effort>)",
+                    100.0 * s.saturated_sessions,
+                    st.name,
+                    s.saturated_mean
+                );
+            }
         }
     }
     let first = &reproduction.runs[0].config.session;
