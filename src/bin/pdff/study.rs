@@ -8,6 +8,7 @@ use anyhow::{Context, Result, bail};
 use clap::Args;
 
 use pdff::error::{Error, ParameterError};
+use pdff::model::Note;
 use pdff::reproduce::{Extent, Reproduction, reproduce};
 use pdff::sim::Kinematics;
 use pdff::study::published;
@@ -142,6 +143,16 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
     let arms = load_arms(&args.urdf, &args.urdf_options)?;
     let mode = args.learning.dynamics.mode()?;
     let dynamic = matches!(mode, Mode::Dynamic(_));
+    for (name, m) in &arms {
+        for note in &m.info.notes {
+            // Unlimited joints matter in dynamic mode only: there they are a warning.
+            if dynamic && matches!(note, Note::UnlimitedRevolute { .. }) {
+                eprintln!("warning: {name}: {note}");
+            } else if !args.quiet {
+                eprintln!("note: {name}: {note}");
+            }
+        }
+    }
     // Dynamic mode runs the paper preset unless told otherwise (one
     // preset is the 1.2 million rollouts of the study).
     let presets: Vec<Preset> = match args.learning.preset {
