@@ -199,7 +199,7 @@ pub(crate) fn prepare(text: &str) -> Result<Prepared, MorphologyError> {
         let name = e.name().as_ref().to_vec();
         // The tag starts at the first '<' at or after `start` (text events
         // are separate, so this is `start` itself in practice).
-        let tag = start + text[start..].find('<').unwrap_or(0);
+        let tag = text.get(start..).and_then(|t| t.find('<')).map_or(start, |i| start + i);
         let line = lines.at(tag);
         if name.starts_with(b"xacro:") {
             return Err(MorphologyError::Xml {
