@@ -432,3 +432,9 @@ impl ObserverError {
         Self(e.into())
     }
 }
+
+impl From<FigureError> for Error {
+    fn from(e: FigureError) -> Self {
+        Error::Output(OutputError::Figure(e))
+    }
+}

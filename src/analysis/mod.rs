@@ -8,24 +8,37 @@
 //!   data, [`joint_variance`] (`variance.rs`).
 //! * [`learned_movements`] (`movements.rs`): the task figure's data.
 //! * [`pibb_illustration`] (`illustration.rs`): the PI^BB figure's data.
-//! * [`claims`] (`claims.rs`): the published claims checked in words.
+//! * [`claims`] (`claims.rs`): the published claims checked in words, and
+//!   as [`Claim`]s that hold or not.
+//! * [`curve_distance`] (`compare.rs`): how far two sets of mean curves are.
+//! * [`replicate`] (`replication.rs`): a study over several seeds.
+//! * `ablation.rs`: the factorial ablation of SPEC §7's switches.
+//! * `sweep.rs`: the morphology family and the proximodistal index.
 //!
 //! Imports the study layer and below.
 
+pub mod ablation;
 mod analyses;
 mod claims;
+mod compare;
 mod dtw;
 mod illustration;
 mod interactions;
 mod movements;
+mod replication;
 mod sensitivity;
+pub mod sweep;
 mod variance;
 
 pub use analyses::{Analyses, MAX_DRAWS, PERTURBATION, check_draws};
-pub use claims::{claims, order_string, peaks_string, yes};
+pub use claims::{Claim, claims, order_string, peaks_string, yes};
+pub use compare::{AuthorsArm, CurveDistance, against_authors, curve_distance, pearson};
 pub use dtw::{aligned_mean_std, dtw};
 pub use illustration::{IllustratedUpdate, pibb_illustration};
 pub use interactions::{Interactions, interactions};
 pub use movements::{LearnedMovement, TASK_FIGURE_TARGET, learned_movements};
+pub use replication::{
+    ArmCurves, ArmSpread, AuthorsComparison, ClaimFraction, Replication, SeedRun, Spread, replicate,
+};
 pub use sensitivity::sensitivity;
 pub use variance::{Variance, joint_variance};

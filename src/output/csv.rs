@@ -2,8 +2,10 @@
 //! or a quote stays one field).
 
 use crate::analysis::Analyses;
+use crate::analysis::ablation::{AblationAnalysis, STATISTICS, switches};
 use crate::error::OutputError;
-use crate::study::{ArmStudy, ArmSummary, SessionRecord};
+use crate::output::robustness::SweepRow;
+use crate::study::{ArmStudy, ArmSummary, Difference, SessionRecord};
 
 /// A CSV table being written: a header, then rows of already formatted fields.
 struct Table(csv::Writer<Vec<u8>>);
@@ -156,6 +158,95 @@ pub fn interactions_csv(a: &Analyses) -> Result<String, OutputError> {
                 ])?;
             }
         }
+    }
+    t.finish()
+}
+
+/// Every variant of the ablation: its switches, score, statistics and the
+/// human joint 2's bootstrap intervals.
+pub fn ablation_variants_csv(a: &AblationAnalysis) -> Result<String, OutputError> {
+    let mut header = vec!["index".to_string(), "variant".to_string()];
+    header.extend(Difference::ALL.iter().map(|d| d.name().to_string()));
+    header.push("score".into());
+    header.extend(STATISTICS.iter().map(|s| s.to_string()));
+    header.extend(
+        [
+            "human_j2_value_5%",
+            "human_j2_value_95%",
+            "human_j2_update_5%",
+            "human_j2_update_95%",
+        ]
+        .map(String::from),
+    );
+    let mut t = Table::new(header)?;
+    for v in &a.variants {
+        let mut row = vec![v.index.to_string(), v.name.clone()];
+        row.extend(
+            switches(v.index)
+                .iter()
+                .map(|on| if *on { "matlab2013" } else { "paper" }.to_string()),
+        );
+        row.push(v.score.to_string());
+        row.extend(v.statistics.iter().map(f64::to_string));
+        let ([v0, v1], [u0, u1]) = v.human_j2_interval;
+        row.extend([v0.to_string(), v1.to_string(), u0.to_string(), u1.to_string()]);
+        t.row(row)?;
+    }
+    t.finish()
+}
+
+/// The ablation's main effects (per statistic and the score) and
+/// interactions (on the score and the human j2 value).
+pub fn ablation_effects_csv(a: &AblationAnalysis) -> Result<String, OutputError> {
+    let mut t = Table::new(["kind", "switch", "other", "statistic", "effect"])?;
+    for (k, effects) in a.main_effects.iter().enumerate() {
+        let stat = STATISTICS.get(k).copied().unwrap_or("score");
+        for (i, e) in effects.iter().enumerate() {
+            t.row(["main", Difference::ALL[i].name(), "", stat, &e.to_string()])?;
+        }
+    }
+    for (stat, list) in [
+        ("score", &a.score_interactions),
+        ("human j2 value", &a.j2_interactions),
+    ] {
+        for ((x, y), e) in list {
+            t.row([
+                "interaction",
+                Difference::ALL[*x].name(),
+                Difference::ALL[*y].name(),
+                stat,
+                &e.to_string(),
+            ])?;
+        }
+    }
+    t.finish()
+}
+
+/// The morphology sweep, one row per arm.
+pub fn sweep_csv(rows: &[SweepRow]) -> Result<String, OutputError> {
+    let mut t = Table::new([
+        "arm",
+        "paper_arm",
+        "ratio",
+        "lengths",
+        "rank_correlation",
+        "freed",
+        "shoulder_peak",
+        "order",
+    ])?;
+    for r in rows {
+        let lengths: Vec<String> = r.lengths.iter().map(f64::to_string).collect();
+        let order: Vec<String> = r.order.iter().map(usize::to_string).collect();
+        t.row([
+            r.arm.clone(),
+            r.paper_arm.to_string(),
+            r.ratio.to_string(),
+            lengths.join(" "),
+            r.rank_correlation.to_string(),
+            r.freed.to_string(),
+            r.shoulder_peak.to_string(),
+            order.join(" "),
+        ])?;
     }
     t.finish()
 }

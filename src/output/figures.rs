@@ -482,3 +482,155 @@ pub fn pibb_figure(first: &PibbUpdate<'_>, history: &[Gaussian2]) -> Result<Stri
     }
     Ok(svg)
 }
+
+/// A heat map of effects: one row per `rows` entry (e.g. a switch), one
+/// column per `columns` entry (e.g. a statistic); `values[r][c]`. Each
+/// column is scaled by its largest magnitude (so columns of different units
+/// compare), red for positive, blue for negative, the value written in the cell.
+pub fn effects_figure(
+    title: &str,
+    rows: &[&str],
+    columns: &[&str],
+    values: &[Vec<f64>],
+) -> Result<String, FigureError> {
+    let err = fail("effects");
+    let (nr, nc) = (rows.len().max(1), columns.len().max(1));
+    let (cell_w, cell_h, left, top) = (96i32, 34i32, 130i32, 120i32);
+    let width = (left + cell_w * nc as i32 + 20) as u32;
+    let height = (top + cell_h * nr as i32 + 30) as u32;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
+        root.draw(&Text::new(title.to_string(), (10, 10), ("sans-serif", 18)))
+            .map_err(|e| err(e.to_string()))?;
+        let scale: Vec<f64> = (0..columns.len())
+            .map(|c| {
+                values
+                    .iter()
+                    .filter_map(|r| r.get(c))
+                    .fold(0.0f64, |m, v| m.max(v.abs()))
+                    .max(1e-300)
+            })
+            .collect();
+        for (c, name) in columns.iter().enumerate() {
+            let x = left + cell_w * c as i32 + 4;
+            let style = ("sans-serif", 12).into_font().transform(FontTransform::Rotate270);
+            root.draw(&Text::new(name.to_string(), (x + cell_w / 2 - 6, top - 6), style))
+                .map_err(|e| err(e.to_string()))?;
+        }
+        for (r, name) in rows.iter().enumerate() {
+            let y = top + cell_h * r as i32;
+            root.draw(&Text::new(
+                name.to_string(),
+                (8, y + cell_h / 2 - 7),
+                ("sans-serif", 13),
+            ))
+            .map_err(|e| err(e.to_string()))?;
+            for (c, scale) in scale.iter().enumerate() {
+                let v = values
+                    .get(r)
+                    .and_then(|row| row.get(c))
+                    .copied()
+                    .unwrap_or(f64::NAN);
+                let f = if v.is_finite() {
+                    (v / scale).clamp(-1.0, 1.0)
+                } else {
+                    0.0
+                };
+                let fade = |full: u8| (255.0 - (255.0 - full as f64) * f.abs()) as u8;
+                let colour = if f >= 0.0 {
+                    RGBColor(fade(200), fade(40), fade(40))
+                } else {
+                    RGBColor(fade(40), fade(90), fade(200))
+                };
+                let x = left + cell_w * c as i32;
+                root.draw(&Rectangle::new(
+                    [(x, y), (x + cell_w - 2, y + cell_h - 2)],
+                    colour.filled(),
+                ))
+                .map_err(|e| err(e.to_string()))?;
+                let text = if v.is_finite() {
+                    format!("{v:+.3}")
+                } else {
+                    "-".into()
+                };
+                root.draw(&Text::new(text, (x + 10, y + cell_h / 2 - 7), ("sans-serif", 12)))
+                    .map_err(|e| err(e.to_string()))?;
+            }
+        }
+        root.present().map_err(|e| err(e.to_string()))?;
+    }
+    Ok(svg)
+}
+
+/// One point of the sweep figure: a label (empty for the family's arms),
+/// the ratio `r`, the proximodistal index and the shoulder's peak share.
+pub type SweepPoint = (String, f64, f64, f64);
+
+/// The sweep figure: left, the proximodistal index against `r` (log axis);
+/// right, the shoulder's peak share; the family as a line, the paper's
+/// arms (`marks`) as labelled diamonds.
+pub fn sweep_figure(family: &[SweepPoint], marks: &[SweepPoint]) -> Result<String, FigureError> {
+    let err = fail("sweep");
+    let all = || family.iter().chain(marks);
+    let lo = all().map(|p| p.1).fold(f64::INFINITY, f64::min).max(1e-3) * 0.9;
+    let hi = all().map(|p| p.1).fold(0.0f64, f64::max).max(lo * 1.5) * 1.1;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (1000, 430)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
+        let panels = root.split_evenly((1, 2));
+        for (k, (area, (caption, y_range))) in panels
+            .iter()
+            .zip([
+                ("proximodistal index (rank correlation)", -1.05f64..1.05f64),
+                ("shoulder's peak share λ1 / Σλ", 0.0f64..1.0f64),
+            ])
+            .enumerate()
+        {
+            let mut chart = ChartBuilder::on(area)
+                .caption(caption, ("sans-serif", 16))
+                .margin(12)
+                .x_label_area_size(35)
+                .y_label_area_size(45)
+                .build_cartesian_2d((lo..hi).log_scale(), y_range)
+                .map_err(|e| err(e.to_string()))?;
+            chart
+                .configure_mesh()
+                .x_desc("link ratio r (log scale): < 1 proximal links long, > 1 distal links long")
+                .x_label_formatter(&|x| format!("{x:.2}"))
+                .draw()
+                .map_err(|e| err(e.to_string()))?;
+            let y = |p: &SweepPoint| if k == 0 { p.2 } else { p.3 };
+            let line: Vec<(f64, f64)> = family
+                .iter()
+                .filter(|p| y(p).is_finite())
+                .map(|p| (p.1, y(p)))
+                .collect();
+            let blue = RGBColor(33, 102, 172);
+            chart
+                .draw_series(LineSeries::new(line.clone(), blue.stroke_width(2)))
+                .map_err(|e| err(e.to_string()))?;
+            chart
+                .draw_series(line.iter().map(|&(x, v)| Circle::new((x, v), 4, blue.filled())))
+                .map_err(|e| err(e.to_string()))?;
+            let red = RGBColor(178, 24, 43);
+            for m in marks.iter().filter(|m| y(m).is_finite()) {
+                let (x, v) = (m.1, y(m));
+                chart
+                    .draw_series(std::iter::once(TriangleMarker::new((x, v), 7, red.filled())))
+                    .map_err(|e| err(e.to_string()))?;
+                chart
+                    .draw_series(std::iter::once(Text::new(
+                        m.0.clone(),
+                        (x, v),
+                        ("sans-serif", 12),
+                    )))
+                    .map_err(|e| err(e.to_string()))?;
+            }
+        }
+        root.present().map_err(|e| err(e.to_string()))?;
+    }
+    Ok(svg)
+}

@@ -3,7 +3,8 @@
 //! * `csv.rs`: tables ([`curves_csv`], [`sessions_csv`], [`session_csv`],
 //!   E2 and E3), written with the `csv` crate.
 //! * `json.rs`: [`summary_json`].
-//! * `markdown.rs`: `REPORT.md` and its sections.
+//! * `markdown.rs`: `REPORT.md` and its sections; `robustness.rs`: the
+//!   sections beyond the paper (the authors' code, seeds, ablation, sweep).
 //! * `figures.rs`: SVG figures of plain data; `palette.rs`: the colours the
 //!   figures and the rerun viewer share.
 //! * `write.rs`: a run's files in its folder, each through
@@ -17,9 +18,13 @@ pub mod figures;
 mod json;
 pub mod markdown;
 pub mod palette;
+pub mod robustness;
 mod write;
 
-pub use csv::{curves_csv, interactions_csv, sensitivity_csv, session_csv, sessions_csv};
+pub use csv::{
+    ablation_effects_csv, ablation_variants_csv, curves_csv, interactions_csv, sensitivity_csv, session_csv,
+    sessions_csv, sweep_csv,
+};
 pub use json::summary_json;
 pub use markdown::{analyses_markdown, dynamic_comparison_markdown, report_markdown};
 pub use palette::joint_colour;

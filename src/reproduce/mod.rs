@@ -5,15 +5,24 @@
 //! * `run.rs`: [`Reproduction`] (what to run and where), [`reproduce`].
 //! * `folder.rs`: [`prepare_folder`], what a run may do with a folder that
 //!   holds a study already.
+//! * `replicate.rs`: [`reproduce_seeds`], the study over several seeds.
+//! * `ablate.rs`: [`ablate`], the factorial ablation of SPEC §7's switches.
+//! * `sweep.rs`: [`sweep`], the morphology sweep.
 //!
 //! Imports every layer below it (study, analysis, output); nothing below
 //! imports it.
 
+mod ablate;
 mod folder;
+mod replicate;
 mod run;
+mod sweep;
 
+pub use ablate::{Ablated, Ablation, ablate};
 pub use folder::prepare_folder;
+pub use replicate::{MAX_SEEDS, REPLICATION_DRAWS, Replicated, reproduce_seeds};
 pub use run::{
     Extent, ILLUSTRATION_LAMBDA_INIT, ILLUSTRATION_UPDATES, PlannedRun, Reproduced, Reproduction, reproduce,
     run_label,
 };
+pub use sweep::{LINKS, Sweep, Swept, family_arm, sweep};

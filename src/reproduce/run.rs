@@ -8,11 +8,14 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
-use crate::analysis::{Analyses, check_draws, joint_variance, learned_movements, pibb_illustration};
+use crate::analysis::{
+    Analyses, against_authors, check_draws, joint_variance, learned_movements, pibb_illustration,
+};
 use crate::error::{Error, StoreError};
 use crate::learn::paper_targets;
 use crate::model::Morphology;
 use crate::output::markdown::{task_intro, variance_intro};
+use crate::output::robustness::authors_markdown;
 use crate::output::{
     dynamic_comparison_markdown, report_markdown, summary_json, write_analyses, write_pibb, write_result,
     write_run, write_task, write_variance,
@@ -213,6 +216,18 @@ impl Reproduction {
         ))
     }
 
+    /// The same reproduction with master seed `seed` (every run's too)
+    /// into `out`.
+    pub fn with_seed(&self, seed: u64, out: impl Into<PathBuf>) -> Self {
+        let mut r = self.clone();
+        r.seed = seed;
+        r.out = out.into();
+        for run in &mut r.runs {
+            run.config.seed = seed;
+        }
+        r
+    }
+
     /// Total number of sessions over all runs and arms.
     pub fn sessions(&self) -> usize {
         self.runs
@@ -238,6 +253,8 @@ pub struct Reproduced {
     pub seconds: f64,
     /// The report written.
     pub report: PathBuf,
+    /// Its text (sections can be added and the file rewritten).
+    pub report_text: String,
 }
 
 /// Counts resumed and discarded sessions for the report, passing every
@@ -328,6 +345,11 @@ pub fn reproduce(r: &Reproduction, observer: &dyn StudyObserver) -> Result<Repro
     }
     write_result(&r.out.join("summary.json"), &summary_json(&runs)?)?;
     let mut report = report_markdown(&runs, &figures);
+    let authors = against_authors(&runs)?;
+    if !authors.is_empty() {
+        report.push('\n');
+        report.push_str(&authors_markdown(&authors));
+    }
     if runs.iter().any(|run| run.kinematic_twin.is_some()) {
         report.push('\n');
         report.push_str(&dynamic_comparison_markdown(&runs));
@@ -357,6 +379,7 @@ pub fn reproduce(r: &Reproduction, observer: &dyn StudyObserver) -> Result<Repro
         discarded: (counting.discarded.into_inner(), first_discarded),
         seconds,
         report: path,
+        report_text: report,
     })
 }
 

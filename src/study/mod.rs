@@ -5,7 +5,8 @@
 //!   or dynamic ([`Mode`]).
 //! * [`Preset`] and [`Difference`] (`preset.rs`): the paper's settings and
 //!   the authors' 2013 code's, switch by switch; `published.rs`: the
-//!   numbers the paper publishes.
+//!   numbers the paper publishes; `reference.rs`: the authors' code's own
+//!   results.
 //! * `seeds.rs`: every random stream, derived in one place.
 //! * [`StudyConfig`] (`config.rs`), [`Job`] and [`SessionResult`]
 //!   (`job.rs`), [`run_arm`] (`experiment.rs`): many sessions in parallel.
@@ -22,6 +23,7 @@ mod job;
 mod preset;
 pub mod published;
 mod record;
+pub mod reference;
 pub mod seeds;
 mod session;
 pub mod statistics;
@@ -35,6 +37,6 @@ pub use preset::{Difference, Preset};
 pub use record::{ArmRecord, PresetRecord, STUDY_FORMAT, StudyRecord};
 pub use seeds::{SessionRng, rng_from_seed, session_seed};
 pub use session::{DEFAULT_UPDATES, MAX_ROLLOUTS, Mode, Recorder, Session, SessionConfig, SessionRecord};
-pub use statistics::{BOOTSTRAP_RESAMPLES, Peak, PeakInterval};
-pub use store::{Expected, SessionFiles, decode_session, encode_session, study_fingerprint};
+pub use statistics::{BOOTSTRAP_RESAMPLES, CurveStats, Peak, PeakInterval};
+pub use store::{Expected, SessionFiles, canonical_json, decode_session, encode_session, study_fingerprint};
 pub use summary::{ArmSummary, REACHED_FRACTION};

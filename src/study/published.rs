@@ -118,3 +118,15 @@ pub const E3: [PublishedInteraction; 5] = [
         value: 0.70,
     },
 ];
+
+/// The paper's threshold in "no peak above 0.3" (equidistant) and "the
+/// others below 0.3" (inverted human).
+pub const LOW_PEAK: f64 = 0.3;
+
+/// The paper's "joint 6 above 0.42" (inverted human).
+pub const INVERTED_J6_ABOVE: f64 = 0.42;
+
+/// The paper says joint 6 of the inverted arm peaks "around update 50";
+/// pdff reads "around" as within 15 updates, 35 to 65 (the paper gives no
+/// tolerance).
+pub const INVERTED_J6_AROUND: (usize, usize) = (35, 65);

@@ -103,6 +103,47 @@ pub fn relative_peaks(mean: &[Vec<f64>]) -> Vec<Peak> {
         .collect()
 }
 
+/// The joints (from 1) in the order of their peaks' updates, leaving out
+/// joints that peak at update 1 (the paper's convention: those are frozen
+/// throughout and peak where all joints start equal).
+pub fn peak_order(peaks: &[Peak]) -> Vec<usize> {
+    let mut ordered: Vec<Peak> = peaks.iter().copied().filter(|p| p.update > 1).collect();
+    ordered.sort_by_key(|p| (p.update, p.joint));
+    ordered.iter().map(|p| p.joint).collect()
+}
+
+/// What the paper reads off mean exploration curves: every joint's
+/// relative peak, the order of the peaks, and the total's peak.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CurveStats {
+    /// Per joint, the peak of `lambda_m / Σ lambda`.
+    pub peaks: Vec<Peak>,
+    /// The order of the peaks ([`peak_order`]).
+    pub order: Vec<usize>,
+    /// Update (from 1) and value of `Σ lambda`'s peak.
+    pub total_peak: (usize, f64),
+    /// `Σ lambda` at the first and the last update.
+    pub total_ends: (f64, f64),
+}
+
+impl CurveStats {
+    /// The statistics of mean curves `mean_lambda[u][m]`; refuses empty curves.
+    pub fn of(mean_lambda: &[Vec<f64>]) -> Result<Self, ParameterError> {
+        if mean_lambda.first().is_none_or(Vec::is_empty) {
+            return Err(empty("mean curves"));
+        }
+        let peaks = relative_peaks(mean_lambda);
+        let total: Vec<f64> = mean_lambda.iter().map(|l| l.iter().sum()).collect();
+        let (at, top) = argmax(&total);
+        Ok(Self {
+            order: peak_order(&peaks),
+            peaks,
+            total_peak: (at + 1, top),
+            total_ends: (total[0], total[total.len() - 1]),
+        })
+    }
+}
+
 /// Bootstrap intervals of every joint's peak, from `resamples` resamples of
 /// the sessions drawn with a generator seeded by `seed`; refuses no
 /// sessions, no resamples, or sessions with no update.

@@ -81,8 +81,9 @@ pub fn study_fingerprint(
     canonical_json(&input).map(|json| fnv1a(json.as_bytes()))
 }
 
-/// The canonical JSON text of `value` (one line, declaration order).
-pub(crate) fn canonical_json(value: &impl Serialize) -> Result<String, StoreError> {
+/// The canonical JSON text of `value` (one line, declaration order): what
+/// fingerprints hash.
+pub fn canonical_json(value: &impl Serialize) -> Result<String, StoreError> {
     serde_json::to_string(value).map_err(|e| StoreError::Unusable {
         path: PathBuf::new(),
         why: format!("cannot encode the study configuration: {e}"),

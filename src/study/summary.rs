@@ -5,7 +5,7 @@ use serde::Serialize;
 use crate::error::ParameterError;
 use crate::study::job::SessionResult;
 use crate::study::statistics::{
-    BOOTSTRAP_RESAMPLES, Peak, PeakInterval, argmax, bootstrap_peaks, quartiles, relative_peaks,
+    BOOTSTRAP_RESAMPLES, Peak, PeakInterval, argmax, bootstrap_peaks, peak_order, quartiles, relative_peaks,
 };
 
 /// The fraction of an arm's reach within which a session counts as having
@@ -91,8 +91,7 @@ impl ArmSummary {
             .map(|(l, t)| l.iter().map(|x| x / t).collect())
             .collect();
         let peaks = relative_peaks(&mean_lambda);
-        let mut ordered: Vec<Peak> = peaks.iter().copied().filter(|p| p.update > 1).collect();
-        ordered.sort_by_key(|p| (p.update, p.joint));
+
         let (at, top) = argmax(&total);
         let total_peak = (at + 1, top);
         let errors: Vec<f64> = sessions.iter().map(|s| s.final_error).collect();
@@ -104,8 +103,8 @@ impl ArmSummary {
             std_lambda,
             quartiles: quart,
             peak_intervals,
+            order: peak_order(&peaks),
             peaks,
-            order: ordered.iter().map(|p| p.joint).collect(),
             total_peak,
             final_error_mean: errors.iter().sum::<f64>() / n,
             final_error_max: errors.iter().copied().fold(0.0, f64::max),

@@ -14,4 +14,5 @@ mod learn;
 mod paper;
 mod reproduce;
 mod resume;
+mod robustness;
 mod urdf;

@@ -35,6 +35,12 @@ fn paper_writes_every_study_and_figure_into_one_report() {
         "paper/variance_human_joint1.svg",
         "paper/task.svg",
         "matlab2013/task.svg",
+        "replication.json",
+        "replication/seed_10/REPORT.md",
+        "ablation/variants.csv",
+        "ablation/effects.svg",
+        "sweep/sweep.svg",
+        "sweep/urdf/r_1.00.urdf",
     ] {
         assert!(out.join(f).exists(), "{f} missing");
     }
@@ -45,9 +51,41 @@ fn paper_writes_every_study_and_figure_into_one_report() {
         "median, inverted_human | 0.70",
         "pibb.svg",
         "task.svg",
+        "## The authors' code beside pdff",
+        "## Replication over seeds",
+        "The same study with 10 master seeds (1, 2, 3, 4, 5, 6, 7, 8, 9, 10)",
+        "### Which published claims hold",
+        "## Factorial ablation of the paper-vs-code differences",
+        "![main effects](ablation/effects.svg)",
+        "## Morphology sweep: where does PDFF emerge?",
+        "![sweep](sweep/sweep.svg)",
     ] {
         assert!(report.contains(s), "REPORT.md lacks {s}");
     }
+    // The long parts can be left out.
+    let short = dir.path().join("short");
+    let o = pdff(&[
+        "paper",
+        "--targets",
+        "1",
+        "--sessions",
+        "1",
+        "--updates",
+        "5",
+        "--draws",
+        "2",
+        "--seeds",
+        "1",
+        "--no-ablation",
+        "--no-sweep",
+        "-q",
+        "--out",
+        short.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{:?}", text(&o));
+    let report = std::fs::read_to_string(short.join("REPORT.md")).unwrap();
+    assert!(!report.contains("## Replication over seeds") && !report.contains("## Factorial ablation"));
+    assert!(!short.join("ablation").exists() && !short.join("sweep").exists());
     let e3 = std::fs::read_to_string(out.join("interactions.csv")).unwrap();
     assert_eq!(e3.lines().count(), 1 + 3 * 15, "15 pairs per 6-joint arm");
 }

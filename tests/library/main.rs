@@ -11,5 +11,6 @@ mod morphology;
 mod optimizer;
 #[cfg(feature = "rerun")]
 mod rerun;
+mod robustness;
 mod session;
 mod urdf_property;

@@ -2,12 +2,14 @@
 //! and turns errors into messages and exit codes (0 success, 2 usage
 //! errors, 1 runtime failures).
 
+mod ablate;
 mod analyses;
 mod args;
 mod inspect;
 mod learn;
 mod live;
 mod study;
+mod sweep;
 mod urdf;
 
 use std::path::PathBuf;
@@ -58,6 +60,19 @@ enum Command {
     /// rankings for every (proximal, distal) pair. Writes interactions.csv,
     /// interactions.svg, analyses.md.
     Interactions(analyses::AnalysisArgs),
+    /// Factorial ablation: all 128 combinations of the seven switches between the paper's text
+    /// and the authors' 2013 code (SPEC §7), each an E1 study of the three paper arms with the
+    /// same seeds, scored against the published numbers; main effects, interactions, a heat map.
+    ///
+    /// Writes OUT/ablation/: variants.csv, effects.csv, effects.svg, ABLATION.md; every finished
+    /// variant under variants/ (--resume continues an interrupted ablation).
+    Ablate(ablate::AblateArgs),
+    /// Morphology sweep: six-link arms with lengths proportional to r^i, from the human-like
+    /// (r < 1) through the equidistant (r = 1) to the inverted (r > 1), each an E1 study, with a
+    /// proximodistal index per arm and the paper's arms marked.
+    ///
+    /// Writes OUT/sweep/: the generated URDFs, sweep.csv, sweep.svg, SWEEP.md.
+    Sweep(sweep::SweepArgs),
     /// Check URDF files and print each morphology (joints, link lengths, masses).
     Inspect {
         /// URDF files to check.
@@ -102,6 +117,11 @@ pub(crate) fn error_chain(e: &anyhow::Error) -> String {
     message
 }
 
+/// A usage error found by the binary itself (exit code 2).
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub(crate) struct UsageError(pub String);
+
 /// Whether `e` is the user's to fix on the command line (exit code 2): a
 /// parameter out of range, or a study folder that holds another study.
 fn is_usage_error(e: &anyhow::Error) -> bool {
@@ -113,6 +133,7 @@ fn is_usage_error(e: &anyhow::Error) -> bool {
     };
     e.chain().any(|c| {
         c.downcast_ref::<ParameterError>().is_some()
+            || c.downcast_ref::<UsageError>().is_some()
             || c.downcast_ref::<StoreError>().is_some_and(store)
             || match c.downcast_ref::<Error>() {
                 Some(Error::Parameter(_)) => true,
@@ -143,6 +164,8 @@ fn main() -> ExitCode {
         Command::Paper(args) => study::run(args, true),
         Command::Sensitivity(args) => analyses::run(args, false),
         Command::Interactions(args) => analyses::run(args, true),
+        Command::Ablate(args) => ablate::run(args),
+        Command::Sweep(args) => sweep::run(args),
         Command::Inspect { urdf } => inspect::run(urdf),
         Command::Urdf {
             name,

@@ -8,7 +8,7 @@ use anyhow::{Context, Result, bail};
 use clap::Args;
 
 use pdff::error::{Error, ParameterError};
-use pdff::reproduce::{Extent, Reproduction, reproduce};
+use pdff::reproduce::{Ablation, Extent, Reproduction, Sweep, ablate, reproduce_seeds};
 use pdff::sim::Kinematics;
 use pdff::study::published;
 use pdff::study::{DEFAULT_SESSIONS_PER_TARGET, Mode, Preset, SessionResult, StudyObserver};
@@ -74,11 +74,59 @@ pub struct ReproduceArgs {
     /// testing that a killed study resumes.
     #[arg(long, hide = true)]
     pub hang_after: Option<usize>,
+    /// Replicate the study over several master seeds: A..B (inclusive) or a,b,c. The first
+    /// seed's study is the main one (this folder's files and REPORT.md), the others go to
+    /// replication/seed_S/; REPORT.md then says per claim in how many seeds it holds.
+    /// Default: --seed alone for reproduce, the 10 seeds from --seed on for paper.
+    #[arg(long, value_parser = parse_seeds)]
+    pub seeds: Option<Seeds>,
+    /// pdff paper: leave out the factorial ablation of the paper-vs-code switches (128 studies).
+    #[arg(long)]
+    pub no_ablation: bool,
+    /// pdff paper: leave out the morphology sweep.
+    #[arg(long)]
+    pub no_sweep: bool,
     #[command(flatten)]
     pub learning: LearningOptions,
     #[command(flatten)]
     pub rerun: RerunArgs,
 }
+
+/// A list of master seeds (`--seeds`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Seeds(pub Vec<u64>);
+
+/// Parses `A..B` (inclusive, A <= B) or `a,b,c` into seeds.
+pub fn parse_seeds(text: &str) -> Result<Seeds, String> {
+    let number = |v: &str| {
+        v.trim()
+            .parse::<u64>()
+            .map_err(|_| format!("'{v}' is not a whole number >= 0"))
+    };
+    let seeds: Vec<u64> = match text.split_once("..") {
+        Some((a, b)) => {
+            let (a, b) = (number(a)?, number(b)?);
+            if a > b || b - a >= pdff::reproduce::MAX_SEEDS as u64 {
+                return Err(format!(
+                    "'{text}': expected A..B with A <= B and at most {} seeds",
+                    pdff::reproduce::MAX_SEEDS
+                ));
+            }
+            (a..=b).collect()
+        }
+        None => text.split(',').map(number).collect::<Result<_, _>>()?,
+    };
+    let mut sorted = seeds.clone();
+    sorted.sort_unstable();
+    sorted.dedup();
+    if sorted.len() != seeds.len() || seeds.is_empty() {
+        return Err(format!("'{text}': every seed at most once (e.g. 1..10 or 1,4,9)"));
+    }
+    Ok(Seeds(seeds))
+}
+
+/// Seeds `pdff paper` replicates over by default.
+pub const PAPER_REPLICATES: u64 = 10;
 
 /// A progress bar over all sessions of a study, fed from worker threads;
 /// sessions read from the study folder count as done. It stops the study
@@ -198,9 +246,52 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
         stop_after: args.stop_after,
         hang_after: args.hang_after,
     };
-    let done = pool.install(|| reproduce(&reproduction, &observer));
+    let seeds: Vec<u64> = match &args.seeds {
+        Some(Seeds(s)) => s.clone(),
+        None if paper => (args.seed..args.seed.saturating_add(PAPER_REPLICATES)).collect(),
+        None => vec![args.seed],
+    };
+    let ablation = (paper && !args.no_ablation)
+        .then(|| ablation_plan(args, &reproduction, &targets, &mode))
+        .transpose()?
+        .flatten();
+    let sweep = (paper && !args.no_sweep)
+        .then(|| sweep_plan(args, &reproduction))
+        .transpose()?;
+    bar.set_length(
+        (total * seeds.len()
+            + ablation.as_ref().map_or(0, |a| {
+                128 * a.arms.len() * a.base.targets.len() * a.base.sessions_per_target
+            })
+            + sweep.as_ref().map_or(0, |s| {
+                (s.ratios.len() + s.marks.len()) * s.config.targets.len() * s.config.sessions_per_target
+            })) as u64,
+    );
+    let done = pool.install(|| reproduce_seeds(&reproduction, &seeds, &observer));
+    let extra = done.as_ref().ok().map(|_| {
+        pool.install(|| -> Result<String, Error> {
+            let mut md = String::new();
+            if let Some(a) = &ablation {
+                md.push('\n');
+                md.push_str(&ablate(a, &observer)?.markdown);
+            }
+            if let Some(s) = &sweep {
+                md.push('\n');
+                md.push_str(&pdff::reproduce::sweep(s, &observer)?.markdown);
+            }
+            Ok(md)
+        })
+    });
     bar.finish_and_clear();
-    let done = match done {
+    let done = match done.and_then(|d| {
+        let extra = extra.unwrap_or_else(|| Ok(String::new()))?;
+        if !extra.is_empty() {
+            let mut report = d.main.report_text.clone();
+            report.push_str(&extra);
+            pdff::output::write_result(&d.main.report, &report)?;
+        }
+        Ok(d)
+    }) {
         Ok(d) => d,
         Err(Error::Interrupted) => bail!(
             "stopped after {} computed sessions, as --stop-after asked; the finished sessions are in '{}': \
@@ -216,6 +307,8 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
         }
         Err(e) => return Err(e.into()),
     };
+    let replication = done.replication;
+    let done = done.main;
     if let (n @ 1.., first) = &done.discarded {
         eprintln!(
             "warning: {n} stored sessions could not be used and were computed again (the first: {})",
@@ -270,6 +363,19 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
             }
         }
     }
+    if replication.seeds.len() > 1 {
+        println!("replication over {} seeds:", replication.seeds.len());
+        for c in &replication.claims {
+            println!(
+                "  {:<55} {:<28} {:>2} of {} ({})",
+                c.claim.describe(),
+                c.preset.as_deref().unwrap_or("-"),
+                c.holds,
+                c.seeds,
+                c.verdict()
+            );
+        }
+    }
     let first = &reproduction.runs[0].config.session;
     let computed_rollouts = (total - done.resumed) * first.updates * (first.optimizer.samples + 1);
     println!(
@@ -278,4 +384,62 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
         done.report.display()
     );
     Ok(())
+}
+
+/// The ablation `pdff paper` runs: the main study's targets, sessions,
+/// seed and numeric options on the paper's three arms; `None` (with a
+/// notice) when the study's arms are not the paper's.
+fn ablation_plan(
+    args: &ReproduceArgs,
+    r: &Reproduction,
+    targets: &[[f64; 2]],
+    mode: &Mode,
+) -> Result<Option<Ablation>> {
+    let arms: Vec<_> = r
+        .arms
+        .iter()
+        .filter(|(n, _)| ["human", "equidistant", "inverted_human"].contains(&n.as_str()))
+        .cloned()
+        .collect();
+    if arms.len() != 3 {
+        eprintln!(
+            "note: the ablation needs the paper's three arms (human, equidistant, inverted_human); left out"
+        );
+        return Ok(None);
+    }
+    if matches!(mode, Mode::Dynamic(_)) {
+        eprintln!("note: the ablation runs kinematic studies only; left out in dynamic mode");
+        return Ok(None);
+    }
+    Ok(Some(Ablation {
+        arms,
+        base: pdff::study::StudyConfig {
+            session: args
+                .learning
+                .config(Preset::Paper, Kinematics::Analytic, &Mode::Kinematic),
+            targets: targets.to_vec(),
+            sessions_per_target: args.sessions,
+            seed: args.seed,
+        },
+        out: args.out.clone(),
+        resume: args.resume,
+        shown: 10,
+    }))
+}
+
+/// The sweep `pdff paper` runs: the defaults of `pdff sweep` beside the
+/// study's paper arms.
+fn sweep_plan(args: &ReproduceArgs, r: &Reproduction) -> Result<Sweep> {
+    crate::sweep::plan(
+        &crate::sweep::SweepOptions::default(),
+        r.arms
+            .iter()
+            .filter(|(n, _)| ["human", "equidistant", "inverted_human"].contains(&n.as_str()))
+            .cloned()
+            .collect(),
+        &args.learning,
+        args.seed,
+        &args.out,
+        args.resume,
+    )
 }

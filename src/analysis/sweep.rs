@@ -1,0 +1,167 @@
+//! The morphology sweep: a one-parameter family of planar arms from the
+//! inverted human arm through the equidistant one to the human one, and a
+//! proximodistal index that says how proximodistal each arm's freeing is.
+//!
+//! The family: six links with lengths proportional to `r^i` (i = 0 for the
+//! shoulder), normalised to a total length of 1. `r < 1` makes the
+//! proximal links longest (the human arm's lengths fall by about
+//! `r = 0.58` per link, in the geometric mean), `r = 1` is the equidistant
+//! arm, `r > 1` the inverted arms (the inverted human arm: `r = 1.72`).
+//!
+//! The index of one arm's study: the Spearman rank correlation between
+//! joint number and the update of the joint's relative peak, over the joints
+//! that are freed at all (whose relative peak is after update 1, as in the
+//! paper's order); +1 when the joints are freed strictly from the shoulder
+//! out, −1 from the hand in, NaN with fewer than two freed joints. Beside
+//! it, the shoulder's share at its peak.
+
+use serde::Serialize;
+
+use crate::error::ParameterError;
+use crate::study::CurveStats;
+
+/// Six link lengths proportional to `r^i`, summing to 1.
+pub fn geometric_lengths(r: f64, links: usize) -> Result<Vec<f64>, ParameterError> {
+    if !(r.is_finite() && r > 0.0) || links == 0 {
+        return Err(ParameterError::new("ratio", r, "must be a finite number > 0"));
+    }
+    let raw: Vec<f64> = (0..links).map(|i| r.powi(i as i32)).collect();
+    let total: f64 = raw.iter().sum();
+    Ok(raw.iter().map(|l| l / total).collect())
+}
+
+/// The geometric-mean ratio of consecutive link lengths,
+/// `(l_last / l_first)^(1 / (links - 1))`: where an arm that is not exactly
+/// geometric sits in the family.
+pub fn effective_ratio(lengths: &[f64]) -> f64 {
+    match lengths {
+        [] | [_] => 1.0,
+        [first, .., last] => (last / first).powf(1.0 / (lengths.len() - 1) as f64),
+    }
+}
+
+/// `n` ratios spaced evenly in `log r` from `from` to `to`.
+pub fn ratios(from: f64, to: f64, n: usize) -> Result<Vec<f64>, ParameterError> {
+    if !(from.is_finite() && to.is_finite() && from > 0.0 && to >= from) || n == 0 || n > 1000 {
+        return Err(ParameterError::new(
+            "sweep ratios",
+            format!("{from}..{to} in {n} steps"),
+            "need 0 < from <= to and 1 to 1000 steps",
+        ));
+    }
+    if n == 1 {
+        return Ok(vec![from]);
+    }
+    let (a, b) = (from.ln(), to.ln());
+    Ok((0..n)
+        .map(|i| (a + (b - a) * i as f64 / (n - 1) as f64).exp())
+        .collect())
+}
+
+/// How proximodistal one arm's freeing is.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ProximodistalIndex {
+    /// Spearman's rank correlation of joint number and peak update over the
+    /// freed joints (NaN with fewer than two).
+    pub rank_correlation: f64,
+    /// How many joints are freed (peak after update 1).
+    pub freed: usize,
+    /// The shoulder's relative exploration at its peak.
+    pub shoulder_peak: f64,
+}
+
+/// The [`ProximodistalIndex`] of a study's curves.
+pub fn proximodistal_index(stats: &CurveStats) -> ProximodistalIndex {
+    let freed: Vec<(f64, f64)> = stats
+        .peaks
+        .iter()
+        .filter(|p| p.update > 1)
+        .map(|p| (p.joint as f64, p.update as f64))
+        .collect();
+    let rank_correlation = if freed.len() < 2 {
+        f64::NAN
+    } else {
+        let (x, y): (Vec<f64>, Vec<f64>) = freed.iter().copied().unzip();
+        crate::analysis::compare::pearson(&ranks(&x), &ranks(&y))
+    };
+    ProximodistalIndex {
+        rank_correlation,
+        freed: freed.len(),
+        shoulder_peak: stats.peaks.first().map_or(f64::NAN, |p| p.value),
+    }
+}
+
+/// Ranks from 1, ties sharing their mean rank.
+fn ranks(values: &[f64]) -> Vec<f64> {
+    let mut order: Vec<usize> = (0..values.len()).collect();
+    order.sort_by(|&a, &b| values[a].total_cmp(&values[b]));
+    let mut out = vec![0.0; values.len()];
+    let mut i = 0;
+    while i < order.len() {
+        let mut j = i;
+        while j + 1 < order.len() && values[order[j + 1]] == values[order[i]] {
+            j += 1;
+        }
+        let rank = (i + j) as f64 / 2.0 + 1.0;
+        for &k in &order[i..=j] {
+            out[k] = rank;
+        }
+        i = j + 1;
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::study::Peak;
+
+    fn stats(updates: &[usize]) -> CurveStats {
+        CurveStats {
+            peaks: updates
+                .iter()
+                .enumerate()
+                .map(|(m, &u)| Peak {
+                    joint: m + 1,
+                    update: u,
+                    value: 0.5 / (m + 1) as f64,
+                })
+                .collect(),
+            order: vec![],
+            total_peak: (10, 1.0),
+            total_ends: (0.3, 0.5),
+        }
+    }
+
+    #[test]
+    fn the_index_by_hand() {
+        assert!((proximodistal_index(&stats(&[5, 10, 20, 30, 40, 50])).rank_correlation - 1.0).abs() < 1e-12);
+        assert!((proximodistal_index(&stats(&[50, 40, 30, 20, 10, 5])).rank_correlation + 1.0).abs() < 1e-12);
+        // Joint 6 frozen (peak at update 1) is left out; ties share ranks.
+        let i = proximodistal_index(&stats(&[7, 20, 20, 30, 40, 1]));
+        assert_eq!(i.freed, 5);
+        assert!(i.rank_correlation > 0.9 && i.rank_correlation < 1.0, "{i:?}");
+        assert!(
+            proximodistal_index(&stats(&[1, 1, 1, 1, 1, 9]))
+                .rank_correlation
+                .is_nan()
+        );
+        assert_eq!(i.shoulder_peak, 0.5);
+    }
+
+    #[test]
+    fn the_family_meets_the_paper_arms() {
+        let e = geometric_lengths(1.0, 6).unwrap();
+        assert!(e.iter().all(|l| (l - 1.0 / 6.0).abs() < 1e-15));
+        let h = [1.5, 1.25, 0.4, 0.15, 0.15, 0.1];
+        let r = effective_ratio(&h);
+        assert!((r - (0.1f64 / 1.5).powf(0.2)).abs() < 1e-15 && r < 0.6);
+        let mut inv = h;
+        inv.reverse();
+        assert!((effective_ratio(&inv) * r - 1.0).abs() < 1e-12);
+        let rs = ratios(0.5, 2.0, 9).unwrap();
+        assert_eq!(rs.len(), 9);
+        assert!((rs[4] - 1.0).abs() < 1e-12 && (rs[0] - 0.5).abs() < 1e-12 && (rs[8] - 2.0).abs() < 1e-12);
+        assert!(geometric_lengths(0.0, 6).is_err() && ratios(2.0, 1.0, 3).is_err());
+    }
+}

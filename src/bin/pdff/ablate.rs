@@ -1,0 +1,138 @@
+//! `pdff ablate`: the factorial ablation of the seven paper-vs-code
+//! switches (SPEC §7), 128 studies of the paper's three arms.
+
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use anyhow::{Result, bail};
+use clap::Args;
+
+use pdff::reproduce::{Ablation, ablate};
+use pdff::sim::Kinematics;
+use pdff::study::{DEFAULT_SESSIONS_PER_TARGET, Mode, Preset, SessionResult, StudyConfig, StudyObserver};
+
+use crate::args::{LearningOptions, check_threads, load_arms, pick_targets};
+
+/// `pdff ablate`.
+#[derive(Args, Debug)]
+pub struct AblateArgs {
+    /// The three paper arms' URDF files (named by their stems: human, equidistant, inverted_human).
+    #[arg(long, num_args = 3, default_values = crate::args::PAPER_URDFS)]
+    pub urdf: Vec<PathBuf>,
+    /// Sessions per target of every variant's study.
+    #[arg(long, default_value_t = DEFAULT_SESSIONS_PER_TARGET)]
+    pub sessions: usize,
+    /// How many of the paper's 20 targets every variant's study uses.
+    #[arg(long, default_value_t = 20)]
+    pub targets: usize,
+    /// Master seed (the same for every variant).
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Output folder: the ablation writes OUT/ablation/ (variants, tables, figure, ABLATION.md).
+    #[arg(long, default_value = "results")]
+    pub out: PathBuf,
+    /// Worker threads (0: one per core). The results do not depend on it.
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+    /// Reuse the variants already stored in OUT/ablation/variants/ (same configuration only).
+    #[arg(long)]
+    pub resume: bool,
+    /// How many of the best variants the ranking in ABLATION.md shows (the paper and the 2013
+    /// code are always shown).
+    #[arg(long, default_value_t = 10)]
+    pub shown: usize,
+    /// No progress, only the summary.
+    #[arg(long, short)]
+    pub quiet: bool,
+    #[command(flatten)]
+    pub learning: LearningOptions,
+}
+
+/// Counts computed sessions for a progress line.
+struct Count(AtomicUsize, usize, bool);
+
+impl StudyObserver for Count {
+    fn session_done(&self, _arm: &str, _r: &SessionResult) {
+        let n = self.0.fetch_add(1, Ordering::Relaxed) + 1;
+        if !self.2 && n.is_multiple_of((self.1 / 20).max(1)) {
+            eprintln!("ablation: {n} of {} sessions", self.1);
+        }
+    }
+}
+
+/// Runs `pdff ablate`.
+pub fn run(args: &AblateArgs) -> Result<()> {
+    check_threads(args.threads)?;
+    if args.learning.preset.is_some() || !args.learning.switches().is_empty() {
+        bail!(crate::UsageError(
+            "the ablation sets every switch (and so the preset) itself: leave out --preset and the switches"
+                .into()
+        ));
+    }
+    if !matches!(args.learning.dynamics.mode()?, Mode::Kinematic) {
+        bail!(crate::UsageError(
+            "the ablation runs kinematic studies only: leave out --mode dynamic".into()
+        ));
+    }
+    let targets = pick_targets(args.targets)?;
+    let arms = load_arms(&args.urdf)?;
+    let a = Ablation {
+        arms,
+        base: StudyConfig {
+            session: args
+                .learning
+                .config(Preset::Paper, Kinematics::Analytic, &Mode::Kinematic),
+            targets,
+            sessions_per_target: args.sessions,
+            seed: args.seed,
+        },
+        out: args.out.clone(),
+        resume: args.resume,
+        shown: args.shown,
+    };
+    let total = 128 * a.arms.len() * a.base.targets.len() * a.base.sessions_per_target;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads)
+        .build()?;
+    let started = std::time::Instant::now();
+    let done = pool.install(|| ablate(&a, &Count(AtomicUsize::new(0), total, args.quiet)))?;
+    let mut ranked = done.analysis.variants.clone();
+    ranked.sort_by(|x, y| x.score.total_cmp(&y.score));
+    println!("best variants (score: mean normalised error against the published numbers):");
+    for v in ranked.iter().take(5) {
+        println!(
+            "  {:<10} score {:.3}  human j1 {:.2}@{} j2 {:.2}@{} j3 {:.2}@{}",
+            v.name,
+            v.score,
+            v.statistics[0],
+            v.statistics[1],
+            v.statistics[2],
+            v.statistics[3],
+            v.statistics[4],
+            v.statistics[5]
+        );
+    }
+    let reproducing: Vec<&str> = done
+        .analysis
+        .variants
+        .iter()
+        .filter(|v| v.reproduces_human_j2())
+        .map(|v| v.name.as_str())
+        .collect();
+    println!(
+        "variants giving the published human j2 peak (0.42 @ 18 inside their 90% intervals): {}",
+        if reproducing.is_empty() {
+            "none".to_string()
+        } else {
+            reproducing.join(", ")
+        }
+    );
+    println!(
+        "{} variants ({} read from the folder) in {:.1} s; wrote {}",
+        done.analysis.variants.len(),
+        done.resumed,
+        started.elapsed().as_secs_f64(),
+        args.out.join("ablation/ABLATION.md").display()
+    );
+    Ok(())
+}

@@ -1,0 +1,175 @@
+//! The factorial ablation (`pdff ablate`): the 128 combinations of SPEC §7's
+//! switches, each a study of the paper's three arms with the same seeds,
+//! into `OUT/ablation/`. Every finished variant is stored
+//! (`OUT/ablation/variants/NNN.json`, with a fingerprint of its
+//! configuration and arms), so an interrupted ablation resumes where it
+//! stopped; variants run one after the other, each one's sessions in
+//! parallel, so the numbers do not depend on the thread count.
+
+use std::path::PathBuf;
+
+use serde::{Deserialize, Serialize};
+
+use crate::analysis::ablation::{
+    AblationAnalysis, STATISTICS, SWITCHES, VARIANTS, VariantResult, analyse, score, statistics,
+    variant_config, variant_name,
+};
+use crate::error::{Error, ParameterError, StoreError};
+use crate::model::Morphology;
+use crate::output::figures::effects_figure;
+use crate::output::robustness::ablation_markdown;
+use crate::output::{ablation_effects_csv, ablation_variants_csv, write_result};
+use crate::study::seeds::fnv1a;
+use crate::study::{CurveStats, Difference, StudyConfig, StudyObserver, canonical_json, run_arm};
+
+/// What to ablate and where.
+#[derive(Debug, Clone)]
+pub struct Ablation {
+    /// The paper's three arms (by short name: `human`, `equidistant`,
+    /// `inverted_human`).
+    pub arms: Vec<(String, Morphology)>,
+    /// The study every variant runs: targets, sessions, seed, and the
+    /// session's numeric options; its switches are overwritten per variant.
+    pub base: StudyConfig,
+    /// The output folder (the ablation writes `OUT/ablation/`).
+    pub out: PathBuf,
+    /// Reuse stored variants of the same configuration.
+    pub resume: bool,
+    /// How many of the best variants the report's ranking shows (the paper
+    /// and the 2013 code are always shown).
+    pub shown: usize,
+}
+
+/// A stored variant; numbers as their bits (`f64::to_bits`), so that a
+/// resumed ablation is bit for bit the uninterrupted one.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct Stored {
+    fingerprint: String,
+    index: usize,
+    statistics: Vec<u64>,
+    human_j2_value: [u64; 2],
+    human_j2_update: [usize; 2],
+}
+
+/// What [`ablate`] did.
+#[derive(Debug, Clone)]
+pub struct Ablated {
+    /// The analysis of all 128 variants.
+    pub analysis: AblationAnalysis,
+    /// Its `REPORT.md` section (figure paths relative to `OUT`).
+    pub markdown: String,
+    /// Variants read from the folder instead of computed.
+    pub resumed: usize,
+}
+
+/// Runs the ablation (see the module documentation).
+pub fn ablate(a: &Ablation, observer: &dyn StudyObserver) -> Result<Ablated, Error> {
+    a.base.validate()?;
+    for need in ["human", "equidistant", "inverted_human"] {
+        if !a.arms.iter().any(|(n, _)| n == need) {
+            return Err(ParameterError::new(
+                "ablation arms",
+                need,
+                "the ablation needs the paper's three arms, named human, equidistant and inverted_human",
+            )
+            .into());
+        }
+    }
+    let dir = a.out.join("ablation");
+    let mut variants = Vec::with_capacity(VARIANTS);
+    let mut resumed = 0;
+    for index in 0..VARIANTS {
+        let mut config = a.base.clone();
+        config.session = variant_config(index, &a.base.session);
+        let fingerprint = fingerprint(&config, &a.arms)?;
+        let file = dir.join("variants").join(format!("{index:03}.json"));
+        let stored = a
+            .resume
+            .then(|| std::fs::read_to_string(&file).ok())
+            .flatten()
+            .and_then(|t| serde_json::from_str::<Stored>(&t).ok())
+            .filter(|s| {
+                s.fingerprint == fingerprint && s.index == index && s.statistics.len() == STATISTICS.len()
+            });
+        let (stats, interval) = match stored {
+            Some(s) => {
+                resumed += 1;
+                let st: [f64; 11] = std::array::from_fn(|k| f64::from_bits(s.statistics[k]));
+                (st, (s.human_j2_value.map(f64::from_bits), s.human_j2_update))
+            }
+            None => {
+                let name = variant_name(index);
+                let mut summaries = Vec::new();
+                for (arm, morphology) in &a.arms {
+                    observer.starting(&format!("ablation {name}"), arm);
+                    summaries.push((arm.clone(), run_arm(morphology, arm, &config, observer)?.summary));
+                }
+                let curves = |arm: &str| {
+                    summaries
+                        .iter()
+                        .find(|(n, _)| n == arm)
+                        .and_then(|(_, s)| CurveStats::of(&s.mean_lambda).ok())
+                };
+                let st = statistics(&curves).ok_or_else(|| {
+                    ParameterError::new("ablation arms", "six joints", "every paper arm needs six joints")
+                })?;
+                let j2 = summaries
+                    .iter()
+                    .find(|(n, _)| n == "human")
+                    .and_then(|(_, s)| s.peak_intervals.get(1))
+                    .map(|i| (i.value, i.update))
+                    .unwrap_or(([f64::NAN; 2], [0; 2]));
+                let stored = Stored {
+                    fingerprint: fingerprint.clone(),
+                    index,
+                    statistics: st.iter().map(|v| v.to_bits()).collect(),
+                    human_j2_value: j2.0.map(f64::to_bits),
+                    human_j2_update: j2.1,
+                };
+                let json = serde_json::to_string_pretty(&stored).map_err(crate::error::OutputError::from)?;
+                write_result(&file, &(json + "\n"))?;
+                (st, j2)
+            }
+        };
+        variants.push(VariantResult {
+            index,
+            name: variant_name(index),
+            score: score(&stats),
+            statistics: stats,
+            human_j2_interval: interval,
+        });
+    }
+    let analysis = analyse(variants)?;
+    write_result(&dir.join("variants.csv"), &ablation_variants_csv(&analysis)?)?;
+    write_result(&dir.join("effects.csv"), &ablation_effects_csv(&analysis)?)?;
+    let rows: Vec<&str> = Difference::ALL.iter().map(|d| d.name()).collect();
+    let mut columns: Vec<&str> = vec!["score"];
+    columns.extend(STATISTICS);
+    let values: Vec<Vec<f64>> = (0..SWITCHES)
+        .map(|i| {
+            std::iter::once(analysis.main_effects[STATISTICS.len()][i])
+                .chain((0..STATISTICS.len()).map(|k| analysis.main_effects[k][i]))
+                .collect()
+        })
+        .collect();
+    let svg = effects_figure(
+        "main effects of the 2013 code's choices (each column scaled to its largest)",
+        &rows,
+        &columns,
+        &values,
+    )?;
+    write_result(&dir.join("effects.svg"), &svg)?;
+    let markdown = ablation_markdown(&analysis, "ablation/effects.svg", a.shown);
+    write_result(&dir.join("ABLATION.md"), &markdown)?;
+    Ok(Ablated {
+        analysis,
+        markdown,
+        resumed,
+    })
+}
+
+/// A variant's fingerprint: FNV-1a of its configuration's and arms' canonical JSON.
+fn fingerprint(config: &StudyConfig, arms: &[(String, Morphology)]) -> Result<String, StoreError> {
+    let json = canonical_json(&(env!("CARGO_PKG_VERSION"), config, arms))?;
+    Ok(format!("{:016x}", fnv1a(json.as_bytes())))
+}

@@ -1,0 +1,199 @@
+//! Beyond the paper on the command line: `--seeds`, `pdff ablate`, `pdff sweep`.
+
+use crate::helpers::*;
+
+#[test]
+fn seeds_replicate_the_study_and_the_report_says_which_claims_hold() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("seeds");
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "reproduce",
+            "--targets",
+            "2",
+            "--sessions",
+            "2",
+            "--updates",
+            "15",
+            "--no-timings",
+            "-q",
+            "--out",
+        ];
+        args.push(out.to_str().unwrap());
+        args.extend(extra);
+        pdff(&args)
+    };
+    let o = run(&["--seeds", "1..3"]);
+    let (stdout, err) = text(&o);
+    assert!(o.status.success(), "{err}");
+    assert!(stdout.contains("replication over 3 seeds:"), "{stdout}");
+    for f in [
+        "replication.json",
+        "replication/seed_2/study.json",
+        "replication/seed_3/REPORT.md",
+    ] {
+        assert!(out.join(f).exists(), "{f} missing");
+    }
+    assert!(
+        !out.join("replication/seed_1").exists(),
+        "seed 1 is the main study"
+    );
+    let report = std::fs::read_to_string(out.join("REPORT.md")).unwrap();
+    for s in [
+        "## Replication over seeds",
+        "| human: joints 1, 2, 3 freed in that order | paper |",
+        "| E3: medians human > equidistant > inverted | - |",
+        "### The authors' code and the noise floor",
+    ] {
+        assert!(report.contains(s), "REPORT.md lacks {s}");
+    }
+    // The main study is seed 1's: the same files as a plain run of seed 1,
+    // but for the report's added section and the replication's files.
+    let plain = dir.path().join("plain");
+    let o = pdff(&[
+        "reproduce",
+        "--targets",
+        "2",
+        "--sessions",
+        "2",
+        "--updates",
+        "15",
+        "--no-timings",
+        "-q",
+        "--out",
+        plain.to_str().unwrap(),
+    ]);
+    assert!(o.status.success());
+    for f in [
+        "paper/curves_human.csv",
+        "matlab2013/sessions_inverted_human.csv",
+        "summary.json",
+    ] {
+        assert_eq!(
+            std::fs::read(out.join(f)).unwrap(),
+            std::fs::read(plain.join(f)).unwrap(),
+            "{f}"
+        );
+    }
+    for bad in ["3..1", "1,1", "x", "1..5000"] {
+        fails_with(&run(&["--seeds", bad]), 2, &["--seeds"]);
+    }
+}
+
+#[test]
+fn ablate_runs_every_combination_and_resumes() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("ab");
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "ablate",
+            "--targets",
+            "1",
+            "--sessions",
+            "2",
+            "--updates",
+            "10",
+            "-q",
+            "--out",
+        ];
+        args.push(out.to_str().unwrap());
+        args.extend(extra);
+        pdff(&args)
+    };
+    let o = run(&[]);
+    assert!(o.status.success(), "{:?}", text(&o));
+    assert!(
+        text(&o).0.contains("128 variants (0 read from the folder)"),
+        "{:?}",
+        text(&o)
+    );
+    let variants = std::fs::read_to_string(out.join("ablation/variants.csv")).unwrap();
+    assert_eq!(variants.lines().count(), 129);
+    assert!(
+        variants
+            .lines()
+            .nth(1)
+            .unwrap()
+            .starts_with("0,paper,paper,paper")
+    );
+    assert!(
+        variants
+            .lines()
+            .nth(128)
+            .unwrap()
+            .starts_with("127,bcavnft,matlab2013")
+    );
+    let effects = std::fs::read_to_string(out.join("ablation/effects.csv")).unwrap();
+    assert_eq!(effects.lines().filter(|l| l.starts_with("main,")).count(), 7 * 12);
+    assert_eq!(
+        effects.lines().filter(|l| l.starts_with("interaction,")).count(),
+        2 * 21
+    );
+    let md = std::fs::read_to_string(out.join("ablation/ABLATION.md")).unwrap();
+    assert!(
+        md.contains("`paper` (paper)") && md.contains("`bcavnft` (2013 code)"),
+        "{md}"
+    );
+    assert_eq!(
+        std::fs::read_dir(out.join("ablation/variants")).unwrap().count(),
+        128,
+        "every variant stored"
+    );
+    let before = std::fs::read_to_string(out.join("ablation/variants.csv")).unwrap();
+    let o = run(&["--resume"]);
+    assert!(
+        text(&o).0.contains("128 variants (128 read from the folder)"),
+        "{:?}",
+        text(&o)
+    );
+    assert!(
+        std::fs::read_to_string(out.join("ablation/variants.csv")).unwrap() == before,
+        "a resumed ablation gives the same table, bit for bit"
+    );
+    // Another study reuses nothing.
+    let o = run(&["--resume", "--seed", "2"]);
+    assert!(text(&o).0.contains("(0 read from the folder)"), "{:?}", text(&o));
+    fails_with(&run(&["--preset", "paper"]), 2, &["leave out --preset"]);
+    fails_with(&run(&["--covariance", "matlab2013"]), 2, &["switches"]);
+}
+
+#[test]
+fn sweep_generates_loadable_arms_and_a_figure() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sw");
+    let o = pdff(&[
+        "sweep",
+        "--steps",
+        "5",
+        "--sweep-targets",
+        "2",
+        "--sweep-sessions",
+        "1",
+        "--updates",
+        "15",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let (stdout, err) = text(&o);
+    assert!(o.status.success(), "{err}");
+    assert!(stdout.contains("8 arms (0 read from the folder)"), "{stdout}");
+    let urdfs: Vec<_> = std::fs::read_dir(out.join("sweep/urdf")).unwrap().collect();
+    assert_eq!(urdfs.len(), 5);
+    let r1 = out.join("sweep/urdf/r_1.00.urdf");
+    let o = pdff(&["inspect", r1.to_str().unwrap()]);
+    assert!(
+        o.status.success() && text(&o).0.contains("6 joints"),
+        "{:?}",
+        text(&o)
+    );
+    let csv = std::fs::read_to_string(out.join("sweep/sweep.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 8);
+    assert!(csv.contains("\nhuman,true,0.58"), "{csv}");
+    let svg = std::fs::read_to_string(out.join("sweep/sweep.svg")).unwrap();
+    assert!(svg.contains("inverted_human") && svg.contains("proximodistal index"));
+    fails_with(
+        &pdff(&["sweep", "--from", "2", "--to", "1"]),
+        2,
+        &["sweep ratios"],
+    );
+}
