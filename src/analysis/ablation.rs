@@ -200,10 +200,24 @@ pub struct VariantResult {
     pub human_j2_interval: ([f64; 2], [usize; 2]),
 }
 
+/// How close a variant's human joint-2 peak must come to the published
+/// 0.42 @ 18 to count as reproducing it: 0.05 in value (the published
+/// numbers are read off a figure; 0.05 is about the half-width of the 2013
+/// preset's own 90% bootstrap interval of that peak) and 4 updates.
+pub const J2_TOLERANCE: (f64, usize) = (0.05, 4);
+
 impl VariantResult {
     /// Whether the variant reproduces the published human joint-2 peak
-    /// (0.42 @ 18): both lie inside its 90% bootstrap intervals.
+    /// (0.42 @ 18) within [`J2_TOLERANCE`].
     pub fn reproduces_human_j2(&self) -> bool {
+        let (dv, du) = J2_TOLERANCE;
+        (self.statistics[2] - 0.42).abs() <= dv && (self.statistics[3] - 18.0).abs() <= du as f64
+    }
+
+    /// Whether 0.42 and update 18 both lie inside the variant's 90%
+    /// bootstrap intervals of the human joint-2 peak (a weaker test: a
+    /// noisy variant's wide intervals pass it with a point estimate far off).
+    pub fn human_j2_interval_contains_published(&self) -> bool {
         let ([v0, v1], [u0, u1]) = self.human_j2_interval;
         (v0..=v1).contains(&0.42) && (u0..=u1).contains(&18)
     }

@@ -495,7 +495,7 @@ pub fn effects_figure(
 ) -> Result<String, FigureError> {
     let err = fail("effects");
     let (nr, nc) = (rows.len().max(1), columns.len().max(1));
-    let (cell_w, cell_h, left, top) = (96i32, 34i32, 130i32, 120i32);
+    let (cell_w, cell_h, left, top) = (96i32, 34i32, 130i32, 180i32);
     let width = (left + cell_w * nc as i32 + 20) as u32;
     let height = (top + cell_h * nr as i32 + 30) as u32;
     let mut svg = String::new();

@@ -329,33 +329,33 @@ pub fn ablation_markdown(a: &AblationAnalysis, figure: &str, shown: usize) -> St
         }
     }
     let _ = writeln!(s, "\n### The published human joint-2 peak (0.42 @ 18)\n");
-    let reproducing: Vec<String> = a
-        .variants
-        .iter()
-        .filter(|v| v.reproduces_human_j2())
-        .map(|v| format!("`{}`", v.name))
-        .collect();
-    let closest = a.variants.iter().min_by(|x, y| {
-        (x.statistics[2] - 0.42)
-            .abs()
-            .total_cmp(&(y.statistics[2] - 0.42).abs())
-    });
-    if reproducing.is_empty() {
-        let _ = write!(
-            s,
-            "No variant has both 0.42 and update 18 inside its 90% bootstrap intervals."
-        );
+    let names = |f: &dyn Fn(&crate::analysis::ablation::VariantResult) -> bool| -> Vec<String> {
+        a.variants
+            .iter()
+            .filter(|v| f(v))
+            .map(|v| format!("`{}`", v.name))
+            .collect()
+    };
+    let (dv, du) = crate::analysis::ablation::J2_TOLERANCE;
+    let within = names(&|v| v.reproduces_human_j2());
+    if within.is_empty() {
+        let _ = write!(s, "No variant gives it within {dv} and {du} updates.");
     } else {
         let _ = write!(
             s,
-            "Variants with both 0.42 and update 18 inside their 90% bootstrap intervals: {}.",
-            reproducing.join(", ")
+            "Variants within {dv} and {du} updates of it: {}.",
+            within.join(", ")
         );
     }
-    if let Some(v) = closest {
+    if let Some(v) = a.variants.iter().min_by(|x, y| {
+        let d = |v: &crate::analysis::ablation::VariantResult| {
+            (v.statistics[2] - 0.42).abs() / 0.42 + (v.statistics[3] - 18.0).abs() / 18.0
+        };
+        d(x).total_cmp(&d(y))
+    }) {
         let _ = write!(
             s,
-            " The closest peak value: `{}`, {:.2} @ {} (intervals {:.2}-{:.2} @ {}-{}).",
+            " The closest: `{}`, {:.2} @ {} (90% intervals {:.2}-{:.2} @ {}-{}).",
             v.name,
             v.statistics[2],
             v.statistics[3],
@@ -363,6 +363,16 @@ pub fn ablation_markdown(a: &AblationAnalysis, figure: &str, shown: usize) -> St
             v.human_j2_interval.0[1],
             v.human_j2_interval.1[0],
             v.human_j2_interval.1[1]
+        );
+    }
+    let inside = names(&|v| v.human_j2_interval_contains_published());
+    if !inside.is_empty() {
+        let _ = write!(
+            s,
+            " Variants whose 90% bootstrap intervals contain both 0.42 and update 18 (wide intervals, mostly \
+             of variants without the code's eigenvalue bounds, whose few exploding sessions dominate the \
+             means): {}.",
+            inside.join(", ")
         );
     }
     let _ = writeln!(s, "\n");

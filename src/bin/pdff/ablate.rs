@@ -120,7 +120,7 @@ pub fn run(args: &AblateArgs) -> Result<()> {
         .map(|v| v.name.as_str())
         .collect();
     println!(
-        "variants giving the published human j2 peak (0.42 @ 18 inside their 90% intervals): {}",
+        "variants giving the published human j2 peak (0.42 @ 18, within 0.05 and 4 updates): {}",
         if reproducing.is_empty() {
             "none".to_string()
         } else {

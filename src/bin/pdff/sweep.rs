@@ -27,10 +27,10 @@ pub struct SweepOptions {
     #[arg(long, default_value_t = 9)]
     pub steps: usize,
     /// How many of the paper's 20 targets each arm's study uses.
-    #[arg(id = "sweep_targets", long = "sweep-targets", default_value_t = 10)]
+    #[arg(id = "sweep_targets", long = "sweep-targets", default_value_t = 20)]
     pub targets: usize,
     /// Sessions per target of each arm's study.
-    #[arg(id = "sweep_sessions", long = "sweep-sessions", default_value_t = 3)]
+    #[arg(id = "sweep_sessions", long = "sweep-sessions", default_value_t = 10)]
     pub sessions: usize,
     /// The preset of every study (matlab2013: the choices that reproduce the paper's figures).
     #[arg(id = "sweep_preset", long = "sweep-preset", value_enum, default_value_t = PresetArg::Matlab2013)]
@@ -43,8 +43,8 @@ impl Default for SweepOptions {
             from: 0.5,
             to: 2.0,
             steps: 9,
-            targets: 10,
-            sessions: 3,
+            targets: 20,
+            sessions: 10,
             preset: PresetArg::Matlab2013,
         }
     }
