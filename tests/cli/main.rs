@@ -15,4 +15,5 @@ mod paper;
 mod reproduce;
 mod resume;
 mod robots;
+mod robustness;
 mod urdf;

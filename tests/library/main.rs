@@ -12,5 +12,6 @@ mod optimizer;
 #[cfg(feature = "rerun")]
 mod rerun;
 mod robots;
+mod robustness;
 mod session;
 mod urdf_property;

@@ -418,6 +418,18 @@ pub struct UrdfOptions {
     pub max_urdf_bytes: u64,
 }
 
+impl Default for UrdfOptions {
+    /// Every revolute and continuous joint, the tip by the rule, the 16 MiB limit.
+    fn default() -> Self {
+        Self {
+            joints: None,
+            lock: Vec::new(),
+            tip: None,
+            max_urdf_bytes: MAX_URDF_BYTES,
+        }
+    }
+}
+
 impl UrdfOptions {
     /// The library's selection.
     pub fn selection(&self) -> Selection {
