@@ -189,25 +189,15 @@ fn the_saturating_arm_warns_in_dynamic_mode() {
 fn reproduce_takes_a_sub_chain() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("ur");
-    let o = pdff(&[
-        "reproduce",
-        "--urdf",
-        "urdf/robots/ur_like.urdf",
-        "--joints",
-        "shoulder_lift_joint,elbow_joint,wrist_1_joint",
-        "--targets",
-        "2",
-        "--sessions",
-        "1",
-        "--updates",
-        "10",
-        "--preset",
-        "paper",
-        "--no-timings",
-        "-q",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = one_session_study(
+        &out,
+        &[
+            "--urdf",
+            "urdf/robots/ur_like.urdf",
+            "--joints",
+            "shoulder_lift_joint,elbow_joint,wrist_1_joint",
+        ],
+    );
     let (stdout, err) = text(&o);
     assert!(o.status.success(), "{stdout}{err}");
     let summary = std::fs::read_to_string(out.join("summary.json")).unwrap();
@@ -249,25 +239,10 @@ fn dev_zero_and_a_1_gb_file_are_refused_unread() {
 fn a_dynamic_study_reports_torque_saturation_in_summary_json_and_report() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("sat");
-    let o = pdff(&[
-        "reproduce",
-        "--urdf",
-        "urdf/robots/saturating_arm.urdf",
-        "--mode",
-        "dynamic",
-        "--targets",
-        "2",
-        "--sessions",
-        "1",
-        "--updates",
-        "10",
-        "--preset",
-        "paper",
-        "--no-timings",
-        "-q",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = one_session_study(
+        &out,
+        &["--urdf", "urdf/robots/saturating_arm.urdf", "--mode", "dynamic"],
+    );
     let (stdout, err) = text(&o);
     assert!(o.status.success(), "{stdout}{err}");
     assert!(
@@ -287,4 +262,28 @@ fn a_dynamic_study_reports_torque_saturation_in_summary_json_and_report() {
         report.contains("Torque saturation, saturating_arm: in 100 % of the sessions"),
         "{report}"
     );
+}
+
+/// A paper-preset study of 2 targets x 1 session x 10 updates into `out`,
+/// with `extra` options (the arms).
+fn one_session_study(out: &std::path::Path, extra: &[&str]) -> std::process::Output {
+    let mut args = vec![
+        "reproduce",
+        "--targets",
+        "2",
+        "--sessions",
+        "1",
+        "--updates",
+        "10",
+    ];
+    args.extend([
+        "--preset",
+        "paper",
+        "--no-timings",
+        "-q",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    args.extend(extra);
+    pdff(&args)
 }
