@@ -14,4 +14,6 @@ mod learn;
 mod paper;
 mod reproduce;
 mod resume;
+mod robots;
+mod robustness;
 mod urdf;

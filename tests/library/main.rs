@@ -13,6 +13,8 @@ mod optimizer;
 mod rerun;
 #[cfg(feature = "rerun")]
 mod rerun_stream;
+mod robots;
+mod robustness;
 mod session;
 mod shapes;
 mod urdf_property;
