@@ -244,8 +244,24 @@ impl<'a> DynamicRollout<'a> {
 
     /// Simulates `theta` over the whole horizon, once: the movement of
     /// [`DynamicRollout::run`] without its cost (for viewers).
+    ///
+    /// With obstacles, each call starts from a world built afresh (as the
+    /// first rollout of a session does): after a whole movement pressed
+    /// against an obstacle, [`DynamicArm::reset`] leaves rapier's persistent
+    /// islands inconsistent with the new narrow phase, and rapier's debug
+    /// check ("touching pair not linked in the persistent islands") stops the
+    /// next step. The optimizer's rollouts stop at t_N and are not affected.
     pub fn movement(&mut self, theta: &[f64]) -> Result<&SimulatedMovement, ParameterError> {
         self.policy.check(theta)?;
+        if !self.arm.config().obstacles.is_empty() {
+            // Built from this arm's own morphology and configuration, so it
+            // cannot fail where this one was built.
+            if let Ok(mut fresh) = DynamicArm::new(self.arm.morphology(), self.arm.config()) {
+                let dt = self.policy.config().timing.dt;
+                fresh.set_timestep(dt / fresh.config().substeps as f64)?;
+                self.arm = fresh;
+            }
+        }
         self.simulate(theta, self.policy.n_steps() - 1);
         Ok(&self.movement)
     }

@@ -315,19 +315,6 @@ impl DynamicArm {
     /// torque and forgets contacts: the next rollout does not depend on the
     /// previous one.
     pub fn reset(&mut self) {
-        if !self.chain.link_colliders.is_empty() {
-            // Contacts live in rapier's narrow phase *and* in its island
-            // manager's persistent islands: replacing only the first left
-            // them inconsistent (rapier's debug check "touching pair not
-            // linked in the persistent islands" fired on a long movement
-            // against an obstacle). A fresh world (about 10 µs) forgets every
-            // contact; it cannot fail where this one was built.
-            if let Ok(mut fresh) = DynamicArm::new(&self.morphology, &self.config) {
-                fresh.params = self.params;
-                *self = fresh;
-                return;
-            }
-        }
         let n = self.dofs();
         let mut disp = vec![0.0; self.multibody().ndofs()];
         for i in 0..n {
@@ -348,6 +335,19 @@ impl DynamicArm {
             rb.reset_forces(false);
             rb.set_linvel(Vector::ZERO, false);
             rb.set_angvel(0.0, false);
+        }
+        if !self.chain.link_colliders.is_empty() {
+            // Fresh collision structures: no contact (or its warm-start
+            // impulse) survives from the previous rollout.
+            self.broad_phase = BroadPhaseBvh::new();
+            self.narrow_phase = NarrowPhase::new();
+            let handles: Vec<ColliderHandle> = self.colliders.iter().map(|(h, _)| h).collect();
+            for h in handles {
+                // Mark every collider as changed so the new broad phase sees it.
+                let c = &mut self.colliders[h];
+                let pose = *c.position();
+                c.set_position(pose);
+            }
         }
     }
 
