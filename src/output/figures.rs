@@ -8,7 +8,10 @@
 use plotters::prelude::*;
 
 use crate::error::FigureError;
-use crate::output::palette::{NEUTRAL, PIBB_AFTER, PIBB_BEFORE, PIBB_SAMPLES, Rgb, blend, joint_colour};
+use crate::output::palette::{
+    DIVERGING_NEGATIVE, DIVERGING_POSITIVE, HEAT_FULL, NEUTRAL, PIBB_AFTER, PIBB_BEFORE, PIBB_SAMPLES, Rgb,
+    WHITE as PAPER, blend, joint_colour,
+};
 
 fn fail(figure: &'static str) -> impl Fn(String) -> FigureError {
     move |message| FigureError { figure, message }
@@ -217,11 +220,7 @@ pub fn interactions_figure(arms: &[(String, Vec<Vec<f64>>, f64)]) -> Result<Stri
                     }
                     // 0.5 -> white, 1.0 -> dark blue.
                     let k = ((v - 0.5) * 2.0).clamp(0.0, 1.0);
-                    let shade = RGBColor(
-                        (255.0 * (1.0 - 0.8 * k)) as u8,
-                        (255.0 * (1.0 - 0.6 * k)) as u8,
-                        255,
-                    );
+                    let shade = colour(blend(PAPER, HEAT_FULL, k));
                     let (x, y) = ((d + 1) as f64, (p + 1) as f64);
                     chart
                         .draw_series(std::iter::once(Rectangle::new(
@@ -544,16 +543,16 @@ pub fn effects_figure(
                 } else {
                     0.0
                 };
-                let fade = |full: u8| (255.0 - (255.0 - full as f64) * f.abs()) as u8;
-                let colour = if f >= 0.0 {
-                    RGBColor(fade(200), fade(40), fade(40))
+                let end = if f >= 0.0 {
+                    DIVERGING_POSITIVE
                 } else {
-                    RGBColor(fade(40), fade(90), fade(200))
+                    DIVERGING_NEGATIVE
                 };
+                let fill = colour(blend(PAPER, end, f.abs()));
                 let x = left + cell_w * c as i32;
                 root.draw(&Rectangle::new(
                     [(x, y), (x + cell_w - 2, y + cell_h - 2)],
-                    colour.filled(),
+                    fill.filled(),
                 ))
                 .map_err(|e| err(e.to_string()))?;
                 let text = if v.is_finite() {
@@ -614,14 +613,14 @@ pub fn sweep_figure(family: &[SweepPoint], marks: &[SweepPoint]) -> Result<Strin
                 .filter(|p| y(p).is_finite())
                 .map(|p| (p.1, y(p)))
                 .collect();
-            let blue = RGBColor(33, 102, 172);
+            let blue = colour(DIVERGING_NEGATIVE);
             chart
                 .draw_series(LineSeries::new(line.clone(), blue.stroke_width(2)))
                 .map_err(|e| err(e.to_string()))?;
             chart
                 .draw_series(line.iter().map(|&(x, v)| Circle::new((x, v), 4, blue.filled())))
                 .map_err(|e| err(e.to_string()))?;
-            let red = RGBColor(178, 24, 43);
+            let red = colour(DIVERGING_POSITIVE);
             for m in marks.iter().filter(|m| y(m).is_finite()) {
                 let (x, v) = (m.1, y(m));
                 chart

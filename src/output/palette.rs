@@ -55,6 +55,18 @@ pub fn blend(a: Rgb, b: Rgb, f: f64) -> Rgb {
     (mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
 }
 
+/// Heat maps of a share (E3's interactions figure): white at no effect,
+/// blended towards this blue at the full effect.
+pub const HEAT_FULL: Rgb = (51, 102, 255);
+
+/// Diverging scales (the ablation's effects, faded towards white by their
+/// size) and the morphology sweep (the r^i family in [`DIVERGING_NEGATIVE`],
+/// the paper's arms marked in [`DIVERGING_POSITIVE`]): the two ends of
+/// ColorBrewer's colour-blind-safe RdBu scheme. The positive end.
+pub const DIVERGING_POSITIVE: Rgb = (178, 24, 43);
+/// See [`DIVERGING_POSITIVE`]; the negative end.
+pub const DIVERGING_NEGATIVE: Rgb = (33, 102, 172);
+
 /// The background of the rerun viewer's dark theme: black, measured on a
 /// screenshot of rerun 0.36's plots and 2-D view (the arm's 3-D view is
 /// given this background by the blueprint).
@@ -102,7 +114,13 @@ mod tests {
 
     fn all() -> Vec<Rgb> {
         let mut c: Vec<Rgb> = JOINT_COLOURS.into_iter().chain(EXTRA_JOINT_COLOURS).collect();
-        c.extend([NEUTRAL, ROLLOUT]);
+        c.extend([
+            NEUTRAL,
+            ROLLOUT,
+            HEAT_FULL,
+            DIVERGING_POSITIVE,
+            DIVERGING_NEGATIVE,
+        ]);
         c.extend(COST_PARTS);
         c
     }
