@@ -14,6 +14,12 @@ use pdff::observer::rerun::{PORT_VARIABLE, Readback, VIEWER_VARIABLE};
 
 const UPDATES: usize = 20;
 
+/// How long the test server may take to decode what pdff delivered: pdff
+/// has returned by then, so this bounds only the test's own decoding (rerun
+/// unoptimised in the dev profile, two cores shared with the other tests),
+/// which took over 10 s in a full `cargo test` at load 7.
+const DECODE_TIME: Duration = Duration::from_secs(60);
+
 /// `pdff learn` of the human arm in `dir` with `--rerun SINK`, a CSV, and
 /// `extra` arguments; not yet waited for.
 fn learn(dir: &Path, sink: &str, extra: &[&str]) -> Command {
@@ -111,7 +117,7 @@ fn connect_to_a_listening_viewer_delivers_everything() {
     assert!(err.contains("has the whole recording"), "{err}");
     assert_csv(dir.path());
     assert!(!dir.path().join("learn_human.rrd").exists(), "no fallback needed");
-    assert_whole(&server.wait_for(Duration::from_secs(10), |r| {
+    assert_whole(&server.wait_for(DECODE_TIME, |r| {
         r.scalars("exploration/lambda/joint_1").len() == UPDATES + 1
     }));
 }
@@ -138,7 +144,7 @@ fn a_viewer_that_starts_late_gets_the_whole_recording() {
     );
     assert_csv(dir.path());
     assert!(err.contains("has the whole recording"), "{err}");
-    assert_whole(&server.wait_for(Duration::from_secs(10), |r| {
+    assert_whole(&server.wait_for(DECODE_TIME, |r| {
         r.scalars("exploration/lambda/joint_1").len() == UPDATES + 1
     }));
 }
