@@ -70,10 +70,46 @@ fn session(c: &mut Criterion) {
 criterion_group!(benches, rollout, session);
 
 fn optimizer(c: &mut Criterion) {
+    use pdff::optim::{CovarianceForm, Samples};
+    let costs: Vec<f64> = (0..20).map(|k| k as f64).collect();
+    for (name, covariance) in [
+        ("full", CovarianceForm::Full),
+        ("diagonal", CovarianceForm::Diagonal),
+    ] {
+        let config = PiBBConfig {
+            covariance,
+            ..PiBBConfig::default()
+        };
+        let mut es = PiBB::new(config, 6, 5).unwrap();
+        let mut rng = pdff::study::rng_from_seed(3);
+        let mut samples = Samples::default();
+        c.bench_function(
+            &format!("PI^BB update, ask_into + tell_samples (6 joints x 5, K=20, {name} covariance)"),
+            |b| {
+                b.iter(|| {
+                    es.ask_into(&mut rng, &mut samples);
+                    es.tell_samples(&samples, black_box(&costs)).unwrap().len()
+                })
+            },
+        );
+    }
+    // The floor of an update: its 600 standard normal draws.
+    let mut rng = pdff::study::rng_from_seed(3);
+    let mut z = [0.0; 600];
+    c.bench_function(
+        "600 standard normal draws (the random numbers of one update)",
+        |b| {
+            b.iter(|| {
+                for x in z.iter_mut() {
+                    *x = rand_distr::Distribution::<f64>::sample(&rand_distr::StandardNormal, &mut rng);
+                }
+                black_box(&z);
+            })
+        },
+    );
     let mut es = PiBB::new(PiBBConfig::default(), 6, 5).unwrap();
     let mut rng = pdff::study::rng_from_seed(3);
-    let costs: Vec<f64> = (0..20).map(|k| k as f64).collect();
-    c.bench_function("PI^BB ask + tell (6 joints x 5, K=20)", |b| {
+    c.bench_function("PI^BB ask + tell, one Vec per sample (6 joints x 5, K=20)", |b| {
         b.iter(|| {
             let s = es.ask(&mut rng);
             es.tell(&s, black_box(&costs)).unwrap()
@@ -81,5 +117,65 @@ fn optimizer(c: &mut Criterion) {
     });
 }
 
-criterion_group!(optimizer_benches, optimizer);
+/// The eigen-decomposition of one 5 x 5 covariance: pdff's Jacobi against
+/// nalgebra's `SymmetricEigen` (dynamically and statically sized), on the
+/// covariances of a real session (the paper preset's human arm).
+fn eigen(c: &mut Criterion) {
+    use nalgebra::{DMatrix, Matrix5, SymmetricEigen};
+    use pdff::optim::{Flow, Jacobi, Observer, UpdateState};
+    /// The weighted covariances each update decomposes, before the bounds.
+    struct Covariances(Vec<DMatrix<f64>>);
+    impl Observer<Cost> for Covariances {
+        fn observe_update(&mut self, s: &UpdateState<'_, Cost>) -> Result<Flow, pdff::error::ObserverError> {
+            for (m, d) in s.distributions.iter().enumerate() {
+                let mut cov = DMatrix::zeros(5, 5);
+                for (x, w) in s.samples.rows().zip(s.weights) {
+                    let dev = nalgebra::DVector::from_fn(5, |i, _| x[m * 5 + i] - d.mean()[i]);
+                    cov += &dev * dev.transpose() * *w;
+                }
+                self.0.push(cov);
+            }
+            Ok(Flow::Continue)
+        }
+    }
+    let mut all = Covariances(Vec::new());
+    Session::new(&human(), [0.0, 0.85], SessionConfig::default(), 1)
+        .unwrap()
+        .run(&mut [&mut all])
+        .unwrap();
+    let dynamic = all.0;
+    let fixed: Vec<Matrix5<f64>> = dynamic
+        .iter()
+        .map(|m| Matrix5::from_column_slice(m.as_slice()))
+        .collect();
+    let per = dynamic.len() as u64;
+    let mut group = c.benchmark_group("eigen-decomposition of 5x5 covariances");
+    group.throughput(criterion::Throughput::Elements(per));
+    let mut jacobi = Jacobi::new(5);
+    group.bench_function("pdff Jacobi (buffers reused)", |b| {
+        b.iter(|| {
+            for m in &dynamic {
+                jacobi.decompose(black_box(m.as_slice())).unwrap();
+                black_box(jacobi.eigenvectors());
+            }
+        })
+    });
+    group.bench_function("nalgebra SymmetricEigen, DMatrix", |b| {
+        b.iter(|| {
+            for m in &dynamic {
+                black_box(SymmetricEigen::new(black_box(m.clone())));
+            }
+        })
+    });
+    group.bench_function("nalgebra SymmetricEigen, Matrix5", |b| {
+        b.iter(|| {
+            for m in &fixed {
+                black_box(SymmetricEigen::new(black_box(*m)));
+            }
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(optimizer_benches, optimizer, eigen);
 criterion_main!(benches, optimizer_benches);

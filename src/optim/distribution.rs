@@ -2,7 +2,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use crate::optim::eigen::symmetric_eigen;
+use crate::optim::eigen::Jacobi;
 
 /// The exploration floor `lambda_min` in the paper.
 pub const DEFAULT_FLOOR: f64 = 0.05;
@@ -34,9 +34,13 @@ pub struct JointDistribution {
     pub(crate) mean: DVector<f64>,
     pub(crate) covariance: DMatrix<f64>,
     pub(crate) eigenvalues: DVector<f64>,
-    /// `V diag(sqrt(eigenvalues))` row-major: maps a standard normal vector
-    /// to a sample offset.
-    pub(crate) factor_rows: Vec<f64>,
+    /// `F = V diag(sqrt(eigenvalues))`, column-major: maps a standard normal
+    /// vector to a sample offset.
+    pub(crate) factor: Vec<f64>,
+    /// The factor is diagonal with finite entries: a sample offset is its
+    /// diagonal times the normal vector (the same numbers as the full
+    /// product, whose other terms are exact zeros).
+    pub(crate) diagonal_factor: bool,
 }
 
 impl JointDistribution {
@@ -45,10 +49,11 @@ impl JointDistribution {
         let mut d = Self {
             mean: DVector::zeros(dim),
             covariance: DMatrix::zeros(dim, dim),
-            eigenvalues: DVector::zeros(dim),
-            factor_rows: Vec::new(),
+            eigenvalues: DVector::from_element(dim, lambda),
+            factor: vec![0.0; dim * dim],
+            diagonal_factor: false,
         };
-        d.set_from_eigen(DVector::from_element(dim, lambda), DMatrix::identity(dim, dim));
+        d.set_from_eigen(None);
         d
     }
 
@@ -72,28 +77,82 @@ impl JointDistribution {
         &self.eigenvalues
     }
 
-    pub(crate) fn set_from_eigen(&mut self, values: DVector<f64>, vectors: DMatrix<f64>) {
-        let mut factor = vectors;
-        for (j, v) in values.iter().enumerate() {
-            factor.column_mut(j).scale_mut(v.max(0.0).sqrt());
+    /// Rebuilds the factor and the covariance from `self.eigenvalues` and
+    /// the eigenvectors `vectors` (the columns of a column-major matrix;
+    /// `None`: the identity), in place.
+    fn set_from_eigen(&mut self, vectors: Option<&[f64]>) {
+        let n = self.eigenvalues.len();
+        let f = &mut self.factor;
+        let cov = self.covariance.as_mut_slice();
+        let roots = self.eigenvalues.iter().map(|v| v.max(0.0).sqrt());
+        // F = V diag(sqrt(values)), column-major: F(i, j) at i + j n.
+        self.diagonal_factor = vectors.is_none() && roots.clone().all(f64::is_finite);
+        if self.diagonal_factor {
+            // The identity's factor and covariance: every other entry of
+            // the general computation below is an exact zero.
+            f.fill(0.0);
+            cov.fill(0.0);
+            for (i, root) in roots.enumerate() {
+                f[i + i * n] = root;
+                cov[i + i * n] = root * root;
+            }
+            return;
         }
-        let mut cov = &factor * factor.transpose();
-        // Rebuilt covariance, symmetric to the last bit.
-        for i in 0..cov.nrows() {
-            for j in 0..i {
-                let m = 0.5 * (cov[(i, j)] + cov[(j, i)]);
-                cov[(i, j)] = m;
-                cov[(j, i)] = m;
+        for (j, root) in roots.enumerate() {
+            for i in 0..n {
+                let v = match vectors {
+                    Some(v) => v[i + j * n],
+                    None => f64::from(u8::from(i == j)),
+                };
+                f[i + j * n] = v * root;
             }
         }
-        self.covariance = cov;
-        self.eigenvalues = values;
-        self.factor_rows = factor.transpose().as_slice().to_vec();
+        // covariance = F F': each entry summed over k in order from the
+        // first product (as nalgebra's product of matrices up to 5 x 5 does,
+        // which made these numbers before), so that entries (i, j) and
+        // (j, i) are equal; then made symmetric as before.
+        for j in 0..n {
+            for i in 0..=j {
+                let mut s = f[i] * f[j];
+                for k in 1..n {
+                    s += f[i + k * n] * f[j + k * n];
+                }
+                let s = if i == j { s } else { 0.5 * (s + s) };
+                cov[i + j * n] = s;
+                cov[j + i * n] = s;
+            }
+        }
     }
 
-    /// Clamps the eigenvalues into `bounds` and rebuilds the covariance.
-    pub(crate) fn bound(&mut self, bounds: &Bounds) {
-        let (mut values, vectors) = symmetric_eigen(&self.covariance);
+    /// Clamps the eigenvalues of a diagonal covariance (its diagonal: no
+    /// decomposition) into `bounds` and rebuilds it, in place.
+    pub(crate) fn bound_diagonal(&mut self, bounds: &Bounds) {
+        for i in 0..self.eigenvalues.len() {
+            self.eigenvalues[i] = self.covariance[(i, i)];
+        }
+        self.clamp(bounds, None);
+    }
+
+    /// Clamps the eigenvalues of the covariance into `bounds` and rebuilds
+    /// it, in place, from its eigen-decomposition: `values` and `vectors`
+    /// (the columns of a column-major matrix).
+    pub(crate) fn bound_decomposed(
+        &mut self,
+        bounds: &Bounds,
+        values: impl Iterator<Item = f64>,
+        vectors: &[f64],
+    ) {
+        for (e, v) in self.eigenvalues.iter_mut().zip(values) {
+            *e = v;
+        }
+        self.clamp(bounds, Some(vectors));
+    }
+
+    /// Clamps `self.eigenvalues` into `bounds`, then rebuilds the factor
+    /// and the covariance with the eigenvectors `vectors` (`None`: the
+    /// identity).
+    fn clamp(&mut self, bounds: &Bounds, vectors: Option<&[f64]>) {
+        let values = &mut self.eigenvalues;
         if let Some(c) = bounds.ceiling {
             values.apply(|v| *v = v.min(c));
         }
@@ -102,6 +161,28 @@ impl JointDistribution {
             .relative_floor
             .map_or(bounds.floor, |r| bounds.floor.max(r * largest));
         values.apply(|v| *v = v.max(floor));
-        self.set_from_eigen(values, vectors);
+        self.set_from_eigen(vectors);
+    }
+}
+
+/// Clamps every joint's eigenvalues into `bounds` and rebuilds its
+/// covariance: a `diagonal` covariance's eigenvalues are its diagonal (no
+/// decomposition); full ones are decomposed by `jacobi` (a solver of their
+/// size).
+pub(crate) fn bound_all(
+    joints: &mut [JointDistribution],
+    bounds: &Bounds,
+    diagonal: bool,
+    jacobi: &mut Jacobi,
+) {
+    if diagonal {
+        for j in joints {
+            j.bound_diagonal(bounds);
+        }
+        return;
+    }
+    for j in joints {
+        jacobi.decompose_unchecked(j.covariance.as_slice());
+        j.bound_decomposed(bounds, jacobi.eigenvalues(), jacobi.eigenvectors());
     }
 }

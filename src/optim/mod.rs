@@ -5,7 +5,9 @@
 //! * [`JointDistribution`] (`distribution.rs`): one joint's Gaussian.
 //! * [`Weighting`] and [`weights`] (`weighting.rs`): costs into weights.
 //! * [`run`], [`Problem`], [`Observer`] (`run.rs`): the loop and its hooks.
-//! * `eigen.rs`: the symmetric eigen-decomposition the bounds need.
+//! * [`Samples`] (`samples.rs`): the `K` samples of an update in one buffer.
+//! * [`Jacobi`] (`eigen.rs`): the symmetric eigen-decomposition the bounds
+//!   of full covariances need, in buffers allocated once.
 //!
 //! Knows nothing of arms: it imports only the foundation.
 
@@ -13,12 +15,15 @@ mod distribution;
 mod eigen;
 mod pibb;
 mod run;
+mod samples;
 mod weighting;
 
 pub use distribution::{Bounds, DEFAULT_FLOOR, JointDistribution};
+pub use eigen::Jacobi;
 pub use pibb::{
     CovarianceForm, DEFAULT_H, DEFAULT_LAMBDA_INIT, DEFAULT_SAMPLES, MAX_SAMPLES, PiBB, PiBBConfig,
     UpdateInfo,
 };
 pub use run::{Evaluation, Flow, Observer, Problem, UpdateState, run};
+pub use samples::Samples;
 pub use weighting::{DEFAULT_ELITES, Weighting, weights};

@@ -29,14 +29,23 @@
 //!
 //! [`run`] drives ask/tell on a [`Problem`] and tells [`Observer`]s what
 //! happens; the optimizer itself knows nothing of files or screens.
+//!
+//! [`PiBB::ask`] and [`PiBB::tell`] take and give one `Vec` per sample, as
+//! in pycma. The allocation-free twins, what [`run`] uses, are
+//! [`PiBB::ask_into`] (the `K` samples in one contiguous [`Samples`]
+//! buffer that the caller reuses) and [`PiBB::tell_samples`]: after the
+//! first update neither allocates. A diagonal covariance is bounded without
+//! any eigen-decomposition (its eigenvalues are its diagonal); a full one is
+//! decomposed by [`Jacobi`] in buffers the optimizer owns.
 
-use nalgebra::{DMatrix, DVector};
 use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
 
 use crate::error::{OptimizerError, ParameterError, positive};
-use crate::optim::distribution::{Bounds, JointDistribution};
-use crate::optim::weighting::{Weighting, weights};
+use crate::optim::distribution::{Bounds, JointDistribution, bound_all};
+use crate::optim::eigen::Jacobi;
+use crate::optim::samples::Samples;
+use crate::optim::weighting::{Weighting, weights_into};
 
 /// The most samples per update [`PiBBConfig::validate`] accepts.
 pub const MAX_SAMPLES: usize = 100_000;
@@ -149,6 +158,31 @@ pub struct PiBB {
     n_basis: usize,
     joints: Vec<JointDistribution>,
     updates: usize,
+    /// Every joint's mean, concatenated (kept equal to the joints' means).
+    mean: Vec<f64>,
+    /// `lambda_m` per joint (kept equal to the joints' largest eigenvalues).
+    lambdas: Vec<f64>,
+    /// The buffers an update works in, allocated once.
+    work: Workspace,
+}
+
+/// The scratch space of [`PiBB`]'s updates.
+#[derive(Debug, Clone)]
+struct Workspace {
+    /// One standard normal vector of a joint.
+    z: Vec<f64>,
+    /// One sample's deviation from a joint's old mean.
+    d: Vec<f64>,
+    /// The deviation times the sample's weight.
+    wd: Vec<f64>,
+    /// A joint's new mean while it is accumulated.
+    mean: Vec<f64>,
+    /// The eigen-decomposition of full covariances.
+    jacobi: Jacobi,
+    /// The samples in cost order (rank-based weightings).
+    order: Vec<usize>,
+    /// The weights of [`PiBB::tell_samples`].
+    weights: Vec<f64>,
 }
 
 impl PiBB {
@@ -162,16 +196,27 @@ impl PiBB {
                 "need at least one joint and one basis function",
             ));
         }
+        let mut work = Workspace {
+            z: vec![0.0; n_basis],
+            d: vec![0.0; n_basis],
+            wd: vec![0.0; n_basis],
+            mean: vec![0.0; n_basis],
+            jacobi: Jacobi::new(n_basis),
+            order: Vec::with_capacity(config.samples),
+            weights: Vec::with_capacity(config.samples),
+        };
+        let diagonal = config.covariance == CovarianceForm::Diagonal;
         let mut joints = vec![JointDistribution::isotropic(n_basis, config.lambda_init); n_joints];
         // The initial covariance obeys the same bounds as every later one.
-        for j in &mut joints {
-            j.bound(&config.bounds);
-        }
+        bound_all(&mut joints, &config.bounds, diagonal, &mut work.jacobi);
         Ok(Self {
             config,
             n_basis,
+            mean: joints.iter().flat_map(|j| j.mean.iter().copied()).collect(),
+            lambdas: joints.iter().map(JointDistribution::lambda).collect(),
             joints,
             updates: 0,
+            work,
         })
     }
 
@@ -196,13 +241,13 @@ impl PiBB {
     }
 
     /// The exploration magnitudes `lambda_m`, one per joint.
-    pub fn lambdas(&self) -> Vec<f64> {
-        self.joints.iter().map(JointDistribution::lambda).collect()
+    pub fn lambdas(&self) -> &[f64] {
+        &self.lambdas
     }
 
     /// The current mean, all joints concatenated.
-    pub fn mean(&self) -> Vec<f64> {
-        self.joints.iter().flat_map(|j| j.mean.iter().copied()).collect()
+    pub fn mean(&self) -> &[f64] {
+        &self.mean
     }
 
     /// Replaces the mean (e.g. to start from a known policy).
@@ -217,59 +262,79 @@ impl PiBB {
         for (j, chunk) in self.joints.iter_mut().zip(mean.chunks(self.n_basis)) {
             j.mean.copy_from_slice(chunk);
         }
+        self.mean.copy_from_slice(mean);
         Ok(())
     }
 
-    /// Draws `K` samples from the current distributions.
+    /// Draws `K` samples from the current distributions, one `Vec` each
+    /// (see [`PiBB::ask_into`] for the allocation-free form).
     pub fn ask<R: Rng + ?Sized>(&mut self, rng: &mut R) -> Vec<Vec<f64>> {
-        let b = self.n_basis;
-        let mean = self.mean();
-        let mut z = vec![0.0; b];
-        (0..self.config.samples)
-            .map(|k| {
-                let mut sample = mean.clone();
-                if k == 0 && self.config.mean_as_first_sample {
-                    return sample;
-                }
-                for (joint, block) in self.joints.iter().zip(sample.chunks_exact_mut(b)) {
-                    for zi in z.iter_mut() {
-                        *zi = StandardNormal.sample(rng);
-                    }
-                    // block += V sqrt(D) z.
-                    for (s, row) in block.iter_mut().zip(joint.factor_rows.chunks_exact(b)) {
-                        *s += row.iter().zip(&z).map(|(f, zj)| f * zj).sum::<f64>();
-                    }
-                }
-                sample
-            })
-            .collect()
+        let mut samples = Samples::default();
+        self.ask_into(rng, &mut samples);
+        samples.to_rows()
+    }
+
+    /// Draws `K` samples from the current distributions into `samples`
+    /// (resized to `K x dim`; it allocates only when it grows). The same
+    /// random numbers, in the same order, as [`PiBB::ask`]: per sample, per
+    /// joint, `B` standard normal draws.
+    pub fn ask_into<R: Rng + ?Sized>(&mut self, rng: &mut R, samples: &mut Samples) {
+        samples.resize(self.config.samples, self.dim());
+        let first = self.config.mean_as_first_sample;
+        let (joints, mean) = (&self.joints[..], &self.mean[..]);
+        match self.n_basis {
+            2 => draw::<2, R>(joints, mean, first, rng, samples),
+            3 => draw::<3, R>(joints, mean, first, rng, samples),
+            4 => draw::<4, R>(joints, mean, first, rng, samples),
+            5 => draw::<5, R>(joints, mean, first, rng, samples),
+            6 => draw::<6, R>(joints, mean, first, rng, samples),
+            7 => draw::<7, R>(joints, mean, first, rng, samples),
+            8 => draw::<8, R>(joints, mean, first, rng, samples),
+            _ => draw_dynamic(joints, mean, first, rng, samples, &mut self.work.z),
+        }
     }
 
     /// Checks that samples and costs fit this optimizer.
-    fn check(&self, samples: &[Vec<f64>], costs: usize) -> Result<(), OptimizerError> {
+    fn check<'s>(
+        &self,
+        samples: impl ExactSizeIterator<Item = &'s [f64]>,
+        costs: usize,
+    ) -> Result<(), OptimizerError> {
         if samples.len() != costs {
             return Err(OptimizerError::LengthMismatch {
                 samples: samples.len(),
                 costs,
             });
         }
-        match samples.iter().position(|s| s.len() != self.dim()) {
-            Some(index) => Err(OptimizerError::DimensionMismatch {
-                index,
-                got: samples[index].len(),
-                expected: self.dim(),
-            }),
-            None => Ok(()),
+        for (index, s) in samples.enumerate() {
+            if s.len() != self.dim() {
+                return Err(OptimizerError::DimensionMismatch {
+                    index,
+                    got: s.len(),
+                    expected: self.dim(),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Weighs `costs` with the configured weighting into `weights`
+    /// (allocation-free once `weights` has room for them): see
+    /// [`weights`](crate::optim::weights).
+    pub fn weigh(&mut self, costs: &[f64], weights: &mut Vec<f64>) -> Result<(), OptimizerError> {
+        if weights_into(self.config.weighting, costs, weights, &mut self.work.order) {
+            Ok(())
+        } else {
+            Err(OptimizerError::NoFiniteCost { samples: costs.len() })
         }
     }
 
     /// Updates the distributions from samples and their costs: weighs the
     /// costs, then [`PiBB::update`].
     pub fn tell(&mut self, samples: &[Vec<f64>], costs: &[f64]) -> Result<UpdateInfo, OptimizerError> {
-        self.check(samples, costs.len())?;
-        let w = weights(self.config.weighting, costs).ok_or(OptimizerError::NoFiniteCost {
-            samples: samples.len(),
-        })?;
+        self.check(samples.iter().map(Vec::as_slice), costs.len())?;
+        let mut w = Vec::with_capacity(costs.len());
+        self.weigh(costs, &mut w)?;
         self.update(samples, &w)?;
         Ok(UpdateInfo {
             non_finite: costs.iter().filter(|c| !c.is_finite()).count(),
@@ -277,42 +342,227 @@ impl PiBB {
         })
     }
 
+    /// [`PiBB::tell`] for samples in one buffer, without allocating:
+    /// returns the weights it gave them.
+    pub fn tell_samples(&mut self, samples: &Samples, costs: &[f64]) -> Result<&[f64], OptimizerError> {
+        self.check(samples.rows(), costs.len())?;
+        let mut w = std::mem::take(&mut self.work.weights);
+        let result = self
+            .weigh(costs, &mut w)
+            .and_then(|()| self.update_samples(samples, &w));
+        self.work.weights = w;
+        result.map(|()| self.work.weights.as_slice())
+    }
+
     /// Updates the distributions from samples and their weights (summing
     /// to 1): new mean `Σ P_k theta_k`, new covariance
     /// `Σ P_k (theta_k - theta)(theta_k - theta)'` around the old mean,
     /// then the eigenvalue bounds.
     pub fn update(&mut self, samples: &[Vec<f64>], weights: &[f64]) -> Result<(), OptimizerError> {
-        self.check(samples, weights.len())?;
-        let b = self.n_basis;
+        self.check(samples.iter().map(Vec::as_slice), weights.len())?;
+        self.apply(samples.iter().map(Vec::as_slice), weights);
+        Ok(())
+    }
+
+    /// [`PiBB::update`] for samples in one buffer, without allocating.
+    pub fn update_samples(&mut self, samples: &Samples, weights: &[f64]) -> Result<(), OptimizerError> {
+        self.check(samples.rows(), weights.len())?;
+        self.apply(samples.rows(), weights);
+        Ok(())
+    }
+
+    /// The update of checked samples (see [`PiBB::update`]).
+    fn apply<'s>(&mut self, samples: impl Iterator<Item = &'s [f64]> + Clone, weights: &[f64]) {
         let diagonal = self.config.covariance == CovarianceForm::Diagonal;
-        let mut d = vec![0.0; b];
-        for (m, joint) in self.joints.iter_mut().enumerate() {
-            let mut mean = DVector::zeros(b);
-            let mut cov = DMatrix::zeros(b, b);
-            for (s, &wk) in samples.iter().zip(weights) {
-                if wk == 0.0 {
-                    continue;
+        let (joints, means) = (&mut self.joints[..], &mut self.mean[..]);
+        match self.n_basis {
+            2 => accumulate::<2, _>(joints, means, samples, weights, diagonal),
+            3 => accumulate::<3, _>(joints, means, samples, weights, diagonal),
+            4 => accumulate::<4, _>(joints, means, samples, weights, diagonal),
+            5 => accumulate::<5, _>(joints, means, samples, weights, diagonal),
+            6 => accumulate::<6, _>(joints, means, samples, weights, diagonal),
+            7 => accumulate::<7, _>(joints, means, samples, weights, diagonal),
+            8 => accumulate::<8, _>(joints, means, samples, weights, diagonal),
+            _ => accumulate_dynamic(joints, means, samples, weights, diagonal, &mut self.work),
+        }
+        let jacobi = &mut self.work.jacobi;
+        bound_all(&mut self.joints, &self.config.bounds, diagonal, jacobi);
+        for (l, joint) in self.lambdas.iter_mut().zip(&self.joints) {
+            *l = joint.lambda();
+        }
+        self.updates += 1;
+    }
+}
+
+/// Fills `samples` with the mean plus, per sample and joint, `F z` for
+/// `B` standard normal draws `z` and the joint's factor `F` (the first
+/// sample is the mean itself when `first_is_mean`), for `B` basis
+/// functions with every loop unrolled. Each entry of `F z` is the sum
+/// `Σ_j F(i, j) z_j` in the order of `j` from `-0.0` (as `Iterator::sum`),
+/// then added to the mean, as [`draw_dynamic`] does; a diagonal factor
+/// adds `F(i, i) z_i`, the same number.
+fn draw<const B: usize, R: Rng + ?Sized>(
+    joints: &[JointDistribution],
+    mean: &[f64],
+    first_is_mean: bool,
+    rng: &mut R,
+    samples: &mut Samples,
+) {
+    for (k, sample) in samples.rows_mut().enumerate() {
+        sample.copy_from_slice(mean);
+        if k == 0 && first_is_mean {
+            continue;
+        }
+        for (joint, block) in joints.iter().zip(sample.chunks_exact_mut(B)) {
+            let mut z = [0.0f64; B];
+            for zi in z.iter_mut() {
+                *zi = StandardNormal.sample(rng);
+            }
+            let (columns, _) = joint.factor.as_chunks::<B>();
+            if joint.diagonal_factor {
+                for (i, (s, column)) in block.iter_mut().zip(columns).enumerate() {
+                    *s += column[i] * z[i];
                 }
-                let x = &s[m * b..(m + 1) * b];
-                for i in 0..b {
-                    d[i] = x[i] - joint.mean[i];
-                    mean[i] += wk * x[i];
+            } else {
+                let mut acc = [-0.0f64; B];
+                for (column, &zj) in columns.iter().zip(&z) {
+                    for (a, &f) in acc.iter_mut().zip(column) {
+                        *a += f * zj;
+                    }
                 }
-                for j in 0..b {
-                    if diagonal {
-                        cov[(j, j)] += wk * d[j] * d[j];
-                    } else {
-                        for i in 0..b {
-                            cov[(i, j)] += wk * d[i] * d[j];
-                        }
+                for (s, a) in block.iter_mut().zip(acc) {
+                    *s += a;
+                }
+            }
+        }
+    }
+}
+
+/// [`draw`] for any number of basis functions, with `z` as scratch.
+fn draw_dynamic<R: Rng + ?Sized>(
+    joints: &[JointDistribution],
+    mean: &[f64],
+    first_is_mean: bool,
+    rng: &mut R,
+    samples: &mut Samples,
+    z: &mut [f64],
+) {
+    let b = z.len();
+    for (k, sample) in samples.rows_mut().enumerate() {
+        sample.copy_from_slice(mean);
+        if k == 0 && first_is_mean {
+            continue;
+        }
+        for (joint, block) in joints.iter().zip(sample.chunks_exact_mut(b)) {
+            for zi in z.iter_mut() {
+                *zi = StandardNormal.sample(rng);
+            }
+            let f = &joint.factor;
+            for (i, s) in block.iter_mut().enumerate() {
+                *s += if joint.diagonal_factor {
+                    f[i + i * b] * z[i]
+                } else {
+                    (0..b).map(|j| f[i + j * b] * z[j]).sum::<f64>()
+                };
+            }
+        }
+    }
+}
+
+/// Every joint's new mean `Σ_k w_k x_k` and covariance
+/// `Σ_k w_k (x_k - old)(x_k - old)'` around its old mean (the diagonal only
+/// for a diagonal covariance), samples of weight 0 left out, written into
+/// the joints (and the means into `means`): for `B` basis functions, with
+/// every loop unrolled. Each entry is accumulated over the samples in order
+/// as `+= (w_k d_i) d_j`, `d = x_k - old`, as [`accumulate_dynamic`] does.
+fn accumulate<'s, const B: usize, I: Iterator<Item = &'s [f64]> + Clone>(
+    joints: &mut [JointDistribution],
+    means: &mut [f64],
+    samples: I,
+    weights: &[f64],
+    diagonal: bool,
+) {
+    for (m, (joint, new_mean)) in joints.iter_mut().zip(means.chunks_exact_mut(B)).enumerate() {
+        let mut old = [0.0f64; B];
+        old.copy_from_slice(joint.mean.as_slice());
+        let mut mean = [0.0f64; B];
+        // cov[j][i]: entry (i, j), column-major as the joint's matrix.
+        let mut cov = [[0.0f64; B]; B];
+        for (s, &wk) in samples.clone().zip(weights) {
+            let Some(x) = s
+                .get(m * B..(m + 1) * B)
+                .and_then(|x| <&[f64; B]>::try_from(x).ok())
+            else {
+                continue;
+            };
+            if wk == 0.0 {
+                continue;
+            }
+            let (mut d, mut wd) = ([0.0f64; B], [0.0f64; B]);
+            for i in 0..B {
+                d[i] = x[i] - old[i];
+                wd[i] = wk * d[i];
+                mean[i] += wk * x[i];
+            }
+            if diagonal {
+                for j in 0..B {
+                    cov[j][j] += wd[j] * d[j];
+                }
+            } else {
+                for (column, &dj) in cov.iter_mut().zip(&d) {
+                    for (c, &w) in column.iter_mut().zip(&wd) {
+                        *c += w * dj;
                     }
                 }
             }
-            joint.mean = mean;
-            joint.covariance = cov;
-            joint.bound(&self.config.bounds);
         }
-        self.updates += 1;
-        Ok(())
+        for (target, column) in joint.covariance.as_mut_slice().chunks_exact_mut(B).zip(&cov) {
+            target.copy_from_slice(column);
+        }
+        joint.mean.copy_from_slice(&mean);
+        new_mean.copy_from_slice(&mean);
+    }
+}
+
+/// [`accumulate`] for any number of basis functions, in the workspace's
+/// buffers.
+fn accumulate_dynamic<'s>(
+    joints: &mut [JointDistribution],
+    means: &mut [f64],
+    samples: impl Iterator<Item = &'s [f64]> + Clone,
+    weights: &[f64],
+    diagonal: bool,
+    work: &mut Workspace,
+) {
+    let Workspace { d, wd, mean, .. } = work;
+    let b = mean.len();
+    for (m, (joint, new_mean)) in joints.iter_mut().zip(means.chunks_exact_mut(b)).enumerate() {
+        mean.fill(0.0);
+        let cov = joint.covariance.as_mut_slice();
+        cov.fill(0.0);
+        for (s, &wk) in samples.clone().zip(weights) {
+            if wk == 0.0 {
+                continue;
+            }
+            let x = &s[m * b..(m + 1) * b];
+            for i in 0..b {
+                d[i] = x[i] - joint.mean[i];
+                wd[i] = wk * d[i];
+                mean[i] += wk * x[i];
+            }
+            if diagonal {
+                for j in 0..b {
+                    cov[j + j * b] += wd[j] * d[j];
+                }
+            } else {
+                for (column, &dj) in cov.chunks_exact_mut(b).zip(d.iter()) {
+                    for (c, &w) in column.iter_mut().zip(wd.iter()) {
+                        *c += w * dj;
+                    }
+                }
+            }
+        }
+        joint.mean.copy_from_slice(mean);
+        new_mean.copy_from_slice(mean);
     }
 }

@@ -5,10 +5,10 @@
 
 use rand::Rng;
 
-use crate::error::{Error, ObserverError, OptimizerError};
+use crate::error::{Error, ObserverError};
 use crate::optim::distribution::JointDistribution;
 use crate::optim::pibb::PiBB;
-use crate::optim::weighting::weights;
+use crate::optim::samples::Samples;
 
 /// What [`run`] optimises: evaluates a parameter vector.
 pub trait Problem {
@@ -53,7 +53,7 @@ pub struct UpdateState<'a, E> {
     /// The evaluation of that mean.
     pub mean_evaluation: &'a E,
     /// The samples drawn at this update (empty in init and final).
-    pub samples: &'a [Vec<f64>],
+    pub samples: &'a Samples,
     /// Their evaluations.
     pub sample_evaluations: &'a [E],
     /// Their weights.
@@ -108,6 +108,10 @@ fn poll<E>(
 /// Runs up to `updates` ask/evaluate/tell cycles of `optimizer` on
 /// `problem`, telling every observer (an observer's [`Flow::Stop`] makes
 /// the current update the last). Returns the evaluation of the final mean.
+///
+/// The loop reuses its buffers ([`PiBB::ask_into`], [`PiBB::update_samples`]):
+/// after the first update it allocates only what the observers and the
+/// problem do.
 pub fn run<P: Problem, R: Rng + ?Sized>(
     optimizer: &mut PiBB,
     problem: &mut P,
@@ -115,29 +119,35 @@ pub fn run<P: Problem, R: Rng + ?Sized>(
     rng: &mut R,
     observers: &mut [&mut dyn Observer<P::Evaluation>],
 ) -> Result<P::Evaluation, Error> {
-    let mut mean = optimizer.mean();
+    let none = Samples::default();
+    let mut mean = optimizer.mean().to_vec();
     let mut mean_eval = problem.evaluate(&mean);
-    let mut lambdas = optimizer.lambdas();
+    let mut lambdas = optimizer.lambdas().to_vec();
     let state = UpdateState {
         update: 1,
         distributions: optimizer.distributions(),
         lambdas: &lambdas,
         mean: &mean,
         mean_evaluation: &mean_eval,
-        samples: &[],
+        samples: &none,
         sample_evaluations: &[],
         weights: &[],
         non_finite: 0,
     };
     let mut flow = poll(observers, |o| o.observe_init(&state))?;
+    let k = optimizer.config().samples;
+    let mut samples = Samples::zeros(k, optimizer.dim());
+    let mut evals: Vec<P::Evaluation> = Vec::with_capacity(k);
+    let mut costs = Vec::with_capacity(k);
+    let mut w = Vec::with_capacity(k);
     let mut update = 1;
     while update <= updates && flow == Flow::Continue {
-        let samples = optimizer.ask(rng);
-        let evals: Vec<P::Evaluation> = samples.iter().map(|s| problem.evaluate(s)).collect();
-        let costs: Vec<f64> = evals.iter().map(Evaluation::total).collect();
-        let w = weights(optimizer.config().weighting, &costs).ok_or(OptimizerError::NoFiniteCost {
-            samples: samples.len(),
-        })?;
+        optimizer.ask_into(rng, &mut samples);
+        evals.clear();
+        evals.extend(samples.rows().map(|s| problem.evaluate(s)));
+        costs.clear();
+        costs.extend(evals.iter().map(Evaluation::total));
+        optimizer.weigh(&costs, &mut w)?;
         let state = UpdateState {
             update,
             distributions: optimizer.distributions(),
@@ -150,10 +160,10 @@ pub fn run<P: Problem, R: Rng + ?Sized>(
             non_finite: costs.iter().filter(|c| !c.is_finite()).count(),
         };
         flow = poll(observers, |o| o.observe_update(&state))?;
-        optimizer.update(&samples, &w)?;
-        mean = optimizer.mean();
+        optimizer.update_samples(&samples, &w)?;
+        mean.copy_from_slice(optimizer.mean());
         mean_eval = problem.evaluate(&mean);
-        lambdas = optimizer.lambdas();
+        lambdas.copy_from_slice(optimizer.lambdas());
         update += 1;
     }
     let state = UpdateState {
@@ -162,7 +172,7 @@ pub fn run<P: Problem, R: Rng + ?Sized>(
         lambdas: &lambdas,
         mean: &mean,
         mean_evaluation: &mean_eval,
-        samples: &[],
+        samples: &none,
         sample_evaluations: &[],
         weights: &[],
         non_finite: 0,

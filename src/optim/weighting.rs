@@ -26,29 +26,46 @@ pub enum Weighting {
 /// or infinite get weight 0; if all finite costs are equal, they share the
 /// weight uniformly. Returns `None` when no cost is finite.
 pub fn weights(weighting: Weighting, costs: &[f64]) -> Option<Vec<f64>> {
-    let finite: Vec<usize> = (0..costs.len()).filter(|&k| costs[k].is_finite()).collect();
-    if finite.is_empty() {
-        return None;
+    let mut w = Vec::with_capacity(costs.len());
+    weights_into(weighting, costs, &mut w, &mut Vec::with_capacity(costs.len())).then_some(w)
+}
+
+/// [`weights`] into `w` (resized to the costs), with `order` as scratch
+/// for the rank-based weightings: allocation-free once both have room.
+/// Returns `false` (and leaves `w` unspecified) when no cost is finite.
+pub(crate) fn weights_into(
+    weighting: Weighting,
+    costs: &[f64],
+    w: &mut Vec<f64>,
+    order: &mut Vec<usize>,
+) -> bool {
+    if !costs.iter().any(|c| c.is_finite()) {
+        return false;
     }
-    let mut w = vec![0.0; costs.len()];
+    w.clear();
+    w.resize(costs.len(), 0.0);
     match weighting {
         Weighting::PiBB { h } => {
-            let (lo, hi) = finite
+            let (lo, hi) = costs
                 .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &k| {
-                    (lo.min(costs[k]), hi.max(costs[k]))
+                .filter(|c| c.is_finite())
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &c| {
+                    (lo.min(c), hi.max(c))
                 });
             let range = hi - lo;
-            for &k in &finite {
-                w[k] = if range > 0.0 {
-                    (-h * (costs[k] - lo) / range).exp()
-                } else {
-                    1.0
-                };
+            for (wk, &c) in w.iter_mut().zip(costs) {
+                if c.is_finite() {
+                    *wk = if range > 0.0 {
+                        (-h * (c - lo) / range).exp()
+                    } else {
+                        1.0
+                    };
+                }
             }
         }
         Weighting::CrossEntropy { .. } | Weighting::CmaEs => {
-            let mut order = finite;
+            order.clear();
+            order.extend((0..costs.len()).filter(|&k| costs[k].is_finite()));
             order.sort_by(|&a, &b| costs[a].total_cmp(&costs[b]));
             match weighting {
                 Weighting::CrossEntropy { elites } => {
@@ -82,8 +99,8 @@ pub fn weights(weighting: Weighting, costs: &[f64]) -> Option<Vec<f64>> {
         }
     }
     let sum: f64 = w.iter().sum();
-    for x in &mut w {
+    for x in w.iter_mut() {
         *x /= sum;
     }
-    Some(w)
+    true
 }

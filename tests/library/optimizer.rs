@@ -208,7 +208,7 @@ fn same_seed_same_numbers() {
                 .collect();
             es.tell(&s, &costs).unwrap();
         }
-        (es.mean(), es.lambdas())
+        (es.mean().to_vec(), es.lambdas().to_vec())
     };
     assert_eq!(run(11), run(11));
     assert_ne!(run(11), run(12));
