@@ -5,30 +5,37 @@
 //! plane, its mass properties and the joint limits. It is read from a URDF
 //! file with urdf-rs and validated:
 //!
-//! * the links form one tree with a single root; the movable joints lie on
-//!   one path from the root to the tip (side branches of fixed links are
-//!   ignored);
-//! * movable joints are `revolute` (limited) or `continuous` (unlimited);
-//!   `fixed` joints are merged into their parent link; `prismatic`,
-//!   `floating`, `planar` and `spherical` joints are refused;
-//! * all movable axes are parallel to one direction `n` (either sign): the
+//! * the links form one tree with a single root (an undeclared parent link
+//!   such as `world` is the fixed base); the joints of the arm lie on one
+//!   path from the root (side branches of fixed links are ignored);
+//! * the joints of the arm are `revolute` or `continuous` ones, all of them
+//!   or those a [`Selection`](crate::model::Selection) picks (the others are
+//!   locked); a revolute joint without limits is unlimited; `fixed` and
+//!   locked joints are merged into their parent link; `prismatic`,
+//!   `floating`, `planar` and `spherical` joints are refused between the
+//!   base and the tip and ignored elsewhere;
+//! * all axes of the arm are parallel to one direction `n` (either sign): the
 //!   plane of the arm is the plane through the first joint orthogonal to `n`;
 //!   a joint whose axis is `-n` turns the other way, which is taken care of;
 //! * the arm's plane frame has its origin at the first joint, its +x axis
 //!   from the first joint to the tip in the zero posture, and +y = n × x;
 //! * the link driven by joint `i` reaches from joint `i` to joint `i + 1`,
-//!   and the last one from the last joint to the tip: the origin of the last
-//!   fixed link after the last movable joint (so a URDF must end in a fixed
-//!   end-effector link). Lengths are measured in the plane; offsets along
-//!   `n` are allowed and ignored.
+//!   and the last one from the last joint to the tip (the rule of
+//!   [`Morphology::from_urdf_str_with`]: an end-effector link, or the far
+//!   end of the last link's shape). Lengths are measured in the plane;
+//!   offsets along `n` are allowed and reported in [`LoadInfo`].
+//!
+//! What the loader assumed is in [`Morphology::info`] ([`LoadInfo`], its
+//! [`Note`](crate::model::Note)s).
 //!
 //! # Limitations
-//! Visual elements, materials, meshes, `<mimic>`, `<calibration>` and
-//! `<safety_controller>` are ignored. `package://` URIs and xacro are never
+//! Visual elements (except as the tip's shape), materials, meshes,
+//! `<mimic>`, `<calibration>` and `<safety_controller>` are ignored. `package://` URIs and xacro are never
 //! resolved (no ROS tools are called). The collision geometry of a link only
 //! gives the radius of the capsule the physics uses along the link.
 
 use crate::error::MorphologyError;
+use crate::model::selection::LoadInfo;
 
 /// Tolerance, relative to the arm's size, below which a length counts as zero.
 pub(crate) const LENGTH_EPS: f64 = 1e-9;
@@ -40,7 +47,8 @@ pub(crate) const PARALLEL_EPS: f64 = 1e-6;
 pub struct JointSpec {
     /// The joint's URDF name.
     pub name: String,
-    /// `true` for a `continuous` joint (no position limits).
+    /// `true` for a joint without position limits: a `continuous` joint, or
+    /// a `revolute` one whose limits are missing or 0/0 (a loader note says so).
     pub continuous: bool,
     /// Lower position limit in radians (`-inf` for a continuous joint).
     pub lower: f64,
@@ -95,6 +103,11 @@ pub struct Morphology {
     pub tip_link: String,
     /// The plane normal in the URDF root frame (unit vector).
     pub normal: [f64; 3],
+    /// What the URDF loader found and assumed (base, plane axes, locked
+    /// joints, out-of-plane offsets, notes). Descriptive only: left out of
+    /// serialisation (and so of study fingerprints).
+    #[serde(skip)]
+    pub info: LoadInfo,
 }
 
 impl Morphology {
@@ -140,6 +153,12 @@ impl Morphology {
             links,
             tip_link: "tip".into(),
             normal: [0.0, 0.0, 1.0],
+            info: LoadInfo {
+                base_link: "base".into(),
+                plane_x: [1.0, 0.0, 0.0],
+                out_of_plane: vec![0.0; lengths.len() + 1],
+                ..LoadInfo::default()
+            },
         })
     }
 
@@ -265,6 +284,28 @@ impl Morphology {
     /// Sum of the link lengths: the reach of the straight arm.
     pub fn total_length(&self) -> f64 {
         self.links.iter().map(|l| l.length).sum()
+    }
+
+    /// The arm's length scale: its reach ([`Morphology::total_length`])
+    /// rounded to 12 significant digits, the unit of distances in the reach
+    /// cost. The rounding makes an arm whose links add up to 1 up to
+    /// floating-point rounding (the paper's arms: their lengths are
+    /// normalised in the file) have a scale of exactly 1, so that their costs
+    /// are SPEC §4's formula bit for bit; it changes any other scale by less
+    /// than 5e-13 of itself.
+    pub fn length_scale(&self) -> f64 {
+        let reach = self.total_length();
+        if !(reach.is_finite() && reach > 0.0) {
+            return reach;
+        }
+        let digits = 11 - reach.log10().floor() as i32;
+        let factor = 10f64.powi(digits);
+        let rounded = (reach * factor).round() / factor;
+        if rounded.is_finite() && rounded > 0.0 {
+            rounded
+        } else {
+            reach
+        }
     }
 
     /// `true` when every link rests straight along its predecessor (the

@@ -11,5 +11,7 @@ mod morphology;
 mod optimizer;
 #[cfg(feature = "rerun")]
 mod rerun;
+mod robots;
+mod robustness;
 mod session;
 mod urdf_property;
