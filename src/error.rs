@@ -393,6 +393,24 @@ pub enum StoreError {
         /// Whether a resume was asked for.
         resume: bool,
     },
+    /// A shard found the folder's `study.json` recording another study
+    /// than its own: the shards of one study must all be given the same
+    /// command (a runtime error, exit 1: in a job array another job wrote
+    /// the folder first). Nothing in the folder was changed.
+    #[error(
+        "shard {shard}: '{}' holds another study ({}); every shard of one study must run the same command \
+         with the same --out (nothing in the folder was changed)",
+        .dir.display(),
+        .differences.join("; ")
+    )]
+    OtherShardStudy {
+        /// The folder.
+        dir: PathBuf,
+        /// The shard, as `I/N`.
+        shard: String,
+        /// What differs, in words.
+        differences: Vec<String>,
+    },
     /// The folder's `study.json` is damaged or from an older pdff, and the
     /// folder was not to be replaced.
     #[error("{record}; choose another --out, or pass --force to replace the study in it")]

@@ -60,6 +60,38 @@ pub fn write_atomic(path: &Path, contents: &[u8], durability: Durability) -> Res
     Ok(())
 }
 
+/// Creates `path` with `contents` unless it exists, atomically (a
+/// uniquely named temporary file, then a link that fails if the name is
+/// taken): of several processes creating one file at once exactly one
+/// succeeds, and every reader sees a complete file. Returns whether this
+/// call created it (`false`: it existed, and is left as it is).
+pub fn create_atomic(path: &Path, contents: &[u8]) -> Result<bool, FileError> {
+    let fail = |path: &Path| {
+        let path = path.to_path_buf();
+        move |source: std::io::Error| FileError { path, source }
+    };
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    std::fs::create_dir_all(dir).map_err(fail(dir))?;
+    let mut tmp = tempfile::Builder::new()
+        .prefix(".create.")
+        .suffix(".tmp")
+        .tempfile_in(dir)
+        .map_err(fail(dir))?;
+    tmp.write_all(contents).map_err(fail(tmp.path()))?;
+    tmp.as_file().sync_all().map_err(fail(tmp.path()))?;
+    match tmp.persist_noclobber(path) {
+        Ok(_) => Ok(true),
+        Err(e) if e.error.kind() == std::io::ErrorKind::AlreadyExists => Ok(false),
+        Err(e) => Err(FileError {
+            path: path.to_path_buf(),
+            source: e.error,
+        }),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -83,6 +115,33 @@ mod tests {
         let e = write_atomic(&file.join("x.csv"), b"new", Durability::Synced).unwrap_err();
         assert!(e.to_string().contains("plain"), "{e}");
         assert_eq!(std::fs::read_to_string(&file).unwrap(), "earlier");
+    }
+
+    #[test]
+    fn of_concurrent_creators_exactly_one_creates_and_the_file_is_whole() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("study.json");
+        let contents: Vec<Vec<u8>> = (0..8u8).map(|i| vec![i; 100_000]).collect();
+        let created: Vec<bool> = std::thread::scope(|s| {
+            let handles: Vec<_> = contents
+                .iter()
+                .map(|c| {
+                    let path = &path;
+                    s.spawn(move || create_atomic(path, c).unwrap())
+                })
+                .collect();
+            handles.into_iter().map(|h| h.join().unwrap()).collect()
+        });
+        assert_eq!(created.iter().filter(|&&c| c).count(), 1, "{created:?}");
+        let winner = created.iter().position(|&c| c).unwrap();
+        assert_eq!(std::fs::read(&path).unwrap(), contents[winner]);
+        assert_eq!(
+            std::fs::read_dir(dir.path()).unwrap().count(),
+            1,
+            "no temporary file left"
+        );
+        assert!(!create_atomic(&path, b"later").unwrap());
+        assert_eq!(std::fs::read(&path).unwrap(), contents[winner]);
     }
 
     #[test]

@@ -6,7 +6,7 @@
 //! stopped; variants run one after the other, each one's sessions in
 //! parallel, so the numbers do not depend on the thread count.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
@@ -20,7 +20,9 @@ use crate::output::figures::effects_figure;
 use crate::output::robustness::ablation_markdown;
 use crate::output::{ablation_effects_csv, ablation_variants_csv, write_result};
 use crate::study::seeds::fnv1a;
-use crate::study::{CurveStats, Difference, StudyConfig, StudyObserver, canonical_json, run_arm};
+use crate::study::{
+    CurveStats, Difference, Shard, ShardWork, StudyConfig, StudyObserver, canonical_json, run_arm,
+};
 
 /// What to ablate and where.
 #[derive(Debug, Clone)]
@@ -65,72 +67,13 @@ pub struct Ablated {
 /// Runs the ablation (see the module documentation).
 pub fn ablate(a: &Ablation, observer: &dyn StudyObserver) -> Result<Ablated, Error> {
     a.base.validate()?;
-    for need in ["human", "equidistant", "inverted_human"] {
-        if !a.arms.iter().any(|(n, _)| n == need) {
-            return Err(ParameterError::new(
-                "ablation arms",
-                need,
-                "the ablation needs the paper's three arms, named human, equidistant and inverted_human",
-            )
-            .into());
-        }
-    }
+    check_arms(a)?;
     let dir = a.out.join("ablation");
     let mut variants = Vec::with_capacity(VARIANTS);
     let mut resumed = 0;
     for index in 0..VARIANTS {
-        let mut config = a.base.clone();
-        config.session = variant_config(index, &a.base.session);
-        let fingerprint = fingerprint(&config, &a.arms)?;
-        let file = dir.join("variants").join(format!("{index:03}.json"));
-        let stored = a
-            .resume
-            .then(|| std::fs::read_to_string(&file).ok())
-            .flatten()
-            .and_then(|t| serde_json::from_str::<Stored>(&t).ok())
-            .filter(|s| {
-                s.fingerprint == fingerprint && s.index == index && s.statistics.len() == STATISTICS.len()
-            });
-        let (stats, interval) = match stored {
-            Some(s) => {
-                resumed += 1;
-                let st: [f64; 11] = std::array::from_fn(|k| f64::from_bits(s.statistics[k]));
-                (st, (s.human_j2_value.map(f64::from_bits), s.human_j2_update))
-            }
-            None => {
-                let name = variant_name(index);
-                let mut summaries = Vec::new();
-                for (arm, morphology) in &a.arms {
-                    observer.starting(&format!("ablation {name}"), arm);
-                    summaries.push((arm.clone(), run_arm(morphology, arm, &config, observer)?.summary));
-                }
-                let curves = |arm: &str| {
-                    summaries
-                        .iter()
-                        .find(|(n, _)| n == arm)
-                        .and_then(|(_, s)| CurveStats::of(&s.mean_lambda).ok())
-                };
-                let st = statistics(&curves).ok_or_else(|| {
-                    ParameterError::new("ablation arms", "six joints", "every paper arm needs six joints")
-                })?;
-                let j2 = summaries
-                    .iter()
-                    .find(|(n, _)| n == "human")
-                    .and_then(|(_, s)| s.peak_intervals.get(1))
-                    .map(|i| (i.value, i.update))
-                    .unwrap_or(([f64::NAN; 2], [0; 2]));
-                let stored = Stored {
-                    fingerprint: fingerprint.clone(),
-                    index,
-                    statistics: st.iter().map(|v| v.to_bits()).collect(),
-                    human_j2_value: j2.0.map(f64::to_bits),
-                    human_j2_update: j2.1,
-                };
-                let json = serde_json::to_string_pretty(&stored).map_err(crate::error::OutputError::from)?;
-                write_result(&file, &(json + "\n"))?;
-                (st, j2)
-            }
-        };
+        let (stats, interval, was_stored) = variant(a, index, &dir, observer)?;
+        resumed += usize::from(was_stored);
         variants.push(VariantResult {
             index,
             name: variant_name(index),
@@ -166,6 +109,106 @@ pub fn ablate(a: &Ablation, observer: &dyn StudyObserver) -> Result<Ablated, Err
         markdown,
         resumed,
     })
+}
+
+/// The human j2 peak's interval of a variant: its value's and its update's bounds.
+type J2Interval = ([f64; 2], [usize; 2]);
+
+/// Refuses an ablation without the paper's three arms.
+fn check_arms(a: &Ablation) -> Result<(), Error> {
+    for need in ["human", "equidistant", "inverted_human"] {
+        if !a.arms.iter().any(|(n, _)| n == need) {
+            return Err(ParameterError::new(
+                "ablation arms",
+                need,
+                "the ablation needs the paper's three arms, named human, equidistant and inverted_human",
+            )
+            .into());
+        }
+    }
+    Ok(())
+}
+
+/// Variant `index`: read from `dir/variants/` when resuming and stored
+/// there under the same fingerprint (`true`), else computed and stored.
+fn variant(
+    a: &Ablation,
+    index: usize,
+    dir: &Path,
+    observer: &dyn StudyObserver,
+) -> Result<([f64; 11], J2Interval, bool), Error> {
+    let mut config = a.base.clone();
+    config.session = variant_config(index, &a.base.session);
+    let fingerprint = fingerprint(&config, &a.arms)?;
+    let file = dir.join("variants").join(format!("{index:03}.json"));
+    let stored = a
+        .resume
+        .then(|| std::fs::read_to_string(&file).ok())
+        .flatten()
+        .and_then(|t| serde_json::from_str::<Stored>(&t).ok())
+        .filter(|s| {
+            s.fingerprint == fingerprint && s.index == index && s.statistics.len() == STATISTICS.len()
+        });
+    Ok(match stored {
+        Some(s) => {
+            let st: [f64; 11] = std::array::from_fn(|k| f64::from_bits(s.statistics[k]));
+            (
+                st,
+                (s.human_j2_value.map(f64::from_bits), s.human_j2_update),
+                true,
+            )
+        }
+        None => {
+            let name = variant_name(index);
+            let mut summaries = Vec::new();
+            for (arm, morphology) in &a.arms {
+                observer.starting(&format!("ablation {name}"), arm);
+                summaries.push((arm.clone(), run_arm(morphology, arm, &config, observer)?.summary));
+            }
+            let curves = |arm: &str| {
+                summaries
+                    .iter()
+                    .find(|(n, _)| n == arm)
+                    .and_then(|(_, s)| CurveStats::of(&s.mean_lambda).ok())
+            };
+            let st = statistics(&curves).ok_or_else(|| {
+                ParameterError::new("ablation arms", "six joints", "every paper arm needs six joints")
+            })?;
+            let j2 = summaries
+                .iter()
+                .find(|(n, _)| n == "human")
+                .and_then(|(_, s)| s.peak_intervals.get(1))
+                .map(|i| (i.value, i.update))
+                .unwrap_or(([f64::NAN; 2], [0; 2]));
+            let stored = Stored {
+                fingerprint: fingerprint.clone(),
+                index,
+                statistics: st.iter().map(|v| v.to_bits()).collect(),
+                human_j2_value: j2.0.map(f64::to_bits),
+                human_j2_update: j2.1,
+            };
+            let json = serde_json::to_string_pretty(&stored).map_err(crate::error::OutputError::from)?;
+            write_result(&file, &(json + "\n"))?;
+            (st, j2, false)
+        }
+    })
+}
+
+/// Shard `shard` of the ablation: computes (or, resuming, reads) and
+/// stores the variants the shard owns (by index); no tables. Once every
+/// shard is done, [`ablate`] with `resume` reads them all and writes the
+/// outputs, bit for bit those of an unsharded ablation.
+pub fn ablate_shard(a: &Ablation, shard: Shard, observer: &dyn StudyObserver) -> Result<ShardWork, Error> {
+    a.base.validate()?;
+    check_arms(a)?;
+    let dir = a.out.join("ablation");
+    let mut work = ShardWork::default();
+    for index in (0..VARIANTS).filter(|&k| shard.owns(k)) {
+        let (_, _, was_stored) = variant(a, index, &dir, observer)?;
+        work.owned += 1;
+        work.resumed += usize::from(was_stored);
+    }
+    Ok(work)
 }
 
 /// A variant's fingerprint: FNV-1a of its configuration's and arms' canonical JSON.

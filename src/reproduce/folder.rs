@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use crate::error::StoreError;
-use crate::study::{StudyObserver, StudyRecord};
+use crate::study::{Shard, StudyObserver, StudyRecord};
 
 /// Checks `out` against the study about to run and records it there:
 /// refuses a folder whose `study.json` records another configuration (or is
@@ -44,4 +44,42 @@ pub fn prepare_folder(
         None => {}
     }
     record.save(out)
+}
+
+/// [`prepare_folder`] for one shard of a study whose shards may start at
+/// the same moment: `study.json` is created once (by whichever shard comes
+/// first, atomically) and every shard checks it against its own record;
+/// one that disagrees is refused ([`StoreError::OtherShardStudy`]) before
+/// it writes anything. With `force` the record is replaced, as unsharded.
+pub fn prepare_shard_folder(
+    out: &Path,
+    record: &StudyRecord,
+    shard: Shard,
+    force: bool,
+) -> Result<(), StoreError> {
+    if force {
+        return record.save(out);
+    }
+    if record.create(out)? {
+        return Ok(());
+    }
+    let earlier = match StudyRecord::load(out) {
+        Ok(Some(r)) => r,
+        // Removed between the creation attempt and the read: try again.
+        Ok(None) => return prepare_shard_folder(out, record, shard, force),
+        Err(e @ StoreError::Unusable { .. }) => {
+            return Err(StoreError::UnusableRecord { record: Box::new(e) });
+        }
+        Err(e) => return Err(e),
+    };
+    let differences = record.differences(&earlier);
+    if differences.is_empty() {
+        Ok(())
+    } else {
+        Err(StoreError::OtherShardStudy {
+            dir: out.to_path_buf(),
+            shard: shard.to_string(),
+            differences,
+        })
+    }
 }

@@ -8,8 +8,9 @@ use crate::analysis::{Analyses, ArmCurves, Replication, SeedRun, replicate};
 use crate::error::{Error, ParameterError};
 use crate::output::robustness::replication_markdown;
 use crate::output::write_result;
-use crate::reproduce::run::{Extent, Reproduced, Reproduction, reproduce};
+use crate::reproduce::run::{Extent, Reproduced, Reproduction, reproduce, reproduce_shard};
 use crate::study::StudyObserver;
+use crate::study::{Shard, ShardWork};
 
 /// The most seeds one replication may run.
 pub const MAX_SEEDS: usize = 1000;
@@ -34,18 +35,7 @@ pub fn reproduce_seeds(
     seeds: &[u64],
     observer: &dyn StudyObserver,
 ) -> Result<Replicated, Error> {
-    let (&first, rest) = seeds
-        .split_first()
-        .ok_or_else(|| ParameterError::new("seeds", "none", "need at least one seed"))?;
-    if seeds.len() > MAX_SEEDS {
-        return Err(ParameterError::new("seeds", seeds.len(), "at most 1000 seeds").into());
-    }
-    let mut distinct = seeds.to_vec();
-    distinct.sort_unstable();
-    distinct.dedup();
-    if distinct.len() != seeds.len() {
-        return Err(ParameterError::new("seeds", format!("{seeds:?}"), "every seed at most once").into());
-    }
+    let (first, rest) = check_seeds(seeds)?;
     let draws = match r.extent {
         Extent::Paper { draws, .. } => draws,
         Extent::Study => REPLICATION_DRAWS,
@@ -71,6 +61,43 @@ pub fn reproduce_seeds(
     let mut main = main;
     main.report_text = report;
     Ok(Replicated { main, replication })
+}
+
+/// Shard `shard` of [`reproduce_seeds`]: the shard's share of every seed's
+/// study (see [`reproduce_shard`]), into the folders the unsharded run
+/// uses; no report.
+pub fn reproduce_seeds_shard(
+    r: &Reproduction,
+    seeds: &[u64],
+    shard: Shard,
+    observer: &dyn StudyObserver,
+) -> Result<ShardWork, Error> {
+    let (first, rest) = check_seeds(seeds)?;
+    let mut work = reproduce_shard(&r.with_seed(first, &r.out), shard, observer)?;
+    for &seed in rest {
+        let mut other = r.with_seed(seed, r.out.join("replication").join(format!("seed_{seed}")));
+        other.extent = Extent::Study;
+        work += reproduce_shard(&other, shard, observer)?;
+    }
+    Ok(work)
+}
+
+/// Checks a replication's seeds: at least one, at most [`MAX_SEEDS`], each
+/// once; the first and the others.
+fn check_seeds(seeds: &[u64]) -> Result<(u64, &[u64]), Error> {
+    let (&first, rest) = seeds
+        .split_first()
+        .ok_or_else(|| ParameterError::new("seeds", "none", "need at least one seed"))?;
+    if seeds.len() > MAX_SEEDS {
+        return Err(ParameterError::new("seeds", seeds.len(), "at most 1000 seeds").into());
+    }
+    let mut distinct = seeds.to_vec();
+    distinct.sort_unstable();
+    distinct.dedup();
+    if distinct.len() != seeds.len() {
+        return Err(ParameterError::new("seeds", format!("{seeds:?}"), "every seed at most once").into());
+    }
+    Ok((first, rest))
 }
 
 /// One seed's curves and E3 medians.

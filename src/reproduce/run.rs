@@ -20,11 +20,12 @@ use crate::output::{
     dynamic_comparison_markdown, report_markdown, summary_json, write_analyses, write_pibb, write_result,
     write_run, write_task, write_variance,
 };
-use crate::reproduce::folder::prepare_folder;
+use crate::reproduce::folder::{prepare_folder, prepare_shard_folder};
 use crate::sim::Kinematics;
 use crate::study::{
     ArmRecord, DEFAULT_SESSIONS_PER_TARGET, Difference, Mode, Preset, PresetRecord, PresetRun, SessionConfig,
-    SessionFiles, SessionResult, StudyConfig, StudyObserver, StudyRecord, run_arm_stored,
+    SessionFiles, SessionResult, Shard, ShardWork, StudyConfig, StudyObserver, StudyRecord, run_arm_shard,
+    run_arm_stored,
 };
 
 /// The PI^BB illustration's `lambda_init` (the paper gives none; see the README).
@@ -381,6 +382,31 @@ pub fn reproduce(r: &Reproduction, observer: &dyn StudyObserver) -> Result<Repro
         report: path,
         report_text: report,
     })
+}
+
+/// Runs shard `shard` of `r`'s study on the current rayon pool: checks
+/// (or, first, creates) the folder's `study.json` as every shard does (see
+/// [`prepare_shard_folder`]), then computes and stores the sessions of
+/// every run and arm that the shard owns (with `r.resume`, reading those
+/// already stored). Writes no report: once every shard is done,
+/// [`reproduce`] with `resume` reads all their sessions and writes the
+/// outputs, byte for byte those of an unsharded run.
+pub fn reproduce_shard(
+    r: &Reproduction,
+    shard: Shard,
+    observer: &dyn StudyObserver,
+) -> Result<ShardWork, Error> {
+    r.validate()?;
+    prepare_shard_folder(&r.out, &r.record()?, shard, r.force)?;
+    let mut work = ShardWork::default();
+    for plan in &r.runs {
+        let files = SessionFiles::new(r.out.join(&plan.label).join("sessions"), r.resume);
+        for (name, morphology) in &r.arms {
+            observer.starting(&plan.label, name);
+            work += run_arm_shard(morphology, name, &plan.config, observer, &files, shard)?;
+        }
+    }
+    Ok(work)
 }
 
 /// The paper's remaining figures for every run: the variance of the human

@@ -5,7 +5,7 @@
 //! Every finished arm is stored (`OUT/sweep/arms/NAME.json`, with a
 //! fingerprint), so an interrupted sweep resumes.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
@@ -16,7 +16,7 @@ use crate::output::figures::sweep_figure;
 use crate::output::robustness::{SweepRow, sweep_markdown};
 use crate::output::{sweep_csv, write_result};
 use crate::study::seeds::fnv1a;
-use crate::study::{CurveStats, StudyConfig, StudyObserver, canonical_json, run_arm};
+use crate::study::{CurveStats, Shard, ShardWork, StudyConfig, StudyObserver, canonical_json, run_arm};
 
 /// Links of every arm of the family (the paper's six).
 pub const LINKS: usize = 6;
@@ -66,51 +66,12 @@ pub fn family_arm(r: f64) -> Result<(String, String), Error> {
 pub fn sweep(s: &Sweep, observer: &dyn StudyObserver) -> Result<Swept, Error> {
     s.config.validate()?;
     let dir = s.out.join("sweep");
-    let mut arms: Vec<(String, Morphology, bool)> = Vec::new();
-    for &r in &s.ratios {
-        let (name, text) = family_arm(r)?;
-        write_result(&dir.join("urdf").join(format!("{name}.urdf")), &text)?;
-        arms.push((name, Morphology::from_urdf_str(&text)?, false));
-    }
-    for (name, m) in &s.marks {
-        arms.push((name.clone(), m.clone(), true));
-    }
+    let arms = family(s, &dir)?;
     let mut rows = Vec::with_capacity(arms.len());
     let mut resumed = 0;
     for (name, morphology, paper) in &arms {
-        let fingerprint = fingerprint(&s.config, name, morphology)?;
-        let file = dir.join("arms").join(format!("{name}.json"));
-        let stored = s
-            .resume
-            .then(|| std::fs::read_to_string(&file).ok())
-            .flatten()
-            .and_then(|t| serde_json::from_str::<Stored>(&t).ok())
-            .filter(|st| st.fingerprint == fingerprint);
-        let mean_lambda = match stored {
-            Some(st) => {
-                resumed += 1;
-                st.mean_lambda
-                    .iter()
-                    .map(|l| l.iter().map(|&b| f64::from_bits(b)).collect())
-                    .collect()
-            }
-            None => {
-                observer.starting("sweep", name);
-                let study = run_arm(morphology, name, &s.config, observer)?;
-                let stored = Stored {
-                    fingerprint,
-                    mean_lambda: study
-                        .summary
-                        .mean_lambda
-                        .iter()
-                        .map(|l| l.iter().map(|v| v.to_bits()).collect())
-                        .collect(),
-                };
-                let json = serde_json::to_string(&stored).map_err(crate::error::OutputError::from)?;
-                write_result(&file, &(json + "\n"))?;
-                study.summary.mean_lambda
-            }
-        };
+        let (mean_lambda, was_stored) = arm_curves(s, name, morphology, &dir, observer)?;
+        resumed += usize::from(was_stored);
         let stats = CurveStats::of(&mean_lambda)?;
         let index = proximodistal_index(&stats);
         let lengths = morphology.lengths();
@@ -148,6 +109,80 @@ pub fn sweep(s: &Sweep, observer: &dyn StudyObserver) -> Result<Swept, Error> {
         markdown,
         resumed,
     })
+}
+
+/// The family's arms (their URDF files written to `dir/urdf/`, then
+/// loaded), then the marks: each with its name and whether it is a mark.
+fn family(s: &Sweep, dir: &Path) -> Result<Vec<(String, Morphology, bool)>, Error> {
+    let mut arms: Vec<(String, Morphology, bool)> = Vec::new();
+    for &r in &s.ratios {
+        let (name, text) = family_arm(r)?;
+        write_result(&dir.join("urdf").join(format!("{name}.urdf")), &text)?;
+        arms.push((name, Morphology::from_urdf_str(&text)?, false));
+    }
+    for (name, m) in &s.marks {
+        arms.push((name.clone(), m.clone(), true));
+    }
+    Ok(arms)
+}
+
+/// One arm's mean curves: read from `dir/arms/` when resuming and stored
+/// there under the same fingerprint (`true`), else studied and stored.
+fn arm_curves(
+    s: &Sweep,
+    name: &str,
+    morphology: &Morphology,
+    dir: &Path,
+    observer: &dyn StudyObserver,
+) -> Result<(Vec<Vec<f64>>, bool), Error> {
+    let fingerprint = fingerprint(&s.config, name, morphology)?;
+    let file = dir.join("arms").join(format!("{name}.json"));
+    let stored = s
+        .resume
+        .then(|| std::fs::read_to_string(&file).ok())
+        .flatten()
+        .and_then(|t| serde_json::from_str::<Stored>(&t).ok())
+        .filter(|st| st.fingerprint == fingerprint);
+    if let Some(st) = stored {
+        let curves = st
+            .mean_lambda
+            .iter()
+            .map(|l| l.iter().map(|&b| f64::from_bits(b)).collect())
+            .collect();
+        return Ok((curves, true));
+    }
+    observer.starting("sweep", name);
+    let study = run_arm(morphology, name, &s.config, observer)?;
+    let stored = Stored {
+        fingerprint,
+        mean_lambda: study
+            .summary
+            .mean_lambda
+            .iter()
+            .map(|l| l.iter().map(|v| v.to_bits()).collect())
+            .collect(),
+    };
+    let json = serde_json::to_string(&stored).map_err(crate::error::OutputError::from)?;
+    write_result(&file, &(json + "\n"))?;
+    Ok((study.summary.mean_lambda, false))
+}
+
+/// Shard `shard` of the sweep: studies (or, resuming, reads) and stores
+/// the arms the shard owns (by their index: the family, then the marks);
+/// no table. Once every shard is done, [`sweep`] with `resume` reads them
+/// all and writes the outputs, bit for bit those of an unsharded sweep.
+pub fn sweep_shard(s: &Sweep, shard: Shard, observer: &dyn StudyObserver) -> Result<ShardWork, Error> {
+    s.config.validate()?;
+    let dir = s.out.join("sweep");
+    let mut work = ShardWork::default();
+    for (k, (name, morphology, _)) in family(s, &dir)?.iter().enumerate() {
+        if shard.owns(k) {
+            let (_, was_stored) = arm_curves(s, name, morphology, &dir, observer)?;
+            work.owned += 1;
+            work.resumed += usize::from(was_stored);
+        }
+    }
+    Ok(work)
 }
 
 fn fingerprint(config: &StudyConfig, name: &str, m: &Morphology) -> Result<String, StoreError> {

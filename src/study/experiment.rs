@@ -17,8 +17,9 @@ use rayon::prelude::*;
 use crate::error::{Error, StoreError};
 use crate::model::Morphology;
 use crate::study::config::StudyConfig;
-use crate::study::job::{SessionResult, jobs, run_job};
+use crate::study::job::{Job, SessionResult, jobs, run_job};
 use crate::study::seeds::bootstrap_seed;
+use crate::study::shard::{Shard, ShardWork};
 use crate::study::store::{Expected, SessionFiles, study_fingerprint};
 use crate::study::summary::ArmSummary;
 
@@ -95,41 +96,10 @@ pub fn run_arm_stored(
         Some(_) => Some(study_fingerprint(config, name, morphology)?),
         None => None,
     };
+    let files = files.zip(fingerprint);
     let sessions = jobs(config)
         .into_par_iter()
-        .map(|job| {
-            if let (Some(files), Some(fingerprint)) = (files, fingerprint)
-                && files.resumes()
-                && let Some(target) = job.target(config, reach)
-            {
-                let expected = Expected {
-                    fingerprint,
-                    job,
-                    seed: job.seed(config, name),
-                    target,
-                    updates: config.session.updates,
-                    dofs: morphology.dofs(),
-                };
-                match files.load(name, &expected) {
-                    Ok(Some(r)) => {
-                        observer.session_resumed(name, &r);
-                        return Ok(r);
-                    }
-                    Ok(None) => {}
-                    Err(e @ StoreError::Unusable { .. }) => observer.session_discarded(name, &e),
-                    Err(e) => return Err(e.into()),
-                }
-            }
-            if !observer.proceed() {
-                return Err(Error::Interrupted);
-            }
-            let r = run_job(morphology, name, config, job)?;
-            if let (Some(files), Some(fingerprint)) = (files, fingerprint) {
-                files.save(name, fingerprint, &r)?;
-            }
-            observer.session_done(name, &r);
-            Ok(r)
-        })
+        .map(|job| stored_or_computed(morphology, name, config, observer, files, reach, job).map(|(r, _)| r))
         .collect::<Result<Vec<_>, Error>>()?;
     Ok(ArmStudy {
         name: name.to_string(),
@@ -138,6 +108,94 @@ pub fn run_arm_stored(
         summary: ArmSummary::new(&sessions, reach, bootstrap_seed(config.seed, name))?,
         sessions,
     })
+}
+
+/// The share of `shard` of one arm's study: computes (or, when `files`
+/// resumes, reads) only the sessions the shard owns (by their index in job
+/// order) and stores each in `files`; no aggregate (a later run with
+/// `--resume` over every shard's files makes it, bit for bit that of an
+/// unsharded run).
+pub fn run_arm_shard(
+    morphology: &Morphology,
+    name: &str,
+    config: &StudyConfig,
+    observer: &dyn StudyObserver,
+    files: &SessionFiles,
+    shard: Shard,
+) -> Result<ShardWork, Error> {
+    config.validate()?;
+    morphology.validate()?;
+    let reach = morphology.total_length();
+    let fingerprint = study_fingerprint(config, name, morphology)?;
+    let owned: Vec<_> = jobs(config)
+        .into_iter()
+        .enumerate()
+        .filter(|(k, _)| shard.owns(*k))
+        .map(|(_, job)| job)
+        .collect();
+    let resumed = owned
+        .into_par_iter()
+        .map(|job| {
+            stored_or_computed(
+                morphology,
+                name,
+                config,
+                observer,
+                Some((files, fingerprint)),
+                reach,
+                job,
+            )
+            .map(|(_, resumed)| usize::from(resumed))
+        })
+        .collect::<Result<Vec<_>, Error>>()?;
+    Ok(ShardWork {
+        owned: resumed.len(),
+        resumed: resumed.iter().sum(),
+    })
+}
+
+/// One session of a study: read from `files` when it resumes and holds it
+/// (`true`), else computed and stored there (`false`).
+fn stored_or_computed(
+    morphology: &Morphology,
+    name: &str,
+    config: &StudyConfig,
+    observer: &dyn StudyObserver,
+    files: Option<(&SessionFiles, u64)>,
+    reach: f64,
+    job: Job,
+) -> Result<(SessionResult, bool), Error> {
+    if let Some((files, fingerprint)) = files
+        && files.resumes()
+        && let Some(target) = job.target(config, reach)
+    {
+        let expected = Expected {
+            fingerprint,
+            job,
+            seed: job.seed(config, name),
+            target,
+            updates: config.session.updates,
+            dofs: morphology.dofs(),
+        };
+        match files.load(name, &expected) {
+            Ok(Some(r)) => {
+                observer.session_resumed(name, &r);
+                return Ok((r, true));
+            }
+            Ok(None) => {}
+            Err(e @ StoreError::Unusable { .. }) => observer.session_discarded(name, &e),
+            Err(e) => return Err(e.into()),
+        }
+    }
+    if !observer.proceed() {
+        return Err(Error::Interrupted);
+    }
+    let r = run_job(morphology, name, config, job)?;
+    if let Some((files, fingerprint)) = files {
+        files.save(name, fingerprint, &r)?;
+    }
+    observer.session_done(name, &r);
+    Ok((r, false))
 }
 
 /// One preset's run of the study over several arms.

@@ -13,7 +13,8 @@
 //! * [`ArmSummary`] (`summary.rs`) and `statistics.rs`: aggregates, peaks,
 //!   quartiles, bootstrap intervals.
 //! * [`SessionFiles`] (`store.rs`) and [`StudyRecord`] (`record.rs`):
-//!   resumable study folders.
+//!   resumable study folders; [`Shard`] (`shard.rs`): a study split over
+//!   processes that share its folder.
 //!
 //! Imports the model, sim, learn and optim layers.
 
@@ -26,17 +27,19 @@ mod record;
 pub mod reference;
 pub mod seeds;
 mod session;
+mod shard;
 pub mod statistics;
 mod store;
 mod summary;
 
 pub use config::{DEFAULT_SESSIONS_PER_TARGET, MAX_SESSION_UPDATES, StudyConfig};
-pub use experiment::{ArmStudy, PresetRun, Silent, StudyObserver, run_arm, run_arm_stored};
+pub use experiment::{ArmStudy, PresetRun, Silent, StudyObserver, run_arm, run_arm_shard, run_arm_stored};
 pub use job::{Job, SessionResult, job_session, jobs, run_job};
 pub use preset::{Difference, Preset};
 pub use record::{ArmRecord, PresetRecord, STUDY_FORMAT, StudyRecord};
 pub use seeds::{SessionRng, rng_from_seed, session_seed};
 pub use session::{DEFAULT_UPDATES, MAX_ROLLOUTS, Mode, Recorder, Session, SessionConfig, SessionRecord};
+pub use shard::{MAX_SHARDS, Shard, ShardWork};
 pub use statistics::{BOOTSTRAP_RESAMPLES, CurveStats, Peak, PeakInterval};
 pub use store::{Expected, SessionFiles, canonical_json, decode_session, encode_session, study_fingerprint};
 pub use summary::{ArmSummary, REACHED_FRACTION};

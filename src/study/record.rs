@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use crate::error::StoreError;
-use crate::files::{Durability, write_atomic};
+use crate::files::{Durability, create_atomic, write_atomic};
 use crate::model::Morphology;
 use crate::study::config::StudyConfig;
 use crate::study::seeds::fnv1a;
@@ -144,6 +144,19 @@ impl StudyRecord {
             why: format!("cannot encode the record: {e}"),
         })? + "\n";
         Ok(write_atomic(&path, text.as_bytes(), Durability::Synced)?)
+    }
+
+    /// Creates `dir/study.json` with this record unless the folder has
+    /// one already (see [`create_atomic`]): `true` when this call created
+    /// it. Of shards starting at once, exactly one writes the record; the
+    /// others then read and check it.
+    pub fn create(&self, dir: &Path) -> Result<bool, StoreError> {
+        let path = dir.join(Self::FILE);
+        let text = serde_json::to_string_pretty(self).map_err(|e| StoreError::Unusable {
+            path: path.clone(),
+            why: format!("cannot encode the record: {e}"),
+        })? + "\n";
+        Ok(create_atomic(&path, text.as_bytes())?)
     }
 
     /// What differs from `other`, in words (empty: the same study).

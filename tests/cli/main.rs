@@ -16,4 +16,5 @@ mod reproduce;
 mod resume;
 mod robots;
 mod robustness;
+mod shard;
 mod urdf;

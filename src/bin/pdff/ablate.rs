@@ -7,7 +7,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use anyhow::{Result, bail};
 use clap::Args;
 
-use pdff::reproduce::{Ablation, ablate};
+use pdff::reproduce::{Ablation, ablate, ablate_shard};
 use pdff::sim::Kinematics;
 use pdff::study::{DEFAULT_SESSIONS_PER_TARGET, Mode, Preset, SessionResult, StudyConfig, StudyObserver};
 
@@ -44,6 +44,11 @@ pub struct AblateArgs {
     /// No progress, only the summary.
     #[arg(long, short)]
     pub quiet: bool,
+    /// Compute only shard I of N of the variants (1-based: those whose index is I-1 modulo N)
+    /// into OUT/ablation/variants/, which all shards share; no tables. When every shard is
+    /// done, the same command with --resume instead of --shard writes them.
+    #[arg(long, value_parser = crate::args::parse_shard, value_name = "I/N")]
+    pub shard: Option<pdff::study::Shard>,
     #[command(flatten)]
     pub learning: LearningOptions,
 }
@@ -95,6 +100,19 @@ pub fn run(args: &AblateArgs) -> Result<()> {
         .num_threads(args.threads)
         .build()?;
     let started = std::time::Instant::now();
+    if let Some(shard) = args.shard {
+        let count = Count(AtomicUsize::new(0), shard.share(128) * total / 128, args.quiet);
+        let work = pool.install(|| ablate_shard(&a, shard, &count))?;
+        println!(
+            "shard {shard}: {} of 128 variants ({} read from the folder) stored in '{}' in {:.1} s; when \
+             every shard is done, run the same command with --resume instead of --shard to write the tables",
+            work.owned,
+            work.resumed,
+            args.out.join("ablation/variants").display(),
+            started.elapsed().as_secs_f64()
+        );
+        return Ok(());
+    }
     let done = pool.install(|| ablate(&a, &Count(AtomicUsize::new(0), total, args.quiet)))?;
     let mut ranked = done.analysis.variants.clone();
     ranked.sort_by(|x, y| x.score.total_cmp(&y.score));

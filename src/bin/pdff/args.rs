@@ -375,6 +375,11 @@ pub fn parse_point(text: &str) -> Result<[f64; 2], String> {
     Ok([parse(x)?, parse(y)?])
 }
 
+/// Parses `--shard I/N` (shard I of N, 1-based).
+pub fn parse_shard(text: &str) -> Result<pdff::study::Shard, String> {
+    text.parse().map_err(|e: ParameterError| e.to_string())
+}
+
 /// Parses `a,b` into two positive integers.
 pub fn parse_pair(text: &str) -> Result<[usize; 2], String> {
     let parts: Vec<&str> = text.split(',').map(str::trim).collect();

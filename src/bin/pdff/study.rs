@@ -9,13 +9,20 @@ use clap::Args;
 
 use pdff::error::{Error, ParameterError};
 use pdff::model::Note;
-use pdff::reproduce::{Ablation, Extent, Reproduction, Sweep, ablate, reproduce_seeds};
+use pdff::observer::RerunSink;
+use pdff::reproduce::{
+    Ablation, Extent, Reproduction, Sweep, ablate, ablate_shard, reproduce_seeds, reproduce_seeds_shard,
+    sweep_shard,
+};
 use pdff::sim::Kinematics;
 use pdff::study::published;
-use pdff::study::{DEFAULT_SESSIONS_PER_TARGET, Mode, Preset, SessionResult, StudyObserver};
+use pdff::study::{
+    DEFAULT_SESSIONS_PER_TARGET, Mode, Preset, SessionResult, Shard, ShardWork, StudyObserver,
+};
 
 use crate::args::{
-    LearningOptions, PAPER_URDFS, RerunArgs, UrdfOptions, check_threads, load_arms, parse_pair, pick_targets,
+    LearningOptions, PAPER_URDFS, RerunArgs, UrdfOptions, check_threads, load_arms, parse_pair, parse_shard,
+    pick_targets,
 };
 use crate::live::{finish_live, open_live};
 
@@ -89,6 +96,13 @@ pub struct ReproduceArgs {
     /// pdff paper: leave out the morphology sweep.
     #[arg(long)]
     pub no_sweep: bool,
+    /// Compute only shard I of N of the work (1-based: the sessions whose index is I-1
+    /// modulo N, of every seed, and likewise the paper's ablation variants and sweep arms)
+    /// into --out, which all shards share; no report. When every shard is done, the same
+    /// command with --resume instead of --shard writes the reports, byte for byte those of
+    /// an unsharded run (README, "Sharded studies and Slurm").
+    #[arg(long, value_parser = parse_shard, value_name = "I/N")]
+    pub shard: Option<Shard>,
     #[command(flatten)]
     pub learning: LearningOptions,
     #[command(flatten)]
@@ -236,6 +250,11 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
         )
         .into());
     }
+    if args.shard.is_some() && args.rerun.rerun != RerunSink::Off {
+        bail!(crate::UsageError(
+            "--rerun streams the assembled study: give it to the final --resume run, not to a shard".into()
+        ));
+    }
     let live = open_live(&args.rerun.rerun, "study", &args.out.join("study.rrd"))?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads)
@@ -271,15 +290,73 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
     let sweep = (paper && !args.no_sweep)
         .then(|| sweep_plan(args, &reproduction))
         .transpose()?;
+    let whole = Shard::whole();
+    let share = args.shard.unwrap_or(whole);
     bar.set_length(
-        (total * seeds.len()
+        (seeds.len()
+            * reproduction
+                .runs
+                .iter()
+                .map(|run| {
+                    reproduction.arms.len()
+                        * share.share(run.config.targets.len() * run.config.sessions_per_target)
+                })
+                .sum::<usize>()
             + ablation.as_ref().map_or(0, |a| {
-                128 * a.arms.len() * a.base.targets.len() * a.base.sessions_per_target
+                share.share(128) * a.arms.len() * a.base.targets.len() * a.base.sessions_per_target
             })
             + sweep.as_ref().map_or(0, |s| {
-                (s.ratios.len() + s.marks.len()) * s.config.targets.len() * s.config.sessions_per_target
+                share.share(s.ratios.len() + s.marks.len())
+                    * s.config.targets.len()
+                    * s.config.sessions_per_target
             })) as u64,
     );
+    if let Some(shard) = args.shard {
+        let work = pool.install(|| -> Result<[ShardWork; 3], Error> {
+            let e1 = reproduce_seeds_shard(&reproduction, &seeds, shard, &observer)?;
+            let ab = match &ablation {
+                Some(a) => ablate_shard(a, shard, &observer)?,
+                None => ShardWork::default(),
+            };
+            let sw = match &sweep {
+                Some(s) => sweep_shard(s, shard, &observer)?,
+                None => ShardWork::default(),
+            };
+            Ok([e1, ab, sw])
+        });
+        bar.finish_and_clear();
+        let [e1, ab, sw] = match work {
+            Err(Error::Interrupted) => bail!(
+                "shard {shard}: stopped after {} computed sessions, as --stop-after asked; run the same \
+                 command with --resume to finish the shard",
+                args.stop_after.unwrap_or(0)
+            ),
+            other => other?,
+        };
+        let mut parts = vec![format!(
+            "{} of {} sessions ({} read from the folder)",
+            e1.owned,
+            total * seeds.len(),
+            e1.resumed
+        )];
+        if ablation.is_some() {
+            parts.push(format!(
+                "{} of 128 ablation variants ({} read)",
+                ab.owned, ab.resumed
+            ));
+        }
+        if let Some(s) = &sweep {
+            let arms = s.ratios.len() + s.marks.len();
+            parts.push(format!("{} of {arms} sweep arms ({} read)", sw.owned, sw.resumed));
+        }
+        println!(
+            "shard {shard}: {} stored in '{}'; when every shard is done, run the same command with \
+             --resume instead of --shard to write the reports",
+            parts.join(", "),
+            args.out.display()
+        );
+        return Ok(());
+    }
     let done = pool.install(|| reproduce_seeds(&reproduction, &seeds, &observer));
     let extra = done.as_ref().ok().map(|_| {
         pool.install(|| -> Result<String, Error> {

@@ -8,7 +8,7 @@ use clap::Args;
 
 use pdff::learn::paper_targets;
 use pdff::model::Morphology;
-use pdff::reproduce::{Sweep, sweep};
+use pdff::reproduce::{Sweep, sweep, sweep_shard};
 use pdff::sim::Kinematics;
 use pdff::study::{Mode, Preset, Silent, StudyConfig};
 
@@ -70,6 +70,11 @@ pub struct SweepArgs {
     /// Reuse the arms already stored in OUT/sweep/arms/ (same configuration only).
     #[arg(long)]
     pub resume: bool,
+    /// Study only shard I of N of the arms (1-based: those whose index, the family then the
+    /// marks, is I-1 modulo N) into OUT/sweep/arms/, which all shards share; no table. When
+    /// every shard is done, the same command with --resume instead of --shard writes it.
+    #[arg(long, value_parser = crate::args::parse_shard, value_name = "I/N")]
+    pub shard: Option<pdff::study::Shard>,
     #[command(flatten)]
     pub learning: LearningOptions,
 }
@@ -142,6 +147,19 @@ pub fn run(args: &SweepArgs) -> Result<()> {
         .num_threads(args.threads)
         .build()?;
     let started = std::time::Instant::now();
+    if let Some(shard) = args.shard {
+        let work = pool.install(|| sweep_shard(&s, shard, &Silent))?;
+        println!(
+            "shard {shard}: {} of {} arms ({} read from the folder) stored in '{}' in {:.1} s; when every \
+             shard is done, run the same command with --resume instead of --shard to write the table",
+            work.owned,
+            s.ratios.len() + s.marks.len(),
+            work.resumed,
+            args.out.join("sweep/arms").display(),
+            started.elapsed().as_secs_f64()
+        );
+        return Ok(());
+    }
     let done = pool.install(|| sweep(&s, &Silent))?;
     println!(
         "{:<16} {:>6} {:>7} {:>6} {:>9}  order",
