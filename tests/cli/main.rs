@@ -17,4 +17,5 @@ mod resume;
 mod robots;
 mod robustness;
 mod shard;
+mod slurm;
 mod urdf;
