@@ -29,18 +29,109 @@ fn slurm_missing() -> Option<String> {
     }
 }
 
+/// Whether the Slurm tests can run: `false` (with a message) when no
+/// cluster answers and they are not required; a failure when required.
+fn slurm_ready() -> bool {
+    let Some(why) = slurm_missing() else {
+        return true;
+    };
+    assert!(
+        std::env::var_os(REQUIRED).is_none_or(|v| v != "1"),
+        "{REQUIRED}=1 asks for the Slurm test, but no Slurm cluster answers ({why}); start one with \
+         .ci/slurm/start.sh"
+    );
+    eprintln!(
+        "skipped: the Slurm test needs a running Slurm cluster ({why}); .ci/run starts one and sets \
+         {REQUIRED}=1"
+    );
+    false
+}
+
+/// Submits the small study as `n` shards and a merge with `submit.sh`,
+/// the binary being `pdff`; the two job ids.
+fn submit(n: usize, pdff: &Path, out: &Path, logs: &Path) -> [String; 2] {
+    let mut study: Vec<&str> = SMALL_STUDY.to_vec();
+    study.extend(["-q", "--out", out.to_str().unwrap()]);
+    let o = Command::new("bash")
+        .arg("examples/slurm/submit.sh")
+        .arg(n.to_string())
+        .args(&study)
+        .env("PDFF", pdff)
+        .env("PDFF_LOGS", logs)
+        .current_dir(root())
+        .output()
+        .unwrap();
+    let (stdout, err) = text(&o);
+    assert!(o.status.success(), "submit.sh: {stdout} {err}");
+    let ids: Vec<String> = stdout.split_whitespace().map(String::from).collect();
+    assert_eq!(ids.len(), 2, "ARRAY MERGE job ids: {stdout}");
+    [ids[0].clone(), ids[1].clone()]
+}
+
+/// Waits for the jobs; whether every task completed.
+fn wait(ids: &[String; 2]) -> (bool, String) {
+    let o = Command::new("bash")
+        .arg(".ci/slurm/wait.sh")
+        .arg(ids.join(","))
+        .arg("300")
+        .current_dir(root())
+        .output()
+        .unwrap();
+    (o.status.success(), text(&o).1)
+}
+
+#[test]
+fn a_failed_shard_cancels_the_merge_and_a_rerun_of_it_completes_the_study() {
+    if !slurm_ready() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let (whole, parts, logs) = (
+        dir.path().join("whole"),
+        dir.path().join("parts"),
+        dir.path().join("logs"),
+    );
+    // A pdff whose shard 2 fails, as a node lost mid-job would.
+    let failing = dir.path().join("pdff_failing_shard_2");
+    std::fs::write(
+        &failing,
+        format!(
+            "#!/bin/bash\ncase \"$*\" in *'--shard 2/3'*) echo 'shard 2 lost' >&2; exit 3;; esac\nexec '{}' \"$@\"\n",
+            env!("CARGO_BIN_EXE_pdff")
+        ),
+    )
+    .unwrap();
+    std::process::Command::new("chmod")
+        .arg("+x")
+        .arg(&failing)
+        .status()
+        .unwrap();
+    let ids = submit(3, &failing, &parts, &logs);
+    let (completed, states) = wait(&ids);
+    assert!(!completed, "a shard failed: {states}");
+    assert!(
+        !logs.join(format!("merge_{}.out", ids[1])).exists() && !parts.join("REPORT.md").exists(),
+        "the merge never ran: {states}"
+    );
+    assert_eq!(session_files(&parts), 16, "shards 1 and 3 stored theirs");
+    // The README's recovery: the failed shard again, then the merge.
+    let mut args: Vec<&str> = SMALL_STUDY.to_vec();
+    args.extend(["-q", "--out", parts.to_str().unwrap()]);
+    let rerun = [args.clone(), vec!["--shard", "2/3", "--resume"]].concat();
+    assert!(pdff(&rerun).status.success());
+    let o = small_study(&parts, &["--resume"]);
+    assert!(
+        text(&o).0.contains("24 of 24 sessions were read"),
+        "{:?}",
+        text(&o)
+    );
+    assert!(small_study(&whole, &[]).status.success());
+    same_tree(&whole, &parts);
+}
+
 #[test]
 fn a_slurm_job_array_and_its_merge_give_the_unsharded_bytes() {
-    if let Some(why) = slurm_missing() {
-        assert!(
-            std::env::var_os(REQUIRED).is_none_or(|v| v != "1"),
-            "{REQUIRED}=1 asks for the Slurm test, but no Slurm cluster answers ({why}); start one with \
-             .ci/slurm/start.sh"
-        );
-        eprintln!(
-            "skipped: the Slurm test needs a running Slurm cluster ({why}); .ci/run starts one and sets \
-             {REQUIRED}=1"
-        );
+    if !slurm_ready() {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
@@ -50,34 +141,13 @@ fn a_slurm_job_array_and_its_merge_give_the_unsharded_bytes() {
         dir.path().join("logs"),
     );
     assert!(small_study(&whole, &[]).status.success());
-    let mut study: Vec<&str> = SMALL_STUDY.to_vec();
-    study.extend(["-q", "--out", parts.to_str().unwrap()]);
-    let o = Command::new("bash")
-        .arg("examples/slurm/submit.sh")
-        .arg("3")
-        .args(&study)
-        .env("PDFF", env!("CARGO_BIN_EXE_pdff"))
-        .env("PDFF_LOGS", &logs)
-        .current_dir(root())
-        .output()
-        .unwrap();
-    let (out, err) = text(&o);
-    assert!(o.status.success(), "submit.sh: {out} {err}");
-    let ids: Vec<&str> = out.split_whitespace().collect();
-    assert_eq!(ids.len(), 2, "ARRAY MERGE job ids: {out}");
-    let o = Command::new("bash")
-        .arg(".ci/slurm/wait.sh")
-        .arg(ids.join(","))
-        .arg("300")
-        .current_dir(root())
-        .output()
-        .unwrap();
+    let ids = submit(3, Path::new(env!("CARGO_BIN_EXE_pdff")), &parts, &logs);
+    let (completed, states) = wait(&ids);
     let log = |name: &str| std::fs::read_to_string(logs.join(name)).unwrap_or_default();
     let merge = log(&format!("merge_{}.out", ids[1]));
     assert!(
-        o.status.success(),
-        "the jobs did not all complete: {:?}\nmerge log: {merge}",
-        text(&o)
+        completed,
+        "the jobs did not all complete: {states}\nmerge log: {merge}"
     );
     for i in 1..=3 {
         let shard = log(&format!("shard_{}_{i}.out", ids[0]));
@@ -88,5 +158,5 @@ fn a_slurm_job_array_and_its_merge_give_the_unsharded_bytes() {
     }
     assert!(merge.contains("24 of 24 sessions were read"), "{merge}");
     same_tree(&whole, &parts);
-    assert!(Path::new(&parts.join("REPORT.md")).exists());
+    assert!(parts.join("REPORT.md").exists());
 }
