@@ -7,6 +7,7 @@
 //! `PDFF_SLURM_TEST=1`, which makes the test fail instead of skip when
 //! Slurm is not there. A plain `cargo test` without Slurm skips it, saying so.
 
+use std::io::Write as _;
 use std::path::Path;
 use std::process::Command;
 
@@ -21,11 +22,20 @@ fn slurm_missing() -> Option<String> {
     match Command::new("scontrol").arg("ping").output() {
         Err(e) => Some(format!("cannot run scontrol: {e}")),
         Ok(o) if String::from_utf8_lossy(&o.stdout).contains("is UP") => None,
-        Ok(o) => Some(format!(
-            "scontrol ping: {}{}",
-            String::from_utf8_lossy(&o.stdout).trim(),
-            String::from_utf8_lossy(&o.stderr).trim()
-        )),
+        Ok(o) => {
+            // Its first line ("Slurmctld(primary) at HOST is DOWN"), not the banner after it.
+            let said = format!(
+                "{}\n{}",
+                String::from_utf8_lossy(&o.stdout),
+                String::from_utf8_lossy(&o.stderr)
+            );
+            let first = said
+                .lines()
+                .map(str::trim)
+                .find(|l| !l.is_empty())
+                .unwrap_or("no answer");
+            Some(format!("scontrol ping: {first}"))
+        }
     }
 }
 
@@ -40,9 +50,12 @@ fn slurm_ready() -> bool {
         "{REQUIRED}=1 asks for the Slurm test, but no Slurm cluster answers ({why}); start one with \
          .ci/slurm/start.sh"
     );
-    eprintln!(
-        "skipped: the Slurm test needs a running Slurm cluster ({why}); .ci/run starts one and sets \
-         {REQUIRED}=1"
+    // Straight to the process's stderr, past the test harness's capture,
+    // so that a plain `cargo test` shows why the test did nothing.
+    let _ = writeln!(
+        std::io::stderr(),
+        "skipped: the Slurm test needs a running Slurm cluster ({}); .ci/run starts one and sets {REQUIRED}=1",
+        why.trim()
     );
     false
 }
