@@ -16,4 +16,6 @@ mod reproduce;
 mod resume;
 mod robots;
 mod robustness;
+mod shard;
+mod slurm;
 mod urdf;

@@ -673,7 +673,7 @@ impl<'a> RerunObserver<'a> {
         let rollout_paths: Vec<Vec<[f64; 2]>> = if self.rollouts {
             state
                 .samples
-                .iter()
+                .rows()
                 .map(|theta| self.hand_path(theta))
                 .filter(|p| !p.is_empty())
                 .collect()
