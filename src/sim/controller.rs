@@ -26,7 +26,7 @@
 
 use crate::error::ParameterError;
 use crate::model::Morphology;
-use crate::sim::inverse_dynamics::{inverse_dynamics, mass_matrix};
+use crate::sim::inverse_dynamics::{fill_mass_matrix, inverse_dynamics};
 
 /// How the dynamic arm's joints are driven.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -153,6 +153,122 @@ pub struct ComputedTorque {
     predicted: Vec<f64>,
     /// The velocities (plane convention) the last physics step started from.
     start_velocity: Vec<f64>,
+    /// Buffers of the prediction under uncompensated gravity, allocated once.
+    fall: FallScratch,
+}
+
+/// What predicting the fall under gravity needs (`M(q)⁻¹ g(q)`), allocated
+/// once per controller: nothing is allocated per physics step.
+#[derive(Debug, Clone, PartialEq, Default)]
+struct FallScratch {
+    /// Zero velocities and accelerations.
+    zero: Vec<f64>,
+    /// The gravity torques, then the fall acceleration.
+    g: Vec<f64>,
+    /// The mass matrix (row-major), then its LU factors.
+    mass: Vec<f64>,
+    /// A unit acceleration.
+    unit: Vec<f64>,
+    /// One column of the mass matrix.
+    column: Vec<f64>,
+    /// The LU's row swaps.
+    swaps: Vec<(usize, usize)>,
+}
+
+impl FallScratch {
+    fn new(n: usize) -> Self {
+        Self {
+            zero: vec![0.0; n],
+            g: vec![0.0; n],
+            mass: vec![0.0; n * n],
+            unit: vec![0.0; n],
+            column: vec![0.0; n],
+            swaps: Vec::with_capacity(n),
+        }
+    }
+
+    /// The acceleration `M(q)⁻¹ g(q)` gravity gives the chain at rest at
+    /// plane angles `angles`, in `self.g`; `false` when the model is
+    /// singular (or a slice is mis-sized).
+    fn fall(&mut self, morphology: &Morphology, angles: &[f64], gravity: [f64; 2]) -> bool {
+        let n = morphology.dofs();
+        let ok = inverse_dynamics(morphology, angles, &self.zero, &self.zero, gravity, &mut self.g).is_ok()
+            && fill_mass_matrix(
+                morphology,
+                angles,
+                &self.zero,
+                &mut self.unit,
+                &mut self.column,
+                &mut self.mass,
+            )
+            .is_ok();
+        ok && lu_solve_in_place(&mut self.mass, n, &mut self.g, &mut self.swaps)
+    }
+}
+
+/// Solves `A x = b` in place (`a` row-major `n x n`, overwritten by its LU
+/// factors; `b` becomes `x`) by Gaussian elimination with partial pivoting,
+/// operation for operation what nalgebra's `DMatrix::lu().solve()` does (so
+/// the same numbers bit for bit, tested), without allocating. `false` when
+/// `A` is singular.
+fn lu_solve_in_place(a: &mut [f64], n: usize, b: &mut [f64], swaps: &mut Vec<(usize, usize)>) -> bool {
+    if a.len() != n * n || b.len() != n {
+        return false;
+    }
+    swaps.clear();
+    for i in 0..n {
+        // The first entry of largest magnitude on or below the diagonal.
+        let (mut piv, mut max) = (i, a[i * n + i].abs());
+        for r in i + 1..n {
+            let v = a[r * n + i].abs();
+            if v > max {
+                (piv, max) = (r, v);
+            }
+        }
+        let diag = a[piv * n + i];
+        if diag == 0.0 {
+            continue;
+        }
+        if piv != i {
+            swaps.push((i, piv));
+            for c in 0..n {
+                a.swap(i * n + c, piv * n + c);
+            }
+        }
+        let inv_diag = 1.0 / diag;
+        for r in i + 1..n {
+            a[r * n + i] *= inv_diag;
+        }
+        for k in i + 1..n {
+            let p = a[i * n + k];
+            for r in i + 1..n {
+                a[r * n + k] += -p * a[r * n + i];
+            }
+        }
+    }
+    for &(i, piv) in swaps.iter() {
+        b.swap(i, piv);
+    }
+    // Unit lower triangle, forwards.
+    for i in 0..n.saturating_sub(1) {
+        let coeff = b[i];
+        for r in i + 1..n {
+            b[r] += -coeff * a[r * n + i];
+        }
+    }
+    // Upper triangle, backwards.
+    for i in (0..n).rev() {
+        let diag = a[i * n + i];
+        if diag == 0.0 {
+            return false;
+        }
+        let coeff = b[i] / diag;
+        b[i] = coeff;
+        for r in 0..i {
+            b[r] += -coeff * a[r * n + i];
+        }
+    }
+    true
 }
 
 impl ComputedTorque {
@@ -166,6 +282,7 @@ impl ComputedTorque {
             mismatch: vec![0.0; dofs],
             predicted: Vec::with_capacity(dofs),
             start_velocity: vec![0.0; dofs],
+            fall: FallScratch::new(dofs),
         }
     }
 
@@ -239,18 +356,8 @@ impl ComputedTorque {
             // acceleration, plus gravity's if it is not compensated.
             self.predicted.extend_from_slice(a);
             if gravity != [0.0, 0.0] && !self.gravity_compensation {
-                let zero = vec![0.0; n];
-                let mut g = vec![0.0; n];
-                let fall = inverse_dynamics(morphology, angles, &zero, &zero, gravity, &mut g)
-                    .and_then(|()| mass_matrix(morphology, angles))
-                    .ok()
-                    .and_then(|m| {
-                        nalgebra::DMatrix::from_row_slice(n, n, &m)
-                            .lu()
-                            .solve(&nalgebra::DVector::from_column_slice(&g))
-                    });
-                if let Some(fall) = fall {
-                    for (p, f) in self.predicted.iter_mut().zip(fall.iter()) {
+                if self.fall.fall(morphology, angles, gravity) {
+                    for (p, f) in self.predicted.iter_mut().zip(&self.fall.g) {
                         *p -= f;
                     }
                 } else {

@@ -30,7 +30,9 @@ pub fn inverse_dynamics(
     // Forward pass: per link, the absolute angle, angular velocity and
     // acceleration, the vectors joint->COM and joint->next joint, the COM's
     // linear acceleration. Gravity enters as an upward base acceleration.
-    const MAX: usize = 64;
+    // On the stack for up to MAX links (a larger array would cost its
+    // zeroing on every call: this is the controller's per-step model).
+    const MAX: usize = 12;
     let mut small = [[0.0f64; 6]; MAX];
     let mut big;
     let state: &mut [[f64; 6]] = if n <= MAX {
@@ -95,13 +97,32 @@ pub fn mass_matrix(morphology: &Morphology, angles: &[f64]) -> Result<Vec<f64>, 
     let mut unit = vec![0.0; n];
     let mut column = vec![0.0; n];
     let mut m = vec![0.0; n * n];
+    fill_mass_matrix(morphology, angles, &zero, &mut unit, &mut column, &mut m)?;
+    Ok(m)
+}
+
+/// [`mass_matrix`] into `m` (`n x n`, row-major), with the caller's buffers:
+/// `zero` (all zeros), `unit` and `column`, one entry per joint. Allocates
+/// nothing.
+pub(crate) fn fill_mass_matrix(
+    morphology: &Morphology,
+    angles: &[f64],
+    zero: &[f64],
+    unit: &mut [f64],
+    column: &mut [f64],
+    m: &mut [f64],
+) -> Result<(), ParameterError> {
+    let n = morphology.dofs();
+    if m.len() != n * n || unit.len() != n {
+        return Err(one_per_joint(n));
+    }
     for j in 0..n {
         unit.fill(0.0);
         unit[j] = 1.0;
-        inverse_dynamics(morphology, angles, &zero, &unit, [0.0, 0.0], &mut column)?;
+        inverse_dynamics(morphology, angles, zero, unit, [0.0, 0.0], column)?;
         for i in 0..n {
             m[i * n + j] = column[i];
         }
     }
-    Ok(m)
+    Ok(())
 }

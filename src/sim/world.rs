@@ -162,6 +162,15 @@ pub struct DynamicArm {
     computed_torque: Option<ComputedTorque>,
     /// The joint velocities rapier reached (plane convention), for the observer.
     realised: Vec<f64>,
+    /// The multibody's generalized displacement that [`DynamicArm::reset`] applies.
+    displacement: Vec<f64>,
+    /// Every collider of the world (the set never changes after `new`).
+    collider_handles: Vec<ColliderHandle>,
+    /// Per joint, its position limits in the plane convention (`None`: continuous).
+    limits: Vec<Option<[f64; 2]>>,
+    /// Hand rapier a joint's limit only for the steps that start beyond it
+    /// (see [`DynamicArm::set_lazy_limits`]).
+    lazy_limits: bool,
 }
 
 impl std::fmt::Debug for DynamicArm {
@@ -203,6 +212,13 @@ impl DynamicArm {
         let effort: Vec<f64> = morphology.joints.iter().map(effort_limit).collect();
         let params = IntegrationParameters {
             num_solver_iterations: config.solver_iterations,
+            // No body enables CCD; without obstacles there is not even a
+            // collider to sweep, so skip its per-step bookkeeping.
+            max_ccd_substeps: if config.obstacles.is_empty() {
+                0
+            } else {
+                IntegrationParameters::default().max_ccd_substeps
+            },
             ..IntegrationParameters::default()
         };
         let n = morphology.dofs();
@@ -231,7 +247,26 @@ impl DynamicArm {
             effort,
             computed_torque,
             realised: vec![0.0; n],
+            displacement: Vec::new(),
+            collider_handles: Vec::new(),
+            limits: Vec::new(),
+            lazy_limits: false,
         };
+        arm.displacement = vec![0.0; arm.multibody().ndofs()];
+        arm.collider_handles = arm.colliders.iter().map(|(h, _)| h).collect();
+        arm.limits = (0..n)
+            .map(|i| {
+                let data = &arm.link(i).joint.data;
+                let ang: JointAxesMask = JointAxis::AngX.into();
+                data.limit_axes.contains(ang).then(|| {
+                    let l = data.limits[JointAxis::AngX as usize];
+                    [l.min, l.max]
+                })
+            })
+            .collect();
+        // Without motors the limits are the only joint constraints, and
+        // rapier's limit is a no-op on a step that starts inside it.
+        arm.set_lazy_limits(true);
         if let Controller::Pd { kp, kd } = config.controller {
             for i in 0..n {
                 let max = arm.effort[i];
@@ -316,7 +351,8 @@ impl DynamicArm {
     /// previous one.
     pub fn reset(&mut self) {
         let n = self.dofs();
-        let mut disp = vec![0.0; self.multibody().ndofs()];
+        let mut disp = std::mem::take(&mut self.displacement);
+        disp.fill(0.0);
         for i in 0..n {
             disp[self.chain.dof_index[i]] = -self.link(i).joint.coords()[2];
         }
@@ -326,6 +362,7 @@ impl DynamicArm {
         let bodies = &mut self.bodies;
         let mb = multibody_mut(&mut self.multibodies, self.chain.multibody);
         mb.apply_displacements(&disp);
+        self.displacement = disp;
         mb.generalized_velocity_mut().fill(0.0);
         mb.forward_kinematics(bodies, false);
         mb.update_rigid_bodies(bodies, false);
@@ -341,8 +378,7 @@ impl DynamicArm {
             // impulse) survives from the previous rollout.
             self.broad_phase = BroadPhaseBvh::new();
             self.narrow_phase = NarrowPhase::new();
-            let handles: Vec<ColliderHandle> = self.colliders.iter().map(|(h, _)| h).collect();
-            for h in handles {
+            for &h in &self.collider_handles {
                 // Mark every collider as changed so the new broad phase sees it.
                 let c = &mut self.colliders[h];
                 let pose = *c.position();
@@ -448,8 +484,59 @@ impl DynamicArm {
         );
     }
 
+    /// Whether rapier is handed a joint's position limit only for the
+    /// physics steps that start with the joint beyond it (`true`, the
+    /// default with computed torque and one solver iteration) or always
+    /// (`false`).
+    ///
+    /// rapier 0.36 enforces a multibody joint limit with a velocity
+    /// constraint whose impulse bounds are `[0, 0]` unless the joint's
+    /// coordinate at the start of the step is already beyond the limit: on
+    /// every other step the constraint is built and solved (about a tenth
+    /// of a rollout) for an impulse of exactly zero. Handing it over only
+    /// when it can act gives the same movement bit for bit (tested on
+    /// movements driven into the limits); `false` is the reference.
+    ///
+    /// Never lazy with PD motors (their constraints read the limits) nor
+    /// with more than one solver iteration (rapier then moves the joints
+    /// between its internal substeps, and a limit can engage inside the
+    /// step): the call is then a no-op.
+    pub fn set_lazy_limits(&mut self, lazy: bool) {
+        let motors = matches!(self.config.controller, Controller::Pd { .. });
+        self.lazy_limits = lazy && !motors && self.config.solver_iterations == 1;
+        if !self.lazy_limits {
+            self.hand_over_limits(true);
+        }
+    }
+
+    /// Whether limits are handed to rapier lazily ([`DynamicArm::set_lazy_limits`]).
+    pub fn lazy_limits(&self) -> bool {
+        self.lazy_limits
+    }
+
+    /// Enables each joint's limit in rapier where `all`, else only where the
+    /// joint's coordinate is beyond it (rapier's own activation test).
+    fn hand_over_limits(&mut self, all: bool) {
+        let ang: JointAxesMask = JointAxis::AngX.into();
+        for i in 0..self.limits.len() {
+            let Some([lo, hi]) = self.limits[i] else {
+                continue;
+            };
+            let id = self.chain.link_ids[i];
+            let joint = &mut multibody_mut(&mut self.multibodies, self.chain.multibody)
+                .link_mut(id)
+                .expect("Chain::insert returned the id of a link of this multibody")
+                .joint;
+            let q = joint.coords()[2];
+            joint.data.limit_axes.set(ang, all || q < lo || hi < q);
+        }
+    }
+
     /// Advances the world by one physics step.
     pub fn step(&mut self) {
+        if self.lazy_limits {
+            self.hand_over_limits(false);
+        }
         let g = Vector::new(self.config.gravity[0], self.config.gravity[1]);
         self.pipeline.step(
             g,

@@ -3,6 +3,7 @@
 
 mod analysis;
 mod common;
+mod dynamic_exact;
 mod dynamics;
 mod experiment;
 mod kinematics;
