@@ -32,6 +32,39 @@ pub enum Durability {
 /// Writes `contents` to `path` through a uniquely named temporary file in
 /// the same folder and a rename, creating the parent folders first.
 pub fn write_atomic(path: &Path, contents: &[u8], durability: Durability) -> Result<(), FileError> {
+    let tmp = temporary_beside(path, contents, durability)?;
+    tmp.persist(path).map_err(|e| FileError {
+        path: path.to_path_buf(),
+        source: e.error,
+    })?;
+    Ok(())
+}
+
+/// Creates `path` with `contents` unless it exists, atomically (a
+/// uniquely named temporary file, then a link that fails if the name is
+/// taken): of several processes creating one file at once exactly one
+/// succeeds, and every reader sees a complete file. Returns whether this
+/// call created it (`false`: it existed, and is left as it is).
+pub fn create_atomic(path: &Path, contents: &[u8]) -> Result<bool, FileError> {
+    let tmp = temporary_beside(path, contents, Durability::Synced)?;
+    match tmp.persist_noclobber(path) {
+        Ok(_) => Ok(true),
+        Err(e) if e.error.kind() == std::io::ErrorKind::AlreadyExists => Ok(false),
+        Err(e) => Err(FileError {
+            path: path.to_path_buf(),
+            source: e.error,
+        }),
+    }
+}
+
+/// A uniquely named temporary file holding `contents` in `path`'s folder
+/// (created first), named after `path`, synced when `durability` says so;
+/// removed when dropped unless persisted.
+fn temporary_beside(
+    path: &Path,
+    contents: &[u8],
+    durability: Durability,
+) -> Result<tempfile::NamedTempFile, FileError> {
     let fail = |path: &Path| {
         let path = path.to_path_buf();
         move |source: std::io::Error| FileError { path, source }
@@ -53,43 +86,7 @@ pub fn write_atomic(path: &Path, contents: &[u8], durability: Durability) -> Res
     if durability == Durability::Synced {
         tmp.as_file().sync_all().map_err(fail(tmp.path()))?;
     }
-    tmp.persist(path).map_err(|e| FileError {
-        path: path.to_path_buf(),
-        source: e.error,
-    })?;
-    Ok(())
-}
-
-/// Creates `path` with `contents` unless it exists, atomically (a
-/// uniquely named temporary file, then a link that fails if the name is
-/// taken): of several processes creating one file at once exactly one
-/// succeeds, and every reader sees a complete file. Returns whether this
-/// call created it (`false`: it existed, and is left as it is).
-pub fn create_atomic(path: &Path, contents: &[u8]) -> Result<bool, FileError> {
-    let fail = |path: &Path| {
-        let path = path.to_path_buf();
-        move |source: std::io::Error| FileError { path, source }
-    };
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    std::fs::create_dir_all(dir).map_err(fail(dir))?;
-    let mut tmp = tempfile::Builder::new()
-        .prefix(".create.")
-        .suffix(".tmp")
-        .tempfile_in(dir)
-        .map_err(fail(dir))?;
-    tmp.write_all(contents).map_err(fail(tmp.path()))?;
-    tmp.as_file().sync_all().map_err(fail(tmp.path()))?;
-    match tmp.persist_noclobber(path) {
-        Ok(_) => Ok(true),
-        Err(e) if e.error.kind() == std::io::ErrorKind::AlreadyExists => Ok(false),
-        Err(e) => Err(FileError {
-            path: path.to_path_buf(),
-            source: e.error,
-        }),
-    }
+    Ok(tmp)
 }
 
 #[cfg(test)]
