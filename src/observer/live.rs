@@ -4,14 +4,18 @@
 use std::path::Path;
 use std::time::Duration;
 
-use crate::error::{Error, ObserverError};
+use crate::error::Error;
+#[cfg(feature = "rerun")]
+use crate::error::ObserverError;
 use crate::learn::Cost;
 use crate::model::Morphology;
 #[cfg(feature = "rerun")]
 use crate::observer::rerun;
 use crate::observer::sink::{Delivery, RerunSink, StreamError};
 use crate::optim::Observer;
-use crate::study::{Job, PresetRun, Session, job_session};
+#[cfg(feature = "rerun")]
+use crate::study::{Job, job_session};
+use crate::study::{PresetRun, Session};
 
 /// A live stream, whatever the build: with the `rerun` feature it wraps a
 /// [`rerun::Stream`]; without it, it cannot exist and [`Live::open`] refuses
