@@ -2,6 +2,7 @@
 //! exploration and their bootstrap intervals.
 
 use rand::RngExt;
+use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::error::ParameterError;
@@ -159,23 +160,29 @@ pub fn bootstrap_peaks(
     }
     let mut rng = rng_from_seed(seed);
     let (n, updates) = (sessions.len(), first.lambdas.len());
-    let mut mean = vec![vec![0.0; dofs]; updates];
-    let mut values = vec![Vec::with_capacity(resamples); dofs];
-    let mut at = vec![Vec::with_capacity(resamples); dofs];
-    for _ in 0..resamples {
-        mean.iter_mut().for_each(|l| l.fill(0.0));
-        for _ in 0..n {
-            let s = &sessions[rng.random_range(0..n)];
-            for (acc, l) in mean.iter_mut().zip(&s.lambdas) {
-                for (a, x) in acc.iter_mut().zip(l) {
-                    *a += x;
+    // The draws in one sequence, as one loop over resamples would make
+    // them; then each resample's mean and peaks on its own, in parallel
+    // (the same additions in the same order as serially, so the same bits).
+    let draws: Vec<usize> = (0..resamples * n).map(|_| rng.random_range(0..n)).collect();
+    let peaks: Vec<Vec<Peak>> = draws
+        .par_chunks(n)
+        .map(|picks| {
+            let mut mean = vec![vec![0.0; dofs]; updates];
+            for &k in picks {
+                for (acc, l) in mean.iter_mut().zip(&sessions[k].lambdas) {
+                    for (a, x) in acc.iter_mut().zip(l) {
+                        *a += x;
+                    }
                 }
             }
-        }
-        for p in relative_peaks(&mean) {
-            values[p.joint - 1].push(p.value);
-            at[p.joint - 1].push(p.update as f64);
-        }
+            relative_peaks(&mean)
+        })
+        .collect();
+    let mut values = vec![Vec::with_capacity(resamples); dofs];
+    let mut at = vec![Vec::with_capacity(resamples); dofs];
+    for p in peaks.iter().flatten() {
+        values[p.joint - 1].push(p.value);
+        at[p.joint - 1].push(p.update as f64);
     }
     let interval = |v: &mut Vec<f64>| {
         v.sort_by(f64::total_cmp);

@@ -382,3 +382,65 @@ fn a_session_file_of_an_older_format_says_so() {
     let e = decode_session(&bytes).unwrap_err();
     assert!(e.contains("older pdff"), "{e}");
 }
+
+/// The bootstrap as one serial loop: each resample draws its sessions from
+/// one random sequence, sums their lambdas in the order drawn and takes the
+/// relative peaks; the 5 % and 95 % order statistics of the resamples.
+fn serial_bootstrap(
+    sessions: &[pdff::study::SessionResult],
+    resamples: usize,
+    seed: u64,
+) -> Vec<pdff::study::statistics::PeakInterval> {
+    use pdff::study::statistics::{PeakInterval, relative_peaks};
+    use rand::RngExt;
+    let mut rng = pdff::study::rng_from_seed(seed);
+    let (n, dofs) = (sessions.len(), sessions[0].lambdas[0].len());
+    let mut values = vec![Vec::new(); dofs];
+    let mut at = vec![Vec::new(); dofs];
+    for _ in 0..resamples {
+        let mut mean = vec![vec![0.0; dofs]; sessions[0].lambdas.len()];
+        for _ in 0..n {
+            let s = &sessions[rng.random_range(0..n)];
+            for (acc, l) in mean.iter_mut().zip(&s.lambdas) {
+                for (a, x) in acc.iter_mut().zip(l) {
+                    *a += x;
+                }
+            }
+        }
+        for p in relative_peaks(&mean) {
+            values[p.joint - 1].push(p.value);
+            at[p.joint - 1].push(p.update as f64);
+        }
+    }
+    let pick = |v: &mut Vec<f64>, q: f64| {
+        v.sort_by(f64::total_cmp);
+        v[((v.len() - 1) as f64 * q).round() as usize]
+    };
+    (0..dofs)
+        .map(|m| PeakInterval {
+            joint: m + 1,
+            value: [pick(&mut values[m], 0.05), pick(&mut values[m], 0.95)],
+            update: [pick(&mut at[m], 0.05) as usize, pick(&mut at[m], 0.95) as usize],
+        })
+        .collect()
+}
+
+#[test]
+fn the_parallel_bootstrap_gives_the_serial_loops_bits_on_one_thread_and_on_two() {
+    use pdff::study::statistics::bootstrap_peaks;
+    let sessions = study(&human(), Preset::Paper, 2, 30, 2).sessions;
+    let serial = serial_bootstrap(&sessions, 300, 11);
+    for threads in [1, 2] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        let parallel = pool.install(|| bootstrap_peaks(&sessions, 300, 11)).unwrap();
+        assert_eq!(parallel, serial, "{threads} thread(s)");
+    }
+    assert_ne!(
+        bootstrap_peaks(&sessions, 300, 12).unwrap(),
+        serial,
+        "the seed matters"
+    );
+}
