@@ -25,6 +25,20 @@ fn same_entity(chunk: &rerun::log::Chunk, entity: &str) -> bool {
     chunk.entity_path().to_string().trim_start_matches('/') == entity.trim_start_matches('/')
 }
 
+/// Every string of `component` that `chunks` hold for `entity`, in order.
+fn strings(chunks: &[rerun::log::Chunk], entity: &str, component: rerun::ComponentIdentifier) -> Vec<String> {
+    chunks
+        .iter()
+        .filter(|c| same_entity(c, entity))
+        .flat_map(|c| {
+            c.iter_slices::<String>(component)
+                .flatten()
+                .map(|s| s.to_string())
+                .collect::<Vec<_>>()
+        })
+        .collect()
+}
+
 impl Readback {
     /// Decodes the messages of a memory sink or a file.
     pub fn from_messages(messages: &[rerun::log::LogMsg]) -> Result<Self, StreamError> {
@@ -197,17 +211,7 @@ impl Readback {
 
     /// The series names of `entity` (its static style).
     pub fn series_names(&self, entity: &str) -> Vec<String> {
-        let component = SeriesLines::descriptor_names().component;
-        self.chunks
-            .iter()
-            .filter(|c| same_entity(c, entity))
-            .flat_map(|c| {
-                c.iter_slices::<String>(component)
-                    .flatten()
-                    .map(|s| s.to_string())
-                    .collect::<Vec<_>>()
-            })
-            .collect()
+        strings(&self.chunks, entity, SeriesLines::descriptor_names().component)
     }
 
     /// The components `entity` has data for (e.g. `Boxes3D:half_sizes`), sorted.
@@ -273,16 +277,7 @@ impl Readback {
     }
 
     fn blueprint_strings(&self, entity: &str, component: rerun::ComponentIdentifier) -> Vec<String> {
-        self.blueprint
-            .iter()
-            .filter(|c| same_entity(c, entity))
-            .flat_map(|c| {
-                c.iter_slices::<String>(component)
-                    .flatten()
-                    .map(|s| s.to_string())
-                    .collect::<Vec<_>>()
-            })
-            .collect()
+        strings(&self.blueprint, entity, component)
     }
 
     /// The views of the layout: `(name, blueprint path, class)`.
