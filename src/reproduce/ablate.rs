@@ -19,6 +19,7 @@ use crate::model::Morphology;
 use crate::output::figures::effects_figure;
 use crate::output::robustness::ablation_markdown;
 use crate::output::{ablation_effects_csv, ablation_variants_csv, write_result};
+use crate::reproduce::folder::stored_piece;
 use crate::study::seeds::fnv1a;
 use crate::study::{
     CurveStats, Difference, Shard, ShardWork, StudyConfig, StudyObserver, canonical_json, run_arm,
@@ -141,14 +142,9 @@ fn variant(
     config.session = variant_config(index, &a.base.session);
     let fingerprint = fingerprint(&config, &a.arms)?;
     let file = dir.join("variants").join(format!("{index:03}.json"));
-    let stored = a
-        .resume
-        .then(|| std::fs::read_to_string(&file).ok())
-        .flatten()
-        .and_then(|t| serde_json::from_str::<Stored>(&t).ok())
-        .filter(|s| {
-            s.fingerprint == fingerprint && s.index == index && s.statistics.len() == STATISTICS.len()
-        });
+    let stored = stored_piece::<Stored>(a.resume, &file).filter(|s| {
+        s.fingerprint == fingerprint && s.index == index && s.statistics.len() == STATISTICS.len()
+    });
     Ok(match stored {
         Some(s) => {
             let st: [f64; 11] = std::array::from_fn(|k| f64::from_bits(s.statistics[k]));

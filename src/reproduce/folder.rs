@@ -83,3 +83,13 @@ pub fn prepare_shard_folder(
         })
     }
 }
+
+/// The piece a resumed run stored in `file` (a variant, an arm), when
+/// `resume` and it reads and parses; `None` means compute it again.
+pub(crate) fn stored_piece<T: serde::de::DeserializeOwned>(resume: bool, file: &Path) -> Option<T> {
+    if !resume {
+        return None;
+    }
+    let text = std::fs::read_to_string(file).ok()?;
+    serde_json::from_str(&text).ok()
+}

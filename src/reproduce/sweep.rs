@@ -15,6 +15,7 @@ use crate::model::{Morphology, planar_arm_urdf};
 use crate::output::figures::sweep_figure;
 use crate::output::robustness::{SweepRow, sweep_markdown};
 use crate::output::{sweep_csv, write_result};
+use crate::reproduce::folder::stored_piece;
 use crate::study::seeds::fnv1a;
 use crate::study::{CurveStats, Shard, ShardWork, StudyConfig, StudyObserver, canonical_json, run_arm};
 
@@ -137,12 +138,7 @@ fn arm_curves(
 ) -> Result<(Vec<Vec<f64>>, bool), Error> {
     let fingerprint = fingerprint(&s.config, name, morphology)?;
     let file = dir.join("arms").join(format!("{name}.json"));
-    let stored = s
-        .resume
-        .then(|| std::fs::read_to_string(&file).ok())
-        .flatten()
-        .and_then(|t| serde_json::from_str::<Stored>(&t).ok())
-        .filter(|st| st.fingerprint == fingerprint);
+    let stored = stored_piece::<Stored>(s.resume, &file).filter(|st| st.fingerprint == fingerprint);
     if let Some(st) = stored {
         let curves = st
             .mean_lambda
