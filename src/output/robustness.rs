@@ -43,59 +43,55 @@ pub fn authors_markdown(arms: &[AuthorsArm]) -> String {
             labels.join(" | ")
         );
         let _ = writeln!(s, "|---|---|---|{}", "---|".repeat(labels.len()));
-        let dofs = a.authors.peaks.len();
-        for j in 1..=dofs {
+        let row = |s: &mut String, label: &str, published: String, authors: String, runs: Vec<String>| {
+            let _ = writeln!(s, "| {label} | {published} | {authors} | {} |", runs.join(" | "));
+        };
+        for j in 1..=a.authors.peaks.len() {
             let published = p
                 .and_then(|p| p.peaks.iter().find(|q| q.joint == j))
                 .map_or("-".into(), |q| format!("{:.2} @ {}", q.value, q.update));
-            let runs: Vec<String> = a.runs.iter().map(|(_, st, _)| peak(st, j)).collect();
-            let _ = writeln!(
-                s,
-                "| j{j} | {published} | {} | {} |",
-                peak(&a.authors, j),
-                runs.join(" | ")
-            );
+            let runs = a.runs.iter().map(|(_, st, _)| peak(st, j)).collect();
+            row(&mut s, &format!("j{j}"), published, peak(&a.authors, j), runs);
         }
-        let runs: Vec<String> = a.runs.iter().map(|(_, st, _)| order_string(&st.order)).collect();
-        let _ = writeln!(
-            s,
-            "| order | {} | {} | {} |",
+        row(
+            &mut s,
+            "order",
             p.map_or("-".into(), |p| order_string(p.order)),
             order_string(&a.authors.order),
-            runs.join(" | ")
+            a.runs.iter().map(|(_, st, _)| order_string(&st.order)).collect(),
         );
         let (lo, hi) = published::E1_TOTAL_PEAK_UPDATES;
-        let runs: Vec<String> = a
-            .runs
-            .iter()
-            .map(|(_, st, _)| format!("@ {}", st.total_peak.0))
-            .collect();
-        let _ = writeln!(
-            s,
-            "| total peak | {lo}-{hi} | @ {} | {} |",
-            a.authors.total_peak.0,
-            runs.join(" | ")
+        row(
+            &mut s,
+            "total peak",
+            format!("{lo}-{hi}"),
+            format!("@ {}", a.authors.total_peak.0),
+            a.runs
+                .iter()
+                .map(|(_, st, _)| format!("@ {}", st.total_peak.0))
+                .collect(),
         );
-        let runs: Vec<String> = a
-            .runs
-            .iter()
-            .map(|(_, _, d)| format!("{:.3}", d.mean_abs_relative))
-            .collect();
-        let _ = writeln!(
-            s,
-            "| mean abs Δ of the relative curves to the authors' | - | 0 | {} |",
-            runs.join(" | ")
+        row(
+            &mut s,
+            "mean abs Δ of the relative curves to the authors'",
+            "-".into(),
+            "0".into(),
+            a.runs
+                .iter()
+                .map(|(_, _, d)| format!("{:.3}", d.mean_abs_relative))
+                .collect(),
         );
-        let runs: Vec<String> = a
-            .runs
-            .iter()
-            .map(|(_, _, d)| format!("{:.3}", d.total_correlation))
-            .collect();
-        let _ = writeln!(
-            s,
-            "| correlation of Σλ with the authors' | - | 1 | {} |\n",
-            runs.join(" | ")
+        row(
+            &mut s,
+            "correlation of Σλ with the authors'",
+            "-".into(),
+            "1".into(),
+            a.runs
+                .iter()
+                .map(|(_, _, d)| format!("{:.3}", d.total_correlation))
+                .collect(),
         );
+        s.push('\n');
     }
     s
 }
