@@ -131,16 +131,18 @@ impl Server {
         self.received.lock().unwrap().clone()
     }
 
-    /// The recording received so far, decoded.
-    pub fn readback(&self) -> Readback {
-        Readback::from_messages(&self.messages()).unwrap()
-    }
-
-    /// Waits (at most `timeout`) until `done` holds for what was received.
+    /// Waits (at most `timeout`) until `done` holds for what was received;
+    /// decodes again only when more messages have come.
     pub fn wait_for(&self, timeout: Duration, done: impl Fn(&Readback) -> bool) -> Readback {
         let start = Instant::now();
+        let mut decoded = None;
+        let mut r = Readback::default();
         loop {
-            let r = self.readback();
+            if decoded != Some(self.received.lock().unwrap().len()) {
+                let messages = self.messages();
+                decoded = Some(messages.len());
+                r = Readback::from_messages(&messages).unwrap();
+            }
             if done(&r) || start.elapsed() > timeout {
                 return r;
             }
