@@ -3,6 +3,7 @@
 //! unchanged.
 
 use rand_distr::{Distribution, Normal};
+use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::error::ParameterError;
@@ -47,41 +48,58 @@ pub fn interactions(
     let normal = Normal::new(0.0, sigma)
         .map_err(|_| ParameterError::new("perturbation sigma", sigma, "must be > 0"))?;
     let m = arm.dofs();
-    let mut scratch = PoseScratch::default();
+    // Every pair has its own stream, so the pairs run in parallel and are
+    // collected in their order: the same numbers on any number of threads.
+    let pairs: Vec<(usize, usize)> = (0..m).flat_map(|p| (p + 1..m).map(move |d| (p, d))).collect();
+    let fractions: Vec<f64> = pairs
+        .par_iter()
+        .map(|&(p, d)| pair_fraction(arm, targets, draws, normal, pair_seed(seed, p, d), (p, d)))
+        .collect();
     let mut ratio = vec![vec![f64::NAN; m]; m];
-    let mut all = Vec::new();
-    for p in 0..m {
-        for d in p + 1..m {
-            let mut rng = rng_from_seed(pair_seed(seed, p, d));
-            let mut unchanged = 0usize;
-            let mut q = vec![0.0; m];
-            for _ in 0..draws {
-                for &target in targets {
-                    let prox = [normal.sample(&mut rng), normal.sample(&mut rng)];
-                    let mut r = [[0.0; 2]; 2];
-                    for (i, &pi) in prox.iter().enumerate() {
-                        for rij in r[i].iter_mut() {
-                            q[p] = pi;
-                            q[d] = normal.sample(&mut rng);
-                            *rij = distance(arm.end_effector_unchecked(&q, &mut scratch), target);
-                        }
-                    }
-                    let a = (r[0][0] - r[1][0]).partial_cmp(&0.0);
-                    let b = (r[0][1] - r[1][1]).partial_cmp(&0.0);
-                    if a == b && a != Some(std::cmp::Ordering::Equal) {
-                        unchanged += 1;
-                    }
-                    q[p] = 0.0;
-                    q[d] = 0.0;
-                }
-            }
-            let v = unchanged as f64 / (draws * targets.len()) as f64;
-            ratio[p][d] = v;
-            all.push(v);
-        }
+    for (&(p, d), &v) in pairs.iter().zip(&fractions) {
+        ratio[p][d] = v;
     }
+    let mut all = fractions;
     Ok(Interactions {
         ratio,
         median: median(&mut all),
     })
+}
+
+/// The fraction of E3's `draws x targets` trials of the pair
+/// `(p, d)` = (proximal, distal) in which the ranking is unchanged, from
+/// the pair's own stream `seed`.
+fn pair_fraction(
+    arm: &Arm,
+    targets: &[[f64; 2]],
+    draws: usize,
+    normal: Normal<f64>,
+    seed: u64,
+    (p, d): (usize, usize),
+) -> f64 {
+    let mut rng = rng_from_seed(seed);
+    let mut scratch = PoseScratch::default();
+    let mut unchanged = 0usize;
+    let mut q = vec![0.0; arm.dofs()];
+    for _ in 0..draws {
+        for &target in targets {
+            let prox = [normal.sample(&mut rng), normal.sample(&mut rng)];
+            let mut r = [[0.0; 2]; 2];
+            for (i, &pi) in prox.iter().enumerate() {
+                for rij in r[i].iter_mut() {
+                    q[p] = pi;
+                    q[d] = normal.sample(&mut rng);
+                    *rij = distance(arm.end_effector_unchecked(&q, &mut scratch), target);
+                }
+            }
+            let a = (r[0][0] - r[1][0]).partial_cmp(&0.0);
+            let b = (r[0][1] - r[1][1]).partial_cmp(&0.0);
+            if a == b && a != Some(std::cmp::Ordering::Equal) {
+                unchanged += 1;
+            }
+            q[p] = 0.0;
+            q[d] = 0.0;
+        }
+    }
+    unchanged as f64 / (draws * targets.len()) as f64
 }

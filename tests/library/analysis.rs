@@ -52,3 +52,23 @@ fn impossible_analysis_parameters_are_errors_not_panics() {
     assert!(sensitivity(&human, &[], 0.3).is_err());
     assert!(sensitivity(&human, &paper_targets(), f64::NAN).is_err());
 }
+
+#[test]
+fn interactions_give_the_same_bits_on_one_thread_and_on_two() {
+    // Every pair has its own stream and runs on whichever thread is free;
+    // the ratios must not depend on which.
+    let human = arm("human");
+    let run = |threads: usize, seed: u64| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        let r = pool.install(|| interactions(&human, &paper_targets(), 20, 0.3, seed).unwrap());
+        let mut bits: Vec<u64> = r.ratio.iter().flatten().map(|v| v.to_bits()).collect();
+        bits.push(r.median.to_bits());
+        bits
+    };
+    let one = run(1, 7);
+    assert_eq!(one, run(2, 7));
+    assert_ne!(one, run(2, 8), "the seed matters");
+}
