@@ -1,6 +1,8 @@
 //! Tables as CSV text, written with the `csv` crate (so a name with a comma
 //! or a quote stays one field).
 
+use rayon::prelude::*;
+
 use crate::analysis::Analyses;
 use crate::analysis::ablation::{AblationAnalysis, STATISTICS, switches};
 use crate::error::OutputError;
@@ -12,9 +14,14 @@ struct Table(csv::Writer<Vec<u8>>);
 
 impl Table {
     fn new<S: AsRef<str>>(header: impl IntoIterator<Item = S>) -> Result<Self, OutputError> {
-        let mut t = Table(csv::WriterBuilder::new().from_writer(Vec::new()));
+        let mut t = Table::empty();
         t.row(header)?;
         Ok(t)
+    }
+
+    /// A table without a header: rows to join to others'.
+    fn empty() -> Self {
+        Table(csv::WriterBuilder::new().from_writer(Vec::new()))
     }
 
     fn row<S: AsRef<str>>(&mut self, fields: impl IntoIterator<Item = S>) -> Result<(), OutputError> {
@@ -72,23 +79,32 @@ pub fn sessions_csv(study: &ArmStudy) -> Result<String, OutputError> {
     .map(String::from)
     .to_vec();
     header.extend((1..=updates).map(|u| format!("u{u}")));
-    let mut t = Table::new(header)?;
-    for r in &study.sessions {
-        for m in 0..study.dofs {
-            let mut row = vec![
-                r.target_index.to_string(),
-                r.target[0].to_string(),
-                r.target[1].to_string(),
-                r.session.to_string(),
-                r.seed.to_string(),
-                format!("{:.6e}", r.final_error),
-                (m + 1).to_string(),
-            ];
-            row.extend(r.lambdas.iter().map(|l| format!("{:.6e}", l[m])));
-            t.row(row)?;
-        }
-    }
-    t.finish()
+    // Formatting the numbers is most of the time: each session's rows are
+    // written on their own, in parallel, then joined in order.
+    let parts = study
+        .sessions
+        .par_iter()
+        .map(|r| {
+            let mut t = Table::empty();
+            for m in 0..study.dofs {
+                let mut row = vec![
+                    r.target_index.to_string(),
+                    r.target[0].to_string(),
+                    r.target[1].to_string(),
+                    r.session.to_string(),
+                    r.seed.to_string(),
+                    format!("{:.6e}", r.final_error),
+                    (m + 1).to_string(),
+                ];
+                row.extend(r.lambdas.iter().map(|l| format!("{:.6e}", l[m])));
+                t.row(row)?;
+            }
+            t.finish()
+        })
+        .collect::<Result<Vec<String>, OutputError>>()?;
+    let mut text = Table::new(header)?.finish()?;
+    text.extend(parts);
+    Ok(text)
 }
 
 /// One session, per update: `lambda_m` per joint, their total, the cost of

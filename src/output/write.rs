@@ -5,6 +5,8 @@
 
 use std::path::Path;
 
+use rayon::prelude::*;
+
 use crate::analysis::{Analyses, IllustratedUpdate, LearnedMovement, Variance};
 use crate::error::OutputError;
 use crate::files::{Durability, write_atomic};
@@ -24,36 +26,41 @@ pub fn write_result(path: &Path, contents: &str) -> Result<(), OutputError> {
 /// Writes curves, sessions and figures of one run under `dir`; returns the
 /// figure paths relative to `dir`'s parent, for the report.
 pub fn write_run(dir: &Path, run: &PresetRun) -> Result<Vec<String>, OutputError> {
-    let mut figures = Vec::new();
     let folder = dir
         .file_name()
         .map(|f| f.to_string_lossy().into_owned())
         .unwrap_or_default();
-    for study in &run.studies {
-        write_result(
-            &dir.join(format!("curves_{}.csv", study.name)),
-            &curves_csv(&study.summary)?,
-        )?;
-        write_result(
-            &dir.join(format!("sessions_{}.csv", study.name)),
-            &sessions_csv(study)?,
-        )?;
-        let name = format!("figure_{}.svg", study.name);
-        let title = format!(
-            "{} arm, {} preset: relative exploration per joint and total",
-            study.name, run.label
-        );
-        let s = &study.summary;
-        let peaks: Vec<(usize, usize, f64)> = s.peaks.iter().map(|p| (p.joint, p.update, p.value)).collect();
-        let curves = ExplorationCurves {
-            relative: &s.relative,
-            total: &s.total,
-            peaks: &peaks,
-        };
-        write_result(&dir.join(&name), &results_figure(&title, &curves)?)?;
-        figures.push(format!("{folder}/{name}"));
-    }
-    Ok(figures)
+    // Each arm's three files are rendered and written on their own thread
+    // (the rendering is most of the time); the figure list keeps the arms'
+    // order.
+    run.studies
+        .par_iter()
+        .map(|study| {
+            write_result(
+                &dir.join(format!("curves_{}.csv", study.name)),
+                &curves_csv(&study.summary)?,
+            )?;
+            write_result(
+                &dir.join(format!("sessions_{}.csv", study.name)),
+                &sessions_csv(study)?,
+            )?;
+            let name = format!("figure_{}.svg", study.name);
+            let title = format!(
+                "{} arm, {} preset: relative exploration per joint and total",
+                study.name, run.label
+            );
+            let s = &study.summary;
+            let peaks: Vec<(usize, usize, f64)> =
+                s.peaks.iter().map(|p| (p.joint, p.update, p.value)).collect();
+            let curves = ExplorationCurves {
+                relative: &s.relative,
+                total: &s.total,
+                peaks: &peaks,
+            };
+            write_result(&dir.join(&name), &results_figure(&title, &curves)?)?;
+            Ok(format!("{folder}/{name}"))
+        })
+        .collect()
 }
 
 /// Writes the computed parts of E2 and E3 (CSV, figures, `analyses.md`)

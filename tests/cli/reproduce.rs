@@ -77,3 +77,16 @@ fn reproduce_refuses_impossible_studies() {
         &["two arms"],
     );
 }
+
+#[test]
+fn one_thread_and_two_write_the_same_bytes() {
+    // The sessions, the bootstrap, the session tables and the replication's
+    // interaction analysis all run in parallel; none may depend on it.
+    let dir = tempfile::tempdir().unwrap();
+    let (one, two) = (dir.path().join("one"), dir.path().join("two"));
+    for (out, threads) in [(&one, "1"), (&two, "2")] {
+        let o = small_study(out, &["--threads", threads]);
+        assert!(o.status.success(), "{:?}", text(&o));
+    }
+    same_tree(&one, &two);
+}
