@@ -6,11 +6,12 @@
 //! the rerun stream shares.
 
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::error::FigureError;
 use crate::output::palette::{
     DIVERGING_NEGATIVE, DIVERGING_POSITIVE, HEAT_FULL, NEUTRAL, PIBB_AFTER, PIBB_BEFORE, PIBB_SAMPLES, Rgb,
-    WHITE as PAPER, blend, joint_colour,
+    WHITE as PAPER, blend, joint_colour, text_on,
 };
 
 fn fail(figure: &'static str) -> impl Fn(String) -> FigureError {
@@ -220,7 +221,8 @@ pub fn interactions_figure(arms: &[(String, Vec<Vec<f64>>, f64)]) -> Result<Stri
                     }
                     // 0.5 -> white, 1.0 -> dark blue.
                     let k = ((v - 0.5) * 2.0).clamp(0.0, 1.0);
-                    let shade = colour(blend(PAPER, HEAT_FULL, k));
+                    let fill = blend(PAPER, HEAT_FULL, k);
+                    let shade = colour(fill);
                     let (x, y) = ((d + 1) as f64, (p + 1) as f64);
                     chart
                         .draw_series(std::iter::once(Rectangle::new(
@@ -232,7 +234,7 @@ pub fn interactions_figure(arms: &[(String, Vec<Vec<f64>>, f64)]) -> Result<Stri
                         .draw_series(std::iter::once(Text::new(
                             format!("{v:.2}"),
                             (x - 0.3, y - 0.1),
-                            ("sans-serif", 12),
+                            ("sans-serif", 12).into_font().color(&colour(text_on(fill))),
                         )))
                         .map_err(|e| err(e.to_string()))?;
                 }
@@ -548,11 +550,11 @@ pub fn effects_figure(
                 } else {
                     DIVERGING_NEGATIVE
                 };
-                let fill = colour(blend(PAPER, end, f.abs()));
+                let fill = blend(PAPER, end, f.abs());
                 let x = left + cell_w * c as i32;
                 root.draw(&Rectangle::new(
                     [(x, y), (x + cell_w - 2, y + cell_h - 2)],
-                    fill.filled(),
+                    colour(fill).filled(),
                 ))
                 .map_err(|e| err(e.to_string()))?;
                 let text = if v.is_finite() {
@@ -560,7 +562,8 @@ pub fn effects_figure(
                 } else {
                     "-".into()
                 };
-                root.draw(&Text::new(text, (x + 10, y + cell_h / 2 - 7), ("sans-serif", 12)))
+                let ink = ("sans-serif", 12).into_font().color(&colour(text_on(fill)));
+                root.draw(&Text::new(text, (x + 10, y + cell_h / 2 - 7), ink))
                     .map_err(|e| err(e.to_string()))?;
             }
         }
@@ -605,6 +608,9 @@ pub fn sweep_figure(family: &[SweepPoint], marks: &[SweepPoint]) -> Result<Strin
                 .configure_mesh()
                 .x_desc("link ratio r (log scale): < 1 proximal links long, > 1 distal links long")
                 .x_label_formatter(&|x| format!("{x:.2}"))
+                // Rounded first, then `+ 0.0` turns -0 into 0: a tick a
+                // rounding error below zero is labelled "0.0", not "-0.0".
+                .y_label_formatter(&|y| format!("{:.1}", (y * 10.0).round() / 10.0 + 0.0))
                 .draw()
                 .map_err(|e| err(e.to_string()))?;
             let y = |p: &SweepPoint| if k == 0 { p.2 } else { p.3 };
@@ -626,16 +632,50 @@ pub fn sweep_figure(family: &[SweepPoint], marks: &[SweepPoint]) -> Result<Strin
                 chart
                     .draw_series(std::iter::once(TriangleMarker::new((x, v), 7, red.filled())))
                     .map_err(|e| err(e.to_string()))?;
+                // A label in the right half of the log axis ends at its
+                // mark, so that it stays inside the panel.
+                let right_half = x.ln() > 0.5 * (lo.ln() + hi.ln());
+                let anchor = if right_half { HPos::Right } else { HPos::Left };
+                let style =
+                    TextStyle::from(("sans-serif", 12).into_font()).pos(Pos::new(anchor, VPos::Bottom));
                 chart
-                    .draw_series(std::iter::once(Text::new(
-                        m.0.clone(),
-                        (x, v),
-                        ("sans-serif", 12),
-                    )))
+                    .draw_series(std::iter::once(Text::new(m.0.clone(), (x, v), style)))
                     .map_err(|e| err(e.to_string()))?;
             }
         }
         root.present().map_err(|e| err(e.to_string()))?;
     }
     Ok(svg)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The fill of the text element whose content is `content`.
+    fn text_fill<'a>(svg: &'a str, content: &str) -> Option<&'a str> {
+        let at = svg.find(&format!(">\n{content}\n</text>"))?;
+        let open = svg[..at].rfind("<text")?;
+        let fill = svg[open..at].find("fill=\"")? + open + 6;
+        Some(&svg[fill..fill + 7])
+    }
+
+    #[test]
+    fn heat_map_numbers_are_white_on_dark_cells_and_black_on_light_ones() {
+        // Each column is scaled by its largest magnitude.
+        let values = [vec![1.0, -1.0, 0.01], vec![0.5, -0.5, 2.0]];
+        let svg = effects_figure("t", &["a", "b"], &["x", "y", "z"], &values).unwrap();
+        assert_eq!(text_fill(&svg, "+1.000"), Some("#FFFFFF"), "darkest red");
+        assert_eq!(text_fill(&svg, "-1.000"), Some("#FFFFFF"), "darkest blue");
+        assert_eq!(text_fill(&svg, "+0.010"), Some("#000000"), "nearly white");
+    }
+
+    #[test]
+    fn the_sweep_figure_labels_zero_without_a_sign() {
+        let point = |r: f64, index: f64| (String::new(), r, index, 0.5);
+        let family = [point(0.5, 0.8), point(1.0, -0.3), point(2.0, 0.4)];
+        let svg = sweep_figure(&family, &[("human".into(), 0.6, 0.0, 0.7)]).unwrap();
+        assert!(svg.contains(">\n0.0\n</text>"), "a tick at 0");
+        assert!(!svg.contains(">\n-0.0\n</text>"));
+    }
 }

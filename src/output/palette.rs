@@ -108,9 +108,37 @@ pub fn contrast(a: Rgb, b: Rgb) -> f64 {
     (la.max(lb) + 0.05) / (la.min(lb) + 0.05)
 }
 
+/// Black.
+pub const BLACK: Rgb = (0, 0, 0);
+
+/// The colour for text on `fill`: black or white, whichever contrasts
+/// more (every colour has at least 4.5:1 with one of them, WCAG's level
+/// for body text).
+pub fn text_on(fill: Rgb) -> Rgb {
+    if contrast(fill, BLACK) >= contrast(fill, WHITE) {
+        BLACK
+    } else {
+        WHITE
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn text_on_any_fill_is_readable() {
+        assert_eq!(text_on(WHITE), BLACK);
+        assert_eq!(text_on(HEAT_FULL), WHITE);
+        assert_eq!(text_on(DIVERGING_NEGATIVE), WHITE);
+        for end in [HEAT_FULL, DIVERGING_POSITIVE, DIVERGING_NEGATIVE] {
+            for k in 0..=20 {
+                let fill = blend(WHITE, end, f64::from(k) / 20.0);
+                let c = contrast(fill, text_on(fill));
+                assert!(c >= 4.5, "{fill:?}: {c}");
+            }
+        }
+    }
 
     fn all() -> Vec<Rgb> {
         let mut c: Vec<Rgb> = JOINT_COLOURS.into_iter().chain(EXTRA_JOINT_COLOURS).collect();
