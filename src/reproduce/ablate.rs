@@ -19,7 +19,7 @@ use crate::model::Morphology;
 use crate::output::figures::effects_figure;
 use crate::output::robustness::ablation_markdown;
 use crate::output::{ablation_effects_csv, ablation_variants_csv, write_result};
-use crate::reproduce::folder::stored_piece;
+use crate::reproduce::folder::{pieces_record, prepare_shard_folder, record_pieces, stored_piece};
 use crate::study::seeds::fnv1a;
 use crate::study::{
     CurveStats, Difference, Shard, ShardWork, StudyConfig, StudyObserver, canonical_json, run_arm,
@@ -70,6 +70,7 @@ pub fn ablate(a: &Ablation, observer: &dyn StudyObserver) -> Result<Ablated, Err
     a.base.validate()?;
     check_arms(a)?;
     let dir = a.out.join("ablation");
+    record_pieces(&dir, &record(a)?, a.resume, observer)?;
     let mut variants = Vec::with_capacity(VARIANTS);
     let mut resumed = 0;
     for index in 0..VARIANTS {
@@ -198,6 +199,9 @@ pub fn ablate_shard(a: &Ablation, shard: Shard, observer: &dyn StudyObserver) ->
     a.base.validate()?;
     check_arms(a)?;
     let dir = a.out.join("ablation");
+    // Every shard checks (the first creates) the folder's record: a shard
+    // of another ablation is refused before it computes or writes anything.
+    prepare_shard_folder(&dir, &record(a)?, shard, false)?;
     let mut work = ShardWork::default();
     for index in (0..VARIANTS).filter(|&k| shard.owns(k)) {
         let (_, _, was_stored) = variant(a, index, &dir, observer)?;
@@ -205,6 +209,12 @@ pub fn ablate_shard(a: &Ablation, shard: Shard, observer: &dyn StudyObserver) ->
         work.resumed += usize::from(was_stored);
     }
     Ok(work)
+}
+
+/// The ablation's record (`ablation/study.json`): the study every variant
+/// starts from and the arms.
+fn record(a: &Ablation) -> Result<crate::study::StudyRecord, StoreError> {
+    pieces_record("ablate", "base", &a.base, Default::default(), &a.arms)
 }
 
 /// A variant's fingerprint: FNV-1a of its configuration's and arms' canonical JSON.

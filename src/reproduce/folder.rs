@@ -1,10 +1,12 @@
 //! The study folder's policy: what a run may do with a folder that already
 //! holds a study.
 
+use std::collections::BTreeMap;
 use std::path::Path;
 
 use crate::error::StoreError;
-use crate::study::{Shard, StudyObserver, StudyRecord};
+use crate::model::Morphology;
+use crate::study::{ArmRecord, PresetRecord, Shard, StudyConfig, StudyObserver, StudyRecord};
 
 /// Checks `out` against the study about to run and records it there:
 /// refuses a folder whose `study.json` records another configuration (or is
@@ -92,4 +94,50 @@ pub(crate) fn stored_piece<T: serde::de::DeserializeOwned>(resume: bool, file: &
     }
     let text = std::fs::read_to_string(file).ok()?;
     serde_json::from_str(&text).ok()
+}
+
+/// The record of a study made of stored pieces (the ablation's variants,
+/// the sweep's arms), kept as `study.json` in its folder: the `command`,
+/// the study every piece starts from (`config`, labelled `label`), the
+/// options that define the pieces, and the arms.
+pub(crate) fn pieces_record(
+    command: &str,
+    label: &str,
+    config: &StudyConfig,
+    options: BTreeMap<String, String>,
+    arms: &[(String, Morphology)],
+) -> Result<StudyRecord, StoreError> {
+    Ok(StudyRecord::new(
+        command,
+        config.seed,
+        options,
+        vec![PresetRecord::new(label, config)?],
+        arms.iter()
+            .map(|(n, m)| ArmRecord::new(n, m))
+            .collect::<Result<_, _>>()?,
+    ))
+}
+
+/// Records a study of pieces in `dir` before it runs unsharded (or merges
+/// its shards with `resume`). Its pieces carry their own fingerprints, so
+/// a folder of another such study is not refused: when resuming, `observer`
+/// is told what differs and that those pieces are computed again.
+pub(crate) fn record_pieces(
+    dir: &Path,
+    record: &StudyRecord,
+    resume: bool,
+    observer: &dyn StudyObserver,
+) -> Result<(), StoreError> {
+    if resume && let Ok(Some(earlier)) = StudyRecord::load(dir) {
+        let differences = record.differences(&earlier);
+        if !differences.is_empty() {
+            observer.notice(&format!(
+                "'{}' was stored by another {} ({}): its stored pieces are computed again",
+                dir.display(),
+                record.command,
+                differences.join("; ")
+            ));
+        }
+    }
+    record.save(dir)
 }

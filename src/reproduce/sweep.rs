@@ -15,7 +15,7 @@ use crate::model::{Morphology, planar_arm_urdf};
 use crate::output::figures::sweep_figure;
 use crate::output::robustness::{SweepRow, sweep_markdown};
 use crate::output::{sweep_csv, write_result};
-use crate::reproduce::folder::stored_piece;
+use crate::reproduce::folder::{pieces_record, prepare_shard_folder, record_pieces, stored_piece};
 use crate::study::seeds::fnv1a;
 use crate::study::{CurveStats, Shard, ShardWork, StudyConfig, StudyObserver, canonical_json, run_arm};
 
@@ -67,6 +67,7 @@ pub fn family_arm(r: f64) -> Result<(String, String), Error> {
 pub fn sweep(s: &Sweep, observer: &dyn StudyObserver) -> Result<Swept, Error> {
     s.config.validate()?;
     let dir = s.out.join("sweep");
+    record_pieces(&dir, &record(s)?, s.resume, observer)?;
     let arms = family(s, &dir)?;
     let mut rows = Vec::with_capacity(arms.len());
     let mut resumed = 0;
@@ -170,6 +171,9 @@ fn arm_curves(
 pub fn sweep_shard(s: &Sweep, shard: Shard, observer: &dyn StudyObserver) -> Result<ShardWork, Error> {
     s.config.validate()?;
     let dir = s.out.join("sweep");
+    // Every shard checks (the first creates) the folder's record: a shard
+    // of another sweep is refused before it computes or writes anything.
+    prepare_shard_folder(&dir, &record(s)?, shard, false)?;
     let mut work = ShardWork::default();
     for (k, (name, morphology, _)) in family(s, &dir)?.iter().enumerate() {
         if shard.owns(k) {
@@ -179,6 +183,14 @@ pub fn sweep_shard(s: &Sweep, shard: Shard, observer: &dyn StudyObserver) -> Res
         }
     }
     Ok(work)
+}
+
+/// The sweep's record (`sweep/study.json`): the study of every arm, the
+/// family's ratios and the marked arms.
+fn record(s: &Sweep) -> Result<crate::study::StudyRecord, StoreError> {
+    let ratios: Vec<String> = s.ratios.iter().map(|r| format!("{r:?}")).collect();
+    let options = [("ratios".to_string(), ratios.join(", "))].into();
+    pieces_record("sweep", "arms", &s.config, options, &s.marks)
 }
 
 fn fingerprint(config: &StudyConfig, name: &str, m: &Morphology) -> Result<String, StoreError> {

@@ -83,42 +83,47 @@ fn a_sharded_paper_with_its_seeds_ablation_and_sweep_gives_the_unsharded_bytes()
     same_tree(&whole, &parts);
 }
 
+/// A small ablation into `out` (1 target, 1 session, 5 updates).
+fn small_ablation(out: &Path, extra: &[&str]) -> std::process::Output {
+    let mut args = vec![
+        "ablate",
+        "--targets",
+        "1",
+        "--sessions",
+        "1",
+        "--updates",
+        "5",
+        "-q",
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    args.extend(extra);
+    pdff(&args)
+}
+
+/// A small sweep into `out` (4 ratios, 2 targets, 1 session, 10 updates).
+fn small_sweep(out: &Path, extra: &[&str]) -> std::process::Output {
+    let mut args = vec![
+        "sweep",
+        "--steps",
+        "4",
+        "--sweep-targets",
+        "2",
+        "--sweep-sessions",
+        "1",
+        "--updates",
+        "10",
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    args.extend(extra);
+    pdff(&args)
+}
+
 #[test]
 fn sharded_ablations_and_sweeps_give_the_unsharded_bytes() {
     let dir = tempfile::tempdir().unwrap();
-    let ablate = |out: &Path, extra: &[&str]| {
-        let mut args = vec![
-            "ablate",
-            "--targets",
-            "1",
-            "--sessions",
-            "1",
-            "--updates",
-            "5",
-            "-q",
-            "--out",
-            out.to_str().unwrap(),
-        ];
-        args.extend(extra);
-        pdff(&args)
-    };
-    let sweep = |out: &Path, extra: &[&str]| {
-        let mut args = vec![
-            "sweep",
-            "--steps",
-            "4",
-            "--sweep-targets",
-            "2",
-            "--sweep-sessions",
-            "1",
-            "--updates",
-            "10",
-            "--out",
-            out.to_str().unwrap(),
-        ];
-        args.extend(extra);
-        pdff(&args)
-    };
+    let (ablate, sweep) = (small_ablation, small_sweep);
     for (name, run) in [
         ("ablate", &ablate as &dyn Fn(&Path, &[&str]) -> _),
         ("sweep", &sweep),
@@ -242,4 +247,40 @@ fn a_shard_of_another_study_is_refused_and_changes_nothing() {
         2,
         &["--rerun", "final --resume run"],
     );
+}
+
+#[test]
+fn a_shard_of_another_ablation_or_sweep_is_refused_and_changes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    for (name, run) in [
+        ("ablation", &small_ablation as &dyn Fn(&Path, &[&str]) -> _),
+        ("sweep", &small_sweep),
+    ] {
+        let out = dir.path().join(name);
+        assert!(run(&out, &["--shard", "1/2"]).status.success(), "{name}");
+        assert!(
+            out.join(name).join("study.json").exists(),
+            "{name}: the first shard records it"
+        );
+        let before = tree(&out);
+        fails_with(
+            &run(&out, &["--shard", "2/2", "--seed", "7"]),
+            1,
+            &[
+                "shard 2/2",
+                "holds another study",
+                "seed: 7 here, 1 in the folder",
+            ],
+        );
+        assert!(tree(&out) == before, "{name}: the folder is intact");
+        // Merging with other settings says that the stored pieces are
+        // computed again.
+        let o = run(&out, &["--resume", "--seed", "7"]);
+        let (stdout, err) = text(&o);
+        assert!(o.status.success(), "{name}: {err}");
+        assert!(
+            format!("{stdout}{err}").contains("computed again"),
+            "{name}: {stdout}{err}"
+        );
+    }
 }

@@ -11,7 +11,7 @@ use pdff::reproduce::{Ablation, ablate, ablate_shard};
 use pdff::sim::Kinematics;
 use pdff::study::{DEFAULT_SESSIONS_PER_TARGET, Mode, Preset, SessionResult, StudyConfig, StudyObserver};
 
-use crate::args::{LearningOptions, UrdfOptions, check_threads, load_arms, pick_targets};
+use crate::args::{LearningOptions, Notices, UrdfOptions, check_threads, load_arms, pick_targets};
 
 /// `pdff ablate`.
 #[derive(Args, Debug)]
@@ -62,6 +62,10 @@ impl StudyObserver for Count {
         if !self.2 && n.is_multiple_of((self.1 / 20).max(1)) {
             eprintln!("ablation: {n} of {} sessions", self.1);
         }
+    }
+
+    fn notice(&self, message: &str) {
+        Notices.notice(message);
     }
 }
 

@@ -20,7 +20,7 @@ use pdff::sim::{
     CT_FEEDBACK, Controller, DEFAULT_KD, DEFAULT_KP, DEFAULT_SOLVER_ITERATIONS, DEFAULT_SUBSTEPS,
     DynamicsConfig, Kinematics, Obstacle, STANDARD_GRAVITY,
 };
-use pdff::study::{DEFAULT_UPDATES, Difference, Mode, Preset, SessionConfig};
+use pdff::study::{DEFAULT_UPDATES, Difference, Mode, Preset, SessionConfig, StudyObserver};
 
 /// The optimizer, policy and cost options shared by every learning command.
 ///
@@ -508,6 +508,15 @@ pub fn load_arms(paths: &[PathBuf], urdf: &UrdfOptions) -> Result<Vec<(String, M
 
 /// The most worker threads a study may ask for.
 pub const MAX_THREADS: usize = 1024;
+
+/// An observer that only prints the study's notices, as warnings.
+pub struct Notices;
+
+impl StudyObserver for Notices {
+    fn notice(&self, message: &str) {
+        eprintln!("warning: {message}");
+    }
+}
 
 /// Checks `--threads`.
 pub fn check_threads(threads: usize) -> Result<()> {

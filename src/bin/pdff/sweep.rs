@@ -10,9 +10,9 @@ use pdff::learn::paper_targets;
 use pdff::model::Morphology;
 use pdff::reproduce::{Sweep, sweep, sweep_shard};
 use pdff::sim::Kinematics;
-use pdff::study::{Mode, Preset, Silent, StudyConfig};
+use pdff::study::{Mode, Preset, StudyConfig};
 
-use crate::args::{LearningOptions, PresetArg, UrdfOptions, check_threads, load_arms, pick_targets};
+use crate::args::{LearningOptions, Notices, PresetArg, UrdfOptions, check_threads, load_arms, pick_targets};
 
 /// The family and the study of each arm; the defaults are what `pdff paper` runs.
 #[derive(Args, Debug, Clone)]
@@ -148,7 +148,7 @@ pub fn run(args: &SweepArgs) -> Result<()> {
         .build()?;
     let started = std::time::Instant::now();
     if let Some(shard) = args.shard {
-        let work = pool.install(|| sweep_shard(&s, shard, &Silent))?;
+        let work = pool.install(|| sweep_shard(&s, shard, &Notices))?;
         println!(
             "shard {shard}: {} of {} arms ({} read from the folder) stored in '{}' in {:.1} s; when every \
              shard is done, run the same command with --resume instead of --shard to write the table",
@@ -160,7 +160,7 @@ pub fn run(args: &SweepArgs) -> Result<()> {
         );
         return Ok(());
     }
-    let done = pool.install(|| sweep(&s, &Silent))?;
+    let done = pool.install(|| sweep(&s, &Notices))?;
     println!(
         "{:<16} {:>6} {:>7} {:>6} {:>9}  order",
         "arm", "r", "index", "freed", "shoulder"
