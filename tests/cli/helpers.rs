@@ -96,9 +96,36 @@ pub const SMALL_STUDY: [&str; 11] = [
     "--no-timings",
 ];
 
-pub fn small_study(out: &std::path::Path, extra: &[&str]) -> Output {
+/// The arguments of [`small_study`] into `out`, then `extra`.
+pub fn small_study_args<'a>(out: &'a std::path::Path, extra: &[&'a str]) -> Vec<&'a str> {
     let mut args: Vec<&str> = SMALL_STUDY.to_vec();
     args.extend(["-q", "--out", out.to_str().unwrap()]);
+    args.extend(extra);
+    args
+}
+
+pub fn small_study(out: &std::path::Path, extra: &[&str]) -> Output {
+    pdff(&small_study_args(out, extra))
+}
+
+/// A small `pdff paper` into `out` (1 target, 2 sessions, 5 updates, 2 E3
+/// draws), then `extra`.
+pub fn small_paper(out: &std::path::Path, extra: &[&str]) -> Output {
+    let mut args = vec![
+        "paper",
+        "--targets",
+        "1",
+        "--sessions",
+        "2",
+        "--updates",
+        "5",
+        "--draws",
+        "2",
+        "--no-timings",
+        "-q",
+        "--out",
+        out.to_str().unwrap(),
+    ];
     args.extend(extra);
     pdff(&args)
 }

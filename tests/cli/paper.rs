@@ -94,27 +94,8 @@ fn paper_writes_every_study_and_figure_into_one_report() {
 fn paper_resumes_its_e1_study_to_the_same_bytes() {
     let dir = tempfile::tempdir().unwrap();
     let (whole, parts) = (dir.path().join("whole"), dir.path().join("parts"));
-    let run = |out: &std::path::Path, extra: &[&str]| {
-        let mut args = vec![
-            "paper",
-            "--targets",
-            "1",
-            "--sessions",
-            "2",
-            "--updates",
-            "5",
-            "--draws",
-            "2",
-            "--no-timings",
-            "-q",
-            "--out",
-            out.to_str().unwrap(),
-        ];
-        args.extend(extra);
-        pdff(&args)
-    };
-    assert!(run(&whole, &[]).status.success());
-    fails_with(&run(&parts, &["--stop-after", "4"]), 1, &["--resume"]);
+    assert!(small_paper(&whole, &[]).status.success());
+    fails_with(&small_paper(&parts, &["--stop-after", "4"]), 1, &["--resume"]);
     assert_eq!(session_files(&parts), 4);
     // reproduce and paper are different studies: one cannot resume the other.
     fails_with(
@@ -122,7 +103,7 @@ fn paper_resumes_its_e1_study_to_the_same_bytes() {
         2,
         &["command: reproduce here, paper in the folder"],
     );
-    let o = run(&parts, &["--resume"]);
+    let o = small_paper(&parts, &["--resume"]);
     assert!(o.status.success(), "{:?}", text(&o));
     assert!(
         text(&o).0.contains("4 of 12 sessions were read"),

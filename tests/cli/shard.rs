@@ -47,27 +47,7 @@ fn any_sharding_of_a_study_gives_the_unsharded_bytes() {
 fn a_sharded_paper_with_its_seeds_ablation_and_sweep_gives_the_unsharded_bytes() {
     let dir = tempfile::tempdir().unwrap();
     let (whole, parts) = (dir.path().join("whole"), dir.path().join("parts"));
-    let run = |out: &Path, extra: &[&str]| {
-        let mut args = vec![
-            "paper",
-            "--targets",
-            "1",
-            "--sessions",
-            "2",
-            "--updates",
-            "5",
-            "--draws",
-            "2",
-            "--seeds",
-            "1,2",
-            "--no-timings",
-            "-q",
-            "--out",
-            out.to_str().unwrap(),
-        ];
-        args.extend(extra);
-        pdff(&args)
-    };
+    let run = |out: &Path, extra: &[&str]| small_paper(out, &[&["--seeds", "1,2"], extra].concat());
     assert!(run(&whole, &[]).status.success());
     let o = run(&parts, &["--shard", "2/3"]);
     let (stdout, err) = text(&o);

@@ -63,12 +63,10 @@ fn slurm_ready() -> bool {
 /// Submits the small study as `n` shards and a merge with `submit.sh`,
 /// the binary being `pdff`; the two job ids.
 fn submit(n: usize, pdff: &Path, out: &Path, logs: &Path) -> [String; 2] {
-    let mut study: Vec<&str> = SMALL_STUDY.to_vec();
-    study.extend(["-q", "--out", out.to_str().unwrap()]);
     let o = Command::new("bash")
         .arg("examples/slurm/submit.sh")
         .arg(n.to_string())
-        .args(&study)
+        .args(small_study_args(out, &[]))
         .env("PDFF", pdff)
         .env("PDFF_LOGS", logs)
         .current_dir(root())
@@ -128,10 +126,11 @@ fn a_failed_shard_cancels_the_merge_and_a_rerun_of_it_completes_the_study() {
     );
     assert_eq!(session_files(&parts), 16, "shards 1 and 3 stored theirs");
     // The README's recovery: the failed shard again, then the merge.
-    let mut args: Vec<&str> = SMALL_STUDY.to_vec();
-    args.extend(["-q", "--out", parts.to_str().unwrap()]);
-    let rerun = [args.clone(), vec!["--shard", "2/3", "--resume"]].concat();
-    assert!(pdff(&rerun).status.success());
+    assert!(
+        small_study(&parts, &["--shard", "2/3", "--resume"])
+            .status
+            .success()
+    );
     let o = small_study(&parts, &["--resume"]);
     assert!(
         text(&o).0.contains("24 of 24 sessions were read"),
