@@ -26,6 +26,11 @@ fn colour((r, g, b): Rgb) -> RGBColor {
     RGBColor(r, g, b)
 }
 
+/// The style of a number written on a heat-map cell filled with `fill`.
+fn ink_on(fill: Rgb) -> TextStyle<'static> {
+    ("sans-serif", 12).into_font().color(&colour(text_on(fill)))
+}
+
 /// One arm of the task figure: its caption, its poses (each the joint
 /// positions from the base to the tip), and its target.
 pub type ArmPoses = (String, Vec<Vec<[f64; 2]>>, [f64; 2]);
@@ -234,7 +239,7 @@ pub fn interactions_figure(arms: &[(String, Vec<Vec<f64>>, f64)]) -> Result<Stri
                         .draw_series(std::iter::once(Text::new(
                             format!("{v:.2}"),
                             (x - 0.3, y - 0.1),
-                            ("sans-serif", 12).into_font().color(&colour(text_on(fill))),
+                            ink_on(fill),
                         )))
                         .map_err(|e| err(e.to_string()))?;
                 }
@@ -562,8 +567,7 @@ pub fn effects_figure(
                 } else {
                     "-".into()
                 };
-                let ink = ("sans-serif", 12).into_font().color(&colour(text_on(fill)));
-                root.draw(&Text::new(text, (x + 10, y + cell_h / 2 - 7), ink))
+                root.draw(&Text::new(text, (x + 10, y + cell_h / 2 - 7), ink_on(fill)))
                     .map_err(|e| err(e.to_string()))?;
             }
         }
