@@ -4,7 +4,7 @@
 use crate::error::{Error, ParameterError};
 use crate::learn::scaled_targets;
 use crate::model::Morphology;
-use crate::sim::Arm;
+use crate::sim::{Arm, Kinematics};
 use crate::study::seeds::interactions_seed;
 
 use crate::analysis::interactions::{Interactions, interactions};
@@ -25,6 +25,9 @@ pub struct Analyses {
     pub interactions: Vec<(String, Interactions)>,
     /// Draws per target behind `interactions`.
     pub draws: usize,
+    /// The forward kinematics of E3 (default: rapier's, as the kinematic
+    /// arm; the studies pass theirs, by default the closed form).
+    pub kinematics: Kinematics,
 }
 
 impl Analyses {
@@ -50,8 +53,16 @@ impl Analyses {
         Ok(self)
     }
 
+    /// The forward kinematics that [`Analyses::with_interactions`] poses
+    /// the arms with.
+    pub fn with_kinematics(mut self, kinematics: Kinematics) -> Self {
+        self.kinematics = kinematics;
+        self
+    }
+
     /// E3 on every arm: `draws` draws per target, sigma π/10, each arm's
-    /// stream derived from `seed` and its name.
+    /// stream derived from `seed` and its name, the arms posed by
+    /// `self.kinematics`.
     pub fn with_interactions(
         mut self,
         arms: &[(String, Morphology)],
@@ -62,7 +73,8 @@ impl Analyses {
         for (name, morphology) in arms {
             let arm = Arm::new(morphology)?;
             let targets = scaled_targets(morphology.total_length());
-            let i = interactions(&arm, &targets, draws, PERTURBATION, interactions_seed(seed, name))?;
+            let stream = interactions_seed(seed, name);
+            let i = interactions(&arm, self.kinematics, &targets, draws, PERTURBATION, stream)?;
             self.interactions.push((name.clone(), i));
         }
         self.draws = draws;

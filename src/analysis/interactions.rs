@@ -8,7 +8,7 @@ use serde::Serialize;
 
 use crate::error::ParameterError;
 use crate::learn::cost::distance;
-use crate::sim::{Arm, PoseScratch};
+use crate::sim::{Arm, Kinematics, PoseScratch};
 use crate::study::seeds::{pair_seed, rng_from_seed};
 use crate::study::statistics::median;
 
@@ -28,10 +28,14 @@ pub struct Interactions {
 /// with `r_ij` the hand's distance to the target in posture `(P_i, D_ij)`,
 /// the ranking is unchanged when `sign(r_11 - r_21) == sign(r_12 - r_22)`
 /// (ties count as changed). `sigma` is π/10 in the paper. Every pair has
-/// its own random stream derived from `seed`.
+/// its own random stream derived from `seed`. The hand is placed by
+/// `kinematics`: rapier's forward kinematics or the closed form, which
+/// agree to 1e-12, so the two differ only when two distances tie that
+/// closely (in the paper's studies, never: the README's speed section).
 /// Refuses a `sigma` that is not finite and positive, no draws, no targets.
 pub fn interactions(
     arm: &Arm,
+    kinematics: Kinematics,
     targets: &[[f64; 2]],
     draws: usize,
     sigma: f64,
@@ -53,7 +57,10 @@ pub fn interactions(
     let pairs: Vec<(usize, usize)> = (0..m).flat_map(|p| (p + 1..m).map(move |d| (p, d))).collect();
     let fractions: Vec<f64> = pairs
         .par_iter()
-        .map(|&(p, d)| pair_fraction(arm, targets, draws, normal, pair_seed(seed, p, d), (p, d)))
+        .map(|&(p, d)| {
+            let stream = pair_seed(seed, p, d);
+            pair_fraction(arm, kinematics, targets, draws, normal, stream, (p, d))
+        })
         .collect();
     let mut ratio = vec![vec![f64::NAN; m]; m];
     for (&(p, d), &v) in pairs.iter().zip(&fractions) {
@@ -68,9 +75,10 @@ pub fn interactions(
 
 /// The fraction of E3's `draws x targets` trials of the pair
 /// `(p, d)` = (proximal, distal) in which the ranking is unchanged, from
-/// the pair's own stream `seed`.
+/// the pair's own stream `seed`, the hand placed by `kinematics`.
 fn pair_fraction(
     arm: &Arm,
+    kinematics: Kinematics,
     targets: &[[f64; 2]],
     draws: usize,
     normal: Normal<f64>,
@@ -89,7 +97,7 @@ fn pair_fraction(
                 for rij in r[i].iter_mut() {
                     q[p] = pi;
                     q[d] = normal.sample(&mut rng);
-                    *rij = distance(arm.end_effector_unchecked(&q, &mut scratch), target);
+                    *rij = distance(arm.end_effector_by(kinematics, &q, &mut scratch), target);
                 }
             }
             let a = (r[0][0] - r[1][0]).partial_cmp(&0.0);

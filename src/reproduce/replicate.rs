@@ -106,6 +106,7 @@ fn seed_run(done: &Reproduced, r: &Reproduction, draws: usize) -> Result<SeedRun
         Some(a) if !a.interactions.is_empty() => a.interactions.clone(),
         _ => {
             Analyses::default()
+                .with_kinematics(r.kinematics())
                 .with_interactions(&r.arms, draws, r.seed)?
                 .interactions
         }

@@ -123,6 +123,14 @@ impl Reproduction {
         }
     }
 
+    /// The forward kinematics of the analyses (E3): the first run's
+    /// (every run has the same `--fk`), the closed form when there is none.
+    pub fn kinematics(&self) -> Kinematics {
+        self.runs
+            .first()
+            .map_or(Kinematics::Analytic, |run| run.config.session.kinematics)
+    }
+
     /// The runs of `presets` with `switches` applied, each built by
     /// `session` from its preset, over `targets` (for reach 1) x
     /// `sessions_per_target` with master seed `seed`. A dynamic run is
@@ -359,6 +367,7 @@ pub fn reproduce(r: &Reproduction, observer: &dyn StudyObserver) -> Result<Repro
         Extent::Study => None,
         Extent::Paper { draws, dtw_band } => {
             let a = Analyses::default()
+                .with_kinematics(r.kinematics())
                 .with_sensitivity(&r.arms)?
                 .with_interactions(&r.arms, draws, r.seed)?;
             report.push('\n');

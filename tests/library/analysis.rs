@@ -4,6 +4,7 @@
 use crate::common::root;
 use pdff::analysis::{interactions, sensitivity};
 use pdff::prelude::*;
+use pdff::sim::Kinematics;
 
 fn arm(name: &str) -> Arm {
     Arm::new(&Morphology::from_file(root().join(format!("urdf/{name}.urdf"))).unwrap()).unwrap()
@@ -27,7 +28,15 @@ fn interaction_medians_are_ordered_human_equidistant_inverted() {
     let medians: Vec<f64> = ["human", "equidistant", "inverted_human"]
         .iter()
         .map(|n| {
-            let r = interactions(&arm(n), &paper_targets(), 100, std::f64::consts::PI / 10.0, 1).unwrap();
+            let r = interactions(
+                &arm(n),
+                Kinematics::Rapier,
+                &paper_targets(),
+                100,
+                std::f64::consts::PI / 10.0,
+                1,
+            )
+            .unwrap();
             eprintln!(
                 "{n}: median {:.3}, (1,3) {:.3}, (1,6) {:.3}",
                 r.median, r.ratio[0][2], r.ratio[0][5]
@@ -43,12 +52,12 @@ fn impossible_analysis_parameters_are_errors_not_panics() {
     let human = arm("human");
     for sigma in [-0.1, 0.0, f64::NAN, f64::INFINITY] {
         assert!(
-            interactions(&human, &paper_targets(), 10, sigma, 1).is_err(),
+            interactions(&human, Kinematics::Rapier, &paper_targets(), 10, sigma, 1).is_err(),
             "sigma {sigma}"
         );
     }
-    assert!(interactions(&human, &[], 10, 0.3, 1).is_err());
-    assert!(interactions(&human, &paper_targets(), 0, 0.3, 1).is_err());
+    assert!(interactions(&human, Kinematics::Rapier, &[], 10, 0.3, 1).is_err());
+    assert!(interactions(&human, Kinematics::Rapier, &paper_targets(), 0, 0.3, 1).is_err());
     assert!(sensitivity(&human, &[], 0.3).is_err());
     assert!(sensitivity(&human, &paper_targets(), f64::NAN).is_err());
 }
@@ -63,7 +72,8 @@ fn interactions_give_the_same_bits_on_one_thread_and_on_two() {
             .num_threads(threads)
             .build()
             .unwrap();
-        let r = pool.install(|| interactions(&human, &paper_targets(), 20, 0.3, seed).unwrap());
+        let r = pool
+            .install(|| interactions(&human, Kinematics::Rapier, &paper_targets(), 20, 0.3, seed).unwrap());
         let mut bits: Vec<u64> = r.ratio.iter().flatten().map(|v| v.to_bits()).collect();
         bits.push(r.median.to_bits());
         bits
@@ -71,4 +81,24 @@ fn interactions_give_the_same_bits_on_one_thread_and_on_two() {
     let one = run(1, 7);
     assert_eq!(one, run(2, 7));
     assert_ne!(one, run(2, 8), "the seed matters");
+}
+
+#[test]
+fn interactions_are_the_same_with_rapier_and_with_closed_form_kinematics() {
+    // The studies pose E3's arms by the closed form (3 times cheaper); it
+    // agrees with rapier's to 1e-12, so a ranking can differ only where two
+    // distances tie that closely. On the paper's arms, draws and seed, none
+    // does: every ratio is the same number.
+    for name in ["human", "equidistant", "inverted_human"] {
+        let arm = arm(name);
+        let by = |k: Kinematics| {
+            let r = interactions(&arm, k, &paper_targets(), 100, std::f64::consts::PI / 10.0, 1).unwrap();
+            r.ratio
+                .iter()
+                .flatten()
+                .map(|v| v.to_bits())
+                .collect::<Vec<u64>>()
+        };
+        assert_eq!(by(Kinematics::Rapier), by(Kinematics::Analytic), "{name}");
+    }
 }
