@@ -9,8 +9,9 @@ use crate::error::OutputError;
 use crate::output::robustness::SweepRow;
 use crate::study::{ArmStudy, ArmSummary, Difference, SessionRecord};
 
-/// A CSV table being written: a header, then rows of already formatted fields.
-struct Table(csv::Writer<Vec<u8>>);
+/// A CSV table being written: a header, then rows of already formatted
+/// fields, or rows formatted field by field ([`Table::field`]).
+struct Table(csv::Writer<Vec<u8>>, String);
 
 impl Table {
     fn new<S: AsRef<str>>(header: impl IntoIterator<Item = S>) -> Result<Self, OutputError> {
@@ -21,7 +22,27 @@ impl Table {
 
     /// A table without a header: rows to join to others'.
     fn empty() -> Self {
-        Table(csv::WriterBuilder::new().from_writer(Vec::new()))
+        Table(csv::WriterBuilder::new().from_writer(Vec::new()), String::new())
+    }
+
+    /// Formats one field of the current row in a buffer the table reuses
+    /// (no allocation per field, the csv crate's quoting all the same).
+    fn field(&mut self, value: std::fmt::Arguments) -> Result<(), OutputError> {
+        use std::fmt::Write;
+        self.1.clear();
+        self.1
+            .write_fmt(value)
+            .map_err(|e| OutputError::Csv(e.to_string()))?;
+        self.0
+            .write_field(self.1.as_bytes())
+            .map_err(|e| OutputError::Csv(e.to_string()))
+    }
+
+    /// Ends the row that [`Table::field`] wrote.
+    fn end_row(&mut self) -> Result<(), OutputError> {
+        self.0
+            .write_record(None::<&[u8]>)
+            .map_err(|e| OutputError::Csv(e.to_string()))
     }
 
     fn row<S: AsRef<str>>(&mut self, fields: impl IntoIterator<Item = S>) -> Result<(), OutputError> {
@@ -87,17 +108,17 @@ pub fn sessions_csv(study: &ArmStudy) -> Result<String, OutputError> {
         .map(|r| {
             let mut t = Table::empty();
             for m in 0..study.dofs {
-                let mut row = vec![
-                    r.target_index.to_string(),
-                    r.target[0].to_string(),
-                    r.target[1].to_string(),
-                    r.session.to_string(),
-                    r.seed.to_string(),
-                    format!("{:.6e}", r.final_error),
-                    (m + 1).to_string(),
-                ];
-                row.extend(r.lambdas.iter().map(|l| format!("{:.6e}", l[m])));
-                t.row(row)?;
+                t.field(format_args!("{}", r.target_index))?;
+                t.field(format_args!("{}", r.target[0]))?;
+                t.field(format_args!("{}", r.target[1]))?;
+                t.field(format_args!("{}", r.session))?;
+                t.field(format_args!("{}", r.seed))?;
+                t.field(format_args!("{:.6e}", r.final_error))?;
+                t.field(format_args!("{}", m + 1))?;
+                for l in &r.lambdas {
+                    t.field(format_args!("{:.6e}", l[m]))?;
+                }
+                t.end_row()?;
             }
             t.finish()
         })
@@ -289,5 +310,24 @@ mod tests {
         let mut r = csv::Reader::from_reader(text.as_bytes());
         let row = r.records().next().unwrap().unwrap();
         assert_eq!(&row[0], "my,arm \"v2\"");
+    }
+
+    #[test]
+    fn rows_written_field_by_field_are_the_rows_written_whole() {
+        let mut whole = Table::empty();
+        whole.row(["1", "2.500000e-1", "a,b", ""]).unwrap();
+        whole.row(["", "-0", "NaN", "\"q\""]).unwrap();
+        let mut by_field = Table::empty();
+        by_field.field(format_args!("{}", 1)).unwrap();
+        by_field.field(format_args!("{:.6e}", 0.25)).unwrap();
+        by_field.field(format_args!("{}", "a,b")).unwrap();
+        by_field.field(format_args!("")).unwrap();
+        by_field.end_row().unwrap();
+        by_field.field(format_args!("")).unwrap();
+        by_field.field(format_args!("{}", -0.0)).unwrap();
+        by_field.field(format_args!("{}", f64::NAN)).unwrap();
+        by_field.field(format_args!("{}", "\"q\"")).unwrap();
+        by_field.end_row().unwrap();
+        assert_eq!(by_field.finish().unwrap(), whole.finish().unwrap());
     }
 }
