@@ -82,10 +82,11 @@ pub const BOOTSTRAP_RESAMPLES: usize = 200;
 
 /// Per joint, the update and value of the first maximum of the relative
 /// exploration `lambda_m / Σ lambda` of the averaged curves `mean`.
-pub fn relative_peaks(mean: &[Vec<f64>]) -> Vec<Peak> {
-    let dofs = mean.first().map_or(0, Vec::len);
+pub fn relative_peaks<R: AsRef<[f64]>>(mean: &[R]) -> Vec<Peak> {
+    let dofs = mean.first().map_or(0, |l| l.as_ref().len());
     let mut best = vec![(0usize, f64::MIN); dofs];
     for (u, l) in mean.iter().enumerate() {
+        let l = l.as_ref();
         let total: f64 = l.iter().sum();
         for (m, b) in best.iter_mut().enumerate() {
             let r = l[m] / total;
@@ -158,24 +159,40 @@ pub fn bootstrap_peaks(
     if resamples == 0 {
         return Err(empty("bootstrap resamples"));
     }
+    if dofs == 0 {
+        return Ok(Vec::new());
+    }
     let mut rng = rng_from_seed(seed);
     let (n, updates) = (sessions.len(), first.lambdas.len());
     // The draws in one sequence, as one loop over resamples would make
     // them; then each resample's mean and peaks on its own, in parallel
     // (the same additions in the same order as serially, so the same bits).
     let draws: Vec<usize> = (0..resamples * n).map(|_| rng.random_range(0..n)).collect();
+    // Every session's curves in one row of `updates x dofs` numbers, so
+    // that a resample's sum is one long addition of rows (which the
+    // compiler vectorises: each entry still sums its sessions in the order
+    // drawn). Entries a shorter session lacks are 0.0, which leaves a sum
+    // that starts at 0.0 the same number, as leaving them out did.
+    let width = updates * dofs;
+    let mut flat = vec![0.0; n * width];
+    for (row, s) in flat.chunks_exact_mut(width).zip(sessions) {
+        for (to, l) in row.chunks_exact_mut(dofs).zip(&s.lambdas) {
+            for (t, x) in to.iter_mut().zip(l) {
+                *t = *x;
+            }
+        }
+    }
     let peaks: Vec<Vec<Peak>> = draws
         .par_chunks(n)
         .map(|picks| {
-            let mut mean = vec![vec![0.0; dofs]; updates];
+            let mut mean = vec![0.0; width];
             for &k in picks {
-                for (acc, l) in mean.iter_mut().zip(&sessions[k].lambdas) {
-                    for (a, x) in acc.iter_mut().zip(l) {
-                        *a += x;
-                    }
+                for (a, x) in mean.iter_mut().zip(&flat[k * width..(k + 1) * width]) {
+                    *a += x;
                 }
             }
-            relative_peaks(&mean)
+            let rows: Vec<&[f64]> = mean.chunks_exact(dofs).collect();
+            relative_peaks(&rows)
         })
         .collect();
     let mut values = vec![Vec::with_capacity(resamples); dofs];
