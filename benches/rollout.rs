@@ -6,6 +6,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 
 use pdff::prelude::*;
+use pdff::study::Preset;
 
 fn human() -> Morphology {
     Morphology::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../urdf/human.urdf"))
@@ -29,6 +30,17 @@ fn rollout(c: &mut Criterion) {
     c.bench_function("kinematic rollout (human arm, analytic FK)", |b| {
         b.iter(|| analytic.cost_unchecked(black_box(&theta)))
     });
+    // The 2013 preset's cost: the comfort term is the last joint's largest
+    // angle over the whole movement, so every step's angle is computed.
+    let morphology = human();
+    let task_2013 = Task::for_arm(&morphology, [0.0, 0.85], Preset::Matlab2013.config().cost);
+    let mut rollout_2013 = Rollout::new(&arm, &policy, &task_2013)
+        .unwrap()
+        .with_kinematics(pdff::sim::Kinematics::Analytic);
+    c.bench_function(
+        "kinematic rollout (human arm, analytic FK, 2013 preset's cost)",
+        |b| b.iter(|| rollout_2013.cost_unchecked(black_box(&theta))),
+    );
     c.bench_function(
         "step-by-step reference rollout with trajectory (human arm)",
         |b| b.iter(|| rollout.run(black_box(&theta)).unwrap()),
@@ -59,6 +71,18 @@ fn session(c: &mut Criterion) {
     group.bench_function("100 updates x K=20 (human arm, analytic FK)", |b| {
         b.iter(|| {
             Session::new(&arm, [0.0, 0.85], analytic.clone(), black_box(1))
+                .unwrap()
+                .run(&mut [])
+                .unwrap()
+        })
+    });
+    let preset_2013 = SessionConfig {
+        kinematics: pdff::sim::Kinematics::Analytic,
+        ..Preset::Matlab2013.config()
+    };
+    group.bench_function("100 updates x K=20 (human arm, analytic FK, 2013 preset)", |b| {
+        b.iter(|| {
+            Session::new(&arm, [0.0, 0.85], preset_2013.clone(), black_box(1))
                 .unwrap()
                 .run(&mut [])
                 .unwrap()

@@ -33,6 +33,12 @@ pub struct Rollout<'a> {
     terminal_angles: Vec<f64>,
     /// `a_t` for t = 0..=terminal, row-major (`B` values per step).
     angle_gains: Vec<f64>,
+    /// The same gains basis by basis: `terminal + 1` values per basis
+    /// function, so that every step's angle is one vectorised pass per
+    /// weight.
+    gains_by_basis: Vec<f64>,
+    /// Every step's angle of one joint, from `gains_by_basis`.
+    step_angles: Vec<f64>,
     /// `G = Σ_{t <= terminal} g_t g_t'`, row-major `B x B`.
     gram: Vec<f64>,
     scratch: PoseScratch,
@@ -65,6 +71,13 @@ impl<'a> Rollout<'a> {
             }
             angle_gains[step * nb..(step + 1) * nb].copy_from_slice(&ang);
         }
+        let steps = terminal + 1;
+        let mut gains_by_basis = vec![0.0; steps * nb];
+        for (t, a) in angle_gains.chunks_exact(nb).enumerate() {
+            for (b, &g) in a.iter().enumerate() {
+                gains_by_basis[b * steps + t] = g;
+            }
+        }
         let mut gram = vec![0.0; nb * nb];
         for g in rows[..(terminal + 1) * nb].chunks_exact(nb) {
             for i in 0..nb {
@@ -79,6 +92,8 @@ impl<'a> Rollout<'a> {
             task,
             terminal,
             angle_gains,
+            gains_by_basis,
+            step_angles: vec![0.0; steps],
             gram,
             joint_weights: joint_weights(arm.dofs()),
             trajectory: Trajectory::zeros(policy.n_steps(), arm.dofs(), policy.config().timing.dt),
@@ -116,21 +131,30 @@ impl<'a> Rollout<'a> {
         let policy = self.policy;
         let nb = policy.n_basis();
         let terminal_gain = &self.angle_gains[self.terminal * nb..];
-        let mut acceleration = 0.0;
-        for (joint, w) in theta.chunks_exact(nb).enumerate() {
-            let mut quad = 0.0;
-            for (i, row) in self.gram.chunks_exact(nb).enumerate() {
-                quad += w[i] * row.iter().zip(w).map(|(g, x)| g * x).sum::<f64>();
-            }
-            acceleration += self.joint_weights[joint] * quad;
-            self.terminal_angles[joint] = terminal_gain.iter().zip(w).map(|(a, x)| a * x).sum();
-        }
+        let terms = (&self.gram[..], terminal_gain, &self.joint_weights[..]);
+        let angles = &mut self.terminal_angles[..];
+        let acceleration = match nb {
+            2 => joint_terms::<2>(terms, theta, angles),
+            3 => joint_terms::<3>(terms, theta, angles),
+            4 => joint_terms::<4>(terms, theta, angles),
+            5 => joint_terms::<5>(terms, theta, angles),
+            6 => joint_terms::<6>(terms, theta, angles),
+            7 => joint_terms::<7>(terms, theta, angles),
+            8 => joint_terms::<8>(terms, theta, angles),
+            _ => joint_terms_dynamic(terms, nb, theta, angles),
+        };
         let last_joint_max = if self.task.cost.comfort == Comfort::LastJointOverMovement {
+            // Every step's angle `a_t · w`, summed over the basis functions
+            // in order from -0.0 (as `Iterator::sum`), all steps at once.
             let w = &theta[theta.len() - nb..];
-            self.angle_gains
-                .chunks_exact(nb)
-                .map(|a| a.iter().zip(w).map(|(a, x)| a * x).sum::<f64>().abs())
-                .fold(0.0, f64::max)
+            let angles = &mut self.step_angles;
+            angles.fill(-0.0);
+            for (gains, &x) in self.gains_by_basis.chunks_exact(angles.len()).zip(w) {
+                for (q, g) in angles.iter_mut().zip(gains) {
+                    *q += g * x;
+                }
+            }
+            angles.iter().map(|q| q.abs()).fold(0.0, f64::max)
         } else {
             0.0
         };
@@ -175,5 +199,108 @@ impl<'a> Rollout<'a> {
         Ok(self
             .arm
             .end_effector_by(self.kinematics, &self.terminal_angles, &mut self.scratch))
+    }
+}
+
+/// The gram matrix `G` (row-major), the terminal step's gains `a_tN` and
+/// the joints' acceleration weights, as [`Rollout::cost_unchecked`] uses
+/// them.
+type JointTerms<'r> = (&'r [f64], &'r [f64], &'r [f64]);
+
+/// The acceleration cost `Σ_m w_m theta_m' G theta_m` of `theta` (`B`
+/// weights per joint) and every joint's terminal angle `a_tN · theta_m`
+/// into `angles`, for `B` basis functions with every loop unrolled. Each
+/// product `G_i · theta_m` and `a_tN · theta_m` is summed over the basis
+/// functions in order from -0.0 (as `Iterator::sum`), `theta_m' G theta_m`
+/// over `i` in order from 0.0, as [`joint_terms_dynamic`] does.
+fn joint_terms<const B: usize>((gram, gain, weights): JointTerms, theta: &[f64], angles: &mut [f64]) -> f64 {
+    let (rows, _) = gram.as_chunks::<B>();
+    let (joints, _) = theta.as_chunks::<B>();
+    let Some(gain) = gain.first_chunk::<B>() else {
+        return joint_terms_dynamic((gram, gain, weights), B, theta, angles);
+    };
+    let mut acceleration = 0.0;
+    for ((w, weight), angle) in joints.iter().zip(weights).zip(angles) {
+        let mut quad = 0.0;
+        for (row, wi) in rows.iter().zip(w) {
+            let mut dot = -0.0;
+            for (g, x) in row.iter().zip(w) {
+                dot += g * x;
+            }
+            quad += wi * dot;
+        }
+        acceleration += weight * quad;
+        let mut q = -0.0;
+        for (a, x) in gain.iter().zip(w) {
+            q += a * x;
+        }
+        *angle = q;
+    }
+    acceleration
+}
+
+/// [`joint_terms`] for any number `nb` of basis functions.
+fn joint_terms_dynamic(
+    (gram, gain, weights): JointTerms,
+    nb: usize,
+    theta: &[f64],
+    angles: &mut [f64],
+) -> f64 {
+    let mut acceleration = 0.0;
+    for ((w, weight), angle) in theta.chunks_exact(nb).zip(weights).zip(angles) {
+        let mut quad = 0.0;
+        for (row, wi) in gram.chunks_exact(nb).zip(w) {
+            quad += wi * row.iter().zip(w).map(|(g, x)| g * x).sum::<f64>();
+        }
+        acceleration += weight * quad;
+        *angle = gain.iter().zip(w).map(|(a, x)| a * x).sum();
+    }
+    acceleration
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_unrolled_terms_are_the_dynamic_terms_bit_for_bit() {
+        // Numbers of every magnitude and sign, zeros of both signs among them.
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let x = (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+            match state % 11 {
+                0 => 0.0,
+                1 => -0.0,
+                2 => x * 1e-9,
+                3 => x * 1e9,
+                _ => x,
+            }
+        };
+        fn check<const B: usize>(next: &mut impl FnMut() -> f64) {
+            let dofs = 6;
+            for _ in 0..200 {
+                let gram: Vec<f64> = (0..B * B).map(|_| next()).collect();
+                let gain: Vec<f64> = (0..B).map(|_| next()).collect();
+                let weights: Vec<f64> = (0..dofs).map(|_| next()).collect();
+                let theta: Vec<f64> = (0..dofs * B).map(|_| next()).collect();
+                let terms = (&gram[..], &gain[..], &weights[..]);
+                let (mut fast, mut slow) = (vec![0.0; dofs], vec![0.0; dofs]);
+                let a = joint_terms::<B>(terms, &theta, &mut fast);
+                let b = joint_terms_dynamic(terms, B, &theta, &mut slow);
+                assert_eq!(a.to_bits(), b.to_bits(), "B = {B}");
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(&fast), bits(&slow), "B = {B}");
+            }
+        }
+        check::<2>(&mut next);
+        check::<3>(&mut next);
+        check::<4>(&mut next);
+        check::<5>(&mut next);
+        check::<6>(&mut next);
+        check::<7>(&mut next);
+        check::<8>(&mut next);
     }
 }

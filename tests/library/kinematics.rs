@@ -204,9 +204,16 @@ fn cost_parts_by_hand() {
 #[test]
 fn fast_cost_agrees_with_the_step_by_step_rollout() {
     let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(9);
-    for f in shipped_urdfs() {
+    // 5 basis functions (the paper's) take the unrolled path, 1 and 9 the
+    // general one.
+    for (f, n_basis) in shipped_urdfs()
+        .into_iter()
+        .flat_map(|f| [(f.clone(), 5), (f.clone(), 1), (f, 9)])
+    {
         let arm = Arm::new(&Morphology::from_file(&f).unwrap()).unwrap();
-        let policy = Policy::new(PolicyConfig::default(), arm.dofs()).unwrap();
+        let mut config = PolicyConfig::default();
+        config.basis.n_basis = n_basis;
+        let policy = Policy::new(config, arm.dofs()).unwrap();
         for (comfort, terminal) in [
             (Comfort::FinalMaxAngle, Terminal::LastStep),
             (Comfort::LastJointOverMovement, Terminal::LastStep),
