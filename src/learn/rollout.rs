@@ -10,9 +10,10 @@
 //! its joint's weights, `q_t,m = a_t · theta_m` with
 //! `a_t = dt² Σ_{r=1..t} (t - r + 1) g_r`, and the acceleration cost is a
 //! quadratic form, `Σ_t (g_t · theta_m)² = theta_m' G theta_m` with
-//! `G = Σ_t g_t g_t'`. Both are precomputed once per rollout object; the
-//! terminal posture still goes through rapier's forward kinematics. Tests
-//! check that both paths agree to 1e-12.
+//! `G = Σ_t g_t g_t'`. Both are precomputed once per rollout object (and
+//! their products unrolled for 2-8 basis functions); the terminal posture
+//! goes through the chosen forward kinematics ([`Rollout::with_kinematics`],
+//! rapier's by default). Tests check that both paths agree to 1e-12.
 
 use crate::error::ParameterError;
 use crate::learn::cost::{Comfort, Cost, joint_weights, largest_angle};
