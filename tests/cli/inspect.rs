@@ -52,3 +52,20 @@ fn bad_urdfs_exit_1_naming_the_joint_or_link() {
         &["urdf/nope.urdf"],
     );
 }
+
+#[test]
+fn a_rest_angle_a_rounding_error_below_zero_prints_as_plus_zero() {
+    // The UR5-like forearm's rest angle is about -1e-17: it printed "-0.0000".
+    let o = pdff(&[
+        "inspect",
+        "--urdf",
+        "urdf/robots/ur_like.urdf",
+        "--joints",
+        "shoulder_lift_joint,elbow_joint,wrist_1_joint",
+    ]);
+    let (stdout, stderr) = text(&o);
+    assert!(o.status.success(), "{stderr}");
+    let forearm = stdout.lines().find(|l| l.contains("forearm_link")).unwrap();
+    assert!(forearm.contains("rest +0.0000"), "{forearm}");
+    assert!(!stdout.contains("-0.0000"), "{stdout}");
+}

@@ -60,7 +60,7 @@ fn print(path: &std::path::Path, m: &Morphology) {
             j.name,
             l.name,
             l.length,
-            l.rest_angle,
+            shown(l.rest_angle, 4),
             if j.sign > 0.0 { "+" } else { "-" },
             l.mass,
             l.inertia,
@@ -70,13 +70,13 @@ fn print(path: &std::path::Path, m: &Morphology) {
             } else {
                 "none".into()
             },
-            info.out_of_plane.get(i).copied().unwrap_or(0.0)
+            shown(info.out_of_plane.get(i).copied().unwrap_or(0.0), 6)
         );
     }
     println!(
         "  tip '{}' out of plane {:+.6}",
         m.tip_link,
-        info.out_of_plane.last().copied().unwrap_or(0.0)
+        shown(info.out_of_plane.last().copied().unwrap_or(0.0), 6)
     );
     if info.locked.is_empty() {
         println!("  locked: none");
@@ -115,4 +115,11 @@ pub fn run(args: &InspectArgs) -> Result<()> {
         bail!("{failed} of {} files failed", paths.len());
     }
     Ok(())
+}
+
+/// `x` rounded to `decimals` places for printing, a rounding error below
+/// zero shown as "+0.0000", not "-0.0000" (`+ 0.0` turns -0 into 0).
+fn shown(x: f64, decimals: i32) -> f64 {
+    let scale = 10f64.powi(decimals);
+    (x * scale).round() / scale + 0.0
 }
