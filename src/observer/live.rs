@@ -244,8 +244,7 @@ impl Live {
 /// A coordinate for a title: at most six decimals (0.2, not 0.19999999999999998).
 #[cfg(feature = "rerun")]
 fn short(x: f64) -> String {
-    let r = (x * 1e6).round() / 1e6;
-    format!("{}", if r == 0.0 { 0.0 } else { r })
+    format!("{}", crate::output::rounded(x, 6))
 }
 
 /// The radius the arm's view must show: the reach, or the target if it is

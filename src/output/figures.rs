@@ -9,6 +9,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::error::FigureError;
+use crate::output::numbers::rounded;
 use crate::output::palette::{
     DIVERGING_NEGATIVE, DIVERGING_POSITIVE, HEAT_FULL, NEUTRAL, PIBB_AFTER, PIBB_BEFORE, PIBB_SAMPLES, Rgb,
     WHITE as PAPER, blend, joint_colour, text_on,
@@ -612,9 +613,9 @@ pub fn sweep_figure(family: &[SweepPoint], marks: &[SweepPoint]) -> Result<Strin
                 .configure_mesh()
                 .x_desc("link ratio r (log scale): < 1 proximal links long, > 1 distal links long")
                 .x_label_formatter(&|x| format!("{x:.2}"))
-                // Rounded first, then `+ 0.0` turns -0 into 0: a tick a
-                // rounding error below zero is labelled "0.0", not "-0.0".
-                .y_label_formatter(&|y| format!("{:.1}", (y * 10.0).round() / 10.0 + 0.0))
+                // A tick a rounding error below zero is labelled "0.0",
+                // not "-0.0".
+                .y_label_formatter(&|y| format!("{:.1}", rounded(*y, 1)))
                 .draw()
                 .map_err(|e| err(e.to_string()))?;
             let y = |p: &SweepPoint| if k == 0 { p.2 } else { p.3 };

@@ -7,6 +7,7 @@
 //!   sections beyond the paper (the authors' code, seeds, ablation, sweep).
 //! * `figures.rs`: SVG figures of plain data; `palette.rs`: the colours the
 //!   figures and the rerun viewer share.
+//! * `numbers.rs`: [`rounded`], numbers as shown in figures and text.
 //! * `write.rs`: a run's files in its folder, each through
 //!   [`write_atomic`](crate::files::write_atomic).
 //!
@@ -17,6 +18,7 @@ mod csv;
 pub mod figures;
 mod json;
 pub mod markdown;
+mod numbers;
 pub mod palette;
 pub mod robustness;
 mod write;
@@ -27,5 +29,6 @@ pub use csv::{
 };
 pub use json::summary_json;
 pub use markdown::{analyses_markdown, dynamic_comparison_markdown, report_markdown};
+pub use numbers::rounded;
 pub use palette::joint_colour;
 pub use write::{write_analyses, write_pibb, write_result, write_run, write_task, write_variance};

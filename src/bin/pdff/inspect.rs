@@ -7,6 +7,7 @@ use anyhow::{Result, bail};
 use clap::Args;
 
 use pdff::model::{Morphology, Note};
+use pdff::output::rounded;
 
 use crate::args::{UrdfOptions, load};
 use crate::error_chain;
@@ -25,10 +26,7 @@ pub struct InspectArgs {
 
 /// A vector of the root frame, rounded for reading.
 fn vector(v: [f64; 3]) -> String {
-    let r = v.map(|c| {
-        let c = (c * 1e6).round() / 1e6;
-        if c == 0.0 { 0.0 } else { c }
-    });
+    let r = v.map(|c| rounded(c, 6));
     format!("({}, {}, {})", r[0], r[1], r[2])
 }
 
@@ -60,7 +58,7 @@ fn print(path: &std::path::Path, m: &Morphology) {
             j.name,
             l.name,
             l.length,
-            shown(l.rest_angle, 4),
+            rounded(l.rest_angle, 4),
             if j.sign > 0.0 { "+" } else { "-" },
             l.mass,
             l.inertia,
@@ -70,13 +68,13 @@ fn print(path: &std::path::Path, m: &Morphology) {
             } else {
                 "none".into()
             },
-            shown(info.out_of_plane.get(i).copied().unwrap_or(0.0), 6)
+            rounded(info.out_of_plane.get(i).copied().unwrap_or(0.0), 6)
         );
     }
     println!(
         "  tip '{}' out of plane {:+.6}",
         m.tip_link,
-        shown(info.out_of_plane.last().copied().unwrap_or(0.0), 6)
+        rounded(info.out_of_plane.last().copied().unwrap_or(0.0), 6)
     );
     if info.locked.is_empty() {
         println!("  locked: none");
@@ -115,11 +113,4 @@ pub fn run(args: &InspectArgs) -> Result<()> {
         bail!("{failed} of {} files failed", paths.len());
     }
     Ok(())
-}
-
-/// `x` rounded to `decimals` places for printing, a rounding error below
-/// zero shown as "+0.0000", not "-0.0000" (`+ 0.0` turns -0 into 0).
-fn shown(x: f64, decimals: i32) -> f64 {
-    let scale = 10f64.powi(decimals);
-    (x * scale).round() / scale + 0.0
 }
