@@ -32,12 +32,12 @@ pub struct Rollout<'a> {
     joint_weights: Vec<f64>,
     trajectory: Trajectory,
     terminal_angles: Vec<f64>,
-    /// `a_t` for t = 0..=terminal, row-major (`B` values per step).
-    angle_gains: Vec<f64>,
-    /// The same gains basis by basis: `terminal + 1` values per basis
-    /// function, so that every step's angle is one vectorised pass per
-    /// weight.
+    /// `a_t` for t = 0..=terminal, basis by basis: `terminal + 1` values
+    /// per basis function, so that every step's angle is one vectorised
+    /// pass per weight.
     gains_by_basis: Vec<f64>,
+    /// `a_tN`, the terminal step's gains (`B` values).
+    terminal_gain: Vec<f64>,
     /// Every step's angle of one joint, from `gains_by_basis`.
     step_angles: Vec<f64>,
     /// `G = Σ_{t <= terminal} g_t g_t'`, row-major `B x B`.
@@ -62,21 +62,15 @@ impl<'a> Rollout<'a> {
         let dt = policy.config().timing.dt;
         let rows = policy.basis_rows();
         // Angle gains of the unit-weight responses, integrated with the same
-        // semi-implicit Euler as the reference path.
-        let mut angle_gains = vec![0.0; (terminal + 1) * nb];
+        // semi-implicit Euler as the reference path (step 0: at rest).
+        let steps = terminal + 1;
+        let mut gains_by_basis = vec![0.0; steps * nb];
         let (mut vel, mut ang) = (vec![0.0; nb], vec![0.0; nb]);
         for step in 1..=terminal {
             for b in 0..nb {
                 vel[b] += dt * rows[step * nb + b];
                 ang[b] += dt * vel[b];
-            }
-            angle_gains[step * nb..(step + 1) * nb].copy_from_slice(&ang);
-        }
-        let steps = terminal + 1;
-        let mut gains_by_basis = vec![0.0; steps * nb];
-        for (t, a) in angle_gains.chunks_exact(nb).enumerate() {
-            for (b, &g) in a.iter().enumerate() {
-                gains_by_basis[b * steps + t] = g;
+                gains_by_basis[b * steps + step] = ang[b];
             }
         }
         let mut gram = vec![0.0; nb * nb];
@@ -92,8 +86,8 @@ impl<'a> Rollout<'a> {
             policy,
             task,
             terminal,
-            angle_gains,
             gains_by_basis,
+            terminal_gain: ang,
             step_angles: vec![0.0; steps],
             gram,
             joint_weights: joint_weights(arm.dofs()),
@@ -131,8 +125,7 @@ impl<'a> Rollout<'a> {
     pub fn cost_unchecked(&mut self, theta: &[f64]) -> Cost {
         let policy = self.policy;
         let nb = policy.n_basis();
-        let terminal_gain = &self.angle_gains[self.terminal * nb..];
-        let terms = (&self.gram[..], terminal_gain, &self.joint_weights[..]);
+        let terms = (&self.gram[..], &self.terminal_gain[..], &self.joint_weights[..]);
         let angles = &mut self.terminal_angles[..];
         let acceleration = match nb {
             2 => joint_terms::<2>(terms, theta, angles),
