@@ -254,18 +254,17 @@ fn joint_terms_dynamic(
 
 #[cfg(test)]
 mod tests {
+    use rand::{RngExt, SeedableRng};
+
     use super::*;
 
     #[test]
     fn the_unrolled_terms_are_the_dynamic_terms_bit_for_bit() {
         // Numbers of every magnitude and sign, zeros of both signs among them.
-        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(11);
         let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            let x = (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
-            match state % 11 {
+            let x = rng.random_range(-0.5..0.5);
+            match rng.random_range(0..11) {
                 0 => 0.0,
                 1 => -0.0,
                 2 => x * 1e-9,
