@@ -409,19 +409,20 @@ fn draw<const B: usize, R: Rng + ?Sized>(
     samples: &mut Samples,
 ) {
     for (k, sample) in samples.rows_mut().enumerate() {
-        sample.copy_from_slice(mean);
         if k == 0 && first_is_mean {
+            sample.copy_from_slice(mean);
             continue;
         }
-        for (joint, block) in joints.iter().zip(sample.chunks_exact_mut(B)) {
+        let blocks = sample.chunks_exact_mut(B).zip(mean.chunks_exact(B));
+        for (joint, (block, centre)) in joints.iter().zip(blocks) {
             let mut z = [0.0f64; B];
             for zi in z.iter_mut() {
                 *zi = StandardNormal.sample(rng);
             }
             let (columns, _) = joint.factor.as_chunks::<B>();
             if joint.diagonal_factor {
-                for (i, (s, column)) in block.iter_mut().zip(columns).enumerate() {
-                    *s += column[i] * z[i];
+                for (i, ((s, &c), column)) in block.iter_mut().zip(centre).zip(columns).enumerate() {
+                    *s = c + column[i] * z[i];
                 }
             } else {
                 let mut acc = [-0.0f64; B];
@@ -430,8 +431,8 @@ fn draw<const B: usize, R: Rng + ?Sized>(
                         *a += f * zj;
                     }
                 }
-                for (s, a) in block.iter_mut().zip(acc) {
-                    *s += a;
+                for ((s, &c), a) in block.iter_mut().zip(centre).zip(acc) {
+                    *s = c + a;
                 }
             }
         }
