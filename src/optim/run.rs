@@ -16,6 +16,16 @@ pub trait Problem {
     type Evaluation: Evaluation;
     /// Evaluates `theta`.
     fn evaluate(&mut self, theta: &[f64]) -> Self::Evaluation;
+
+    /// Whether evaluating the same `theta` again always gives the same
+    /// evaluation, bit for bit (no noise, nothing carried from one
+    /// evaluation to the next). [`run`] then reuses the mean's evaluation
+    /// for a first sample that is the mean itself
+    /// ([`PiBBConfig::mean_as_first_sample`](crate::optim::PiBBConfig::mean_as_first_sample))
+    /// instead of evaluating it twice. `false` unless a problem says so.
+    fn is_deterministic(&self) -> bool {
+        false
+    }
 }
 
 /// An evaluation the optimizer can rank: it reduces to one number.
@@ -136,6 +146,7 @@ pub fn run<P: Problem, R: Rng + ?Sized>(
     };
     let mut flow = poll(observers, |o| o.observe_init(&state))?;
     let k = optimizer.config().samples;
+    let reuse_mean = optimizer.config().mean_as_first_sample && problem.is_deterministic();
     let mut samples = Samples::zeros(k, optimizer.dim());
     let mut evals: Vec<P::Evaluation> = Vec::with_capacity(k);
     let mut costs = Vec::with_capacity(k);
@@ -144,7 +155,14 @@ pub fn run<P: Problem, R: Rng + ?Sized>(
     while update <= updates && flow == Flow::Continue {
         optimizer.ask_into(rng, &mut samples);
         evals.clear();
-        evals.extend(samples.rows().map(|s| problem.evaluate(s)));
+        for (k, s) in samples.rows().enumerate() {
+            evals.push(if k == 0 && reuse_mean {
+                // `ask_into` copied the mean into this sample.
+                mean_eval.clone()
+            } else {
+                problem.evaluate(s)
+            });
+        }
         costs.clear();
         costs.extend(evals.iter().map(Evaluation::total));
         optimizer.weigh(&costs, &mut w)?;

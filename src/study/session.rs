@@ -111,6 +111,11 @@ impl Problem for Rollout<'_> {
     fn evaluate(&mut self, theta: &[f64]) -> Cost {
         self.cost_unchecked(theta)
     }
+    /// A kinematic rollout's cost is a function of `theta` alone: its
+    /// buffers are overwritten by every evaluation.
+    fn is_deterministic(&self) -> bool {
+        true
+    }
 }
 
 /// The optimizer only asks with samples of the policy's size.
@@ -118,6 +123,11 @@ impl Problem for DynamicRollout<'_> {
     type Evaluation = Cost;
     fn evaluate(&mut self, theta: &[f64]) -> Cost {
         self.cost_unchecked(theta)
+    }
+    /// Every simulated rollout starts from the same reset state (tested:
+    /// `the_same_theta_gives_the_same_cost_whatever_ran_before`).
+    fn is_deterministic(&self) -> bool {
+        true
     }
 }
 

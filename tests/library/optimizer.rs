@@ -3,7 +3,7 @@
 
 use nalgebra::{DMatrix, SymmetricEigen};
 use pdff::error::OptimizerError;
-use pdff::optim::{Bounds, CovarianceForm, PiBB, PiBBConfig, Weighting, weights};
+use pdff::optim::{Bounds, CovarianceForm, PiBB, PiBBConfig, Problem, Weighting, weights};
 use rand::SeedableRng;
 
 fn close(a: f64, b: f64, tol: f64) -> bool {
@@ -378,4 +378,77 @@ fn covariances_stay_symmetric_positive_definite_over_long_random_runs() {
         }
     }
     assert!(refused > 100, "all-NaN updates were exercised: {refused}");
+}
+
+/// A problem that counts its evaluations and says whether it is
+/// deterministic (its cost is a function of theta either way).
+struct Counted {
+    evaluations: usize,
+    deterministic: bool,
+}
+
+impl Problem for Counted {
+    type Evaluation = f64;
+    fn evaluate(&mut self, theta: &[f64]) -> f64 {
+        self.evaluations += 1;
+        theta.iter().map(|x| (x - 0.5).powi(2)).sum()
+    }
+    fn is_deterministic(&self) -> bool {
+        self.deterministic
+    }
+}
+
+/// Every update's mean and sample costs, as an observer sees them.
+#[derive(Default)]
+struct Seen(Vec<(Vec<f64>, f64, Vec<f64>)>);
+
+impl pdff::optim::Observer<f64> for Seen {
+    fn observe_update(
+        &mut self,
+        s: &pdff::optim::UpdateState<'_, f64>,
+    ) -> Result<pdff::optim::Flow, pdff::error::ObserverError> {
+        self.0
+            .push((s.mean.to_vec(), *s.mean_evaluation, s.sample_evaluations.to_vec()));
+        Ok(pdff::optim::Flow::Continue)
+    }
+}
+
+#[test]
+fn a_deterministic_problem_is_not_evaluated_again_at_the_mean_as_first_sample() {
+    let updates = 30;
+    for first_is_mean in [false, true] {
+        let config = PiBBConfig {
+            samples: 8,
+            mean_as_first_sample: first_is_mean,
+            ..PiBBConfig::default()
+        };
+        let mut outcomes = Vec::new();
+        for deterministic in [false, true] {
+            let mut es = PiBB::new(config, 2, 3).unwrap();
+            let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(5);
+            let mut problem = Counted {
+                evaluations: 0,
+                deterministic,
+            };
+            let mut seen = Seen::default();
+            let last = pdff::optim::run(&mut es, &mut problem, updates, &mut rng, &mut [&mut seen]).unwrap();
+            // One evaluation of the initial mean, then per update K samples
+            // and the new mean, less the first sample when it is the mean
+            // of a deterministic problem.
+            let reused = usize::from(first_is_mean && deterministic);
+            assert_eq!(problem.evaluations, 1 + updates * (8 + 1 - reused));
+            if first_is_mean {
+                for (mean, mean_cost, costs) in &seen.0 {
+                    assert_eq!(costs[0].to_bits(), mean_cost.to_bits());
+                    assert_eq!(costs[0].to_bits(), problem.evaluate(mean).to_bits());
+                }
+            }
+            outcomes.push((es.mean().to_vec(), es.lambdas().to_vec(), last.to_bits(), seen.0));
+        }
+        // Reusing the evaluation changes no number.
+        assert_eq!(
+            outcomes[0], outcomes[1],
+            "first sample is the mean: {first_is_mean}"
+        );
+    }
 }
