@@ -16,8 +16,9 @@ use rayon::prelude::*;
 
 use crate::error::{Error, StoreError};
 use crate::model::Morphology;
+use crate::sim::Arm;
 use crate::study::config::StudyConfig;
-use crate::study::job::{Job, SessionResult, jobs, run_job};
+use crate::study::job::{Job, SessionResult, jobs, run_job_on};
 use crate::study::seeds::bootstrap_seed;
 use crate::study::shard::{Shard, ShardWork};
 use crate::study::store::{Expected, SessionFiles, study_fingerprint};
@@ -92,6 +93,8 @@ pub fn run_arm_stored(
     config.validate()?;
     morphology.validate()?;
     let reach = morphology.total_length();
+    // One kinematic arm for all the sessions (each would build its own).
+    let arm = Arm::new(morphology)?;
     let fingerprint = match files {
         Some(_) => Some(study_fingerprint(config, name, morphology)?),
         None => None,
@@ -99,7 +102,7 @@ pub fn run_arm_stored(
     let files = files.zip(fingerprint);
     let sessions = jobs(config)
         .into_par_iter()
-        .map(|job| stored_or_computed(morphology, name, config, observer, files, reach, job).map(|(r, _)| r))
+        .map(|job| stored_or_computed(&arm, name, config, observer, files, reach, job).map(|(r, _)| r))
         .collect::<Result<Vec<_>, Error>>()?;
     Ok(ArmStudy {
         name: name.to_string(),
@@ -126,6 +129,7 @@ pub fn run_arm_shard(
     config.validate()?;
     morphology.validate()?;
     let reach = morphology.total_length();
+    let arm = Arm::new(morphology)?;
     let fingerprint = study_fingerprint(config, name, morphology)?;
     let owned: Vec<_> = jobs(config)
         .into_iter()
@@ -137,7 +141,7 @@ pub fn run_arm_shard(
         .into_par_iter()
         .map(|job| {
             stored_or_computed(
-                morphology,
+                &arm,
                 name,
                 config,
                 observer,
@@ -157,7 +161,7 @@ pub fn run_arm_shard(
 /// One session of a study: read from `files` when it resumes and holds it
 /// (`true`), else computed and stored there (`false`).
 fn stored_or_computed(
-    morphology: &Morphology,
+    arm: &Arm,
     name: &str,
     config: &StudyConfig,
     observer: &dyn StudyObserver,
@@ -175,7 +179,7 @@ fn stored_or_computed(
             seed: job.seed(config, name),
             target,
             updates: config.session.updates,
-            dofs: morphology.dofs(),
+            dofs: arm.dofs(),
         };
         match files.load(name, &expected) {
             Ok(Some(r)) => {
@@ -190,7 +194,7 @@ fn stored_or_computed(
     if !observer.proceed() {
         return Err(Error::Interrupted);
     }
-    let r = run_job(morphology, name, config, job)?;
+    let r = run_job_on(arm, name, config, job)?;
     if let Some((files, fingerprint)) = files {
         files.save(name, fingerprint, &r)?;
     }

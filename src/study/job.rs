@@ -5,6 +5,7 @@ use serde::Serialize;
 use crate::error::{Error, ParameterError};
 use crate::learn::Cost;
 use crate::model::Morphology;
+use crate::sim::Arm;
 use crate::study::config::StudyConfig;
 use crate::study::seeds::session_seed;
 use crate::study::session::Session;
@@ -91,8 +92,14 @@ pub fn run_job(
     config: &StudyConfig,
     job: Job,
 ) -> Result<SessionResult, Error> {
-    let session = job_session(morphology, name, config, job)?;
-    let record = session.run(&mut [])?;
+    run_job_on(&Arm::new(morphology)?, name, config, job)
+}
+
+/// [`run_job`] on the kinematic arm of the study's morphology, built once
+/// for all its sessions (see [`Session::run_on`]): the same numbers.
+pub fn run_job_on(arm: &Arm, name: &str, config: &StudyConfig, job: Job) -> Result<SessionResult, Error> {
+    let session = job_session(arm.morphology(), name, config, job)?;
+    let record = session.run_on(arm, &mut [])?;
     Ok(SessionResult {
         target_index: job.target_index,
         session: job.session,

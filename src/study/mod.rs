@@ -34,7 +34,7 @@ mod summary;
 
 pub use config::{DEFAULT_SESSIONS_PER_TARGET, MAX_SESSION_UPDATES, StudyConfig};
 pub use experiment::{ArmStudy, PresetRun, Silent, StudyObserver, run_arm, run_arm_shard, run_arm_stored};
-pub use job::{Job, SessionResult, job_session, jobs, run_job};
+pub use job::{Job, SessionResult, job_session, jobs, run_job, run_job_on};
 pub use preset::{Difference, Preset};
 pub use record::{ArmRecord, PresetRecord, STUDY_FORMAT, StudyRecord};
 pub use seeds::{SessionRng, rng_from_seed, session_seed};

@@ -257,22 +257,57 @@ impl<'a> Session<'a> {
     }
 
     /// Runs all updates; `observers` see every update besides the recorder.
-    /// In kinematic mode the arm is built here (a rapier chain, about
-    /// 10 µs); in dynamic mode a rapier world is.
+    /// In kinematic mode the arm is built here (a rapier chain; many
+    /// sessions of one arm can share one with [`Session::run_on`]); in
+    /// dynamic mode a rapier world is.
     pub fn run(&self, observers: &mut [&mut dyn Observer<Cost>]) -> Result<SessionRecord, Error> {
         match &self.config.mode {
-            Mode::Kinematic => {
-                let arm = Arm::new(self.morphology)?;
-                let rollout =
-                    Rollout::new(&arm, &self.policy, &self.task)?.with_kinematics(self.config.kinematics);
-                self.run_with(rollout, observers, |r, theta| r.terminal_tip(theta))
-            }
-            Mode::Dynamic(d) => {
-                let arm = DynamicArm::new(self.morphology, d)?;
-                let rollout = DynamicRollout::new(arm, &self.policy, &self.task)?;
-                self.run_with(rollout, observers, |r, theta| r.terminal_tip(theta))
-            }
+            Mode::Kinematic => self.run_on(&Arm::new(self.morphology)?, observers),
+            Mode::Dynamic(d) => self.run_dynamic(d, observers),
         }
+    }
+
+    /// [`Session::run`] on `arm`, a kinematic arm built once (with
+    /// [`Arm::new`]) from this session's morphology and shared by many
+    /// sessions, as a study's sessions of one arm share it. In dynamic mode
+    /// `arm` is not used: a rapier world is built as by [`Session::run`].
+    /// An arm of another morphology is refused.
+    pub fn run_on(
+        &self,
+        arm: &Arm,
+        observers: &mut [&mut dyn Observer<Cost>],
+    ) -> Result<SessionRecord, Error> {
+        if arm.morphology() != self.morphology {
+            return Err(ParameterError::new(
+                "arm",
+                format!(
+                    "{} (the session's: {})",
+                    arm.morphology().name,
+                    self.morphology.name
+                ),
+                "must be built from the session's own morphology",
+            )
+            .into());
+        }
+        match &self.config.mode {
+            Mode::Kinematic => {
+                let rollout =
+                    Rollout::new(arm, &self.policy, &self.task)?.with_kinematics(self.config.kinematics);
+                self.run_with(rollout, observers, |r, theta| r.terminal_tip(theta))
+            }
+            Mode::Dynamic(d) => self.run_dynamic(d, observers),
+        }
+    }
+
+    /// The session in dynamic mode `d`, in a rapier world built for it.
+    fn run_dynamic(
+        &self,
+        d: &DynamicsConfig,
+        observers: &mut [&mut dyn Observer<Cost>],
+    ) -> Result<SessionRecord, Error> {
+        let arm = DynamicArm::new(self.morphology, d)?;
+        let rollout = DynamicRollout::new(arm, &self.policy, &self.task)?;
+        self.run_with(rollout, observers, |r, theta| r.terminal_tip(theta))
     }
 
     fn run_with<P: Problem<Evaluation = Cost>>(

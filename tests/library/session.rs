@@ -3,6 +3,7 @@
 
 use crate::common::root;
 use pdff::prelude::*;
+use pdff::study::Preset;
 
 fn human() -> Morphology {
     Morphology::from_file(root().join("urdf/human.urdf")).unwrap()
@@ -196,4 +197,28 @@ fn a_hand_built_morphology_without_joints_is_an_error_not_a_panic() {
     let mut mismatched = human();
     mismatched.links.pop();
     assert!(Arm::new(&mismatched).is_err());
+}
+
+#[test]
+fn sessions_sharing_one_arm_give_the_numbers_of_sessions_building_their_own() {
+    let m = human();
+    let arm = Arm::new(&m).unwrap();
+    for preset in [Preset::Paper, Preset::Matlab2013] {
+        let config = SessionConfig {
+            updates: 15,
+            ..preset.config()
+        };
+        for (seed, target) in [(1, [0.0, 0.85]), (2, [0.4, 0.5])] {
+            let session = Session::new(&m, target, config.clone(), seed).unwrap();
+            assert_eq!(
+                session.run_on(&arm, &mut []).unwrap(),
+                session.run(&mut []).unwrap()
+            );
+        }
+    }
+    // An arm of another morphology is refused, naming both.
+    let other = Morphology::from_file(root().join("urdf/equidistant.urdf")).unwrap();
+    let session = Session::new(&other, [0.0, 0.85], SessionConfig::default(), 1).unwrap();
+    let e = session.run_on(&arm, &mut []).unwrap_err().to_string();
+    assert!(e.contains("human") && e.contains("equidistant"), "{e}");
 }
