@@ -4,10 +4,14 @@
 # container where we are root and there is no systemd. Adapted from the single-node setup
 # tested on the project's build machine (Debian 12, Slurm 22.05, no cgroups, no accounting).
 #
-# Writes /etc/slurm/slurm.conf (one node = this host, partition "debug"), keeps the cluster's
-# state and logs under $SLURM_CI_DIR, records the PID of every daemon it starts in
-# $SLURM_CI_DIR/pids (.ci/slurm/stop.sh kills exactly those), and returns once the node is idle.
-# If a Slurm controller already answers, it is used as it is: nothing is started or recorded.
+# Writes the cluster's own $SLURM_CI_DIR/slurm.conf (one node = this host, partition "debug";
+# nothing under /etc/slurm is touched: every Slurm command meant for this cluster needs
+# SLURM_CONF=$SLURM_CI_DIR/slurm.conf, which .ci/run exports), keeps the cluster's state and
+# logs under $SLURM_CI_DIR, records the PID of every daemon it starts in $SLURM_CI_DIR/pids
+# (.ci/slurm/stop.sh kills exactly those), and returns once the node is idle.
+# If a Slurm controller already answers (through the caller's SLURM_CONF or the system's
+# configuration), it is used as it is: nothing is started or recorded, and no
+# $SLURM_CI_DIR/slurm.conf is left for .ci/run to point at.
 # The packages (slurm-wlm, munge) must be installed: .ci/run installs them when missing.
 #
 #   SLURM_CI_DIR    state/log folder            (default $TMPDIR/pdff-ci-slurm, TMPDIR defaulting
@@ -39,7 +43,8 @@ for p in slurmctld slurmd sbatch munged; do
   command -v $p >/dev/null || { log "ERROR: $p is not installed (apt-get install slurm-wlm munge)"; exit 1; }
 done
 if scontrol ping 2>/dev/null | grep -q 'is UP'; then
-  log "a Slurm controller answers already: using it, starting nothing"
+  log "a Slurm controller answers already (${SLURM_CONF:-the system configuration}): using it, starting nothing"
+  [ "${SLURM_CONF:-}" = "$D/slurm.conf" ] || rm -f "$D/slurm.conf"
   exit 0
 fi
 
@@ -98,8 +103,8 @@ if [ -n "${SLURM_CI_CPUS:-}" ]; then
   # trust slurm.conf, not the hardware: allows more CPUs than the machine has (no INVAL/DRAIN)
   EXTRA="SlurmdParameters=config_overrides"
 fi
-mkdir -p /etc/slurm
-cat > /etc/slurm/slurm.conf <<EOF
+export SLURM_CONF="$D/slurm.conf"
+cat > "$SLURM_CONF" <<EOF
 # single-node CI cluster, written by pdff's .ci/slurm/start.sh
 ClusterName=ci
 SlurmctldHost=$H(127.0.0.1)
@@ -136,7 +141,7 @@ EOF
 
 # 5. daemons -------------------------------------------------------------------------------
 # -D = stay in the foreground, so $! is the daemon itself.
-nohup slurmctld -D </dev/null >> "$D/log/slurmctld.out" 2>&1 &
+nohup slurmctld -D -f "$SLURM_CONF" </dev/null >> "$D/log/slurmctld.out" 2>&1 &
 echo "slurmctld $!" >> "$D/pids"
 for _ in $(seq $((WAIT * 10))); do
   scontrol ping 2>/dev/null | grep -q 'is UP' && break
@@ -145,7 +150,7 @@ for _ in $(seq $((WAIT * 10))); do
 done
 scontrol ping | grep -q 'is UP' || die "slurmctld does not answer"
 
-nohup slurmd -D -N "$H" </dev/null >> "$D/log/slurmd.out" 2>&1 &
+nohup slurmd -D -f "$SLURM_CONF" -N "$H" </dev/null >> "$D/log/slurmd.out" 2>&1 &
 echo "slurmd $!" >> "$D/pids"
 for _ in $(seq $((WAIT * 10))); do
   st=$(sinfo -h -n "$H" -o %T 2>/dev/null || true)
@@ -156,4 +161,4 @@ for _ in $(seq $((WAIT * 10))); do
 done
 [ "$(sinfo -h -n "$H" -o %T)" = idle ] || die "node $H not idle: $(sinfo -h -n "$H" -o '%T %E')"
 
-log "up: $(sinfo -h -o '%P %a %D %T %N %c'), pids: $(tr '\n' ' ' < "$D/pids")"
+log "up: $(sinfo -h -o '%P %a %D %T %N %c'), pids: $(tr '\n' ' ' < "$D/pids"), SLURM_CONF=$SLURM_CONF"

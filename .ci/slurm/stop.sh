@@ -2,15 +2,17 @@
 # .ci/slurm/stop.sh - stop the cluster that .ci/slurm/start.sh started: cancel all jobs, then kill
 # exactly the daemons whose PIDs start.sh recorded in $SLURM_CI_DIR/pids (newest first: slurmd,
 # slurmctld, munged). A cluster start.sh found running (nothing recorded) is left alone. Leaves
-# the packages, the logs and /etc/slurm in place.
+# the packages and the logs in place (and start.sh's slurm.conf with SLURM_CI_KEEP_STATE=1).
 #   SLURM_CI_DIR   same folder as for start.sh (default $TMPDIR/pdff-ci-slurm, TMPDIR defaulting to /tmp)
-#   SLURM_CI_KEEP_STATE=1   keep $SLURM_CI_DIR/{ctld,d} (default: removed)
+#   SLURM_CI_KEEP_STATE=1   keep $SLURM_CI_DIR/{ctld,d,slurm.conf} (default: removed)
 set -uo pipefail
 
 D=${SLURM_CI_DIR:-${TMPDIR:-/tmp}/pdff-ci-slurm}
 log() { echo "slurm stop: $*" >&2; }
 
 if [ ! -s "$D/pids" ]; then log "nothing recorded in $D/pids: nothing to stop"; exit 0; fi
+# the cluster start.sh started answers through its own configuration
+[ -f "$D/slurm.conf" ] && export SLURM_CONF="$D/slurm.conf"
 
 # 1. cancel jobs while the daemons are still up, so that no slurmstepd/job process is
 #    left behind (slurmstepd outlives slurmd), and wait until the queue is empty.
@@ -41,5 +43,5 @@ tac "$D/pids" | while read -r name pid; do
 done
 
 rm -f "$D/pids"
-[ "${SLURM_CI_KEEP_STATE:-0}" = 1 ] || rm -rf "$D/ctld" "$D/d"
+[ "${SLURM_CI_KEEP_STATE:-0}" = 1 ] || rm -rf "$D/ctld" "$D/d" "$D/slurm.conf"
 exit 0

@@ -3,9 +3,10 @@
 //! and the merged folder is byte for byte an unsharded run's.
 //!
 //! Needs a Slurm controller that answers (`scontrol ping`): `.ci/run`
-//! starts one on the machine (`.ci/slurm/start.sh`) and sets
-//! `PDFF_SLURM_TEST=1`, which makes the test fail instead of skip when
-//! Slurm is not there. A plain `cargo test` without Slurm skips it, saying so.
+//! starts one on the machine (`.ci/slurm/start.sh`, with its own
+//! `slurm.conf`, which `.ci/run` names in `SLURM_CONF` for the Slurm
+//! commands here) and sets `PDFF_SLURM_TEST=1`, which makes the test fail
+//! instead of skip when Slurm is not there. A plain `cargo test` without Slurm skips it, saying so.
 
 use std::io::Write as _;
 use std::path::Path;
