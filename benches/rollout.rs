@@ -56,38 +56,27 @@ fn session(c: &mut Criterion) {
     let arm = human();
     let mut group = c.benchmark_group("session");
     group.sample_size(30);
-    group.bench_function("100 updates x K=20 (human arm)", |b| {
-        b.iter(|| {
-            Session::new(&arm, [0.0, 0.85], SessionConfig::default(), black_box(1))
-                .unwrap()
-                .run(&mut [])
-                .unwrap()
-        })
-    });
-    let analytic = SessionConfig {
+    let analytic = |config: SessionConfig| SessionConfig {
         kinematics: pdff::sim::Kinematics::Analytic,
-        ..SessionConfig::default()
+        ..config
     };
-    group.bench_function("100 updates x K=20 (human arm, analytic FK)", |b| {
-        b.iter(|| {
-            Session::new(&arm, [0.0, 0.85], analytic.clone(), black_box(1))
-                .unwrap()
-                .run(&mut [])
-                .unwrap()
-        })
-    });
-    let preset_2013 = SessionConfig {
-        kinematics: pdff::sim::Kinematics::Analytic,
-        ..Preset::Matlab2013.config()
-    };
-    group.bench_function("100 updates x K=20 (human arm, analytic FK, 2013 preset)", |b| {
-        b.iter(|| {
-            Session::new(&arm, [0.0, 0.85], preset_2013.clone(), black_box(1))
-                .unwrap()
-                .run(&mut [])
-                .unwrap()
-        })
-    });
+    for (label, config) in [
+        ("", SessionConfig::default()),
+        (", analytic FK", analytic(SessionConfig::default())),
+        (
+            ", analytic FK, 2013 preset",
+            analytic(Preset::Matlab2013.config()),
+        ),
+    ] {
+        group.bench_function(format!("100 updates x K=20 (human arm{label})"), |b| {
+            b.iter(|| {
+                Session::new(&arm, [0.0, 0.85], config.clone(), black_box(1))
+                    .unwrap()
+                    .run(&mut [])
+                    .unwrap()
+            })
+        });
+    }
     group.finish();
 }
 
