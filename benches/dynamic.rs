@@ -21,36 +21,33 @@ fn rollout(c: &mut Criterion) {
         .collect();
     let configs = [
         ("computed torque", DynamicsConfig::default()),
-        (
-            "PD motors",
-            DynamicsConfig {
-                controller: Controller::pd(),
-                ..DynamicsConfig::default()
-            },
-        ),
-        (
-            "computed torque, one ball obstacle",
-            DynamicsConfig {
-                obstacles: vec![Obstacle::ball([0.3, 0.3], 0.05)],
-                ..DynamicsConfig::default()
-            },
-        ),
+        ("PD motors", {
+            let mut c = DynamicsConfig::default();
+            c.controller = Controller::pd();
+            c
+        }),
+        ("computed torque, one ball obstacle", {
+            let mut c = DynamicsConfig::default();
+            c.obstacles = vec![Obstacle::ball([0.3, 0.3], 0.05)];
+            c
+        }),
     ];
     for (name, config) in configs {
         let arm = DynamicArm::new(&m, &config).unwrap();
         let mut rollout = DynamicRollout::new(arm, &policy, &task).unwrap();
         c.bench_function(
             &format!("dynamic rollout to t_N (human arm, 25 steps, {name})"),
-            |b| b.iter(|| rollout.cost_unchecked(black_box(&theta))),
+            |b| b.iter(|| rollout.cost(black_box(&theta)).unwrap()),
         );
     }
 }
 
 fn session(c: &mut Criterion) {
     let arm = human();
-    let config = SessionConfig {
-        mode: Mode::Dynamic(DynamicsConfig::default()),
-        ..SessionConfig::default()
+    let config = {
+        let mut c = SessionConfig::default();
+        c.mode = Mode::Dynamic(DynamicsConfig::default());
+        c
     };
     let mut group = c.benchmark_group("dynamic session");
     group.sample_size(10);

@@ -22,13 +22,13 @@ fn rollout(c: &mut Criterion) {
         .map(|i| ((i * 7919) % 13) as f64 - 6.0)
         .collect();
     c.bench_function("kinematic rollout (human arm, 31 steps, rapier FK)", |b| {
-        b.iter(|| rollout.cost_unchecked(black_box(&theta)))
+        b.iter(|| rollout.cost(black_box(&theta)).unwrap())
     });
     let mut analytic = Rollout::new(&arm, &policy, &task)
         .unwrap()
         .with_kinematics(pdff::sim::Kinematics::Analytic);
     c.bench_function("kinematic rollout (human arm, analytic FK)", |b| {
-        b.iter(|| analytic.cost_unchecked(black_box(&theta)))
+        b.iter(|| analytic.cost(black_box(&theta)).unwrap())
     });
     // The 2013 preset's cost: the comfort term is the last joint's largest
     // angle over the whole movement, so every step's angle is computed.
@@ -39,7 +39,7 @@ fn rollout(c: &mut Criterion) {
         .with_kinematics(pdff::sim::Kinematics::Analytic);
     c.bench_function(
         "kinematic rollout (human arm, analytic FK, 2013 preset's cost)",
-        |b| b.iter(|| rollout_2013.cost_unchecked(black_box(&theta))),
+        |b| b.iter(|| rollout_2013.cost(black_box(&theta)).unwrap()),
     );
     c.bench_function(
         "step-by-step reference rollout with trajectory (human arm)",
@@ -48,7 +48,7 @@ fn rollout(c: &mut Criterion) {
     c.bench_function("rapier end-effector FK (human arm)", |b| {
         let q = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6];
         let mut scratch = pdff::sim::PoseScratch::default();
-        b.iter(|| arm.end_effector_unchecked(black_box(&q), &mut scratch))
+        b.iter(|| arm.end_effector_with(black_box(&q), &mut scratch).unwrap())
     });
 }
 
@@ -56,9 +56,10 @@ fn session(c: &mut Criterion) {
     let arm = human();
     let mut group = c.benchmark_group("session");
     group.sample_size(30);
-    let analytic = |config: SessionConfig| SessionConfig {
-        kinematics: pdff::sim::Kinematics::Analytic,
-        ..config
+    let analytic = |config: SessionConfig| {
+        let mut c = config;
+        c.kinematics = pdff::sim::Kinematics::Analytic;
+        c
     };
     for (label, config) in [
         ("", SessionConfig::default()),
@@ -89,9 +90,10 @@ fn optimizer(c: &mut Criterion) {
         ("full", CovarianceForm::Full),
         ("diagonal", CovarianceForm::Diagonal),
     ] {
-        let config = PiBBConfig {
-            covariance,
-            ..PiBBConfig::default()
+        let config = {
+            let mut c = PiBBConfig::default();
+            c.covariance = covariance;
+            c
         };
         let mut es = PiBB::new(config, 6, 5).unwrap();
         let mut rng = pdff::study::rng_from_seed(3);
@@ -135,7 +137,8 @@ fn optimizer(c: &mut Criterion) {
 /// covariances of a real session (the paper preset's human arm).
 fn eigen(c: &mut Criterion) {
     use nalgebra::{DMatrix, Matrix5, SymmetricEigen};
-    use pdff::optim::{Flow, Jacobi, Observer, UpdateState};
+    use pdff::__bench::Jacobi;
+    use pdff::optim::{Flow, Observer, UpdateState};
     /// The weighted covariances each update decomposes, before the bounds.
     struct Covariances(Vec<DMatrix<f64>>);
     impl Observer<Cost> for Covariances {

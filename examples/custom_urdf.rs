@@ -36,7 +36,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let session = Session::new(&morphology, [x, y], SessionConfig::default(), 1)?;
 
     // The same three steps as in human_urdf: open, lay out, observe.
-    let stream = Stream::open(&sink, &morphology.name, Path::new("custom_urdf.rrd"))?;
+    let stream = Stream::open(&sink, morphology.name(), Path::new("custom_urdf.rrd"))?;
     let record = match &stream {
         Some(stream) => {
             if let Some(notice) = stream.notice() {
@@ -47,7 +47,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 println!("{note}");
             }
             let radius = morphology.total_length().max(x.hypot(y));
-            stream.send_layout(&session_layout(&morphology.name, "", radius))?;
+            stream.send_layout(&session_layout(morphology.name(), "", radius))?;
             let mut viewer = RerunObserver::new(stream.recording(), &session, "")?;
             session.run(&mut [&mut viewer])?
         }

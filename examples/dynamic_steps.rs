@@ -55,11 +55,12 @@ fn main() -> Result<(), pdff::error::Error> {
     for controller in controllers {
         for substeps in [1, 2, 4] {
             for solver_iterations in [1, 4] {
-                let dynamics = DynamicsConfig {
-                    controller,
-                    substeps,
-                    solver_iterations,
-                    ..DynamicsConfig::default()
+                let dynamics = {
+                    let mut c = DynamicsConfig::default();
+                    c.controller = controller;
+                    c.substeps = substeps;
+                    c.solver_iterations = solver_iterations;
+                    c
                 };
                 let mut rollout = DynamicRollout::new(DynamicArm::new(&m, &dynamics)?, &policy, &task)?;
                 let terminal = rollout.terminal_step();

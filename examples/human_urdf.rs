@@ -34,14 +34,15 @@ impl Observer<Cost> for Shares {
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    // 1. The arm: a URDF file, validated into a planar chain of 6 revolute
-    //    joints (link lengths 0.42, 0.35, 0.11, 0.04, 0.04, 0.03). The
-    //    session builds it as a rapier2d multibody.
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/urdf/human.urdf");
-    let morphology = Morphology::from_file(path)?;
+    // 1. The arm: the paper's human arm, whose URDF file (urdf/human.urdf)
+    //    is built into pdff, validated into a planar chain of 6 revolute
+    //    joints (link lengths 0.42, 0.35, 0.11, 0.04, 0.04, 0.03). Your own
+    //    arm would be `Morphology::from_file("my_arm.urdf")?`. The session
+    //    builds it as a rapier2d multibody.
+    let morphology = Morphology::paper(PaperArm::Human)?;
     println!(
         "{}: {} joints, link lengths {:.3?}",
-        morphology.name,
+        morphology.name(),
         morphology.dofs(),
         morphology.lengths()
     );

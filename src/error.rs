@@ -265,6 +265,18 @@ pub enum MorphologyError {
         /// What is allowed.
         why: &'static str,
     },
+    /// An index past the arm's joints or links, given to
+    /// [`Morphology::with_joint`](crate::model::Morphology::with_joint) or
+    /// [`Morphology::with_link`](crate::model::Morphology::with_link).
+    #[error("there is no {what} {index}: the arm has {count} (indices start at 0)")]
+    NoSuchIndex {
+        /// `joint` or `link`.
+        what: &'static str,
+        /// The index asked for.
+        index: usize,
+        /// How many the arm has.
+        count: usize,
+    },
 }
 
 /// The problems of [`MorphologyError::Several`], one a line, the first
@@ -436,7 +448,8 @@ pub enum DynamicsError {
     },
 }
 
-/// Why a file could not be written (see [`crate::files`]).
+/// Why a file could not be written (results are written through a
+/// temporary file and a rename).
 #[derive(Debug, thiserror::Error)]
 #[error("cannot write '{path}': {source}")]
 pub struct FileError {
@@ -486,9 +499,9 @@ pub enum ObstacleError {
     Parameter(#[from] ParameterError),
 }
 
-/// rapier refused to build an arm's multibody chain. Morphologies that pass
-/// [`Morphology::validate`](crate::model::Morphology::validate) always
-/// build; this error keeps a rapier surprise from becoming a panic.
+/// rapier refused to build an arm's multibody chain. Every
+/// [`Morphology`](crate::model::Morphology) builds (its invariants hold by
+/// construction); this error keeps a rapier surprise from becoming a panic.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("cannot build the rapier multibody chain of arm '{arm}': {why}")]
 pub struct ChainError {

@@ -27,9 +27,11 @@
 //! output, observer or reproduce. See the README for a tutorial; [`prelude`]
 //! imports the usual names.
 #![warn(missing_docs)]
+// docs.rs (`--cfg docsrs`, nightly) marks what a cargo feature gates.
+#![cfg_attr(docsrs, feature(doc_cfg))]
 
 pub mod error;
-pub mod files;
+pub(crate) mod files;
 
 pub mod model;
 
@@ -49,15 +51,33 @@ pub mod observer;
 
 pub mod reproduce;
 
-/// The names most programs need.
+
+/// rapier2d (the `f64` build), whose types [`sim::Arm`], [`sim::DynamicArm`]
+/// and [`sim::Chain`] expose.
+pub use rapier2d_f64 as rapier2d;
+/// urdf-rs, whose [`Robot`](urdf_rs::Robot) [`model::Loader::robot`] takes.
+pub use urdf_rs;
+
+/// Internals the crate's own benchmarks measure (`benches/`). Not part of
+/// the public API: they may change in any release (see the guide's
+/// [architecture](crate::guide::architecture) chapter).
+#[doc(hidden)]
+pub mod __bench {
+    pub use crate::optim::eigen::Jacobi;
+}
+
+/// The names most programs need: `use pdff::prelude::*;`.
 pub mod prelude {
     pub use crate::error::Error;
     pub use crate::learn::{Cost, CostConfig, DynamicRollout, Policy, PolicyConfig, Rollout, Task};
     pub use crate::learn::{paper_targets, scaled_targets};
-    pub use crate::model::{Morphology, PaperArm};
+    pub use crate::model::{Morphology, PaperArm, Selection};
     pub use crate::optim::{Flow, Observer, PiBB, PiBBConfig, UpdateState, Weighting};
-    pub use crate::sim::{Arm, Controller, DynamicArm, DynamicsConfig, Obstacle};
-    pub use crate::study::{Mode, Session, SessionConfig, SessionRecord};
+    pub use crate::reproduce::{Extent, Outcome, Reproduction, reproduce};
+    pub use crate::sim::{Arm, Controller, DynamicArm, DynamicsConfig, Kinematics, Obstacle};
+    pub use crate::study::{
+        Experiment, Mode, Preset, Session, SessionConfig, SessionRecord, Silent, StudyConfig, rng_from_seed,
+    };
 }
 
 /// The README's code examples, compiled and run as doctests.

@@ -27,7 +27,7 @@ fn main() {
     let mut rollout = DynamicRollout::new(arm, &policy, &task).unwrap();
     let mut total = 0.0;
     for _ in 0..n {
-        total += rollout.cost_unchecked(black_box(&theta)).total();
+        total += rollout.cost(black_box(&theta)).unwrap().total();
     }
     println!("{n} rollouts, mean cost {}", total / n as f64);
 }

@@ -27,9 +27,10 @@ fn main() {
     };
     let m = Morphology::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../urdf/human.urdf"))
         .expect("human.urdf loads");
-    let config = SessionConfig {
-        kinematics: Kinematics::Analytic,
-        ..preset.config()
+    let config = {
+        let mut c = preset.config();
+        c.kinematics = Kinematics::Analytic;
+        c
     };
     let mut error = 0.0;
     for seed in 0..n {

@@ -11,7 +11,8 @@ fuzz_target!(|data: &[u8]| {
         return;
     };
     if let Ok(m) = Morphology::from_urdf_str(text) {
-        if let Err(e) = m.validate() {
+        // Editing nothing re-checks every invariant of the loaded arm.
+        if let Err(e) = m.with_joint(0, |_| ()) {
             panic!("the loader accepted an invalid morphology: {e}");
         }
         let arm = Arm::new(&m).expect("a valid morphology builds");

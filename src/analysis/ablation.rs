@@ -77,7 +77,7 @@ pub const STATISTICS: [&str; 11] = [
 ];
 
 /// [`STATISTICS`] of one variant; `None` when an arm is missing.
-pub fn statistics(arms: &dyn Fn(&str) -> Option<CurveStats>) -> Option<[f64; 11]> {
+pub(crate) fn statistics(arms: &dyn Fn(&str) -> Option<CurveStats>) -> Option<[f64; 11]> {
     let (h, e, i) = (arms("human")?, arms("equidistant")?, arms("inverted_human")?);
     let peak = |s: &CurveStats, j: usize| s.peaks.get(j - 1).copied();
     let (h1, h2, h3) = (peak(&h, 1)?, peak(&h, 2)?, peak(&h, 3)?);
@@ -110,7 +110,7 @@ pub fn statistics(arms: &dyn Fn(&str) -> Option<CurveStats>) -> Option<[f64; 11]
 ///   ("above 0.42 around update 50"), `max(0, largest other - 0.3) / 0.3`;
 /// * human total: the distance of its peak update to the interval 20-25,
 ///   over 22.5.
-pub fn score(s: &[f64; 11]) -> f64 {
+pub(crate) fn score(s: &[f64; 11]) -> f64 {
     let rel = |x: f64, p: f64| (x - p).abs() / p;
     let above = |x: f64, limit: f64| (x - limit).max(0.0) / limit;
     let human = published::e1("human").map_or(&[][..], |p| p.peaks);
@@ -141,17 +141,23 @@ pub fn score(s: &[f64; 11]) -> f64 {
 }
 
 /// Main effects of every switch on `values` (one per variant of `design`).
-pub fn main_effects(design: &[[bool; SWITCHES]], values: &[f64]) -> Result<[f64; SWITCHES], ParameterError> {
+pub(crate) fn main_effects(
+    design: &[[bool; SWITCHES]],
+    values: &[f64],
+) -> Result<[f64; SWITCHES], ParameterError> {
     check(design, values)?;
     Ok(std::array::from_fn(|a| contrast(design, values, |s| s[a])))
 }
 
 /// A pair of switches `(a, b)`, `a < b`, and its interaction.
-pub type Interaction = ((usize, usize), f64);
+pub(crate) type Interaction = ((usize, usize), f64);
 
 /// The two-way interaction of every pair of switches `(a, b)`, `a < b`, on
 /// `values`.
-pub fn interactions(design: &[[bool; SWITCHES]], values: &[f64]) -> Result<Vec<Interaction>, ParameterError> {
+pub(crate) fn interactions(
+    design: &[[bool; SWITCHES]],
+    values: &[f64],
+) -> Result<Vec<Interaction>, ParameterError> {
     check(design, values)?;
     let mut out = Vec::new();
     for a in 0..SWITCHES {
@@ -193,7 +199,8 @@ pub struct VariantResult {
     pub name: String,
     /// Its [`STATISTICS`].
     pub statistics: [f64; 11],
-    /// Its [`score`].
+    /// Its score: the mean of its eleven normalised errors against the
+    /// published numbers (0: all of them).
     pub score: f64,
     /// The human arm's joint 2: its 90% bootstrap intervals of the peak's
     /// value and update.
@@ -204,11 +211,11 @@ pub struct VariantResult {
 /// 0.42 @ 18 to count as reproducing it: 0.05 in value (the published
 /// numbers are read off a figure; 0.05 is about the half-width of the 2013
 /// preset's own 90% bootstrap interval of that peak) and 4 updates.
-pub const J2_TOLERANCE: (f64, usize) = (0.05, 4);
+pub(crate) const J2_TOLERANCE: (f64, usize) = (0.05, 4);
 
 impl VariantResult {
     /// Whether the variant reproduces the published human joint-2 peak
-    /// (0.42 @ 18) within [`J2_TOLERANCE`].
+    /// (0.42 @ 18) within 0.05 in value and 4 updates.
     pub fn reproduces_human_j2(&self) -> bool {
         let (dv, du) = J2_TOLERANCE;
         (self.statistics[2] - 0.42).abs() <= dv && (self.statistics[3] - 18.0).abs() <= du as f64
@@ -217,7 +224,7 @@ impl VariantResult {
     /// Whether 0.42 and update 18 both lie inside the variant's 90%
     /// bootstrap intervals of the human joint-2 peak (a weaker test: a
     /// noisy variant's wide intervals pass it with a point estimate far off).
-    pub fn human_j2_interval_contains_published(&self) -> bool {
+    pub(crate) fn human_j2_interval_contains_published(&self) -> bool {
         let ([v0, v1], [u0, u1]) = self.human_j2_interval;
         (v0..=v1).contains(&0.42) && (u0..=u1).contains(&18)
     }
@@ -239,7 +246,7 @@ pub struct AblationAnalysis {
 }
 
 /// Analyses the variants' results (all 128, by index).
-pub fn analyse(variants: Vec<VariantResult>) -> Result<AblationAnalysis, ParameterError> {
+pub(crate) fn analyse(variants: Vec<VariantResult>) -> Result<AblationAnalysis, ParameterError> {
     let design: Vec<[bool; SWITCHES]> = variants.iter().map(|v| switches(v.index)).collect();
     let column = |k: usize| -> Vec<f64> {
         variants

@@ -5,19 +5,20 @@ use crate::error::{Error, ParameterError};
 use crate::learn::scaled_targets;
 use crate::model::Morphology;
 use crate::sim::{Arm, Kinematics};
-use crate::study::seeds::interactions_seed;
+use crate::study::interactions_seed;
 
 use crate::analysis::interactions::{Interactions, interactions};
 use crate::analysis::sensitivity::sensitivity;
 
 /// The perturbation of both analyses, π/10.
-pub const PERTURBATION: f64 = std::f64::consts::PI / 10.0;
+pub(crate) const PERTURBATION: f64 = std::f64::consts::PI / 10.0;
 
 /// The most E3 draws per target [`check_draws`] accepts.
-pub const MAX_DRAWS: usize = 1_000_000;
+pub(crate) const MAX_DRAWS: usize = 1_000_000;
 
 /// The paper's analyses of the arms, E2 and E3; either may be left empty.
 #[derive(Debug, Clone, Default)]
+#[non_exhaustive]
 pub struct Analyses {
     /// Per arm: name, joint positions along the arm (0..1), E2 sensitivities.
     pub sensitivity: Vec<(String, Vec<f64>, Vec<f64>)>,
@@ -83,7 +84,7 @@ impl Analyses {
 }
 
 /// Checks the number of E3 draws per target: between 1 and [`MAX_DRAWS`].
-pub fn check_draws(draws: usize) -> Result<(), ParameterError> {
+pub(crate) fn check_draws(draws: usize) -> Result<(), ParameterError> {
     if draws == 0 || draws > MAX_DRAWS {
         return Err(ParameterError::new(
             "draws",

@@ -5,13 +5,13 @@ use crate::study::published;
 use crate::study::{ArmStudy, CurveStats};
 
 /// Joint numbers as `1, 2, 3`.
-pub fn order_string(order: &[usize]) -> String {
+pub(crate) fn order_string(order: &[usize]) -> String {
     order.iter().map(|j| j.to_string()).collect::<Vec<_>>().join(", ")
 }
 
 /// The measured peaks as `j1 0.56 [0.50-0.61] @ 7 [6-8], ...` (90%
 /// bootstrap intervals in brackets).
-pub fn peaks_string(summary: &crate::study::ArmSummary) -> String {
+pub(crate) fn peaks_string(summary: &crate::study::ArmSummary) -> String {
     summary
         .peaks
         .iter()
@@ -113,7 +113,7 @@ pub fn claims(study: &ArmStudy) -> Vec<String> {
 }
 
 /// `yes` or `no`.
-pub fn yes(b: bool) -> &'static str {
+pub(crate) fn yes(b: bool) -> &'static str {
     if b { "yes" } else { "no" }
 }
 
@@ -174,7 +174,7 @@ impl Claim {
     }
 
     /// Whether the claim is about the E3 analysis (independent of the preset).
-    pub fn is_e3(self) -> bool {
+    pub(crate) fn is_e3(self) -> bool {
         self == Claim::InteractionsOrdered
     }
 

@@ -9,6 +9,7 @@ use crate::study::{CurveStats, PresetRun};
 
 /// The distance between two sets of mean curves `mean_lambda[u][m]`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[non_exhaustive]
 pub struct CurveDistance {
     /// The mean over updates and joints of `|r_a - r_b|`, with
     /// `r = lambda_m / Σ lambda` the relative exploration: 0 for the same
@@ -50,7 +51,7 @@ pub fn curve_distance(a: &[Vec<f64>], b: &[Vec<f64>]) -> Result<CurveDistance, P
 }
 
 /// The Pearson correlation of two equally long series (NaN when either is constant).
-pub fn pearson(x: &[f64], y: &[f64]) -> f64 {
+pub(crate) fn pearson(x: &[f64], y: &[f64]) -> f64 {
     let n = x.len().min(y.len()) as f64;
     let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
     let (mut sxy, mut sxx, mut syy) = (0.0, 0.0, 0.0);
@@ -84,7 +85,7 @@ mod tests {
 
 /// One paper arm: the authors' code's statistics beside every run's.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct AuthorsArm {
+pub(crate) struct AuthorsArm {
     /// The arm's short name.
     pub arm: String,
     /// The authors' code's statistics (mean over its 200 sessions).
@@ -95,7 +96,7 @@ pub struct AuthorsArm {
 
 /// For every paper arm in `runs` (the authors' run has the three), the
 /// authors' code's statistics beside each run's, and the distances.
-pub fn against_authors(runs: &[PresetRun]) -> Result<Vec<AuthorsArm>, ParameterError> {
+pub(crate) fn against_authors(runs: &[PresetRun]) -> Result<Vec<AuthorsArm>, ParameterError> {
     let mut out = Vec::new();
     let arms: Vec<&str> = runs
         .first()

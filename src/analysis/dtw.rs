@@ -99,7 +99,7 @@ pub fn aligned_mean_std(curves: &[Vec<f64>], reference: &[f64], band: Option<usi
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::study::statistics::median;
+    use crate::study::median;
 
     #[test]
     fn identical_sequences_cost_zero_on_the_diagonal() {

@@ -2,11 +2,12 @@
 
 use crate::error::Error;
 use crate::optim::{Bounds, PiBB, PiBBConfig, Weighting};
-use crate::study::seeds::rng_from_seed;
+use crate::study::rng_from_seed;
 
 /// One update of the illustration: the samples with their weights, and the
 /// distribution (mean, covariance) before and after.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct IllustratedUpdate {
     /// The samples.
     pub samples: Vec<[f64; 2]>,

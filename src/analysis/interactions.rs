@@ -7,15 +7,16 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::error::ParameterError;
-use crate::learn::cost::distance;
+use crate::learn::distance;
 use crate::sim::{Arm, Kinematics, PoseScratch};
-use crate::study::seeds::{pair_seed, rng_from_seed};
-use crate::study::statistics::median;
+use crate::study::median;
+use crate::study::{pair_seed, rng_from_seed};
 
 /// E3 for one arm: `ratio[p][d]` (p < d, 0-based) is the fraction of
 /// `draws x targets` trials in which the distal perturbation leaves the
 /// ranking unchanged; entries with `p >= d` are NaN.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[non_exhaustive]
 pub struct Interactions {
     /// The ratio matrix.
     pub ratio: Vec<Vec<f64>>,

@@ -30,13 +30,16 @@ mod sensitivity;
 pub mod sweep;
 mod variance;
 
-pub use analyses::{Analyses, MAX_DRAWS, PERTURBATION, check_draws};
-pub use claims::{Claim, claims, order_string, peaks_string, yes};
-pub use compare::{AuthorsArm, CurveDistance, against_authors, curve_distance, pearson};
+pub use analyses::Analyses;
+pub(crate) use analyses::check_draws;
+pub use claims::{Claim, claims};
+pub(crate) use claims::{order_string, peaks_string, yes};
+pub(crate) use compare::{AuthorsArm, against_authors};
+pub use compare::{CurveDistance, curve_distance};
 pub use dtw::{aligned_mean_std, dtw};
 pub use illustration::{IllustratedUpdate, pibb_illustration};
 pub use interactions::{Interactions, interactions};
-pub use movements::{LearnedMovement, TASK_FIGURE_TARGET, learned_movements};
+pub use movements::{LearnedMovement, learned_movements};
 pub use replication::{
     ArmCurves, ArmSpread, AuthorsComparison, ClaimFraction, Replication, SeedRun, Spread, replicate,
 };

@@ -5,14 +5,15 @@ use crate::error::Error;
 use crate::learn::{Policy, Rollout, Task};
 use crate::model::Morphology;
 use crate::sim::Arm;
-use crate::study::seeds::task_figure_seed;
+use crate::study::task_figure_seed;
 use crate::study::{Session, SessionConfig};
 
 /// The target of the task figure for an arm of reach 1: (0, 0.85).
-pub const TASK_FIGURE_TARGET: [f64; 2] = [0.0, 0.85];
+pub(crate) const TASK_FIGURE_TARGET: [f64; 2] = [0.0, 0.85];
 
 /// One arm's learned movement.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct LearnedMovement {
     /// The arm's name.
     pub arm: String,
@@ -25,7 +26,7 @@ pub struct LearnedMovement {
     pub poses: Vec<Vec<[f64; 2]>>,
 }
 
-/// For every arm, one session to [`TASK_FIGURE_TARGET`] scaled to its
+/// For every arm, one session to the task figure's target (0, 0.85) scaled to its
 /// reach, with its own seed derived from `seed`, and its final mean
 /// movement executed kinematically.
 pub fn learned_movements(

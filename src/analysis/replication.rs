@@ -127,7 +127,8 @@ pub struct AuthorsComparison {
 }
 
 /// The replication of a study over seeds.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+#[non_exhaustive]
 pub struct Replication {
     /// The seeds, in order.
     pub seeds: Vec<u64>,

@@ -3,7 +3,7 @@
 
 use crate::error::ParameterError;
 use crate::learn::CostConfig;
-use crate::sim::{Arm, PoseScratch};
+use crate::sim::{Arm, Kinematics, PoseScratch};
 
 /// E2: per joint, the mean over `targets` of the reach cost of the straight
 /// arm minus that of the arm with only this joint at `angle` (paper: π/10).
@@ -28,8 +28,9 @@ pub fn sensitivity(arm: &Arm, targets: &[[f64; 2]], angle: f64) -> Result<Vec<f6
     let cost = CostConfig::default();
     let mut scratch = PoseScratch::default();
     let scale = arm.morphology().length_scale();
-    let mut reach_cost =
-        |q: &[f64], t: [f64; 2]| cost.reach(arm.end_effector_unchecked(q, &mut scratch), t, scale);
+    let mut reach_cost = |q: &[f64], t: [f64; 2]| {
+        cost.reach(arm.end_effector_by(Kinematics::Rapier, q, &mut scratch), t, scale)
+    };
     let m = arm.dofs();
     let zero = vec![0.0; m];
     Ok((0..m)

@@ -41,7 +41,7 @@ pub fn effective_ratio(lengths: &[f64]) -> f64 {
 }
 
 /// `n` ratios spaced evenly in `log r` from `from` to `to`.
-pub fn ratios(from: f64, to: f64, n: usize) -> Result<Vec<f64>, ParameterError> {
+pub(crate) fn ratios(from: f64, to: f64, n: usize) -> Result<Vec<f64>, ParameterError> {
     if !(from.is_finite() && to.is_finite() && from > 0.0 && to >= from) || n == 0 || n > 1000 {
         return Err(ParameterError::new(
             "sweep ratios",

@@ -4,10 +4,11 @@
 
 use crate::analysis::dtw::aligned_mean_std;
 use crate::study::ArmStudy;
-use crate::study::statistics::argmax;
+use crate::study::argmax;
 
 /// Mean and standard deviation of one joint's `lambda` per update.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct Variance {
     /// The joint, from 0 (the shoulder).
     pub joint: usize,

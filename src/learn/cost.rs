@@ -29,18 +29,18 @@ use crate::learn::trajectory::Trajectory;
 
 /// The factor of the squared reach error in the paper (SPEC §4), also the
 /// factor of the sensitivity analysis (E2).
-pub const REACH_WEIGHT: f64 = 100.0;
+pub(crate) const REACH_WEIGHT: f64 = 100.0;
 /// The factor of the acceleration cost in the paper.
-pub const ACCELERATION_WEIGHT: f64 = 1e-5;
+pub(crate) const ACCELERATION_WEIGHT: f64 = 1e-5;
 
 /// The squared distance between two points of the plane.
-pub fn squared_distance(a: [f64; 2], b: [f64; 2]) -> f64 {
+pub(crate) fn squared_distance(a: [f64; 2], b: [f64; 2]) -> f64 {
     let (dx, dy) = (a[0] - b[0], a[1] - b[1]);
     dx * dx + dy * dy
 }
 
 /// The distance between two points of the plane (e.g. the reach error).
-pub fn distance(a: [f64; 2], b: [f64; 2]) -> f64 {
+pub(crate) fn distance(a: [f64; 2], b: [f64; 2]) -> f64 {
     squared_distance(a, b).sqrt()
 }
 
@@ -52,7 +52,7 @@ pub fn joint_weights(dofs: usize) -> Vec<f64> {
 }
 
 /// The largest absolute value of `angles` (0 for none): the paper's comfort.
-pub fn largest_angle(angles: &[f64]) -> f64 {
+pub(crate) fn largest_angle(angles: &[f64]) -> f64 {
     angles.iter().fold(0.0f64, |a, q| a.max(q.abs()))
 }
 
@@ -93,6 +93,7 @@ impl Terminal {
 
 /// The weights and choices of the cost function.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[non_exhaustive]
 pub struct CostConfig {
     /// Factor of the squared reach error. Paper: 100.
     pub reach_weight: f64,
@@ -139,7 +140,7 @@ impl CostConfig {
     /// term from the angle `comfort` measures (see [`Comfort`]), and the
     /// acceleration term from `Σ_t Σ_m w_m qdd[m,t]²` (with
     /// [`joint_weights`] `w_m`) over `t = 0 .. t_N`.
-    pub fn assemble(
+    pub(crate) fn assemble(
         &self,
         tip: [f64; 2],
         target: [f64; 2],
@@ -161,7 +162,7 @@ impl CostConfig {
     /// kinematics), with acceleration `joint_weights` ([`joint_weights`])
     /// and the arm's length scale `scale`.
     #[allow(clippy::too_many_arguments)]
-    pub fn of_trajectory(
+    pub(crate) fn of_trajectory(
         &self,
         trajectory: &Trajectory,
         terminal: usize,

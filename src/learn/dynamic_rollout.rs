@@ -20,6 +20,7 @@ use crate::sim::{Controller, DynamicArm};
 /// A simulated movement: the trajectory the arm actually made, the torques
 /// the controller commanded, and contacts.
 #[derive(Debug, Clone, PartialEq, Default)]
+#[non_exhaustive]
 pub struct SimulatedMovement {
     /// Angles, velocities and realised accelerations at every policy step.
     pub trajectory: Trajectory,
@@ -107,7 +108,7 @@ impl<'a> DynamicRollout<'a> {
         let dt = policy.config().timing.dt;
         let substeps = self.arm.config().substeps;
         let h = dt / substeps as f64;
-        policy.rollout_into_unchecked(theta, &mut self.movement.desired);
+        policy.integrate_into(theta, &mut self.movement.desired);
         let steps = policy.n_steps();
         let m = &mut self.movement;
         if m.trajectory.q.len() != steps * n {
@@ -215,15 +216,12 @@ impl<'a> DynamicRollout<'a> {
     /// and returns its cost.
     pub fn cost(&mut self, theta: &[f64]) -> Result<Cost, ParameterError> {
         self.policy.check(theta)?;
-        Ok(self.cost_unchecked(theta))
+        Ok(self.cost_of(theta))
     }
 
     /// [`DynamicRollout::cost`] without checking `theta`: what the optimizer
-    /// calls for every sample.
-    ///
-    /// # Panics
-    /// If `theta` has fewer entries than the policy has parameters.
-    pub fn cost_unchecked(&mut self, theta: &[f64]) -> Cost {
+    /// calls for every sample (its samples have the policy's size).
+    pub(crate) fn cost_of(&mut self, theta: &[f64]) -> Cost {
         self.simulate(theta, self.terminal);
         self.cost_of_movement()
     }

@@ -9,14 +9,15 @@
 //!
 //! Imports the model and sim layers.
 
-pub mod cost;
+mod cost;
 mod dynamic_rollout;
 mod policy;
 mod rollout;
 mod task;
 mod trajectory;
 
-pub use cost::{Comfort, Cost, CostConfig, Terminal};
+pub(crate) use cost::distance;
+pub use cost::{Comfort, Cost, CostConfig, Terminal, joint_weights};
 pub use dynamic_rollout::{DynamicRollout, SimulatedMovement};
 pub use policy::{
     BasisConfig, BasisShape, DEFAULT_DT, DEFAULT_DURATION, DEFAULT_HORIZON, DEFAULT_N_BASIS, DEFAULT_WIDTH,

@@ -24,6 +24,7 @@ pub const DEFAULT_WIDTH: f64 = 0.05;
 
 /// When the movement happens: its duration, how long it is executed, the step.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[non_exhaustive]
 pub struct Timing {
     /// Movement duration `T` (s): the basis centres span `[0, T]` by default. Paper: 0.5.
     pub duration: f64,
@@ -50,7 +51,7 @@ impl Timing {
     }
 
     /// Index of the time step closest to `t`.
-    pub fn step_at(&self, t: f64) -> usize {
+    pub(crate) fn step_at(&self, t: f64) -> usize {
         ((t / self.dt).round() as usize).min(self.n_steps() - 1)
     }
 
@@ -84,6 +85,7 @@ pub enum BasisShape {
 
 /// The basis functions of every joint.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[non_exhaustive]
 pub struct BasisConfig {
     /// Number of basis functions per joint, `B`. Paper: 5.
     pub n_basis: usize,
@@ -113,11 +115,19 @@ impl Default for BasisConfig {
 
 /// Timing and basis together: everything that defines the policy class.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+#[non_exhaustive]
 pub struct PolicyConfig {
     /// Time steps.
     pub timing: Timing,
     /// Basis functions.
     pub basis: BasisConfig,
+}
+
+impl PolicyConfig {
+    /// The policy class of `timing` and `basis`.
+    pub fn new(timing: Timing, basis: BasisConfig) -> Self {
+        Self { timing, basis }
+    }
 }
 
 /// The policy class for an arm with a given number of joints: evaluates
@@ -241,7 +251,7 @@ impl Policy {
     }
 
     /// The basis activations row-major: `B` values per time step.
-    pub fn basis_rows(&self) -> &[f64] {
+    pub(crate) fn basis_rows(&self) -> &[f64] {
         &self.rows
     }
 
@@ -255,7 +265,7 @@ impl Policy {
     pub fn rollout(&self, theta: &[f64]) -> Result<Trajectory, ParameterError> {
         self.check(theta)?;
         let mut traj = Trajectory::zeros(self.n_steps(), self.dofs, self.config.timing.dt);
-        self.rollout_into_unchecked(theta, &mut traj);
+        self.integrate_into(theta, &mut traj);
         Ok(traj)
     }
 
@@ -273,11 +283,16 @@ impl Policy {
     }
 
     /// [`Policy::rollout`] into an existing trajectory (resized as needed),
-    /// for hot loops.
-    ///
-    /// # Panics
-    /// If `theta` has fewer than [`Policy::n_params`] entries.
-    pub fn rollout_into_unchecked(&self, theta: &[f64], traj: &mut Trajectory) {
+    /// for hot loops: no allocation once `traj` has the size.
+    pub fn rollout_into(&self, theta: &[f64], traj: &mut Trajectory) -> Result<(), ParameterError> {
+        self.check(theta)?;
+        self.integrate_into(theta, traj);
+        Ok(())
+    }
+
+    /// [`Policy::rollout_into`] without the check, for the rollouts (whose
+    /// `theta` has the policy's size). Panics if `theta` is shorter.
+    pub(crate) fn integrate_into(&self, theta: &[f64], traj: &mut Trajectory) {
         let (n, m, nb) = (self.n_steps(), self.dofs, self.n_basis());
         traj.resize(n, m, self.config.timing.dt);
         let dt = self.config.timing.dt;

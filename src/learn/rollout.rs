@@ -114,15 +114,14 @@ impl<'a> Rollout<'a> {
     /// [`Rollout::run`], from the precomputed linear gains.
     pub fn cost(&mut self, theta: &[f64]) -> Result<Cost, ParameterError> {
         self.policy.check(theta)?;
-        Ok(self.cost_unchecked(theta))
+        Ok(self.cost_of(theta))
     }
 
     /// [`Rollout::cost`] without checking `theta`'s length: what the
-    /// optimizer calls for every sample.
-    ///
-    /// # Panics
-    /// If `theta` has fewer entries than the policy has parameters.
-    pub fn cost_unchecked(&mut self, theta: &[f64]) -> Cost {
+    /// optimizer calls for every sample (its samples have the policy's
+    /// size). Panics if `theta` has fewer entries than the policy has
+    /// parameters.
+    pub(crate) fn cost_of(&mut self, theta: &[f64]) -> Cost {
         let policy = self.policy;
         let nb = policy.n_basis();
         let terms = (&self.gram[..], &self.terminal_gain[..], &self.joint_weights[..]);
@@ -172,10 +171,12 @@ impl<'a> Rollout<'a> {
     /// Executes `theta` step by step into the full trajectory, poses the
     /// rapier arm at its terminal angles and evaluates [`Task::cost`].
     fn cost_of_trajectory(&mut self, theta: &[f64]) -> Cost {
-        self.policy.rollout_into_unchecked(theta, &mut self.trajectory);
-        let tip = self
-            .arm
-            .end_effector_unchecked(self.trajectory.angles(self.terminal), &mut self.scratch);
+        self.policy.integrate_into(theta, &mut self.trajectory);
+        let tip = self.arm.end_effector_by(
+            Kinematics::Rapier,
+            self.trajectory.angles(self.terminal),
+            &mut self.scratch,
+        );
         self.task
             .cost(&self.trajectory, self.terminal, tip, &self.joint_weights)
     }
@@ -197,7 +198,7 @@ impl<'a> Rollout<'a> {
 }
 
 /// The gram matrix `G` (row-major), the terminal step's gains `a_tN` and
-/// the joints' acceleration weights, as [`Rollout::cost_unchecked`] uses
+/// the joints' acceleration weights, as `Rollout::cost_of` uses
 /// them.
 type JointTerms<'r> = (&'r [f64], &'r [f64], &'r [f64]);
 

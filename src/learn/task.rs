@@ -88,8 +88,9 @@ impl Task {
     }
 
     /// The cost of a trajectory whose terminal end effector is at `tip`
-    /// (the caller computes forward kinematics of the terminal angles):
-    /// [`CostConfig::of_trajectory`] for this task's target.
+    /// (the caller computes forward kinematics of the terminal angles), with
+    /// the acceleration cost's per-joint weights `joint_weights`
+    /// ([`joint_weights`](crate::learn::joint_weights)).
     pub fn cost(
         &self,
         trajectory: &Trajectory,

@@ -3,31 +3,34 @@
 //!
 //! * [`Morphology`] (`morphology.rs`): joints, link lengths in the arm's
 //!   plane, mass properties, limits; the closed-form planar kinematics.
-//! * `urdf.rs`: [`Morphology::from_file`], [`Morphology::from_urdf_str`],
-//!   [`Morphology::from_robot`] and their `_with` twins taking a
-//!   [`Selection`], the loader's phases; `urdf_xml.rs`: the first pass over
-//!   the text (quick-xml) that refuses what is no URDF and completes what
+//! * [`Loader`] (`loader.rs`): a URDF file, text or parsed robot into a
+//!   morphology, with a [`Selection`] and a size limit;
+//!   [`Morphology::paper`]: the paper's arms, compiled in.
+//! * `urdf.rs`: the loader's phases; `urdf_xml.rs`: the first pass over the
+//!   text (quick-xml) that refuses what is no URDF and completes what
 //!   urdf-rs requires.
 //! * `selection.rs`: [`Selection`] (which sub-chain), [`Note`] (what was
-//!   assumed), [`LoadInfo`], [`read_urdf`] (bounded reading).
+//!   assumed), [`LoadInfo`], the bounded reading of files.
 //! * [`planar_arm_urdf`] (`generate.rs`) and [`PaperArm`] (`paper_arm.rs`).
-//! * [`shapes`]: the URDF's visual (or collision) shapes of every link, for viewers.
+//! * `shapes.rs`: the URDF's visual (or collision) shapes of every link,
+//!   for viewers ([`LinkShape`]).
 //!
 //! The lowest layer above the foundation: it imports only `crate::error`.
 
 mod generate;
+mod loader;
 mod morphology;
 mod paper_arm;
 mod selection;
-pub mod shapes;
+mod shapes;
 mod urdf;
 mod urdf_xml;
 
 pub use generate::planar_arm_urdf;
+pub use loader::Loader;
 pub use morphology::{JointSpec, LinkSpec, Morphology};
 pub use paper_arm::PaperArm;
-pub use selection::{LISTED_NAMES, LoadInfo, MAX_URDF_BYTES, Note, Selection, capped_list, read_urdf};
+pub use selection::{LoadInfo, MAX_URDF_BYTES, Note, Selection};
 pub use shapes::{LinkShape, ShapeGeometry, ShapeSource};
-pub use urdf::MAX_COORDINATE;
+/// urdf-rs, whose [`Robot`](urdf_rs::Robot) [`Loader::robot`] takes.
 pub use urdf_rs;
-pub use urdf_xml::{MAX_ELEMENTS, MAX_NESTING};

@@ -21,7 +21,7 @@
 //!   from the first joint to the tip in the zero posture, and +y = n × x;
 //! * the link driven by joint `i` reaches from joint `i` to joint `i + 1`,
 //!   and the last one from the last joint to the tip (the rule of
-//!   [`Morphology::from_urdf_str_with`]: an end-effector link, or the far
+//!   [`Loader`](crate::model::Loader): an end-effector link, or the far
 //!   end of the last link's shape). Lengths are measured in the plane;
 //!   offsets along `n` are allowed and reported in [`LoadInfo`].
 //!
@@ -47,7 +47,11 @@ pub(crate) const LENGTH_EPS: f64 = 1e-9;
 pub(crate) const PARALLEL_EPS: f64 = 1e-6;
 
 /// One movable joint of the chain.
+///
+/// Read it through [`Morphology::joints`]; change one with
+/// [`Morphology::with_joint`], which checks the result.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[non_exhaustive]
 pub struct JointSpec {
     /// The joint's URDF name.
     pub name: String,
@@ -73,7 +77,11 @@ pub struct JointSpec {
 
 /// One link of the chain: the rigid segment driven by one movable joint,
 /// with every fixed child merged into it.
+///
+/// Read it through [`Morphology::links`]; change one with
+/// [`Morphology::with_link`], which checks the result.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[non_exhaustive]
 pub struct LinkSpec {
     /// The URDF name of the link the joint drives.
     pub name: String,
@@ -93,34 +101,40 @@ pub struct LinkSpec {
     /// `<collision>` geometry, if any.
     pub collision_radius: Option<f64>,
     /// The URDF's shapes of this link and the fixed links merged into it,
-    /// in the link frame, for viewers (see [`crate::model::shapes`]); not
+    /// in the link frame, for viewers (see [`LinkShape`](crate::model::LinkShape)); not
     /// part of the morphology's fingerprint.
     #[serde(skip)]
     pub shapes: Vec<LinkShape>,
 }
 
 /// A planar serial chain of revolute joints, validated from a URDF.
+///
+/// Every `Morphology` is valid: the loader ([`Morphology::loader`]),
+/// [`Morphology::paper`], [`Morphology::planar_chain`] and the editors
+/// [`Morphology::with_joint`] and [`Morphology::with_link`] all check the
+/// invariants (one link per joint, at least one joint, finite positive
+/// lengths, consistent limits, a unit plane normal) before they return one.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Morphology {
     /// The robot's name from `<robot name>`.
-    pub name: String,
+    pub(crate) name: String,
     /// Movable joints, proximal (shoulder) first.
-    pub joints: Vec<JointSpec>,
+    pub(crate) joints: Vec<JointSpec>,
     /// Links, `links[i]` driven by `joints[i]`.
-    pub links: Vec<LinkSpec>,
+    pub(crate) links: Vec<LinkSpec>,
     /// The URDF link whose origin is the end effector.
-    pub tip_link: String,
+    pub(crate) tip_link: String,
     /// The plane normal in the URDF root frame (unit vector).
-    pub normal: [f64; 3],
+    pub(crate) normal: [f64; 3],
     /// The URDF's shapes of the fixed base (the links before the first
     /// joint), in the plane frame, for viewers; not part of the fingerprint.
     #[serde(skip)]
-    pub base_shapes: Vec<LinkShape>,
+    pub(crate) base_shapes: Vec<LinkShape>,
     /// What the URDF loader found and assumed (base, plane axes, locked
     /// joints, out-of-plane offsets, notes). Descriptive only: left out of
     /// serialisation (and so of study fingerprints).
     #[serde(skip)]
-    pub info: LoadInfo,
+    pub(crate) info: LoadInfo,
 }
 
 impl Morphology {
@@ -177,14 +191,14 @@ impl Morphology {
         })
     }
 
-    /// Checks the invariants every morphology this crate builds obeys, for
-    /// one assembled by hand (the fields are public): at least one joint,
+    /// Checks the invariants every morphology obeys: at least one joint,
     /// one link per joint, finite positive link lengths with a finite sum,
     /// finite rest angles, centres of mass and collision radii, non-negative
     /// masses and inertias, limits `lower < upper` (or a continuous joint),
     /// non-negative effort, velocity, damping and friction, joint signs of
-    /// ±1 and a unit plane normal. The URDF loader ends with this check.
-    pub fn validate(&self) -> Result<(), MorphologyError> {
+    /// ±1 and a unit plane normal. Every constructor and editor ends with
+    /// this check.
+    pub(crate) fn validate(&self) -> Result<(), MorphologyError> {
         let bad = |element: String, value: f64, why: &'static str| {
             Err(MorphologyError::InvalidNumber { element, value, why })
         };
@@ -286,6 +300,84 @@ impl Morphology {
         Ok(())
     }
 
+    /// The robot's name from `<robot name>`.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The movable joints, proximal (shoulder) first.
+    pub fn joints(&self) -> &[JointSpec] {
+        &self.joints
+    }
+
+    /// The links, `links()[i]` driven by `joints()[i]`.
+    pub fn links(&self) -> &[LinkSpec] {
+        &self.links
+    }
+
+    /// The URDF link whose origin is the end effector.
+    pub fn tip_link(&self) -> &str {
+        &self.tip_link
+    }
+
+    /// The plane normal in the URDF root frame (unit vector).
+    pub fn normal(&self) -> [f64; 3] {
+        self.normal
+    }
+
+    /// The URDF's shapes of the fixed base (the links before the first
+    /// joint), in the plane frame, for viewers.
+    pub fn base_shapes(&self) -> &[LinkShape] {
+        &self.base_shapes
+    }
+
+    /// What the URDF loader found and assumed: base, plane axes, locked
+    /// joints, out-of-plane offsets and every [`Note`](crate::model::Note).
+    pub fn info(&self) -> &LoadInfo {
+        &self.info
+    }
+
+    /// The same arm with joint `index` (0: the shoulder) changed by `edit`,
+    /// checked like a loaded one: for instance a weaker elbow, or limits
+    /// for a study of their effect.
+    ///
+    /// ```
+    /// use pdff::model::{Morphology, PaperArm};
+    ///
+    /// let arm = Morphology::paper(PaperArm::Human)?.with_joint(1, |elbow| elbow.effort = 0.5)?;
+    /// assert_eq!(arm.joints()[1].effort, 0.5);
+    /// // Limits that cross are refused.
+    /// assert!(arm.with_joint(0, |j| (j.lower, j.upper) = (1.0, -1.0)).is_err());
+    /// # Ok::<(), pdff::error::MorphologyError>(())
+    /// ```
+    pub fn with_joint(
+        &self,
+        index: usize,
+        edit: impl FnOnce(&mut JointSpec),
+    ) -> Result<Self, MorphologyError> {
+        let mut edited = self.clone();
+        let joint = edited
+            .joints
+            .get_mut(index)
+            .ok_or_else(|| no_such("joint", index, self.dofs()))?;
+        edit(joint);
+        edited.validate()?;
+        Ok(edited)
+    }
+
+    /// The same arm with link `index` (0: the upper arm) changed by `edit`,
+    /// checked like a loaded one (see [`Morphology::with_joint`]).
+    pub fn with_link(&self, index: usize, edit: impl FnOnce(&mut LinkSpec)) -> Result<Self, MorphologyError> {
+        let mut edited = self.clone();
+        let link = edited
+            .links
+            .get_mut(index)
+            .ok_or_else(|| no_such("link", index, self.dofs()))?;
+        edit(link);
+        edited.validate()?;
+        Ok(edited)
+    }
+
     /// Number of movable joints (degrees of freedom).
     pub fn dofs(&self) -> usize {
         self.joints.len()
@@ -354,6 +446,11 @@ impl Morphology {
             },
         )
     }
+}
+
+/// The error for an index past the arm's `count` joints or links.
+fn no_such(what: &'static str, index: usize, count: usize) -> MorphologyError {
+    MorphologyError::NoSuchIndex { what, index, count }
 }
 
 /// `value` if it is finite, else an [`MorphologyError::InvalidNumber`] naming `element`.

@@ -1,4 +1,4 @@
-//! The paper's three arms.
+//! The paper's three arms, their URDF files compiled into the library.
 
 /// The three morphologies of the paper (SPEC §1), each with 6 joints and
 /// total length 1.
@@ -27,6 +27,24 @@ impl PaperArm {
             PaperArm::Equidistant => vec![1.0 / 6.0; 6],
             PaperArm::InvertedHuman => human.iter().rev().copied().collect(),
         }
+    }
+
+    /// The arm's URDF file (`urdf/NAME.urdf` of the crate, compiled in):
+    /// what [`Morphology::paper`](crate::model::Morphology::paper) loads and
+    /// `pdff urdf --paper NAME` writes out, written by
+    /// [`planar_arm_urdf`](crate::model::planar_arm_urdf) from
+    /// [`PaperArm::lengths`].
+    pub fn urdf(self) -> &'static str {
+        match self {
+            PaperArm::Human => include_str!("../../urdf/human.urdf"),
+            PaperArm::Equidistant => include_str!("../../urdf/equidistant.urdf"),
+            PaperArm::InvertedHuman => include_str!("../../urdf/inverted_human.urdf"),
+        }
+    }
+
+    /// The arm whose [`PaperArm::name`] is `name`, if any.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|a| a.name() == name)
     }
 
     /// The short name used for files and reports: `human`, `equidistant`,

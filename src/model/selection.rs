@@ -1,6 +1,6 @@
 //! What the URDF loader is asked for ([`Selection`]), what it assumed
 //! ([`Note`]) and what it found besides the chain ([`LoadInfo`]), and the
-//! bounded reading of a URDF file ([`read_urdf`]).
+//! bounded reading of a URDF file (`read_urdf`).
 
 use std::io::Read;
 use std::path::Path;
@@ -12,11 +12,11 @@ use crate::error::MorphologyError;
 pub const MAX_URDF_BYTES: u64 = 16 << 20;
 
 /// How many names an error message or a note lists before "and N more".
-pub const LISTED_NAMES: usize = 10;
+pub(crate) const LISTED_NAMES: usize = 10;
 
 /// `'a', 'b', ... and N more`: the first [`LISTED_NAMES`] items, each
 /// between `quote`s, and how many were left out.
-pub fn capped_list<S: AsRef<str>>(items: impl IntoIterator<Item = S>, quote: &str) -> String {
+pub(crate) fn capped_list<S: AsRef<str>>(items: impl IntoIterator<Item = S>, quote: &str) -> String {
     let mut shown = Vec::new();
     let mut more = 0usize;
     for item in items {
@@ -36,8 +36,11 @@ pub fn capped_list<S: AsRef<str>>(items: impl IntoIterator<Item = S>, quote: &st
 /// Which planar chain to carve out of a URDF (`pdff --joints/--lock/--tip`).
 ///
 /// The default takes every `revolute` and `continuous` joint as a joint of
-/// the arm and picks the tip by the rule of [`Morphology::from_urdf_str_with`](crate::model::Morphology::from_urdf_str_with).
+/// the arm and picks the tip by the rule of [`Loader`](crate::model::Loader);
+/// [`Selection::joints`], [`Selection::lock`] and [`Selection::tip`] say
+/// otherwise.
 #[derive(Debug, Clone, Default, PartialEq)]
+#[non_exhaustive]
 pub struct Selection {
     /// The joints of the arm (any order; they must lie on one path from the
     /// root). `None`: every revolute and continuous joint not in `locks`.
@@ -210,9 +213,11 @@ impl std::fmt::Display for Note {
     }
 }
 
-/// What the loader found besides the chain, for `pdff inspect` and users.
-/// Not part of the arm's identity (the study fingerprint leaves it out).
+/// What the loader found besides the chain, for `pdff inspect` and users
+/// ([`Morphology::info`](crate::model::Morphology::info)). Not part of the
+/// arm's identity (the study fingerprint leaves it out).
 #[derive(Debug, Clone, Default, PartialEq)]
+#[non_exhaustive]
 pub struct LoadInfo {
     /// The fixed base: the URDF's root link.
     pub base_link: String,
@@ -231,7 +236,7 @@ pub struct LoadInfo {
 /// Reads a URDF file of at most `max_bytes` bytes. A regular file above the
 /// limit is refused from its size without reading; anything else (a pipe,
 /// `/dev/zero`) is read up to one byte past the limit.
-pub fn read_urdf(path: &Path, max_bytes: u64) -> Result<String, MorphologyError> {
+pub(crate) fn read_urdf(path: &Path, max_bytes: u64) -> Result<String, MorphologyError> {
     let io = |source| MorphologyError::Io {
         path: path.to_path_buf(),
         source,

@@ -13,7 +13,7 @@
 //!    the root that carries them, the locked joints on it, no other joint
 //!    type between the base and the tip;
 //! 4. [`axes`]: the arm's axes parallel to one normal (either sign);
-//! 5. [`find_tip`]: the tip by the rule of [`Morphology::from_urdf_str_with`];
+//! 5. [`find_tip`]: the tip by the rule of [`Loader`](crate::model::Loader);
 //! 6. [`PlaneFrame`]: the arm's plane, its origin at the first joint and its
 //!    +x towards the tip; the joints and the tip projected into it;
 //! 7. [`joint_specs`]: limits, effort, velocity, damping and friction;
@@ -30,46 +30,19 @@ use urdf_rs::{Geometry, JointType};
 
 use crate::error::MorphologyError;
 use crate::model::morphology::{JointSpec, LENGTH_EPS, LinkSpec, Morphology, PARALLEL_EPS, finite};
-use crate::model::selection::{LoadInfo, MAX_URDF_BYTES, Note, Selection, capped_list, read_urdf};
+use crate::model::selection::{LoadInfo, Note, Selection, capped_list};
 use crate::model::shapes::{LinkShape, ShapeGeometry, material_colours, resolve_mesh, shapes_of};
 use crate::model::urdf_xml::{Prepared, prepare};
 
 /// The largest coordinate (metres) a URDF `<origin>` may have: 1000 km.
 /// Larger ones are refused as too large (they would overflow on the way).
-pub const MAX_COORDINATE: f64 = 1e6;
+pub(crate) const MAX_COORDINATE: f64 = 1e6;
 
 impl Morphology {
-    /// Reads and validates a URDF file: every revolute and continuous joint
-    /// is a joint of the arm ([`Selection::all`]); files above
-    /// [`MAX_URDF_BYTES`] are refused.
-    pub fn from_file(path: impl AsRef<Path>) -> Result<Self, MorphologyError> {
-        Self::from_file_with(path, &Selection::all())
-    }
-
-    /// Reads a URDF file and carves the planar chain `selection` asks for
-    /// out of it (see [`Morphology::from_urdf_str_with`]).
-    pub fn from_file_with(path: impl AsRef<Path>, selection: &Selection) -> Result<Self, MorphologyError> {
-        Self::from_file_limited(path, selection, MAX_URDF_BYTES)
-    }
-
-    /// [`Morphology::from_file_with`] for files of at most `max_bytes`
-    /// bytes, refused before reading when larger ([`read_urdf`]).
-    pub fn from_file_limited(
-        path: impl AsRef<Path>,
-        selection: &Selection,
-        max_bytes: u64,
-    ) -> Result<Self, MorphologyError> {
-        let path = path.as_ref();
-        let text = read_urdf(path, max_bytes)?;
-        let mut morphology = Self::from_urdf_str_with(&text, selection)?;
-        morphology.resolve_meshes(path.parent().unwrap_or(Path::new("")));
-        Ok(morphology)
-    }
-
     /// Finds the files of the mesh shapes, relative to `folder` (the URDF
-    /// file's folder; [`Morphology::from_file`] does this): see
-    /// [`ShapeGeometry::Mesh`].
-    pub fn resolve_meshes(&mut self, folder: &Path) {
+    /// file's folder; [`Loader::file`](crate::model::Loader::file) does
+    /// this): see [`ShapeGeometry::Mesh`].
+    pub(crate) fn resolve_meshes(&mut self, folder: &Path) {
         let shapes = self
             .base_shapes
             .iter_mut()
@@ -80,57 +53,31 @@ impl Morphology {
             }
         }
     }
+}
 
-    /// Parses and validates URDF text with every revolute and continuous
-    /// joint in the arm.
-    pub fn from_urdf_str(text: &str) -> Result<Self, MorphologyError> {
-        Self::from_urdf_str_with(text, &Selection::all())
-    }
+/// Parses URDF text and carves the planar chain `selection` asks for out of
+/// it (the rules are [`Loader`](crate::model::Loader)'s).
+pub(crate) fn from_text(text: &str, selection: &Selection) -> Result<Morphology, MorphologyError> {
+    let prepared = prepare(text)?;
+    let robot = urdf_rs::read_from_string(prepared.text.as_deref().unwrap_or(text)).map_err(|e| {
+        let mut message = e.to_string();
+        if message.contains("missing field") {
+            message.push_str(
+                " (urdf-rs names no element: check that every link and joint has a name, every joint a type and <parent>/<child> links, every <mesh> a filename and every box, cylinder and sphere its size)",
+            );
+        }
+        MorphologyError::Xml { message }
+    })?;
+    build(&robot, &prepared, selection)
+}
 
-    /// Parses URDF text and carves the planar chain `selection` asks for out
-    /// of it.
-    ///
-    /// * The joints of the arm are `selection.joints` (default: every
-    ///   revolute and continuous joint not locked); they must lie on one path
-    ///   from the root. Every other revolute or continuous joint between the
-    ///   base and the tip is locked at its `selection.locks` angle, else 0.
-    ///   Joints of other types between the base and the tip are refused;
-    ///   elsewhere they are ignored with what hangs on them.
-    /// * **The tip** (unless `selection.tip` names it): after the last joint
-    ///   of the arm, follow the fixed and locked joints; if they end in one
-    ///   link, that link's origin is the tip; if they end in several that
-    ///   coincide in the plane, the first in file order; otherwise (none, or
-    ///   several apart) the far end of the last link's first collision (else
-    ///   visual) box, cylinder, capsule or sphere along the link in the plane;
-    ///   with no such shape the tip is refused as missing or ambiguous.
-    /// * Every assumption is a [`Note`] in the result's `info`.
-    pub fn from_urdf_str_with(text: &str, selection: &Selection) -> Result<Self, MorphologyError> {
-        let prepared = prepare(text)?;
-        let robot =
-            urdf_rs::read_from_string(prepared.text.as_deref().unwrap_or(text)).map_err(|e| {
-                let mut message = e.to_string();
-                if message.contains("missing field") {
-                    message.push_str(
-                        " (urdf-rs names no element: check that every link and joint has a name, every joint a type and <parent>/<child> links, every <mesh> a filename and every box, cylinder and sphere its size)",
-                    );
-                }
-                MorphologyError::Xml { message }
-            })?;
-        build(&robot, &prepared, selection)
-    }
-
-    /// Validates an already parsed urdf-rs robot (every revolute and
-    /// continuous joint in the arm).
-    pub fn from_robot(robot: &urdf_rs::Robot) -> Result<Self, MorphologyError> {
-        Self::from_robot_with(robot, &Selection::all())
-    }
-
-    /// [`Morphology::from_urdf_str_with`] for an already parsed robot (which
-    /// cannot tell a missing `lower`/`upper` from a written 0: 0/0 is
-    /// unlimited either way).
-    pub fn from_robot_with(robot: &urdf_rs::Robot, selection: &Selection) -> Result<Self, MorphologyError> {
-        build(robot, &Prepared::default(), selection)
-    }
+/// Validates an already parsed urdf-rs robot (which cannot tell a missing
+/// `lower`/`upper` from a written 0: 0/0 is unlimited either way).
+pub(crate) fn from_robot(
+    robot: &urdf_rs::Robot,
+    selection: &Selection,
+) -> Result<Morphology, MorphologyError> {
+    build(robot, &Prepared::default(), selection)
 }
 
 /// The problems found so far, in the order of the phases.
@@ -836,7 +783,7 @@ fn geometry_tip(
     Ok(None)
 }
 
-/// Phase 5: the tip (see [`Morphology::from_urdf_str_with`]).
+/// Phase 5: the tip (see [`Loader`](crate::model::Loader)).
 #[allow(clippy::too_many_arguments)]
 fn find_tip<'a>(
     tree: &Tree<'a>,
@@ -1366,7 +1313,7 @@ fn link_specs(
     Ok(links)
 }
 
-/// The URDF's shapes (see [`crate::model::shapes`]) of every link of a body
+/// The URDF's shapes (see [`LinkShape`](crate::model::LinkShape)) of every link of a body
 /// (the links whose mass the body carries, [`bodies`]), each in the frame of
 /// its link of the arm (origin at its joint in the plane, +x along the
 /// link, +z the normal); returns those of the fixed base (the links reached

@@ -27,12 +27,12 @@ use crate::error::MorphologyError;
 use crate::model::selection::{Note, capped_list};
 
 /// The deepest nesting of elements a URDF document may have (a URDF needs 5).
-pub const MAX_NESTING: usize = 100;
+pub(crate) const MAX_NESTING: usize = 100;
 
 /// The most elements a URDF document may have. Published robots have a few
 /// thousand; urdf-rs needs about 1.3 kB of memory and 20 µs per element, so
 /// this bounds it near 150 MB and 2 s.
-pub const MAX_ELEMENTS: usize = 100_000;
+pub(crate) const MAX_ELEMENTS: usize = 100_000;
 
 /// What the first pass learnt about one `<joint>`.
 #[derive(Debug, Default, Clone)]

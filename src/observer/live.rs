@@ -14,7 +14,7 @@ use crate::observer::rerun;
 use crate::observer::sink::{Delivery, RerunSink, StreamError};
 use crate::optim::Observer;
 #[cfg(feature = "rerun")]
-use crate::study::{Job, job_session};
+use crate::study::Job;
 use crate::study::{PresetRun, Session};
 
 /// A live stream, whatever the build: with the `rerun` feature it wraps a
@@ -183,7 +183,7 @@ impl Live {
             for run in runs {
                 for ((name, morphology), study) in arms.iter().zip(&run.studies) {
                     let prefix = format!("{}/{name}", run.label);
-                    let session = job_session(morphology, name, &run.config, job)?;
+                    let session = run.config.session(morphology, name, job)?;
                     let [x, y] = session.task().target;
                     tabs.push(rerun::study_part(&rerun::StudyTab {
                         title: format!(

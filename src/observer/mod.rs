@@ -20,8 +20,9 @@
 
 mod live;
 #[cfg(feature = "rerun")]
+#[cfg_attr(docsrs, doc(cfg(feature = "rerun")))]
 pub mod rerun;
 mod sink;
 
 pub use live::Live;
-pub use sink::{Delivery, RerunSink, StreamError, URL_FORM, check_viewer_url};
+pub use sink::{Delivery, RerunSink, StreamError};

@@ -64,13 +64,10 @@ macro_rules! url_form {
     };
 }
 
-/// The form of a viewer URL, for messages.
-pub const URL_FORM: &str = url_form!();
-
 /// Checks the form of a viewer's gRPC URL: `rerun+http://`, `rerun+https://`
 /// or `rerun://` (also `http://`, `https://`), a host, an optional port, and
 /// the path `/proxy`. The message says what is wrong and shows the form.
-pub fn check_viewer_url(url: &str) -> Result<(), &'static str> {
+pub(crate) fn check_viewer_url(url: &str) -> Result<(), &'static str> {
     if url.is_empty() {
         return Err(concat!("connect= needs the viewer's URL: ", url_form!()));
     }

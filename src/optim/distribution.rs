@@ -9,6 +9,7 @@ pub const DEFAULT_FLOOR: f64 = 0.05;
 
 /// Bounds on the eigenvalues of each joint's covariance.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[non_exhaustive]
 pub struct Bounds {
     /// No eigenvalue below this (`lambda_min`; paper: 0.05).
     pub floor: f64,
@@ -19,11 +20,21 @@ pub struct Bounds {
 }
 
 impl Default for Bounds {
+    /// The paper's: the floor [`DEFAULT_FLOOR`] alone.
     fn default() -> Self {
+        Self::new(DEFAULT_FLOOR, None, None)
+    }
+}
+
+impl Bounds {
+    /// Eigenvalues at least `floor`, at least `relative_floor` times the
+    /// largest (when given), and at most `ceiling` (when given). The 2013
+    /// code's: `Bounds::new(0.05, Some(0.05), Some(10.0))`.
+    pub fn new(floor: f64, relative_floor: Option<f64>, ceiling: Option<f64>) -> Self {
         Self {
-            floor: DEFAULT_FLOOR,
-            relative_floor: None,
-            ceiling: None,
+            floor,
+            relative_floor,
+            ceiling,
         }
     }
 }
@@ -182,7 +193,7 @@ pub(crate) fn bound_all(
         return;
     }
     for j in joints {
-        jacobi.decompose_unchecked(j.covariance.as_slice());
+        jacobi.decompose_sized(j.covariance.as_slice());
         j.bound_decomposed(bounds, jacobi.eigenvalues(), jacobi.eigenvectors());
     }
 }

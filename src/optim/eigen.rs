@@ -19,17 +19,9 @@
 use crate::error::ParameterError;
 
 /// Eigen-decomposition of symmetric `n x n` matrices by cyclic Jacobi
-/// rotations, in buffers allocated once by [`Jacobi::new`].
-///
-/// ```
-/// use pdff::optim::Jacobi;
-///
-/// let mut jacobi = Jacobi::new(2);
-/// jacobi.decompose(&[2.0, 1.0, 1.0, 2.0]).unwrap(); // column-major [[2, 1], [1, 2]]
-/// let mut values: Vec<f64> = jacobi.eigenvalues().collect();
-/// values.sort_by(f64::total_cmp);
-/// assert!((values[0] - 1.0).abs() < 1e-15 && (values[1] - 3.0).abs() < 1e-15);
-/// ```
+/// rotations, in buffers allocated once by [`Jacobi::new`]
+/// (`decompose` of the column-major `[2, 1, 1, 2]` gives the eigenvalues 1
+/// and 3: a unit test).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Jacobi {
     n: usize,
@@ -93,7 +85,7 @@ impl Jacobi {
                 "must have n x n entries (column-major)",
             ));
         }
-        self.decompose_unchecked(a);
+        self.decompose_sized(a);
         Ok(())
     }
 
@@ -102,7 +94,7 @@ impl Jacobi {
     ///
     /// # Panics
     /// If `a` does not have `n x n` entries.
-    pub(crate) fn decompose_unchecked(&mut self, a: &[f64]) {
+    pub(crate) fn decompose_sized(&mut self, a: &[f64]) {
         let (m, v) = (&mut self.m[..], &mut self.v[..]);
         match self.n {
             2 => jacobi_2(a, m, v),
@@ -400,6 +392,15 @@ fn round_robin(n: usize) -> Vec<Vec<(usize, usize)>> {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn a_two_by_two_matrix_has_its_eigenvalues() {
+        let mut jacobi = super::Jacobi::new(2);
+        jacobi.decompose(&[2.0, 1.0, 1.0, 2.0]).unwrap(); // column-major [[2, 1], [1, 2]]
+        let mut values: Vec<f64> = jacobi.eigenvalues().collect();
+        values.sort_by(f64::total_cmp);
+        assert!((values[0] - 1.0).abs() < 1e-15 && (values[1] - 3.0).abs() < 1e-15);
+    }
+
     #[test]
     fn round_robin_covers_every_pair_once_with_disjoint_rounds() {
         for n in 1..9 {

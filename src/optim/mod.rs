@@ -6,20 +6,19 @@
 //! * [`Weighting`] and [`weights`] (`weighting.rs`): costs into weights.
 //! * [`run`], [`Problem`], [`Observer`] (`run.rs`): the loop and its hooks.
 //! * [`Samples`] (`samples.rs`): the `K` samples of an update in one buffer.
-//! * [`Jacobi`] (`eigen.rs`): the symmetric eigen-decomposition the bounds
-//!   of full covariances need, in buffers allocated once.
+//! * `eigen.rs`: the symmetric eigen-decomposition (cyclic Jacobi) the
+//!   bounds of full covariances need, in buffers allocated once.
 //!
 //! Knows nothing of arms: it imports only the foundation.
 
 mod distribution;
-mod eigen;
+pub(crate) mod eigen;
 mod pibb;
 mod run;
 mod samples;
 mod weighting;
 
 pub use distribution::{Bounds, DEFAULT_FLOOR, JointDistribution};
-pub use eigen::Jacobi;
 pub use pibb::{
     CovarianceForm, DEFAULT_H, DEFAULT_LAMBDA_INIT, DEFAULT_SAMPLES, MAX_SAMPLES, PiBB, PiBBConfig,
     UpdateInfo,

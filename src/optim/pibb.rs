@@ -36,7 +36,7 @@
 //! buffer that the caller reuses) and [`PiBB::tell_samples`]: after the
 //! first update neither allocates. A diagonal covariance is bounded without
 //! any eigen-decomposition (its eigenvalues are its diagonal); a full one is
-//! decomposed by [`Jacobi`] in buffers the optimizer owns.
+//! decomposed by a cyclic Jacobi method in buffers the optimizer owns.
 
 use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
@@ -67,6 +67,7 @@ pub enum CovarianceForm {
 
 /// Configuration of [`PiBB`].
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[non_exhaustive]
 pub struct PiBBConfig {
     /// Samples per update, `K` (paper: 20).
     pub samples: usize,
@@ -144,6 +145,7 @@ impl PiBBConfig {
 
 /// What one call of [`PiBB::tell`] did.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct UpdateInfo {
     /// The weight given to each sample.
     pub weights: Vec<f64>,
@@ -321,7 +323,7 @@ impl PiBB {
     /// Weighs `costs` with the configured weighting into `weights`
     /// (allocation-free once `weights` has room for them): see
     /// [`weights`](crate::optim::weights).
-    pub fn weigh(&mut self, costs: &[f64], weights: &mut Vec<f64>) -> Result<(), OptimizerError> {
+    pub(crate) fn weigh(&mut self, costs: &[f64], weights: &mut Vec<f64>) -> Result<(), OptimizerError> {
         if weights_into(self.config.weighting, costs, weights, &mut self.work.order) {
             Ok(())
         } else {

@@ -51,6 +51,7 @@ impl<F: FnMut(&[f64]) -> f64> Problem for F {
 /// the distribution and the mean's evaluation are those *before* the
 /// update (so update 1 shows the initial distribution).
 #[derive(Debug)]
+#[non_exhaustive]
 pub struct UpdateState<'a, E> {
     /// The update's number, from 1; in `observe_final`, one past the last.
     pub update: usize,

@@ -7,6 +7,7 @@ pub const DEFAULT_ELITES: usize = 10;
 
 /// How sample costs become weights.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[non_exhaustive]
 pub enum Weighting {
     /// `P_k ∝ exp(-h (J_k - min J) / (max J - min J))` (PI^BB, PI², paper: h = 10).
     PiBB {

@@ -9,26 +9,25 @@
 //!   figures and the rerun viewer share.
 //! * `numbers.rs`: [`rounded`], numbers as shown in figures and text.
 //! * `write.rs`: a run's files in its folder, each through
-//!   [`write_atomic`](crate::files::write_atomic).
+//!   `files::write_atomic` (a temporary file, then a rename).
 //!
 //! Renders and writes; computes nothing. Imports the study and analysis
 //! layers (the figures import neither).
 
 mod csv;
-pub mod figures;
+pub(crate) mod figures;
 mod json;
-pub mod markdown;
+pub(crate) mod markdown;
 mod numbers;
 pub mod palette;
-pub mod robustness;
+pub(crate) mod robustness;
 mod write;
 
-pub use csv::{
-    ablation_effects_csv, ablation_variants_csv, curves_csv, interactions_csv, sensitivity_csv, session_csv,
-    sessions_csv, sweep_csv,
-};
+pub(crate) use csv::{ablation_effects_csv, ablation_variants_csv, sweep_csv};
+pub use csv::{curves_csv, interactions_csv, sensitivity_csv, session_csv, sessions_csv};
 pub use json::summary_json;
-pub use markdown::{analyses_markdown, dynamic_comparison_markdown, report_markdown};
+pub(crate) use markdown::{dynamic_comparison_markdown, report_markdown};
 pub use numbers::rounded;
-pub use palette::joint_colour;
-pub use write::{write_analyses, write_pibb, write_result, write_run, write_task, write_variance};
+pub use robustness::SweepRow;
+pub use write::{write_analyses, write_result};
+pub(crate) use write::{write_pibb, write_run, write_task, write_variance};

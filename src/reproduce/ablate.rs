@@ -20,13 +20,14 @@ use crate::output::figures::effects_figure;
 use crate::output::robustness::ablation_markdown;
 use crate::output::{ablation_effects_csv, ablation_variants_csv, write_result};
 use crate::reproduce::folder::{pieces_record, prepare_shard_folder, record_pieces, stored_piece};
-use crate::study::seeds::fnv1a;
+use crate::reproduce::outcome::{Outcome, ShardReport};
 use crate::study::{
-    CurveStats, Difference, Shard, ShardWork, StudyConfig, StudyObserver, canonical_json, run_arm,
+    CurveStats, Difference, Experiment, Shard, ShardWork, StudyConfig, StudyObserver, canonical_json, fnv1a,
 };
 
 /// What to ablate and where.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct Ablation {
     /// The paper's three arms (by short name: `human`, `equidistant`,
     /// `inverted_human`).
@@ -41,6 +42,39 @@ pub struct Ablation {
     /// How many of the best variants the report's ranking shows (the paper
     /// and the 2013 code are always shown).
     pub shown: usize,
+    /// Compute only this shard's variants (by index) and write no table;
+    /// `None`: the whole ablation.
+    pub shard: Option<Shard>,
+}
+
+/// The paper's three arms, by the names the ablation needs.
+pub(crate) const PAPER_ARMS: [&str; 3] = ["human", "equidistant", "inverted_human"];
+
+impl Ablation {
+    /// How many variants the ablation runs: every combination of the
+    /// seven switches.
+    pub const VARIANTS: usize = VARIANTS;
+
+    /// The ablation of the paper's three `arms` (named `human`,
+    /// `equidistant` and `inverted_human`), every variant a study like
+    /// `base` with its switches set, into `out/ablation/`; the ten best
+    /// variants shown, not resumed, not sharded.
+    pub fn new(arms: Vec<(String, Morphology)>, base: StudyConfig, out: impl Into<PathBuf>) -> Self {
+        Self {
+            arms,
+            base,
+            out: out.into(),
+            resume: false,
+            shown: 10,
+            shard: None,
+        }
+    }
+
+    /// How many sessions `shard`'s share of the ablation runs (all of them
+    /// for [`Shard::whole`]), for progress bars.
+    pub fn sessions(&self, shard: Shard) -> usize {
+        shard.share(VARIANTS) * self.arms.len() * self.base.targets.len() * self.base.sessions_per_target
+    }
 }
 
 /// A stored variant; numbers as their bits (`f64::to_bits`), so that a
@@ -56,6 +90,7 @@ struct Stored {
 
 /// What [`ablate`] did.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct Ablated {
     /// The analysis of all 128 variants.
     pub analysis: AblationAnalysis,
@@ -65,8 +100,21 @@ pub struct Ablated {
     pub resumed: usize,
 }
 
-/// Runs the ablation (see the module documentation).
-pub fn ablate(a: &Ablation, observer: &dyn StudyObserver) -> Result<Ablated, Error> {
+/// Runs the ablation (see the module documentation), or with
+/// [`Ablation::shard`] one shard's share of its variants.
+pub fn ablate(a: &Ablation, observer: &dyn StudyObserver) -> Result<Outcome<Ablated>, Error> {
+    match a.shard {
+        Some(shard) => Ok(Outcome::Shard(ShardReport {
+            shard,
+            variants: Some(ablate_shard(a, shard, observer)?),
+            ..ShardReport::new(shard)
+        })),
+        None => ablate_all(a, observer).map(Outcome::Complete),
+    }
+}
+
+/// The whole ablation, its tables, figure and `ABLATION.md`.
+pub(crate) fn ablate_all(a: &Ablation, observer: &dyn StudyObserver) -> Result<Ablated, Error> {
     a.base.validate()?;
     check_arms(a)?;
     let dir = a.out.join("ablation");
@@ -118,7 +166,7 @@ type J2Interval = ([f64; 2], [usize; 2]);
 
 /// Refuses an ablation without the paper's three arms.
 fn check_arms(a: &Ablation) -> Result<(), Error> {
-    for need in ["human", "equidistant", "inverted_human"] {
+    for need in PAPER_ARMS {
         if !a.arms.iter().any(|(n, _)| n == need) {
             return Err(ParameterError::new(
                 "ablation arms",
@@ -160,7 +208,10 @@ fn variant(
             let mut summaries = Vec::new();
             for (arm, morphology) in &a.arms {
                 observer.starting(&format!("ablation {name}"), arm);
-                summaries.push((arm.clone(), run_arm(morphology, arm, &config, observer)?.summary));
+                let study = Experiment::new(morphology, arm, &config)
+                    .observer(observer)
+                    .run()?;
+                summaries.push((arm.clone(), study.summary));
             }
             let curves = |arm: &str| {
                 summaries
@@ -195,7 +246,11 @@ fn variant(
 /// stores the variants the shard owns (by index); no tables. Once every
 /// shard is done, [`ablate`] with `resume` reads them all and writes the
 /// outputs, bit for bit those of an unsharded ablation.
-pub fn ablate_shard(a: &Ablation, shard: Shard, observer: &dyn StudyObserver) -> Result<ShardWork, Error> {
+pub(crate) fn ablate_shard(
+    a: &Ablation,
+    shard: Shard,
+    observer: &dyn StudyObserver,
+) -> Result<ShardWork, Error> {
     a.base.validate()?;
     check_arms(a)?;
     let dir = a.out.join("ablation");

@@ -1,6 +1,7 @@
 //! The optimisation study (E1) into a folder, and with it, for `pdff
-//! paper`, the rest of the paper: what the `reproduce` and `paper` commands
-//! do, as one library call.
+//! paper`, the rest of the paper, the replication over seeds, the ablation
+//! and the sweep: what the `reproduce` and `paper` commands do, as one
+//! library call ([`reproduce`]) on one description ([`Reproduction`]).
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -9,9 +10,9 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use crate::analysis::{
-    Analyses, against_authors, check_draws, joint_variance, learned_movements, pibb_illustration,
+    Analyses, Replication, against_authors, check_draws, joint_variance, learned_movements, pibb_illustration,
 };
-use crate::error::{Error, StoreError};
+use crate::error::{Error, ParameterError, StoreError};
 use crate::learn::paper_targets;
 use crate::model::Morphology;
 use crate::output::markdown::{task_intro, variance_intro};
@@ -20,21 +21,30 @@ use crate::output::{
     dynamic_comparison_markdown, report_markdown, summary_json, write_analyses, write_pibb, write_result,
     write_run, write_task, write_variance,
 };
+use crate::reproduce::ablate::{Ablated, Ablation};
 use crate::reproduce::folder::{prepare_folder, prepare_shard_folder};
+use crate::reproduce::sweep::{Sweep, Swept};
 use crate::sim::Kinematics;
 use crate::study::{
-    ArmRecord, DEFAULT_SESSIONS_PER_TARGET, Difference, Mode, Preset, PresetRecord, PresetRun, SessionConfig,
-    SessionFiles, SessionResult, Shard, ShardWork, StudyConfig, StudyObserver, StudyRecord, run_arm_shard,
-    run_arm_stored,
+    ArmRecord, DEFAULT_SESSIONS_PER_TARGET, Difference, Experiment, Mode, Preset, PresetRecord, PresetRun,
+    SessionConfig, SessionFiles, SessionResult, Shard, ShardWork, StudyConfig, StudyObserver, StudyRecord,
 };
 
-/// The PI^BB illustration's `lambda_init` (the paper gives none; see the README).
-pub const ILLUSTRATION_LAMBDA_INIT: f64 = 4.0;
+/// The PI^BB illustration's `lambda_init` (the paper gives none; see the
+/// guide's choices).
+const ILLUSTRATION_LAMBDA_INIT: f64 = 4.0;
 /// The PI^BB illustration's number of updates.
-pub const ILLUSTRATION_UPDATES: usize = 15;
+const ILLUSTRATION_UPDATES: usize = 15;
+/// The most seeds one replication may run.
+pub const MAX_SEEDS: usize = 1000;
+/// The E3 draws per target of the paper (and of `pdff paper`'s default).
+pub const PAPER_DRAWS: usize = 100;
+/// How many master seeds `pdff paper` replicates over by default.
+pub const PAPER_SEEDS: u64 = 10;
 
 /// What is run besides the E1 study.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[non_exhaustive]
 pub enum Extent {
     /// The optimisation study (E1) only: `pdff reproduce`.
     #[default]
@@ -50,8 +60,28 @@ pub enum Extent {
     },
 }
 
+impl Extent {
+    /// The whole paper with its defaults: E3 with the paper's 100 draws per
+    /// target, the variance figure's DTW unconstrained.
+    pub fn paper() -> Self {
+        Extent::Paper {
+            draws: PAPER_DRAWS,
+            dtw_band: None,
+        }
+    }
+
+    /// Checks the E3 draws (between 1 and 100000), before any file is read.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        match *self {
+            Extent::Study => Ok(()),
+            Extent::Paper { draws, .. } => check_draws(draws),
+        }
+    }
+}
+
 /// One run of the study: a preset's configuration over all arms.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct PlannedRun {
     /// Its label, which is also its folder: the preset, the switches, `dynamic`.
     pub label: String,
@@ -63,9 +93,15 @@ pub struct PlannedRun {
     pub kinematic_twin: Option<usize>,
 }
 
-/// Everything `pdff reproduce` and `pdff paper` need: the arms, the runs,
-/// the folder and what may be done with it.
+/// Everything `pdff reproduce` and `pdff paper` do: the arms, the runs,
+/// the seeds, what runs beside the study, the folder and what may be done
+/// with it. [`reproduce`](fn@crate::reproduce::reproduce) runs it.
+///
+/// Start from [`Reproduction::new`] (the optimisation study) or
+/// [`Reproduction::paper`] (everything `pdff paper` runs) and change the
+/// fields: every field is public, and new ones come with defaults.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct Reproduction {
     /// The study alone, or the whole paper.
     pub extent: Extent,
@@ -73,8 +109,14 @@ pub struct Reproduction {
     pub arms: Vec<(String, Morphology)>,
     /// The runs, in order.
     pub runs: Vec<PlannedRun>,
-    /// The master seed (also of the analyses and the figures).
-    pub seed: u64,
+    /// The master seeds (at least one, each once, at most [`MAX_SEEDS`]):
+    /// the first seed's study is the folder's own (also the seed of the
+    /// analyses and the figures), every other seed's goes to
+    /// `replication/seed_S/`, and `REPORT.md` says how often each published
+    /// claim holds over them.
+    ///
+    /// [`MAX_SEEDS`]: crate::reproduce::MAX_SEEDS
+    pub seeds: Vec<u64>,
     /// The output folder.
     pub out: PathBuf,
     /// Read sessions already stored in `out` instead of computing them.
@@ -83,10 +125,20 @@ pub struct Reproduction {
     pub force: bool,
     /// Put run times in `summary.json` and `REPORT.md` (off: byte-comparable outputs).
     pub timings: bool,
+    /// Compute only this shard's sessions (and variants and arms) into
+    /// `out`, which the shards share, and write no report; `None`: the
+    /// whole study.
+    pub shard: Option<Shard>,
+    /// The factorial ablation to run after the study, its section added to
+    /// `REPORT.md` (`pdff paper`).
+    pub ablation: Option<Ablation>,
+    /// The morphology sweep to run after the study, its section added to
+    /// `REPORT.md` (`pdff paper`).
+    pub sweep: Option<Sweep>,
 }
 
 /// A preset's run label: the preset, each switch as `name-preset`, and `dynamic`.
-pub fn run_label(preset: Preset, switches: &[(Difference, Preset)], dynamic: bool) -> String {
+fn run_label(preset: Preset, switches: &[(Difference, Preset)], dynamic: bool) -> String {
     std::iter::once(preset.name().to_string())
         .chain(switches.iter().map(|(d, p)| format!("{}-{}", d.name(), p.name())))
         .chain(dynamic.then(|| "dynamic".to_string()))
@@ -98,7 +150,8 @@ impl Reproduction {
     /// What `pdff reproduce` (or, with [`Extent::Paper`], `pdff paper`)
     /// runs with its defaults: both presets, the paper's 20 targets x 10
     /// sessions, seed 1, the closed-form forward kinematics, into `out`
-    /// (not resumed, not forced, with run times).
+    /// (not resumed, not forced, with run times, not sharded, nothing beside
+    /// the study).
     pub fn new(extent: Extent, arms: Vec<(String, Morphology)>, out: impl Into<PathBuf>) -> Self {
         let runs = Self::plan(
             &Preset::ALL,
@@ -115,12 +168,20 @@ impl Reproduction {
             extent,
             arms,
             runs,
-            seed: 1,
+            seeds: vec![1],
             out: out.into(),
             resume: false,
             force: false,
             timings: true,
+            shard: None,
+            ablation: None,
+            sweep: None,
         }
+    }
+
+    /// The first master seed: the main study's, the analyses' and the figures'.
+    pub fn seed(&self) -> u64 {
+        self.seeds.first().copied().unwrap_or(1)
     }
 
     /// The forward kinematics of the analyses (E3): the first run's
@@ -180,20 +241,26 @@ impl Reproduction {
         runs
     }
 
-    /// Checks every run's configuration (and the E3 draws of the paper)
-    /// before anything is computed.
+    /// Checks every run's configuration, the seeds, the E3 draws of the
+    /// paper and the ablation's and sweep's studies before anything is
+    /// computed.
     pub fn validate(&self) -> Result<(), Error> {
-        if let Extent::Paper { draws, .. } = self.extent {
-            check_draws(draws)?;
-        }
+        self.extent.validate()?;
+        check_seeds(&self.seeds)?;
         for r in &self.runs {
             r.config.validate()?;
+        }
+        if let Some(a) = &self.ablation {
+            a.base.validate()?;
+        }
+        if let Some(s) = &self.sweep {
+            s.config.validate()?;
         }
         Ok(())
     }
 
     /// The `study.json` this reproduction writes.
-    pub fn record(&self) -> Result<StudyRecord, StoreError> {
+    pub(crate) fn record(&self) -> Result<StudyRecord, StoreError> {
         let command = match self.extent {
             Extent::Study => "reproduce",
             Extent::Paper { .. } => "paper",
@@ -212,7 +279,7 @@ impl Reproduction {
         }
         Ok(StudyRecord::new(
             command,
-            self.seed,
+            self.seed(),
             options,
             self.runs
                 .iter()
@@ -225,11 +292,11 @@ impl Reproduction {
         ))
     }
 
-    /// The same reproduction with master seed `seed` (every run's too)
-    /// into `out`.
-    pub fn with_seed(&self, seed: u64, out: impl Into<PathBuf>) -> Self {
+    /// The same reproduction with master seed `seed` alone (every run's
+    /// too) into `out`.
+    pub(crate) fn with_seed(&self, seed: u64, out: impl Into<PathBuf>) -> Self {
         let mut r = self.clone();
-        r.seed = seed;
+        r.seeds = vec![seed];
         r.out = out.into();
         for run in &mut r.runs {
             run.config.seed = seed;
@@ -237,33 +304,59 @@ impl Reproduction {
         r
     }
 
-    /// Total number of sessions over all runs and arms.
+    /// Total number of sessions over all runs and arms, of one seed.
     pub fn sessions(&self) -> usize {
         self.runs
             .iter()
             .map(|r| r.config.targets.len() * r.config.sessions_per_target * self.arms.len())
             .sum()
     }
+
+    /// Every session [`reproduce`](fn@crate::reproduce::reproduce) will go
+    /// through, computed or read: every
+    /// seed's study, the ablation's and the sweep's, this shard's share of
+    /// them (for progress bars).
+    pub fn planned_sessions(&self) -> usize {
+        let shard = self.shard.unwrap_or_else(Shard::whole);
+        let study: usize = self
+            .runs
+            .iter()
+            .map(|run| {
+                self.arms.len() * shard.share(run.config.targets.len() * run.config.sessions_per_target)
+            })
+            .sum();
+        self.seeds.len() * study
+            + self.ablation.as_ref().map_or(0, |a| a.sessions(shard))
+            + self.sweep.as_ref().map_or(0, |s| s.sessions(shard))
+    }
 }
 
-/// What [`reproduce`] did.
+/// What [`reproduce`](fn@crate::reproduce::reproduce) did with a whole study.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct Reproduced {
     /// Every run, with its studies.
     pub runs: Vec<PresetRun>,
     /// E2 and E3 (the paper only).
     pub analyses: Option<Analyses>,
-    /// Sessions read from the folder instead of computed.
+    /// Sessions of the main seed read from the folder instead of computed.
     pub resumed: usize,
     /// Stored sessions that could not be used and were computed again, and
     /// why the first one could not.
     pub discarded: (usize, Option<String>),
-    /// Wall time of the studies (s).
+    /// Wall time of the main seed's studies (s).
     pub seconds: f64,
     /// The report written.
     pub report: PathBuf,
-    /// Its text (sections can be added and the file rewritten).
+    /// Its text.
     pub report_text: String,
+    /// The replication over [`Reproduction::seeds`] (of one seed when
+    /// there is one).
+    pub replication: Replication,
+    /// The ablation, when [`Reproduction::ablation`] asked for one.
+    pub ablation: Option<Ablated>,
+    /// The sweep, when [`Reproduction::sweep`] asked for one.
+    pub sweep: Option<Swept>,
 }
 
 /// Counts resumed and discarded sessions for the report, passing every
@@ -305,14 +398,9 @@ impl StudyObserver for Counting<'_> {
     }
 }
 
-/// Runs `r` on the current rayon pool: records the study in its folder
-/// (refusing a folder of another study unless forced), runs every run's
-/// study of every arm, storing each session as it finishes (so an
-/// interrupted run can be resumed), and writes the curves, sessions,
-/// figures, `summary.json` and `REPORT.md` (with the paper: E2, E3 and the
-/// remaining figures). `observer` sees every session.
-pub fn reproduce(r: &Reproduction, observer: &dyn StudyObserver) -> Result<Reproduced, Error> {
-    r.validate()?;
+/// One seed's whole study of `r` (its first seed) into `r.out`: see
+/// [`reproduce`].
+pub(crate) fn study_into(r: &Reproduction, observer: &dyn StudyObserver) -> Result<Reproduced, Error> {
     prepare_folder(&r.out, &r.record()?, r.resume, r.force, observer)?;
     let counting = Counting {
         inner: observer,
@@ -329,13 +417,12 @@ pub fn reproduce(r: &Reproduction, observer: &dyn StudyObserver) -> Result<Repro
         let mut studies = Vec::with_capacity(r.arms.len());
         for (name, morphology) in &r.arms {
             counting.starting(&plan.label, name);
-            studies.push(run_arm_stored(
-                morphology,
-                name,
-                &plan.config,
-                &counting,
-                Some(&files),
-            )?);
+            studies.push(
+                Experiment::new(morphology, name, &plan.config)
+                    .observer(&counting)
+                    .store(&files)
+                    .run()?,
+            );
         }
         runs.push(PresetRun {
             label: plan.label.clone(),
@@ -369,7 +456,7 @@ pub fn reproduce(r: &Reproduction, observer: &dyn StudyObserver) -> Result<Repro
             let a = Analyses::default()
                 .with_kinematics(r.kinematics())
                 .with_sensitivity(&r.arms)?
-                .with_interactions(&r.arms, draws, r.seed)?;
+                .with_interactions(&r.arms, draws, r.seed())?;
             report.push('\n');
             report.push_str(&write_analyses(&r.out, &a)?);
             report.push_str(&paper_figures(r, &runs, dtw_band)?);
@@ -390,17 +477,20 @@ pub fn reproduce(r: &Reproduction, observer: &dyn StudyObserver) -> Result<Repro
         seconds,
         report: path,
         report_text: report,
+        replication: Replication::default(),
+        ablation: None,
+        sweep: None,
     })
 }
 
-/// Runs shard `shard` of `r`'s study on the current rayon pool: checks
-/// (or, first, creates) the folder's `study.json` as every shard does (see
-/// [`prepare_shard_folder`]), then computes and stores the sessions of
-/// every run and arm that the shard owns (with `r.resume`, reading those
-/// already stored). Writes no report: once every shard is done,
-/// [`reproduce`] with `resume` reads all their sessions and writes the
-/// outputs, byte for byte those of an unsharded run.
-pub fn reproduce_shard(
+/// Runs shard `shard` of `r`'s study (its first seed) on the current rayon
+/// pool: checks (or, first, creates) the folder's `study.json` as every
+/// shard does (see [`prepare_shard_folder`]), then computes and stores the
+/// sessions of every run and arm that the shard owns (with `r.resume`,
+/// reading those already stored). Writes no report: once every shard is
+/// done, [`reproduce`] with `resume` reads all their sessions and writes
+/// the outputs, byte for byte those of an unsharded run.
+pub(crate) fn study_shard(
     r: &Reproduction,
     shard: Shard,
     observer: &dyn StudyObserver,
@@ -412,7 +502,9 @@ pub fn reproduce_shard(
         let files = SessionFiles::new(r.out.join(&plan.label).join("sessions"), r.resume);
         for (name, morphology) in &r.arms {
             observer.starting(&plan.label, name);
-            work += run_arm_shard(morphology, name, &plan.config, observer, &files, shard)?;
+            work += Experiment::new(morphology, name, &plan.config)
+                .observer(observer)
+                .run_shard(&files, shard)?;
         }
     }
     Ok(work)
@@ -434,10 +526,28 @@ fn paper_figures(r: &Reproduction, runs: &[PresetRun], dtw_band: Option<usize>) 
     }
     md.push_str(&task_intro());
     for run in runs {
-        let movements = learned_movements(&r.arms, &run.config.session, r.seed)?;
+        let movements = learned_movements(&r.arms, &run.config.session, r.seed())?;
         md.push_str(&write_task(&r.out, &run.label, &movements)?);
     }
-    let (first, history) = pibb_illustration(ILLUSTRATION_LAMBDA_INIT, ILLUSTRATION_UPDATES, r.seed)?;
+    let (first, history) = pibb_illustration(ILLUSTRATION_LAMBDA_INIT, ILLUSTRATION_UPDATES, r.seed())?;
     md.push_str(&write_pibb(&r.out, &first, &history)?);
     Ok(md)
+}
+
+/// Checks a replication's seeds: at least one, at most [`MAX_SEEDS`], each
+/// once; the first and the others.
+pub(crate) fn check_seeds(seeds: &[u64]) -> Result<(u64, &[u64]), Error> {
+    let (&first, rest) = seeds
+        .split_first()
+        .ok_or_else(|| ParameterError::new("seeds", "none", "need at least one seed"))?;
+    if seeds.len() > MAX_SEEDS {
+        return Err(ParameterError::new("seeds", seeds.len(), "at most 1000 seeds").into());
+    }
+    let mut distinct = seeds.to_vec();
+    distinct.sort_unstable();
+    distinct.dedup();
+    if distinct.len() != seeds.len() {
+        return Err(ParameterError::new("seeds", format!("{seeds:?}"), "every seed at most once").into());
+    }
+    Ok((first, rest))
 }

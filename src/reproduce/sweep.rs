@@ -9,21 +9,29 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use crate::analysis::sweep::{effective_ratio, geometric_lengths, proximodistal_index};
-use crate::error::{Error, StoreError};
+use crate::analysis::sweep::{effective_ratio, geometric_lengths, proximodistal_index, ratios};
+use crate::error::{Error, ParameterError, StoreError};
 use crate::model::{Morphology, planar_arm_urdf};
 use crate::output::figures::sweep_figure;
 use crate::output::robustness::{SweepRow, sweep_markdown};
 use crate::output::{sweep_csv, write_result};
 use crate::reproduce::folder::{pieces_record, prepare_shard_folder, record_pieces, stored_piece};
-use crate::study::seeds::fnv1a;
-use crate::study::{CurveStats, Shard, ShardWork, StudyConfig, StudyObserver, canonical_json, run_arm};
+use crate::reproduce::outcome::{Outcome, ShardReport};
+use crate::study::fnv1a;
+use crate::study::{CurveStats, Experiment, Shard, ShardWork, StudyConfig, StudyObserver, canonical_json};
 
 /// Links of every arm of the family (the paper's six).
-pub const LINKS: usize = 6;
+pub(crate) const LINKS: usize = 6;
+
+/// The family's default ratios: from [`Sweep::FROM`] to [`Sweep::TO`] in
+/// [`Sweep::STEPS`] steps evenly spaced in `log r`.
+fn default_ratios() -> Vec<f64> {
+    ratios(Sweep::FROM, Sweep::TO, Sweep::STEPS).unwrap_or_default()
+}
 
 /// What to sweep and where.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct Sweep {
     /// The family's ratios `r`.
     pub ratios: Vec<f64>,
@@ -35,6 +43,50 @@ pub struct Sweep {
     pub out: PathBuf,
     /// Reuse stored arms of the same configuration.
     pub resume: bool,
+    /// Study only this shard's arms (by index: the family, then the
+    /// marks) and write no table; `None`: the whole sweep.
+    pub shard: Option<Shard>,
+}
+
+impl Sweep {
+    /// The default smallest ratio (the proximal links long).
+    pub const FROM: f64 = 0.5;
+    /// The default largest ratio (the distal links long).
+    pub const TO: f64 = 2.0;
+    /// The default number of ratios.
+    pub const STEPS: usize = 9;
+
+    /// The sweep of the default family (`r` from 0.5 to 2 in 9 steps)
+    /// beside the arms `marks`, every arm studied with `config`, into
+    /// `out/sweep/`; not resumed, not sharded.
+    pub fn new(marks: Vec<(String, Morphology)>, config: StudyConfig, out: impl Into<PathBuf>) -> Self {
+        Self {
+            ratios: default_ratios(),
+            marks,
+            config,
+            out: out.into(),
+            resume: false,
+            shard: None,
+        }
+    }
+
+    /// The family `n` ratios from `from` to `to`, evenly spaced in `log r`
+    /// (`0 < from <= to`, 1 to 1000 steps).
+    pub fn with_ratios(mut self, from: f64, to: f64, n: usize) -> Result<Self, ParameterError> {
+        self.ratios = ratios(from, to, n)?;
+        Ok(self)
+    }
+
+    /// How many arms the sweep studies: the family and the marks.
+    pub fn arms(&self) -> usize {
+        self.ratios.len() + self.marks.len()
+    }
+
+    /// How many sessions `shard`'s share of the sweep runs (all of them
+    /// for [`Shard::whole`]), for progress bars.
+    pub fn sessions(&self, shard: Shard) -> usize {
+        shard.share(self.arms()) * self.config.targets.len() * self.config.sessions_per_target
+    }
 }
 
 /// A stored arm: its mean curves as bits (`f64::to_bits`), so that a
@@ -47,6 +99,7 @@ struct Stored {
 
 /// What [`sweep`] did.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct Swept {
     /// The family's arms, then the marks.
     pub rows: Vec<SweepRow>,
@@ -57,14 +110,27 @@ pub struct Swept {
 }
 
 /// The family arm of ratio `r`: its name and URDF text.
-pub fn family_arm(r: f64) -> Result<(String, String), Error> {
+pub(crate) fn family_arm(r: f64) -> Result<(String, String), Error> {
     let name = format!("r_{r:.2}");
     let lengths = geometric_lengths(r, LINKS)?;
     Ok((name.clone(), planar_arm_urdf(&name, &lengths)))
 }
 
-/// Runs the sweep (see the module documentation).
-pub fn sweep(s: &Sweep, observer: &dyn StudyObserver) -> Result<Swept, Error> {
+/// Runs the sweep (see the module documentation), or with
+/// [`Sweep::shard`] one shard's share of its arms.
+pub fn sweep(s: &Sweep, observer: &dyn StudyObserver) -> Result<Outcome<Swept>, Error> {
+    match s.shard {
+        Some(shard) => Ok(Outcome::Shard(ShardReport {
+            shard,
+            arms: Some(sweep_shard(s, shard, observer)?),
+            ..ShardReport::new(shard)
+        })),
+        None => sweep_all(s, observer).map(Outcome::Complete),
+    }
+}
+
+/// The whole sweep, its table, figure and `SWEEP.md`.
+pub(crate) fn sweep_all(s: &Sweep, observer: &dyn StudyObserver) -> Result<Swept, Error> {
     s.config.validate()?;
     let dir = s.out.join("sweep");
     record_pieces(&dir, &record(s)?, s.resume, observer)?;
@@ -149,7 +215,9 @@ fn arm_curves(
         return Ok((curves, true));
     }
     observer.starting("sweep", name);
-    let study = run_arm(morphology, name, &s.config, observer)?;
+    let study = Experiment::new(morphology, name, &s.config)
+        .observer(observer)
+        .run()?;
     let stored = Stored {
         fingerprint,
         mean_lambda: study
@@ -168,7 +236,7 @@ fn arm_curves(
 /// the arms the shard owns (by their index: the family, then the marks);
 /// no table. Once every shard is done, [`sweep`] with `resume` reads them
 /// all and writes the outputs, bit for bit those of an unsharded sweep.
-pub fn sweep_shard(s: &Sweep, shard: Shard, observer: &dyn StudyObserver) -> Result<ShardWork, Error> {
+pub(crate) fn sweep_shard(s: &Sweep, shard: Shard, observer: &dyn StudyObserver) -> Result<ShardWork, Error> {
     s.config.validate()?;
     let dir = s.out.join("sweep");
     // Every shard checks (the first creates) the folder's record: a shard

@@ -56,11 +56,8 @@ pub struct PoseScratch {
 
 impl Arm {
     /// Builds the multibody chain of `morphology` (with a capsule collider
-    /// along every link, no joint limits). Refuses a morphology that breaks
-    /// [`Morphology::validate`]'s invariants (e.g. one assembled by hand
-    /// with no joint).
+    /// along every link, no joint limits).
     pub fn new(morphology: &Morphology) -> Result<Self, Error> {
-        morphology.validate()?;
         let mut bodies = RigidBodySet::new();
         let mut colliders = ColliderSet::new();
         let mut multibodies = MultibodyJointSet::new();
@@ -146,24 +143,31 @@ impl Arm {
     /// End-effector position at joint angles `q` (one per joint, radians),
     /// computed by rapier's multibody forward kinematics.
     pub fn end_effector(&self, q: &[f64]) -> Result<[f64; 2], ParameterError> {
-        self.check(q)?;
-        Ok(self.end_effector_unchecked(q, &mut PoseScratch::default()))
+        self.end_effector_with(q, &mut PoseScratch::default())
     }
 
-    /// [`Arm::end_effector`] for hot loops: reuses `scratch` (no allocation
-    /// after the first call) and does not check `q`.
-    ///
-    /// # Panics
-    /// If `q` has fewer angles than the arm has joints (extra ones are ignored).
-    pub fn end_effector_unchecked(&self, q: &[f64], scratch: &mut PoseScratch) -> [f64; 2] {
+    /// [`Arm::end_effector`] for hot loops: reuses `scratch`, so that it
+    /// allocates nothing after the first call.
+    pub fn end_effector_with(
+        &self,
+        q: &[f64],
+        scratch: &mut PoseScratch,
+    ) -> Result<[f64; 2], ParameterError> {
+        self.check(q)?;
+        Ok(self.pose_tip(q, scratch))
+    }
+
+    /// The end effector at `q` without checking its length: missing angles
+    /// count as 0, extra ones are ignored.
+    fn pose_tip(&self, q: &[f64], scratch: &mut PoseScratch) -> [f64; 2] {
         let last = self.dofs() - 1;
         let pose = self.link_pose(q, last, scratch);
         let tip = pose.transform_point(Vector::new(self.morphology.links[last].length, 0.0));
         [tip.x, tip.y]
     }
 
-    /// The end effector at `q` by the chosen forward kinematics, unchecked
-    /// as [`Arm::end_effector_unchecked`].
+    /// The end effector at `q` by the chosen forward kinematics, without
+    /// checking `q`'s length (the rollouts' angles have the arm's).
     pub(crate) fn end_effector_by(
         &self,
         kinematics: Kinematics,
@@ -171,7 +175,7 @@ impl Arm {
         scratch: &mut PoseScratch,
     ) -> [f64; 2] {
         match kinematics {
-            Kinematics::Rapier => self.end_effector_unchecked(q, scratch),
+            Kinematics::Rapier => self.pose_tip(q, scratch),
             Kinematics::Analytic => self.morphology.end_effector(q),
         }
     }
@@ -186,7 +190,7 @@ impl Arm {
             let p = self.link_pose(q, i, &mut scratch).translation;
             out.push([p.x, p.y]);
         }
-        out.push(self.end_effector_unchecked(q, &mut scratch));
+        out.push(self.pose_tip(q, &mut scratch));
         Ok(out)
     }
 

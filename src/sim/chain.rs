@@ -26,6 +26,7 @@ pub const DEFAULT_LINK_RADIUS: f64 = 0.01;
 
 /// What [`Chain::insert`] builds besides bodies and joints.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[non_exhaustive]
 pub struct ChainOptions {
     /// A capsule collider along every link (radius from the URDF's
     /// `<collision>`, else [`DEFAULT_LINK_RADIUS`]; density 0, so the
@@ -37,6 +38,7 @@ pub struct ChainOptions {
 
 /// Handles of one arm's chain in the caller's rapier sets.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct Chain {
     /// The fixed base body.
     pub base: RigidBodyHandle,

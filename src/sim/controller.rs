@@ -30,6 +30,7 @@ use crate::sim::inverse_dynamics::{fill_mass_matrix, inverse_dynamics};
 
 /// How the dynamic arm's joints are driven.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[non_exhaustive]
 pub enum Controller {
     /// Inverse dynamics of the chain with error feedback (exact tracking
     /// without limits, contacts or effort saturation).

@@ -24,7 +24,7 @@ pub use chain::{Chain, ChainOptions, DEFAULT_LINK_RADIUS};
 pub use controller::{CT_FEEDBACK, ComputedTorque, Controller, DEFAULT_KD, DEFAULT_KP, Reference};
 pub use inverse_dynamics::{inverse_dynamics, mass_matrix};
 pub use obstacle::{Obstacle, Shape};
+pub(crate) use world::check_inertia;
 pub use world::{
-    DEFAULT_SOLVER_ITERATIONS, DEFAULT_SUBSTEPS, DynamicArm, DynamicsConfig, STANDARD_GRAVITY, check_inertia,
-    effort_limit,
+    DEFAULT_SOLVER_ITERATIONS, DEFAULT_SUBSTEPS, DynamicArm, DynamicsConfig, STANDARD_GRAVITY, effort_limit,
 };

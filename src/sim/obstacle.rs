@@ -27,6 +27,7 @@ use crate::error::{ObstacleError, ParameterError};
 
 /// The shape of an obstacle.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[non_exhaustive]
 pub enum Shape {
     /// A disc of the given radius (m).
     Ball {
@@ -42,6 +43,7 @@ pub enum Shape {
 
 /// One static obstacle.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[non_exhaustive]
 pub struct Obstacle {
     /// Its shape.
     pub shape: Shape,

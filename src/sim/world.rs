@@ -32,6 +32,7 @@ pub const STANDARD_GRAVITY: f64 = 9.81;
 
 /// Everything that defines the simulated arm besides its morphology.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[non_exhaustive]
 pub struct DynamicsConfig {
     /// The joint controller.
     pub controller: Controller,
@@ -121,7 +122,7 @@ pub fn effort_limit(joint: &JointSpec) -> f64 {
 
 /// Checks that every link has the inertial data dynamics needs: a positive
 /// mass and a positive moment of inertia about its joint.
-pub fn check_inertia(morphology: &Morphology) -> Result<(), DynamicsError> {
+pub(crate) fn check_inertia(morphology: &Morphology) -> Result<(), DynamicsError> {
     for link in &morphology.links {
         let about_joint = link.inertia + link.mass * (link.com[0].powi(2) + link.com[1].powi(2));
         if link.mass <= 0.0 {

@@ -7,6 +7,7 @@ use crate::study::session::SessionConfig;
 
 /// What a study runs, for every arm.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[non_exhaustive]
 pub struct StudyConfig {
     /// The configuration of every session.
     pub session: SessionConfig,
@@ -31,9 +32,27 @@ impl Default for StudyConfig {
 }
 
 impl StudyConfig {
+    /// A study of `session` over `targets` (for an arm of reach 1: each
+    /// arm's are scaled by its total length), `sessions_per_target`
+    /// sessions each, seeded by `seed`.
+    pub fn new(
+        session: SessionConfig,
+        targets: Vec<[f64; 2]>,
+        sessions_per_target: usize,
+        seed: u64,
+    ) -> Self {
+        Self {
+            session,
+            targets,
+            sessions_per_target,
+            seed,
+        }
+    }
+
     /// Checks the session configuration, that the targets are finite, that
     /// there is at least one target and one session per target, and that the
-    /// study holds at most [`MAX_SESSION_UPDATES`] session-updates.
+    /// study holds at most 10 million session-updates (targets x sessions x
+    /// updates, per arm: the study keeps every lambda curve in memory).
     pub fn validate(&self) -> Result<(), ParameterError> {
         if self.targets.is_empty() || self.sessions_per_target == 0 {
             return Err(ParameterError::new(
@@ -78,4 +97,4 @@ impl StudyConfig {
 pub const DEFAULT_SESSIONS_PER_TARGET: usize = 10;
 
 /// The most session-updates (targets x sessions x updates) one arm's study may hold.
-pub const MAX_SESSION_UPDATES: usize = 10_000_000;
+pub(crate) const MAX_SESSION_UPDATES: usize = 10_000_000;

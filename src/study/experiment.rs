@@ -18,7 +18,7 @@ use crate::error::{Error, StoreError};
 use crate::model::Morphology;
 use crate::sim::Arm;
 use crate::study::config::StudyConfig;
-use crate::study::job::{Job, SessionResult, jobs, run_job_on};
+use crate::study::job::{Job, SessionResult, run_job_on};
 use crate::study::seeds::bootstrap_seed;
 use crate::study::shard::{Shard, ShardWork};
 use crate::study::store::{Expected, SessionFiles, study_fingerprint};
@@ -55,6 +55,7 @@ impl StudyObserver for Silent {}
 
 /// The study of one arm: every session and their aggregate.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct ArmStudy {
     /// The arm's name (used in file names and seeds).
     pub name: String,
@@ -68,142 +69,182 @@ pub struct ArmStudy {
     pub summary: ArmSummary,
 }
 
-/// Runs the study of one arm on the current rayon pool.
-pub fn run_arm(
-    morphology: &Morphology,
-    name: &str,
-    config: &StudyConfig,
-    observer: &dyn StudyObserver,
-) -> Result<ArmStudy, Error> {
-    run_arm_stored(morphology, name, config, observer, None)
+/// One arm's study, ready to run: every session of a [`StudyConfig`] on
+/// one morphology (its targets scaled to the arm's reach, several sessions
+/// per target), in parallel on the current rayon pool, and their aggregate.
+///
+/// ```
+/// use pdff::model::{Morphology, PaperArm};
+/// use pdff::study::{Experiment, Preset, StudyConfig};
+///
+/// let human = Morphology::paper(PaperArm::Human)?;
+/// // Two of the paper's targets, two sessions each, 10 updates: a small study.
+/// let mut config = StudyConfig::new(Preset::Matlab2013.config(), vec![[0.0, 0.85], [0.6, 0.6]], 2, 1);
+/// config.session.updates = 10;
+/// let study = Experiment::new(&human, "human", &config).run()?;
+/// assert_eq!(study.sessions.len(), 4);
+/// println!("the shoulder's relative exploration peaks at update {}", study.summary.peaks[0].update);
+/// # Ok::<(), pdff::error::Error>(())
+/// ```
+///
+/// The numbers depend only on the configuration, the morphology and the
+/// arm's name (which seeds its sessions), not on the number of threads.
+/// With [`Experiment::store`], every session is written to a folder as it
+/// finishes, and a study interrupted halfway resumes from there.
+#[derive(Clone, Copy)]
+pub struct Experiment<'a> {
+    morphology: &'a Morphology,
+    name: &'a str,
+    config: &'a StudyConfig,
+    observer: &'a dyn StudyObserver,
+    files: Option<&'a SessionFiles>,
 }
 
-/// Runs the study of one arm on the current rayon pool, writing every
-/// session to `files` as soon as it is computed (when given). When `files`
-/// resumes, the sessions stored there under the same
-/// [`study_fingerprint`] are read instead of computed; the result is bit
-/// for bit that of an uninterrupted run.
-pub fn run_arm_stored(
-    morphology: &Morphology,
-    name: &str,
-    config: &StudyConfig,
-    observer: &dyn StudyObserver,
-    files: Option<&SessionFiles>,
-) -> Result<ArmStudy, Error> {
-    config.validate()?;
-    morphology.validate()?;
-    let reach = morphology.total_length();
-    // One kinematic arm for all the sessions (each would build its own).
-    let arm = Arm::new(morphology)?;
-    let fingerprint = match files {
-        Some(_) => Some(study_fingerprint(config, name, morphology)?),
-        None => None,
-    };
-    let files = files.zip(fingerprint);
-    let sessions = jobs(config)
-        .into_par_iter()
-        .map(|job| stored_or_computed(&arm, name, config, observer, files, reach, job).map(|(r, _)| r))
-        .collect::<Result<Vec<_>, Error>>()?;
-    Ok(ArmStudy {
-        name: name.to_string(),
-        reach,
-        dofs: morphology.dofs(),
-        summary: ArmSummary::new(&sessions, reach, bootstrap_seed(config.seed, name))?,
-        sessions,
-    })
+impl std::fmt::Debug for Experiment<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Experiment")
+            .field("arm", &self.name)
+            .field("config", self.config)
+            .field("files", &self.files)
+            .finish_non_exhaustive()
+    }
 }
 
-/// The share of `shard` of one arm's study: computes (or, when `files`
-/// resumes, reads) only the sessions the shard owns (by their index in job
-/// order) and stores each in `files`; no aggregate (a later run with
-/// `--resume` over every shard's files makes it, bit for bit that of an
-/// unsharded run).
-pub fn run_arm_shard(
-    morphology: &Morphology,
-    name: &str,
-    config: &StudyConfig,
-    observer: &dyn StudyObserver,
-    files: &SessionFiles,
-    shard: Shard,
-) -> Result<ShardWork, Error> {
-    config.validate()?;
-    morphology.validate()?;
-    let reach = morphology.total_length();
-    let arm = Arm::new(morphology)?;
-    let fingerprint = study_fingerprint(config, name, morphology)?;
-    let owned: Vec<_> = jobs(config)
-        .into_iter()
-        .enumerate()
-        .filter(|(k, _)| shard.owns(*k))
-        .map(|(_, job)| job)
-        .collect();
-    let resumed = owned
-        .into_par_iter()
-        .map(|job| {
-            stored_or_computed(
-                &arm,
-                name,
-                config,
-                observer,
-                Some((files, fingerprint)),
-                reach,
-                job,
-            )
-            .map(|(_, resumed)| usize::from(resumed))
-        })
-        .collect::<Result<Vec<_>, Error>>()?;
-    Ok(ShardWork {
-        owned: resumed.len(),
-        resumed: resumed.iter().sum(),
-    })
-}
-
-/// One session of a study: read from `files` when it resumes and holds it
-/// (`true`), else computed and stored there (`false`).
-fn stored_or_computed(
-    arm: &Arm,
-    name: &str,
-    config: &StudyConfig,
-    observer: &dyn StudyObserver,
-    files: Option<(&SessionFiles, u64)>,
-    reach: f64,
-    job: Job,
-) -> Result<(SessionResult, bool), Error> {
-    if let Some((files, fingerprint)) = files
-        && files.resumes()
-        && let Some(target) = job.target(config, reach)
-    {
-        let expected = Expected {
-            fingerprint,
-            job,
-            seed: job.seed(config, name),
-            target,
-            updates: config.session.updates,
-            dofs: arm.dofs(),
-        };
-        match files.load(name, &expected) {
-            Ok(Some(r)) => {
-                observer.session_resumed(name, &r);
-                return Ok((r, true));
-            }
-            Ok(None) => {}
-            Err(e @ StoreError::Unusable { .. }) => observer.session_discarded(name, &e),
-            Err(e) => return Err(e.into()),
+impl<'a> Experiment<'a> {
+    /// The study of `config` on `morphology`, named `name` (the name seeds
+    /// every session and names its files), watched by no observer and
+    /// stored nowhere.
+    pub fn new(morphology: &'a Morphology, name: &'a str, config: &'a StudyConfig) -> Self {
+        Self {
+            morphology,
+            name,
+            config,
+            observer: &Silent,
+            files: None,
         }
     }
-    if !observer.proceed() {
-        return Err(Error::Interrupted);
+
+    /// Tells `observer` about every session (progress, resumed sessions,
+    /// and whether to proceed: see [`StudyObserver::proceed`]).
+    pub fn observer(mut self, observer: &'a dyn StudyObserver) -> Self {
+        self.observer = observer;
+        self
     }
-    let r = run_job_on(arm, name, config, job)?;
-    if let Some((files, fingerprint)) = files {
-        files.save(name, fingerprint, &r)?;
+
+    /// Writes every session to `files` as soon as it is computed; when
+    /// `files` resumes ([`SessionFiles::new`]), the sessions stored there by
+    /// the same study are read instead of computed, and the result is bit
+    /// for bit that of an uninterrupted run.
+    pub fn store(mut self, files: &'a SessionFiles) -> Self {
+        self.files = Some(files);
+        self
     }
-    observer.session_done(name, &r);
-    Ok((r, false))
+
+    /// Runs every session and aggregates them.
+    pub fn run(&self) -> Result<ArmStudy, Error> {
+        let config = self.config;
+        config.validate()?;
+        let reach = self.morphology.total_length();
+        // One kinematic arm for all the sessions (each would build its own).
+        let arm = Arm::new(self.morphology)?;
+        let files = match self.files {
+            Some(files) => Some((files, study_fingerprint(config, self.name, self.morphology)?)),
+            None => None,
+        };
+        let sessions = config
+            .jobs()
+            .into_par_iter()
+            .map(|job| self.stored_or_computed(&arm, files, reach, job).map(|(r, _)| r))
+            .collect::<Result<Vec<_>, Error>>()?;
+        Ok(ArmStudy {
+            name: self.name.to_string(),
+            reach,
+            dofs: self.morphology.dofs(),
+            summary: ArmSummary::new(&sessions, reach, bootstrap_seed(config.seed, self.name))?,
+            sessions,
+        })
+    }
+
+    /// The share of `shard` of the study: computes (or, when `files`
+    /// resumes, reads) only the sessions the shard owns (by their index in
+    /// job order) and stores each in `files`; no aggregate (a later run
+    /// that resumes from every shard's files makes it, bit for bit that of
+    /// an unsharded run).
+    pub(crate) fn run_shard(&self, files: &SessionFiles, shard: Shard) -> Result<ShardWork, Error> {
+        let config = self.config;
+        config.validate()?;
+        let reach = self.morphology.total_length();
+        let arm = Arm::new(self.morphology)?;
+        let fingerprint = study_fingerprint(config, self.name, self.morphology)?;
+        let owned: Vec<_> = config
+            .jobs()
+            .into_iter()
+            .enumerate()
+            .filter(|(k, _)| shard.owns(*k))
+            .map(|(_, job)| job)
+            .collect();
+        let resumed = owned
+            .into_par_iter()
+            .map(|job| {
+                self.stored_or_computed(&arm, Some((files, fingerprint)), reach, job)
+                    .map(|(_, resumed)| usize::from(resumed))
+            })
+            .collect::<Result<Vec<_>, Error>>()?;
+        Ok(ShardWork {
+            owned: resumed.len(),
+            resumed: resumed.iter().sum(),
+        })
+    }
+}
+
+impl Experiment<'_> {
+    /// One session of a study: read from `files` when it resumes and holds it
+    /// (`true`), else computed and stored there (`false`).
+    fn stored_or_computed(
+        &self,
+        arm: &Arm,
+        files: Option<(&SessionFiles, u64)>,
+        reach: f64,
+        job: Job,
+    ) -> Result<(SessionResult, bool), Error> {
+        let (name, config, observer) = (self.name, self.config, self.observer);
+        if let Some((files, fingerprint)) = files
+            && files.resumes()
+            && let Some(target) = job.target(config, reach)
+        {
+            let expected = Expected {
+                fingerprint,
+                job,
+                seed: job.seed(config, name),
+                target,
+                updates: config.session.updates,
+                dofs: arm.dofs(),
+            };
+            match files.load(name, &expected) {
+                Ok(Some(r)) => {
+                    observer.session_resumed(name, &r);
+                    return Ok((r, true));
+                }
+                Ok(None) => {}
+                Err(e @ StoreError::Unusable { .. }) => observer.session_discarded(name, &e),
+                Err(e) => return Err(e.into()),
+            }
+        }
+        if !observer.proceed() {
+            return Err(Error::Interrupted);
+        }
+        let r = run_job_on(arm, name, config, job)?;
+        if let Some((files, fingerprint)) = files {
+            files.save(name, fingerprint, &r)?;
+        }
+        observer.session_done(name, &r);
+        Ok((r, false))
+    }
 }
 
 /// One preset's run of the study over several arms.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct PresetRun {
     /// `paper` or `matlab2013`, with the switches and the mode (its folder).
     pub label: String,

@@ -12,6 +12,7 @@ use crate::study::session::Session;
 
 /// One finished session of a study.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[non_exhaustive]
 pub struct SessionResult {
     /// Index of the target in [`StudyConfig::targets`].
     pub target_index: usize,
@@ -31,7 +32,8 @@ pub struct SessionResult {
     pub non_finite: usize,
 }
 
-/// One job of a study: which target, which session.
+/// One session of a study: which target, which session for it
+/// ([`StudyConfig::jobs`] lists them, [`StudyConfig::session`] makes one).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Job {
     /// Index into the targets.
@@ -40,65 +42,64 @@ pub struct Job {
     pub session: usize,
 }
 
-/// All jobs of a study for one arm, in the order results are stored.
-pub fn jobs(config: &StudyConfig) -> Vec<Job> {
-    (0..config.targets.len())
-        .flat_map(|t| {
-            (0..config.sessions_per_target).map(move |s| Job {
-                target_index: t,
-                session: s,
+impl StudyConfig {
+    /// Every session of the study of one arm, target by target, in the
+    /// order results are stored.
+    pub fn jobs(&self) -> Vec<Job> {
+        (0..self.targets.len())
+            .flat_map(|t| {
+                (0..self.sessions_per_target).map(move |s| Job {
+                    target_index: t,
+                    session: s,
+                })
             })
-        })
-        .collect()
+            .collect()
+    }
+
+    /// The session `job` of this study of `morphology` named `name`: its
+    /// target scaled to the arm's reach and its own seed. Running it gives
+    /// the study's numbers for that session. A job whose target index is
+    /// not one of the study's is refused.
+    pub fn session<'a>(
+        &self,
+        morphology: &'a Morphology,
+        name: &str,
+        job: Job,
+    ) -> Result<Session<'a>, Error> {
+        let target = job.target(self, morphology.total_length()).ok_or_else(|| {
+            ParameterError::new(
+                "job",
+                format!("target {}", job.target_index + 1),
+                "is not one of the study's targets",
+            )
+        })?;
+        Session::new(morphology, target, self.session.clone(), job.seed(self, name))
+    }
 }
 
 impl Job {
     /// The job's target, scaled to an arm of reach `reach`; `None` when
     /// its index is not one of the study's targets.
-    pub fn target(&self, config: &StudyConfig, reach: f64) -> Option<[f64; 2]> {
+    pub(crate) fn target(&self, config: &StudyConfig, reach: f64) -> Option<[f64; 2]> {
         let unit = config.targets.get(self.target_index)?;
         Some([unit[0] * reach, unit[1] * reach])
     }
 
     /// The job's seed in the study of arm `arm`.
-    pub fn seed(&self, config: &StudyConfig, arm: &str) -> u64 {
+    pub(crate) fn seed(&self, config: &StudyConfig, arm: &str) -> u64 {
         session_seed(config.seed, arm, self.target_index, self.session)
     }
 }
 
-/// The session of `job` in the study of arm `name`: its target scaled to
-/// the arm's reach and its own seed. Running it gives the study's numbers.
-/// A job whose target index is not one of the study's is refused.
-pub fn job_session<'a>(
-    morphology: &'a Morphology,
-    name: &str,
-    config: &StudyConfig,
-    job: Job,
-) -> Result<Session<'a>, Error> {
-    let target = job.target(config, morphology.total_length()).ok_or_else(|| {
-        ParameterError::new(
-            "job",
-            format!("target {}", job.target_index + 1),
-            "is not one of the study's targets",
-        )
-    })?;
-    Session::new(morphology, target, config.session.clone(), job.seed(config, name))
-}
-
-/// Runs one session of a study.
-pub fn run_job(
-    morphology: &Morphology,
+/// Runs one session of a study on the kinematic arm of the study's
+/// morphology, built once for all its sessions (see [`Session::run_on`]).
+pub(crate) fn run_job_on(
+    arm: &Arm,
     name: &str,
     config: &StudyConfig,
     job: Job,
 ) -> Result<SessionResult, Error> {
-    run_job_on(&Arm::new(morphology)?, name, config, job)
-}
-
-/// [`run_job`] on the kinematic arm of the study's morphology, built once
-/// for all its sessions (see [`Session::run_on`]): the same numbers.
-pub fn run_job_on(arm: &Arm, name: &str, config: &StudyConfig, job: Job) -> Result<SessionResult, Error> {
-    let session = job_session(arm.morphology(), name, config, job)?;
+    let session = config.session(arm.morphology(), name, job)?;
     let record = session.run_on(arm, &mut [])?;
     Ok(SessionResult {
         target_index: job.target_index,

@@ -16,6 +16,7 @@ use crate::study::store::canonical_json;
 
 /// One arm of a [`StudyRecord`].
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[non_exhaustive]
 pub struct ArmRecord {
     /// The arm's name.
     pub name: String,
@@ -36,6 +37,7 @@ impl ArmRecord {
 
 /// One preset of a [`StudyRecord`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[non_exhaustive]
 pub struct PresetRecord {
     /// The preset's label (its folder).
     pub label: String,
@@ -63,6 +65,7 @@ pub const STUDY_FORMAT: u32 = 2;
 
 /// What a study folder was made with: its `study.json`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[non_exhaustive]
 pub struct StudyRecord {
     /// The record's format ([`STUDY_FORMAT`]).
     pub format: u32,
@@ -147,7 +150,7 @@ impl StudyRecord {
     }
 
     /// Creates `dir/study.json` with this record unless the folder has
-    /// one already (see [`create_atomic`]): `true` when this call created
+    /// one already (created atomically): `true` when this call created
     /// it. Of shards starting at once, exactly one writes the record; the
     /// others then read and check it.
     pub fn create(&self, dir: &Path) -> Result<bool, StoreError> {

@@ -11,7 +11,7 @@
 //! ```
 
 use crate::error::{Error, ObserverError, ParameterError};
-use crate::learn::cost::distance;
+use crate::learn::distance;
 use crate::learn::{Cost, CostConfig, DynamicRollout, Policy, PolicyConfig, Rollout, Task};
 use crate::model::Morphology;
 use crate::optim::{Evaluation, Flow, Observer, PiBB, PiBBConfig, Problem, UpdateState, run};
@@ -22,7 +22,7 @@ use crate::study::seeds::rng_from_seed;
 pub const DEFAULT_UPDATES: usize = 100;
 
 /// The most rollouts (updates x samples) one session may have.
-pub const MAX_ROLLOUTS: usize = 10_000_000;
+pub(crate) const MAX_ROLLOUTS: usize = 10_000_000;
 /// How rollouts execute the policy.
 #[derive(Debug, Clone, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub enum Mode {
@@ -47,6 +47,7 @@ impl Mode {
 
 /// Everything a session needs besides the arm, the target and the seed.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[non_exhaustive]
 pub struct SessionConfig {
     /// The policy class (timing and basis).
     pub policy: PolicyConfig,
@@ -77,7 +78,7 @@ impl Default for SessionConfig {
 
 impl SessionConfig {
     /// Checks every parameter, and that the session has at most
-    /// [`MAX_ROLLOUTS`] rollouts.
+    /// 10 million rollouts (updates x samples).
     pub fn validate(&self) -> Result<(), ParameterError> {
         self.policy.timing.validate()?;
         self.cost.validate()?;
@@ -109,7 +110,7 @@ impl Evaluation for Cost {
 impl Problem for Rollout<'_> {
     type Evaluation = Cost;
     fn evaluate(&mut self, theta: &[f64]) -> Cost {
-        self.cost_unchecked(theta)
+        self.cost_of(theta)
     }
     /// A kinematic rollout's cost is a function of `theta` alone: its
     /// buffers are overwritten by every evaluation.
@@ -122,7 +123,7 @@ impl Problem for Rollout<'_> {
 impl Problem for DynamicRollout<'_> {
     type Evaluation = Cost;
     fn evaluate(&mut self, theta: &[f64]) -> Cost {
-        self.cost_unchecked(theta)
+        self.cost_of(theta)
     }
     /// Every simulated rollout starts from the same reset state (tested:
     /// `the_same_theta_gives_the_same_cost_whatever_ran_before`).
@@ -133,6 +134,7 @@ impl Problem for DynamicRollout<'_> {
 
 /// What a session records, per update (index 0 is update 1).
 #[derive(Debug, Clone, PartialEq, Default)]
+#[non_exhaustive]
 pub struct SessionRecord {
     /// `lambdas[u][m]`: exploration magnitude of joint `m` before update `u + 1`.
     pub lambdas: Vec<Vec<f64>>,
@@ -170,7 +172,7 @@ impl SessionRecord {
 
 /// The observer that fills a [`SessionRecord`].
 #[derive(Debug, Default)]
-pub struct Recorder {
+pub(crate) struct Recorder {
     /// What has been recorded so far.
     pub record: SessionRecord,
 }

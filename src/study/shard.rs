@@ -14,7 +14,7 @@ use std::str::FromStr;
 use crate::error::ParameterError;
 
 /// The most shards a study may be split into.
-pub const MAX_SHARDS: usize = 100_000;
+pub(crate) const MAX_SHARDS: usize = 100_000;
 
 /// Shard `index` of `count` (1-based): which share of a study this process
 /// computes.
@@ -92,6 +92,7 @@ impl fmt::Display for Shard {
 
 /// What one shard did.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[non_exhaustive]
 pub struct ShardWork {
     /// The pieces (sessions, variants or arms) this shard owns.
     pub owned: usize,

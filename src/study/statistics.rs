@@ -8,6 +8,7 @@ use serde::Serialize;
 use crate::error::ParameterError;
 use crate::study::job::SessionResult;
 use crate::study::seeds::rng_from_seed;
+use crate::study::session::SessionRecord;
 
 fn empty(what: &'static str) -> ParameterError {
     ParameterError::new(what, "none", "needs at least one value")
@@ -15,6 +16,7 @@ fn empty(what: &'static str) -> ParameterError {
 
 /// The peak of one joint's relative exploration.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[non_exhaustive]
 pub struct Peak {
     /// Joint number, from 1 (the shoulder).
     pub joint: usize,
@@ -51,6 +53,16 @@ pub fn argmax(values: &[f64]) -> (usize, f64) {
     )
 }
 
+impl SessionRecord {
+    /// The update (1-based) at which the total exploration `Σ_m lambda_m`
+    /// is largest (the first, on ties), and its value; `(1, -inf)` for a
+    /// record without updates.
+    pub fn total_peak(&self) -> (usize, f64) {
+        let (index, value) = argmax(&self.total_exploration());
+        (index + 1, value)
+    }
+}
+
 /// The median (mean of the middle two for an even count); NaN when empty.
 pub fn median(values: &mut [f64]) -> f64 {
     if values.is_empty() {
@@ -68,6 +80,7 @@ pub fn median(values: &mut [f64]) -> f64 {
 /// A 90% bootstrap interval of one joint's peak (sessions resampled with
 /// replacement, the aggregate and its peak recomputed each time).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[non_exhaustive]
 pub struct PeakInterval {
     /// Joint number, from 1.
     pub joint: usize,
@@ -117,10 +130,12 @@ pub fn peak_order(peaks: &[Peak]) -> Vec<usize> {
 /// What the paper reads off mean exploration curves: every joint's
 /// relative peak, the order of the peaks, and the total's peak.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[non_exhaustive]
 pub struct CurveStats {
     /// Per joint, the peak of `lambda_m / Σ lambda`.
     pub peaks: Vec<Peak>,
-    /// The order of the peaks ([`peak_order`]).
+    /// The order of the peaks: the joints by the update of their peak,
+    /// leaving out those that peak at update 1 (as the paper does).
     pub order: Vec<usize>,
     /// Update (from 1) and value of `Σ lambda`'s peak.
     pub total_peak: (usize, f64),

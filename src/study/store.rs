@@ -1,6 +1,6 @@
 //! Study folders that survive interruptions: every finished session on disk.
 //!
-//! A study of many sessions ([`run_arm_stored`](crate::study::run_arm_stored))
+//! A study of many sessions ([`Experiment::store`](crate::study::Experiment::store))
 //! writes each session, as it finishes, to one small binary file of a
 //! [`SessionFiles`] folder (`ARM/tTARGET_sSESSION.bin`), through a temporary
 //! file and a rename, so that a killed process leaves either the whole file
@@ -74,7 +74,7 @@ struct FingerprintInput<'a> {
 /// every `f64` bit for bit) of the crate version, the session format, the
 /// complete study configuration, the arm's name and its morphology.
 /// Sessions stored under another fingerprint are never reused.
-pub fn study_fingerprint(
+pub(crate) fn study_fingerprint(
     config: &StudyConfig,
     name: &str,
     morphology: &Morphology,
@@ -91,7 +91,7 @@ pub fn study_fingerprint(
 
 /// The canonical JSON text of `value` (one line, declaration order): what
 /// fingerprints hash.
-pub fn canonical_json(value: &impl Serialize) -> Result<String, StoreError> {
+pub(crate) fn canonical_json(value: &impl Serialize) -> Result<String, StoreError> {
     serde_json::to_string(value).map_err(|e| StoreError::Unusable {
         path: PathBuf::new(),
         why: format!("cannot encode the study configuration: {e}"),
@@ -99,7 +99,7 @@ pub fn canonical_json(value: &impl Serialize) -> Result<String, StoreError> {
 }
 
 /// The bytes of one session file (see the module documentation).
-pub fn encode_session(fingerprint: u64, r: &SessionResult) -> Vec<u8> {
+pub(crate) fn encode_session(fingerprint: u64, r: &SessionResult) -> Vec<u8> {
     let dofs = r.lambdas.first().map_or(0, Vec::len);
     let saturated = r.final_cost.saturated;
     let mut b = Vec::with_capacity(HEADER + 8 + 8 * r.lambdas.len() * dofs + 8);
@@ -137,7 +137,7 @@ pub fn encode_session(fingerprint: u64, r: &SessionResult) -> Vec<u8> {
 
 /// Reads a session file's bytes: its fingerprint and the session, or what
 /// is wrong with them.
-pub fn decode_session(bytes: &[u8]) -> Result<(u64, SessionResult), String> {
+pub(crate) fn decode_session(bytes: &[u8]) -> Result<(u64, SessionResult), String> {
     if bytes.len() < HEADER + 8 {
         return Err(format!("{} bytes is too short for a session file", bytes.len()));
     }
@@ -222,7 +222,7 @@ fn u32_(s: &[u8]) -> u32 {
 
 /// What a stored session must match to be reused.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Expected {
+pub(crate) struct Expected {
     /// [`study_fingerprint`] of the arm's study.
     pub fingerprint: u64,
     /// Which session.
@@ -265,14 +265,14 @@ impl SessionFiles {
     }
 
     /// The file of one session of arm `arm`.
-    pub fn path(&self, arm: &str, job: Job) -> PathBuf {
+    pub(crate) fn path(&self, arm: &str, job: Job) -> PathBuf {
         self.dir
             .join(arm)
             .join(format!("t{:02}_s{:03}.bin", job.target_index, job.session))
     }
 
     /// Writes one session's file (a temporary file, then a rename).
-    pub fn save(&self, arm: &str, fingerprint: u64, result: &SessionResult) -> Result<(), StoreError> {
+    pub(crate) fn save(&self, arm: &str, fingerprint: u64, result: &SessionResult) -> Result<(), StoreError> {
         let path = self.path(
             arm,
             Job {
@@ -292,7 +292,7 @@ impl SessionFiles {
     /// Reads one stored session: `Ok(None)` when there is no file,
     /// [`StoreError::Unusable`] when the file does not hold the session
     /// `expected` describes.
-    pub fn load(&self, arm: &str, expected: &Expected) -> Result<Option<SessionResult>, StoreError> {
+    pub(crate) fn load(&self, arm: &str, expected: &Expected) -> Result<Option<SessionResult>, StoreError> {
         let path = self.path(arm, expected.job);
         let bytes = match std::fs::read(&path) {
             Ok(b) => b,

@@ -14,6 +14,7 @@ pub const REACHED_FRACTION: f64 = 0.05;
 
 /// The aggregate of all sessions of one arm, as in the paper's figure.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[non_exhaustive]
 pub struct ArmSummary {
     /// Number of sessions aggregated.
     pub sessions: usize,

@@ -50,7 +50,7 @@ fn help_documents_every_option_with_its_default() {
     let (out, _) = text(&pdff(&["learn", "--help"]));
     for s in [
         "--urdf",
-        "[default: urdf/human.urdf]",
+        "the paper's human arm, built into pdff",
         "--target",
         "[default: 0,0.85]",
         "--updates",

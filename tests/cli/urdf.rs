@@ -36,3 +36,87 @@ fn urdf_command_writes_loadable_arms_and_refuses_bad_lengths() {
         &["finite"],
     );
 }
+
+/// pdff in an empty folder (where `cargo install` users run it): the
+/// paper's arms are built into the binary, so the main jobs need no file.
+#[test]
+fn an_installed_pdff_runs_the_paper_arms_in_an_empty_folder() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |args: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_pdff"))
+            .args(args)
+            .current_dir(dir.path())
+            .output()
+            .expect("the binary runs")
+    };
+    let o = run(&["learn", "--target", "0,0.85", "--quiet"]);
+    let (out, err) = text(&o);
+    assert!(o.status.success(), "{out}\n{err}");
+    assert!(out.contains("reach error"), "{out}");
+    let o = run(&[
+        "reproduce",
+        "--targets",
+        "2",
+        "--sessions",
+        "1",
+        "--updates",
+        "10",
+        "--quiet",
+        "--out",
+        "study",
+    ]);
+    let (out, err) = text(&o);
+    assert!(o.status.success(), "{out}\n{err}");
+    for arm in ["human", "equidistant", "inverted_human"] {
+        assert!(out.contains(arm), "{arm}: {out}");
+        assert!(dir.path().join(format!("study/paper/curves_{arm}.csv")).exists());
+    }
+    // The built-in arms are the files of urdf/: their studies are the same,
+    // bit for bit, as those of the files.
+    let o = pdff(&[
+        "reproduce",
+        "--targets",
+        "2",
+        "--sessions",
+        "1",
+        "--updates",
+        "10",
+        "--quiet",
+        "--no-timings",
+        "--out",
+        dir.path().join("from_files").to_str().unwrap(),
+        "--urdf",
+        "urdf/human.urdf",
+        "urdf/equidistant.urdf",
+        "urdf/inverted_human.urdf",
+    ]);
+    assert!(o.status.success(), "{:?}", text(&o));
+    let o = run(&[
+        "reproduce",
+        "--targets",
+        "2",
+        "--sessions",
+        "1",
+        "--updates",
+        "10",
+        "--quiet",
+        "--no-timings",
+        "--out",
+        "built_in",
+    ]);
+    assert!(o.status.success(), "{:?}", text(&o));
+    assert!(
+        tree(&dir.path().join("built_in")) == tree(&dir.path().join("from_files")),
+        "the same study"
+    );
+    // `pdff urdf --paper` writes the built-in file, byte for byte urdf/'s.
+    for arm in ["human", "equidistant", "inverted_human"] {
+        let o = run(&["urdf", "--paper", arm, "--out", &format!("{arm}.urdf")]);
+        assert!(o.status.success(), "{:?}", text(&o));
+        assert_eq!(
+            std::fs::read(dir.path().join(format!("{arm}.urdf"))).unwrap(),
+            std::fs::read(crate::common::root().join(format!("urdf/{arm}.urdf"))).unwrap(),
+            "{arm}"
+        );
+    }
+}

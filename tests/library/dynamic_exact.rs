@@ -84,7 +84,7 @@ impl OldComputedTorque {
         let (kp, kd) = (w * w, 2.0 * w);
         let (mut angles, mut vel, mut a) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
         for i in 0..n {
-            let s = morphology.joints[i].sign;
+            let s = morphology.joints()[i].sign;
             let commanded = s
                 * (reference.acc[i] + kp * (reference.q[i] - q[i]) + kd * (reference.qd[i] - qd[i]))
                 - self.mismatch[i];
@@ -95,7 +95,7 @@ impl OldComputedTorque {
         inverse_dynamics(morphology, &angles, &vel, &a, compensated, out).unwrap();
         let mut usable = true;
         for i in 0..n {
-            let j = &morphology.joints[i];
+            let j = &morphology.joints()[i];
             let tau = out[i] + j.damping * vel[i];
             let e = effort[i];
             usable &= tau.abs() <= e;
@@ -126,7 +126,7 @@ impl OldComputedTorque {
                 }
             }
             for i in 0..n {
-                self.start_velocity[i] = morphology.joints[i].sign * qd[i];
+                self.start_velocity[i] = morphology.joints()[i].sign * qd[i];
             }
         }
     }
@@ -140,7 +140,7 @@ fn the_allocation_free_controller_gives_the_torques_of_the_old_formula() {
     for name in ["human.urdf", "inverted_human.urdf", "equidistant.urdf"] {
         let m = arm(name);
         let n = m.dofs();
-        let effort: Vec<f64> = m.joints.iter().map(effort_limit).collect();
+        let effort: Vec<f64> = m.joints().iter().map(effort_limit).collect();
         for gravity in [[0.0, 0.0], [0.0, -STANDARD_GRAVITY], [1.5, -STANDARD_GRAVITY]] {
             for compensation in [false, true] {
                 for feedback in [0.5, 0.0] {
@@ -188,55 +188,44 @@ fn configs() -> Vec<(&'static str, DynamicsConfig)> {
     let g = [0.0, -STANDARD_GRAVITY];
     vec![
         ("computed torque", DynamicsConfig::default()),
-        (
-            "gravity",
-            DynamicsConfig {
-                gravity: g,
-                ..DynamicsConfig::default()
-            },
-        ),
-        (
-            "gravity compensated",
-            DynamicsConfig {
-                gravity: g,
-                controller: Controller::ComputedTorque {
-                    gravity_compensation: true,
-                    feedback: pdff::sim::CT_FEEDBACK,
-                },
-                ..DynamicsConfig::default()
-            },
-        ),
-        (
-            "4 solver iterations",
-            DynamicsConfig {
-                solver_iterations: 4,
-                ..DynamicsConfig::default()
-            },
-        ),
-        (
-            "2 substeps",
-            DynamicsConfig {
-                substeps: 2,
-                ..DynamicsConfig::default()
-            },
-        ),
-        (
-            "an obstacle",
-            DynamicsConfig {
-                obstacles: vec![Obstacle::ball([0.3, 0.45], 0.08)],
-                collision_weight: 1.0,
-                ..DynamicsConfig::default()
-            },
-        ),
+        ("gravity", {
+            let mut c = DynamicsConfig::default();
+            c.gravity = g;
+            c
+        }),
+        ("gravity compensated", {
+            let mut c = DynamicsConfig::default();
+            c.gravity = g;
+            c.controller = Controller::ComputedTorque {
+                gravity_compensation: true,
+                feedback: pdff::sim::CT_FEEDBACK,
+            };
+            c
+        }),
+        ("4 solver iterations", {
+            let mut c = DynamicsConfig::default();
+            c.solver_iterations = 4;
+            c
+        }),
+        ("2 substeps", {
+            let mut c = DynamicsConfig::default();
+            c.substeps = 2;
+            c
+        }),
+        ("an obstacle", {
+            let mut c = DynamicsConfig::default();
+            c.obstacles = vec![Obstacle::ball([0.3, 0.45], 0.08)];
+            c.collision_weight = 1.0;
+            c
+        }),
     ]
 }
 
 #[test]
 fn rapier_handed_the_limits_only_when_they_act_moves_the_arm_bit_for_bit_the_same() {
     let mut limited = Morphology::planar_chain("limited", &[0.5, 0.3, 0.2]).unwrap();
-    for (j, l) in limited.joints.iter_mut().zip([0.4, 0.3, 0.6]) {
-        j.lower = -l;
-        j.upper = l;
+    for (i, l) in [0.4, 0.3, 0.6].into_iter().enumerate() {
+        limited = limited.with_joint(i, |j| (j.lower, j.upper) = (-l, l)).unwrap();
     }
     let mut rng = Uniform(7);
     for (m, scale) in [(arm("human.urdf"), 60.0), (limited, 15.0)] {
@@ -262,7 +251,7 @@ fn rapier_handed_the_limits_only_when_they_act_moves_the_arm_bit_for_bit_the_sam
                 assert!(
                     a.trajectory.q.iter().all(|x| x.is_finite()),
                     "{}, {name}: a finite movement",
-                    m.name
+                    m.name()
                 );
                 let first =
                     |x: &[f64], y: &[f64]| x.iter().zip(y).position(|(p, q)| p.to_bits() != q.to_bits());
@@ -270,33 +259,38 @@ fn rapier_handed_the_limits_only_when_they_act_moves_the_arm_bit_for_bit_the_sam
                     first(&a.trajectory.q, &b.trajectory.q),
                     None,
                     "{}, {name}: angles",
-                    m.name
+                    m.name()
                 );
-                assert_eq!(first(&a.torques, &b.torques), None, "{}, {name}: torques", m.name);
+                assert_eq!(
+                    first(&a.torques, &b.torques),
+                    None,
+                    "{}, {name}: torques",
+                    m.name()
+                );
                 assert_eq!(
                     first(&a.trajectory.qd, &b.trajectory.qd),
                     None,
                     "{}, {name}: velocities",
-                    m.name
+                    m.name()
                 );
                 assert_eq!(
                     first(&a.trajectory.qdd, &b.trajectory.qdd),
                     None,
                     "{}, {name}: accelerations",
-                    m.name
+                    m.name()
                 );
                 assert_eq!(first(&a.desired.q, &b.desired.q), None);
                 assert_eq!(
                     (a.contact_steps, a.terminal_tip.map(f64::to_bits)),
                     (b.contact_steps, b.terminal_tip.map(f64::to_bits)),
                     "{}, {name}: contacts and tip",
-                    m.name
+                    m.name()
                 );
                 assert_eq!(
                     format!("{ca:?}"),
                     format!("{cb:?}"),
                     "{}, {name}: the same cost",
-                    m.name
+                    m.name()
                 );
                 let (ca, cb) = (lazy.cost(theta).unwrap(), eager.cost(theta).unwrap());
                 assert_eq!(format!("{ca:?}"), format!("{cb:?}"));
@@ -307,7 +301,7 @@ fn rapier_handed_the_limits_only_when_they_act_moves_the_arm_bit_for_bit_the_sam
                     .iter()
                     .enumerate()
                     .filter(|(k, q)| {
-                        let j = &m.joints[k % n];
+                        let j = &m.joints()[k % n];
                         !j.continuous && (**q < j.lower || **q > j.upper)
                     })
                     .count();
@@ -316,28 +310,24 @@ fn rapier_handed_the_limits_only_when_they_act_moves_the_arm_bit_for_bit_the_sam
             assert!(
                 beyond > 10,
                 "{}, {name}: only {beyond} steps beyond a limit",
-                m.name
+                m.name()
             );
         }
     }
     // More solver iterations or PD motors: always handed over.
-    let mut four = DynamicArm::new(
-        &arm("human.urdf"),
-        &DynamicsConfig {
-            solver_iterations: 4,
-            ..DynamicsConfig::default()
-        },
-    )
+    let mut four = DynamicArm::new(&arm("human.urdf"), &{
+        let mut c = DynamicsConfig::default();
+        c.solver_iterations = 4;
+        c
+    })
     .unwrap();
     four.set_lazy_limits(true);
     assert!(!four.lazy_limits());
-    let mut pd = DynamicArm::new(
-        &arm("human.urdf"),
-        &DynamicsConfig {
-            controller: Controller::pd(),
-            ..DynamicsConfig::default()
-        },
-    )
+    let mut pd = DynamicArm::new(&arm("human.urdf"), &{
+        let mut c = DynamicsConfig::default();
+        c.controller = Controller::pd();
+        c
+    })
     .unwrap();
     assert!(!pd.lazy_limits());
     pd.set_lazy_limits(true);

@@ -104,13 +104,14 @@ fn with_gravity_and_a_zero_policy_the_arm_falls_down() {
     let policy = Policy::new(PolicyConfig::default(), m.dofs()).unwrap();
     let task = Task::new([0.0, 0.85]);
     // Pure feed-forward: nothing resists gravity.
-    let config = DynamicsConfig {
-        gravity: [0.0, -STANDARD_GRAVITY],
-        controller: Controller::ComputedTorque {
+    let config = {
+        let mut c = DynamicsConfig::default();
+        c.gravity = [0.0, -STANDARD_GRAVITY];
+        c.controller = Controller::ComputedTorque {
             gravity_compensation: false,
             feedback: 0.0,
-        },
-        ..DynamicsConfig::default()
+        };
+        c
     };
     let arm = DynamicArm::new(&m, &config).unwrap();
     let mut rollout = DynamicRollout::new(arm, &policy, &task).unwrap();
@@ -154,9 +155,10 @@ fn with_gravity_and_a_zero_policy_the_arm_falls_down() {
     assert!(m.end_effector(&last)[1] < -0.2);
     // The default controller's error feedback resists: the arm sags the
     // same way, much less.
-    let sagging = DynamicsConfig {
-        controller: Controller::default(),
-        ..config.clone()
+    let sagging = {
+        let mut c = config.clone();
+        c.controller = Controller::default();
+        c
     };
     let arm = DynamicArm::new(&m, &sagging).unwrap();
     let mut rollout = DynamicRollout::new(arm, &policy, &task).unwrap();
@@ -167,12 +169,13 @@ fn with_gravity_and_a_zero_policy_the_arm_falls_down() {
         "sag {sag1} vs fall {q1:?}"
     );
     // With gravity compensation the same zero policy holds the arm still.
-    let held = DynamicsConfig {
-        controller: Controller::ComputedTorque {
+    let held = {
+        let mut c = config;
+        c.controller = Controller::ComputedTorque {
             gravity_compensation: true,
             feedback: 0.0,
-        },
-        ..config
+        };
+        c
     };
     let arm = DynamicArm::new(&m, &held).unwrap();
     let mut rollout = DynamicRollout::new(arm, &policy, &task).unwrap();
@@ -190,11 +193,12 @@ fn the_same_theta_gives_the_same_cost_whatever_ran_before() {
         let theta = typical_theta(&policy);
         let other: Vec<f64> = theta.iter().map(|x| -1.5 * x).collect();
         for controller in [Controller::default(), Controller::pd()] {
-            let config = DynamicsConfig {
-                controller,
-                obstacles: obstacles.clone(),
-                collision_weight: 1.0,
-                ..DynamicsConfig::default()
+            let config = {
+                let mut c = DynamicsConfig::default();
+                c.controller = controller;
+                c.obstacles = obstacles.clone();
+                c.collision_weight = 1.0;
+                c
             };
             let arm = DynamicArm::new(&m, &config).unwrap();
             let mut rollout = DynamicRollout::new(arm, &policy, &task).unwrap();
@@ -218,9 +222,10 @@ fn a_urdf_without_inertia_is_refused_in_dynamic_mode_only() {
     let m = Morphology::from_urdf_str(&text).expect("kinematic mode loads it");
     let session = Session::new(&m, [0.0, 0.4], SessionConfig::default(), 1);
     assert!(session.is_ok());
-    let dynamic = SessionConfig {
-        mode: Mode::Dynamic(DynamicsConfig::default()),
-        ..SessionConfig::default()
+    let dynamic = {
+        let mut c = SessionConfig::default();
+        c.mode = Mode::Dynamic(DynamicsConfig::default());
+        c
     };
     match Session::new(&m, [0.0, 0.4], dynamic, 1) {
         Err(Error::Dynamics(DynamicsError::MissingInertia { link, .. })) => assert_eq!(link, "l1"),
@@ -247,9 +252,10 @@ fn turn_joint(policy: &Policy, task: &Task, joint: usize, angle: f64) -> Vec<f64
 
 #[test]
 fn position_and_effort_limits_hold() {
-    let mut m = Morphology::planar_chain("limited", &[0.5, 0.3, 0.2]).unwrap();
-    m.joints[0].lower = -0.4;
-    m.joints[0].upper = 0.4;
+    let m = Morphology::planar_chain("limited", &[0.5, 0.3, 0.2])
+        .unwrap()
+        .with_joint(0, |j| (j.lower, j.upper) = (-0.4, 0.4))
+        .unwrap();
     let policy = Policy::new(PolicyConfig::default(), m.dofs()).unwrap();
     let task = Task::new([0.0, 0.85]);
     let theta = turn_joint(&policy, &task, 0, 1.5);
@@ -287,9 +293,10 @@ fn position_and_effort_limits_hold() {
     // PD motors aim at most at the limit, but at one solver iteration their
     // momentum carries the joint past it by up to 0.036 rad before rapier's
     // limit and the motor bring it back (README, "Dynamic mode").
-    let config = DynamicsConfig {
-        controller: Controller::pd(),
-        ..DynamicsConfig::default()
+    let config = {
+        let mut c = DynamicsConfig::default();
+        c.controller = Controller::pd();
+        c
     };
     let mut rollout = DynamicRollout::new(DynamicArm::new(&m, &config).unwrap(), &policy, &task).unwrap();
     let (movement, _) = rollout.run(&theta).unwrap();
@@ -301,8 +308,10 @@ fn position_and_effort_limits_hold() {
         "PD: joint 1 ends at its limit: {q1:?}"
     );
     // Effort: joint 2 capped at 0.05 N m cannot follow a fast bend.
-    let mut m = Morphology::planar_chain("weak", &[0.5, 0.3, 0.2]).unwrap();
-    m.joints[1].effort = 0.05;
+    let m = Morphology::planar_chain("weak", &[0.5, 0.3, 0.2])
+        .unwrap()
+        .with_joint(1, |j| j.effort = 0.05)
+        .unwrap();
     let theta = turn_joint(&policy, &task, 1, -1.0);
     let arm = DynamicArm::new(&m, &DynamicsConfig::default()).unwrap();
     let mut rollout = DynamicRollout::new(arm, &policy, &task).unwrap();
@@ -335,10 +344,11 @@ fn an_obstacle_stops_the_end_effector_short_of_a_target_behind_it() {
         std::f64::consts::FRAC_PI_4.cos(),
         std::f64::consts::FRAC_PI_4.sin(),
     );
-    let blocked = DynamicsConfig {
-        obstacles: vec![Obstacle::ball([0.3 * c, 0.3 * s], 0.08)],
-        collision_weight: 2.0,
-        ..DynamicsConfig::default()
+    let blocked = {
+        let mut d = DynamicsConfig::default();
+        d.obstacles = vec![Obstacle::ball([0.3 * c, 0.3 * s], 0.08)];
+        d.collision_weight = 2.0;
+        d
     };
     let arm = DynamicArm::new(&m, &blocked).unwrap();
     let mut rollout = DynamicRollout::new(arm, &policy, &task).unwrap();
@@ -400,43 +410,51 @@ fn obstacles_parse_from_toml_and_the_command_line() {
 fn invalid_dynamics_parameters_are_parameter_errors() {
     let m = human();
     let bad = [
-        DynamicsConfig {
-            controller: Controller::Pd {
+        {
+            let mut c = DynamicsConfig::default();
+            c.controller = Controller::Pd {
                 kp: f64::NAN,
                 kd: 1.0,
-            },
-            ..DynamicsConfig::default()
+            };
+            c
         },
-        DynamicsConfig {
-            controller: Controller::Pd { kp: 0.0, kd: 0.0 },
-            ..DynamicsConfig::default()
+        {
+            let mut c = DynamicsConfig::default();
+            c.controller = Controller::Pd { kp: 0.0, kd: 0.0 };
+            c
         },
-        DynamicsConfig {
-            controller: Controller::Pd { kp: -1.0, kd: 1.0 },
-            ..DynamicsConfig::default()
+        {
+            let mut c = DynamicsConfig::default();
+            c.controller = Controller::Pd { kp: -1.0, kd: 1.0 };
+            c
         },
-        DynamicsConfig {
-            controller: Controller::ComputedTorque {
+        {
+            let mut c = DynamicsConfig::default();
+            c.controller = Controller::ComputedTorque {
                 gravity_compensation: false,
                 feedback: 2.0,
-            },
-            ..DynamicsConfig::default()
+            };
+            c
         },
-        DynamicsConfig {
-            substeps: 0,
-            ..DynamicsConfig::default()
+        {
+            let mut c = DynamicsConfig::default();
+            c.substeps = 0;
+            c
         },
-        DynamicsConfig {
-            solver_iterations: 0,
-            ..DynamicsConfig::default()
+        {
+            let mut c = DynamicsConfig::default();
+            c.solver_iterations = 0;
+            c
         },
-        DynamicsConfig {
-            gravity: [0.0, f64::INFINITY],
-            ..DynamicsConfig::default()
+        {
+            let mut c = DynamicsConfig::default();
+            c.gravity = [0.0, f64::INFINITY];
+            c
         },
-        DynamicsConfig {
-            collision_weight: -1.0,
-            ..DynamicsConfig::default()
+        {
+            let mut c = DynamicsConfig::default();
+            c.collision_weight = -1.0;
+            c
         },
     ];
     for config in bad {
@@ -444,9 +462,10 @@ fn invalid_dynamics_parameters_are_parameter_errors() {
             matches!(DynamicArm::new(&m, &config), Err(Error::Parameter(_))),
             "{config:?}"
         );
-        let session = SessionConfig {
-            mode: Mode::Dynamic(config),
-            ..SessionConfig::default()
+        let session = {
+            let mut c = SessionConfig::default();
+            c.mode = Mode::Dynamic(config);
+            c
         };
         assert!(session.validate().is_err());
     }
@@ -455,9 +474,10 @@ fn invalid_dynamics_parameters_are_parameter_errors() {
 #[test]
 fn pd_motors_pull_the_joints_to_their_targets() {
     let m = Morphology::planar_chain("two", &[0.5, 0.3]).unwrap();
-    let config = DynamicsConfig {
-        controller: Controller::Pd { kp: 100.0, kd: 10.0 },
-        ..DynamicsConfig::default()
+    let config = {
+        let mut c = DynamicsConfig::default();
+        c.controller = Controller::Pd { kp: 100.0, kd: 10.0 };
+        c
     };
     let mut arm = DynamicArm::new(&m, &config).unwrap();
     arm.set_timestep(0.02).unwrap();
@@ -473,10 +493,11 @@ fn pd_motors_pull_the_joints_to_their_targets() {
 #[test]
 fn a_dynamic_session_learns_to_reach() {
     let m = human();
-    let config = SessionConfig {
-        mode: Mode::Dynamic(DynamicsConfig::default()),
-        updates: 40,
-        ..SessionConfig::default()
+    let config = {
+        let mut c = SessionConfig::default();
+        c.mode = Mode::Dynamic(DynamicsConfig::default());
+        c.updates = 40;
+        c
     };
     let a = Session::new(&m, [0.0, 0.85], config.clone(), 3)
         .unwrap()

@@ -118,16 +118,14 @@ fn normalised_basis_sums_to_one_at_every_step() {
 
 #[test]
 fn matlab_basis_is_not_normalised() {
-    let config = PolicyConfig {
-        timing: Timing::default(),
-        basis: BasisConfig {
-            width: 0.04,
-            centres: Some((0.16, 0.34)),
-            normalised: false,
-            shape: BasisShape::Gaussian,
-            ..BasisConfig::default()
-        },
-    };
+    let config = PolicyConfig::new(Timing::default(), {
+        let mut c = BasisConfig::default();
+        c.width = 0.04;
+        c.centres = Some((0.16, 0.34));
+        c.normalised = false;
+        c.shape = BasisShape::Gaussian;
+        c
+    });
     let p = Policy::new(config, 6).unwrap();
     // exp(-0.5 (t - c)²/w²) at t = 0.16 = c_1: exactly 1.
     assert_eq!(p.basis()[(8, 0)], 1.0);
@@ -189,7 +187,7 @@ fn cost_parts_by_hand() {
         "{c:?}"
     );
     assert_eq!(
-        pdff::learn::cost::joint_weights(6),
+        pdff::learn::joint_weights(6),
         vec![
             6.0 / 21.0,
             5.0 / 21.0,
@@ -277,50 +275,47 @@ fn paper_targets_are_the_twenty_of_the_spec() {
 fn bad_policy_parameters_are_refused() {
     for (timing, basis) in [
         (
-            Timing {
-                dt: 0.0,
-                ..Timing::default()
+            {
+                let mut c = Timing::default();
+                c.dt = 0.0;
+                c
             },
             BasisConfig::default(),
         ),
         (
-            Timing {
-                dt: f64::NAN,
-                ..Timing::default()
+            {
+                let mut c = Timing::default();
+                c.dt = f64::NAN;
+                c
             },
             BasisConfig::default(),
         ),
         (
-            Timing {
-                horizon: -1.0,
-                ..Timing::default()
+            {
+                let mut c = Timing::default();
+                c.horizon = -1.0;
+                c
             },
             BasisConfig::default(),
         ),
-        (
-            Timing::default(),
-            BasisConfig {
-                n_basis: 0,
-                ..BasisConfig::default()
-            },
-        ),
-        (
-            Timing::default(),
-            BasisConfig {
-                width: 0.0,
-                ..BasisConfig::default()
-            },
-        ),
-        (
-            Timing::default(),
-            BasisConfig {
-                centres: Some((0.4, 0.1)),
-                ..BasisConfig::default()
-            },
-        ),
+        (Timing::default(), {
+            let mut c = BasisConfig::default();
+            c.n_basis = 0;
+            c
+        }),
+        (Timing::default(), {
+            let mut c = BasisConfig::default();
+            c.width = 0.0;
+            c
+        }),
+        (Timing::default(), {
+            let mut c = BasisConfig::default();
+            c.centres = Some((0.4, 0.1));
+            c
+        }),
     ] {
         assert!(
-            Policy::new(PolicyConfig { timing, basis }, 6).is_err(),
+            Policy::new(PolicyConfig::new(timing, basis), 6).is_err(),
             "{timing:?} {basis:?}"
         );
     }

@@ -1,7 +1,7 @@
 //! The architecture, held against the code: reads every file of `src/`
 //! (but the binary's) and fails on an import that climbs a layer or on an
-//! import cycle between modules (files). The layer table is the README's
-//! (section "Architecture") and `src/lib.rs`'s.
+//! import cycle between modules (files). The layer table is the guide's
+//! (chapter "Architecture") and `src/lib.rs`'s.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
@@ -11,7 +11,8 @@ use crate::common::root;
 /// The layers, lowest first: a module may import its own layer and the ones
 /// before it in this list, never a later one.
 const LAYERS: [&[&str]; 10] = [
-    &["error", "files"],
+    // The foundation, and the guide: documentation only, it imports nothing.
+    &["error", "files", "guide"],
     &["model"],
     &["sim"],
     &["learn"],

@@ -20,7 +20,7 @@ fn every_shipped_urdf_loads() {
         let m = Morphology::from_file(&f).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
         assert!(m.dofs() >= 3, "{}", f.display());
         assert!(m.is_straight());
-        for l in &m.links {
+        for l in m.links() {
             assert!(l.mass > 0.0, "{}: link {} has an <inertial>", f.display(), l.name);
             assert!(
                 l.collision_radius.is_some(),
@@ -29,7 +29,7 @@ fn every_shipped_urdf_loads() {
                 l.name
             );
         }
-        for j in &m.joints {
+        for j in m.joints() {
             assert!(j.lower < 0.0 && j.upper > 0.0 && j.effort > 0.0 && j.velocity > 0.0);
         }
     }
@@ -88,8 +88,8 @@ fn ten_dof_and_three_dof_arms_load() {
 fn two_link_chain_lengths_come_from_joint_origins() {
     let m = load(&two_link_elements()).unwrap();
     assert_eq!(m.lengths(), vec![0.3, 0.2]);
-    assert_eq!(m.tip_link, "tip");
-    assert_eq!(m.joints[0].name, "j1");
+    assert_eq!(m.tip_link(), "tip");
+    assert_eq!(m.joints()[0].name, "j1");
 }
 
 #[test]
@@ -97,8 +97,8 @@ fn continuous_joint_is_unlimited() {
     let mut e = two_link_elements();
     e[5] = joint("j2", "continuous", "a", "b", "0.3 0 0", r#"<axis xyz="0 0 1"/>"#);
     let m = load(&e).unwrap();
-    assert!(m.joints[1].continuous);
-    assert_eq!(m.joints[1].upper, f64::INFINITY);
+    assert!(m.joints()[1].continuous);
+    assert_eq!(m.joints()[1].upper, f64::INFINITY);
 }
 
 #[test]
@@ -106,7 +106,7 @@ fn reversed_axis_turns_the_other_way() {
     let mut e = two_link_elements();
     e[5] = revolute("j2", "a", "b", "0.3 0 0", "0 0 -1");
     let m = load(&e).unwrap();
-    assert_eq!(m.joints[1].sign, -1.0);
+    assert_eq!(m.joints()[1].sign, -1.0);
     let tip = m.end_effector(&[0.0, 0.5]);
     assert!(tip[1] < 0.0, "a positive angle about -z turns clockwise: {tip:?}");
 }
@@ -150,12 +150,12 @@ fn fixed_joints_in_the_middle_are_merged() {
     assert_eq!(m.dofs(), 2);
     assert!((m.lengths()[0] - 0.3).abs() < 1e-12);
     // Two masses of 0.1 with centres at 0.05 and 0.15 along the link.
-    assert!((m.links[0].mass - 0.2).abs() < 1e-12);
-    assert!((m.links[0].com[0] - 0.1).abs() < 1e-12);
+    assert!((m.links()[0].mass - 0.2).abs() < 1e-12);
+    assert!((m.links()[0].com[0] - 0.1).abs() < 1e-12);
     // Inertia: 2 x 0.001 about their own centres + 2 x 0.1 x 0.05² (parallel axes).
-    assert!((m.links[0].inertia - (0.002 + 0.0005)).abs() < 1e-12);
+    assert!((m.links()[0].inertia - (0.002 + 0.0005)).abs() < 1e-12);
     // The tip link's mass (0.1 at 0.05 past the tip) merges into the last link.
-    assert!((m.links[1].mass - 0.2).abs() < 1e-12);
+    assert!((m.links()[1].mass - 0.2).abs() < 1e-12);
 }
 
 #[test]

@@ -11,14 +11,16 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
 }
 
 fn config(h: f64, floor: f64) -> PiBBConfig {
-    PiBBConfig {
-        samples: 3,
-        weighting: Weighting::PiBB { h },
-        bounds: Bounds {
-            floor,
-            ..Bounds::default()
-        },
-        ..PiBBConfig::default()
+    {
+        let mut c = PiBBConfig::default();
+        c.samples = 3;
+        c.weighting = Weighting::PiBB { h };
+        c.bounds = {
+            let mut c = Bounds::default();
+            c.floor = floor;
+            c
+        };
+        c
     }
 }
 
@@ -171,10 +173,11 @@ fn diagonal_covariance_drops_the_correlations() {
 
 #[test]
 fn ask_draws_k_samples_with_the_right_spread_and_mean_first_if_asked() {
-    let mut c = PiBBConfig {
-        samples: 4000,
-        lambda_init: 0.5,
-        ..PiBBConfig::default()
+    let mut c = {
+        let mut c = PiBBConfig::default();
+        c.samples = 4000;
+        c.lambda_init = 0.5;
+        c
     };
     let mut es = PiBB::new(c, 2, 3).unwrap();
     es.set_mean(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0]).unwrap();
@@ -217,39 +220,48 @@ fn same_seed_same_numbers() {
 #[test]
 fn bad_configurations_and_calls_are_refused() {
     let bad = [
-        PiBBConfig {
-            samples: 1,
-            ..PiBBConfig::default()
+        {
+            let mut c = PiBBConfig::default();
+            c.samples = 1;
+            c
         },
-        PiBBConfig {
-            lambda_init: 0.0,
-            ..PiBBConfig::default()
+        {
+            let mut c = PiBBConfig::default();
+            c.lambda_init = 0.0;
+            c
         },
-        PiBBConfig {
-            weighting: Weighting::PiBB { h: -1.0 },
-            ..PiBBConfig::default()
+        {
+            let mut c = PiBBConfig::default();
+            c.weighting = Weighting::PiBB { h: -1.0 };
+            c
         },
-        PiBBConfig {
-            weighting: Weighting::PiBB { h: f64::NAN },
-            ..PiBBConfig::default()
+        {
+            let mut c = PiBBConfig::default();
+            c.weighting = Weighting::PiBB { h: f64::NAN };
+            c
         },
-        PiBBConfig {
-            weighting: Weighting::CrossEntropy { elites: 21 },
-            ..PiBBConfig::default()
+        {
+            let mut c = PiBBConfig::default();
+            c.weighting = Weighting::CrossEntropy { elites: 21 };
+            c
         },
-        PiBBConfig {
-            bounds: Bounds {
-                floor: -0.1,
-                ..Bounds::default()
-            },
-            ..PiBBConfig::default()
+        {
+            let mut c = PiBBConfig::default();
+            c.bounds = {
+                let mut c = Bounds::default();
+                c.floor = -0.1;
+                c
+            };
+            c
         },
-        PiBBConfig {
-            bounds: Bounds {
-                ceiling: Some(0.01),
-                ..Bounds::default()
-            },
-            ..PiBBConfig::default()
+        {
+            let mut c = PiBBConfig::default();
+            c.bounds = {
+                let mut c = Bounds::default();
+                c.ceiling = Some(0.01);
+                c
+            };
+            c
         },
     ];
     for c in bad {
@@ -279,14 +291,7 @@ fn covariances_stay_symmetric_positive_definite_over_long_random_runs() {
         Weighting::CrossEntropy { elites: 5 },
         Weighting::CmaEs,
     ];
-    let bounds = [
-        Bounds::default(),
-        Bounds {
-            floor: 0.05,
-            relative_floor: Some(0.05),
-            ceiling: Some(10.0),
-        },
-    ];
+    let bounds = [Bounds::default(), Bounds::new(0.05, Some(0.05), Some(10.0))];
     let mut refused = 0;
     for (c, covariance) in [CovarianceForm::Full, CovarianceForm::Diagonal]
         .into_iter()
@@ -294,14 +299,13 @@ fn covariances_stay_symmetric_positive_definite_over_long_random_runs() {
     {
         for (w, &weighting) in weightings.iter().enumerate() {
             for (b, &bounds) in bounds.iter().enumerate() {
-                let config = PiBBConfig {
-                    samples: 20,
-                    lambda_init: 0.05,
-                    weighting,
-                    covariance,
-                    bounds,
-                    mean_as_first_sample: b == 1,
-                };
+                let mut config = PiBBConfig::default();
+                config.samples = 20;
+                config.lambda_init = 0.05;
+                config.weighting = weighting;
+                config.covariance = covariance;
+                config.bounds = bounds;
+                config.mean_as_first_sample = b == 1;
                 let mut es = PiBB::new(config, 3, 5).unwrap();
                 let seed = (c * 100 + w * 10 + b) as u64;
                 let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(seed);
@@ -417,10 +421,11 @@ impl pdff::optim::Observer<f64> for Seen {
 fn a_deterministic_problem_is_not_evaluated_again_at_the_mean_as_first_sample() {
     let updates = 30;
     for first_is_mean in [false, true] {
-        let config = PiBBConfig {
-            samples: 8,
-            mean_as_first_sample: first_is_mean,
-            ..PiBBConfig::default()
+        let config = {
+            let mut c = PiBBConfig::default();
+            c.samples = 8;
+            c.mean_as_first_sample = first_is_mean;
+            c
         };
         let mut outcomes = Vec::new();
         for deterministic in [false, true] {

@@ -13,8 +13,7 @@ use crate::common::root;
 use pdff::error::ObserverError;
 use pdff::observer::RerunSink;
 use pdff::observer::rerun::{
-    EYE_FOV_DEGREES, MOVEMENT_TIMELINE, Readback, RerunObserver, SHARE_RANGE, Stream, UPDATE_TIMELINE,
-    VIEW_MARGIN, movement_period, session_layout,
+    MOVEMENT_TIMELINE, Readback, RerunObserver, Stream, UPDATE_TIMELINE, movement_period, session_layout,
 };
 use pdff::output::palette::{DARK_BACKGROUND, MIN_CONTRAST, ROLLOUT, contrast};
 use pdff::prelude::*;
@@ -29,9 +28,10 @@ fn human() -> Morphology {
 }
 
 fn config() -> SessionConfig {
-    SessionConfig {
-        updates: UPDATES,
-        ..SessionConfig::default()
+    {
+        let mut c = SessionConfig::default();
+        c.updates = UPDATES;
+        c
     }
 }
 
@@ -202,12 +202,11 @@ fn series_are_named_after_the_urdf_joints() {
     }
     // Another arm, other names.
     let mut named = human();
-    for (j, name) in named
-        .joints
-        .iter_mut()
-        .zip(["shoulder", "elbow", "wrist", "f1", "f2", "f3"])
+    for (i, name) in ["shoulder", "elbow", "wrist", "f1", "f2", "f3"]
+        .into_iter()
+        .enumerate()
     {
-        j.name = name.to_string();
+        named = named.with_joint(i, |j| j.name = name.to_string()).unwrap();
     }
     let (_, readback) = in_memory(&named, "");
     assert_eq!(
@@ -387,14 +386,13 @@ fn the_arm_is_drawn_y_up_in_a_fixed_view_covering_the_reach_disc() {
     assert_eq!(target, [0.0, 0.0, 0.0]);
     assert_eq!([position[0], position[1]], [0.0, 0.0]);
     assert!(position[2] > 0.0);
-    // The view's half height at the plane covers the reach disc with its margin.
-    let half = position[2] as f64 * (EYE_FOV_DEGREES.to_radians() / 2.0).tan();
+    // The view's half height at the plane (rerun's 3-D eye sees 50° from
+    // top to bottom) covers the reach disc with a margin of 10 %.
+    const RERUN_EYE_FOV_DEGREES: f64 = 50.0;
+    let half = position[2] as f64 * (RERUN_EYE_FOV_DEGREES.to_radians() / 2.0).tan();
     let reach = arm.total_length();
-    assert!(half >= reach * (1.0 + VIEW_MARGIN) - 1e-6, "{half} vs {reach}");
-    assert!(
-        half <= reach * (1.0 + 2.0 * VIEW_MARGIN),
-        "{half}: the arm fills the view"
-    );
+    assert!(half >= reach * 1.1 - 1e-6, "{half} vs {reach}");
+    assert!(half <= reach * 1.2, "{half}: the arm fills the view");
     // The target is above the base: y up in the data too.
     let target_point = readback.points_at_time("arm/target", UPDATE_TIMELINE, 1);
     assert_eq!(target_point, vec![[0.0, 0.85, 0.0]]);
@@ -407,8 +405,8 @@ fn the_arm_is_drawn_y_up_in_a_fixed_view_covering_the_reach_disc() {
         &format!("{relative}/ScalarAxis"),
         bp::ScalarAxis::descriptor_range().component,
     );
-    assert_eq!(range, Some(SHARE_RANGE));
-    const { assert!(SHARE_RANGE[1] > 1.5) };
+    // Shares lie in [0, 1]; the band above 1 holds the legend.
+    assert_eq!(range, Some([0.0, 1.55]));
 }
 
 #[test]
@@ -486,9 +484,10 @@ fn shapes_urdf(dir: &Path) -> std::path::PathBuf {
 fn the_robots_own_shapes_are_drawn_and_what_cannot_be_is_said() {
     let dir = tempfile::tempdir().unwrap();
     let arm = Morphology::from_file(shapes_urdf(dir.path())).unwrap();
-    let config = SessionConfig {
-        updates: 3,
-        ..SessionConfig::default()
+    let config = {
+        let mut c = SessionConfig::default();
+        c.updates = 3;
+        c
     };
     let (_, _, readback) = in_memory_with(&arm, [0.3, 0.3], config, "");
     let has = |entity: &str, component: &str| {
@@ -529,10 +528,11 @@ fn the_robots_own_shapes_are_drawn_and_what_cannot_be_is_said() {
 #[test]
 fn dynamic_mode_streams_the_simulated_movement_with_the_desired_as_a_ghost() {
     let arm = human();
-    let config = SessionConfig {
-        updates: 4,
-        mode: Mode::Dynamic(DynamicsConfig::default()),
-        ..SessionConfig::default()
+    let config = {
+        let mut c = SessionConfig::default();
+        c.updates = 4;
+        c.mode = Mode::Dynamic(DynamicsConfig::default());
+        c
     };
     let (record, means, readback) = in_memory_with(&arm, [0.0, 0.85], config.clone(), "");
     let paths = readback.entity_paths();
@@ -569,13 +569,15 @@ fn dynamic_mode_streams_the_simulated_movement_with_the_desired_as_a_ghost() {
 #[test]
 fn a_dynamic_session_against_an_obstacle_streams_every_update() {
     let arm = human();
-    let config = SessionConfig {
-        mode: Mode::Dynamic(pdff::sim::DynamicsConfig {
-            obstacles: vec![pdff::sim::Obstacle::ball([0.3, 0.5], 0.05)],
-            collision_weight: 1.0,
-            ..pdff::sim::DynamicsConfig::default()
-        }),
-        ..SessionConfig::default()
+    let config = {
+        let mut c = SessionConfig::default();
+        c.mode = Mode::Dynamic({
+            let mut c = pdff::sim::DynamicsConfig::default();
+            c.obstacles = vec![pdff::sim::Obstacle::ball([0.3, 0.5], 0.05)];
+            c.collision_weight = 1.0;
+            c
+        });
+        c
     };
     let (record, _, readback) = in_memory_with(&arm, [0.0, 0.85], config.clone(), "");
     assert_eq!(record.lambdas.len(), config.updates);

@@ -15,7 +15,10 @@ fn robot_file(name: &str) -> std::path::PathBuf {
 }
 
 fn load_robot(name: &str, selection: &Selection) -> Morphology {
-    Morphology::from_file_with(robot_file(name), selection).unwrap_or_else(|e| panic!("{name}: {e}"))
+    Morphology::loader()
+        .selection(selection.clone())
+        .file(robot_file(name))
+        .unwrap_or_else(|e| panic!("{name}: {e}"))
 }
 
 fn ur_selection() -> Selection {
@@ -27,19 +30,19 @@ fn panda_selection() -> Selection {
 }
 
 fn assert_lengths(m: &Morphology, want: &[f64], tolerance: f64) {
-    assert_eq!(m.dofs(), want.len(), "{}", m.name);
+    assert_eq!(m.dofs(), want.len(), "{}", m.name());
     for (got, want) in m.lengths().iter().zip(want) {
         assert!(
             (got - want).abs() <= tolerance,
             "{}: {:?} vs {want:?}",
-            m.name,
+            m.name(),
             m.lengths()
         );
     }
 }
 
 fn has_note(m: &Morphology, pred: impl Fn(&Note) -> bool) -> bool {
-    m.info.notes.iter().any(pred)
+    m.info().notes.iter().any(pred)
 }
 
 /// The problems of an error, one or several.
@@ -55,25 +58,25 @@ fn ur_like_sub_chain_has_the_ur5_lengths_and_its_tool_frame_is_a_coincident_tip(
     let m = load_robot("ur_like.urdf", &ur_selection());
     // Upper arm 0.425, forearm 0.39225, wrist 1 to wrist 2 0.09465 in the plane.
     assert_lengths(&m, &[0.425, 0.39225, 0.09465], 1e-12);
-    assert_eq!(m.tip_link, "ee_link");
-    assert_eq!(m.info.base_link, "world");
-    let locked: Vec<&str> = m.info.locked.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(m.tip_link(), "ee_link");
+    assert_eq!(m.info().base_link, "world");
+    let locked: Vec<&str> = m.info().locked.iter().map(|(n, _)| n.as_str()).collect();
     assert_eq!(locked, ["shoulder_pan_joint", "wrist_2_joint", "wrist_3_joint"]);
     assert!(has_note(
         &m,
         |n| matches!(n, Note::CoincidentTips { tip, others } if tip == "ee_link" && others.contains("tool0"))
     ));
     // The offsets along the axes (0.13585 - 0.1197, then 0.093 + 0.0823) are out of the plane.
-    let off = &m.info.out_of_plane;
+    let off = &m.info().out_of_plane;
     assert!(
         (off[1] + 0.1197).abs() < 1e-12 && (off[3] - (-0.1197 + 0.093 + 0.0823)).abs() < 1e-12,
         "{off:?}"
     );
     // The wrist link stands at a right angle to the forearm.
-    assert!((m.links[2].rest_angle.abs() - std::f64::consts::FRAC_PI_2).abs() < 1e-9);
+    assert!((m.links()[2].rest_angle.abs() - std::f64::consts::FRAC_PI_2).abs() < 1e-9);
     // The tool frame as the tip gives the same arm.
     let tool = load_robot("ur_like.urdf", &ur_selection().tip("tool0"));
-    assert_eq!(tool.tip_link, "tool0");
+    assert_eq!(tool.tip_link(), "tool0");
     assert_eq!(tool.lengths(), m.lengths());
 }
 
@@ -123,18 +126,18 @@ fn panda_like_sub_chain_has_the_panda_lengths_with_the_hand_as_tip_and_ignores_t
     assert!(
         (want[0] - 0.327).abs() < 5e-4 && (want[1] - 0.393).abs() < 5e-4 && (want[2] - 0.139).abs() < 5e-4
     );
-    assert_eq!(m.tip_link, "panda_hand");
+    assert_eq!(m.tip_link(), "panda_hand");
     assert!(has_note(
         &m,
         |n| matches!(n, Note::IgnoredJoints { joints, count: 2 } if joints.contains("panda_finger_joint1"))
     ));
-    assert!(m.info.out_of_plane.iter().all(|o| o.abs() < 1e-12));
+    assert!(m.info().out_of_plane.iter().all(|o| o.abs() < 1e-12));
     // The fingers hang on a prismatic joint: their mass is not the hand's.
     let hand_and_link7_and_link6 = 1.55 + 0.54 + 0.73;
     assert!(
-        (m.links[2].mass - hand_and_link7_and_link6).abs() < 1e-12,
+        (m.links()[2].mass - hand_and_link7_and_link6).abs() < 1e-12,
         "{}",
-        m.links[2].mass
+        m.links()[2].mass
     );
 }
 
@@ -142,17 +145,21 @@ fn panda_like_sub_chain_has_the_panda_lengths_with_the_hand_as_tip_and_ignores_t
 fn a_locked_joint_outside_its_limits_is_refused_and_a_lock_inside_them_moves_the_arm() {
     // Without panda_joint4 in the arm it is locked at 0, outside [-3.0718, -0.0698].
     let sel = Selection::joints(["panda_joint2", "panda_joint6"]);
-    let e = Morphology::from_file_with(robot_file("panda_like.urdf"), &sel).unwrap_err();
+    let panda = |sel: Selection| {
+        Morphology::loader()
+            .selection(sel)
+            .file(robot_file("panda_like.urdf"))
+    };
+    let e = panda(sel.clone()).unwrap_err();
     assert!(
         problems(&e).iter().any(|p| matches!(p, MorphologyError::BadLockAngle { joint, angle, .. } if joint == "panda_joint4" && *angle == 0.0)),
         "{e}"
     );
     assert!(e.to_string().contains("--lock panda_joint4="), "{e}");
-    let bent =
-        Morphology::from_file_with(robot_file("panda_like.urdf"), &sel.lock("panda_joint4", -1.5)).unwrap();
+    let bent = panda(sel.lock("panda_joint4", -1.5)).unwrap();
     assert_eq!(bent.dofs(), 2);
     assert_eq!(
-        bent.info
+        bent.info()
             .locked
             .iter()
             .find(|(n, _)| n == "panda_joint4")
@@ -166,7 +173,12 @@ fn a_locked_joint_outside_its_limits_is_refused_and_a_lock_inside_them_moves_the
 
 #[test]
 fn selection_mistakes_name_the_joint_and_the_candidates() {
-    let bad = |sel: Selection| Morphology::from_file_with(robot_file("panda_like.urdf"), &sel).unwrap_err();
+    let bad = |sel: Selection| {
+        Morphology::loader()
+            .selection(sel)
+            .file(robot_file("panda_like.urdf"))
+            .unwrap_err()
+    };
     let e = bad(Selection::joints(["panda_joint2", "elbow"]));
     assert!(
         matches!(e, MorphologyError::UnknownJoint { ref joint, role: "--joints", ref candidates } if joint == "elbow" && candidates.contains("'panda_joint7'")),
@@ -201,7 +213,7 @@ fn acrobot_with_undeclared_world_and_nameless_materials_loads_with_its_tip_from_
     let m = load_robot("acrobot.urdf", &Selection::all());
     // The lower link's cylinder (length 2.1, centred 1 below the elbow) ends 2.05 below it.
     assert_lengths(&m, &[1.0, 2.05], 1e-12);
-    assert_eq!(m.info.base_link, "world");
+    assert_eq!(m.info().base_link, "world");
     assert!(has_note(
         &m,
         |n| matches!(n, Note::UndeclaredBase { link } if link == "world")
@@ -214,7 +226,7 @@ fn acrobot_with_undeclared_world_and_nameless_materials_loads_with_its_tip_from_
         &m,
         |n| matches!(n, Note::TipFromGeometry { link, element: "collision", shape: "cylinder" } if link == "lower_link")
     ));
-    assert!(m.joints.iter().all(|j| j.continuous));
+    assert!(m.joints().iter().all(|j| j.continuous));
 }
 
 #[test]
@@ -222,7 +234,7 @@ fn rrbot_ignores_its_camera_and_laser_for_the_tip_but_counts_their_mass() {
     let m = load_robot("rrbot.urdf", &Selection::all());
     // link3's box reaches from 0.05 below to 0.95 above its joint.
     assert_lengths(&m, &[0.9, 0.95], 1e-12);
-    assert_eq!(m.tip_link, "link3");
+    assert_eq!(m.tip_link(), "link3");
     assert!(has_note(&m, |n| matches!(
         n,
         Note::TipFromGeometry { shape: "box", .. }
@@ -232,9 +244,9 @@ fn rrbot_ignores_its_camera_and_laser_for_the_tip_but_counts_their_mass() {
         |n| matches!(n, Note::IgnoredLinks { links, count: 2 } if links.contains("camera_link") && links.contains("hokuyo_link"))
     ));
     assert!(
-        (m.links[1].mass - (1.0 + 2e-5)).abs() < 1e-12,
+        (m.links()[1].mass - (1.0 + 2e-5)).abs() < 1e-12,
         "{}",
-        m.links[1].mass
+        m.links()[1].mass
     );
 }
 
@@ -242,7 +254,7 @@ fn rrbot_ignores_its_camera_and_laser_for_the_tip_but_counts_their_mass() {
 fn double_pendulum_without_limits_is_unlimited_with_a_note() {
     let m = load_robot("double_pendulum.urdf", &Selection::all());
     assert_lengths(&m, &[0.5, 0.5], 1e-12);
-    let hinge = &m.joints[1];
+    let hinge = &m.joints()[1];
     assert!(hinge.continuous && hinge.lower == f64::NEG_INFINITY && hinge.upper == f64::INFINITY);
     assert_eq!(hinge.effort, 5.0);
     assert!(has_note(
@@ -260,14 +272,14 @@ fn double_pendulum_without_limits_is_unlimited_with_a_note() {
         r#"<axis xyz="0 0 1"/><limit lower="0" upper="0" effort="1" velocity="1"/>"#,
     );
     let m = Morphology::from_urdf_str(&robot(&e)).unwrap();
-    assert!(m.joints[1].continuous);
+    assert!(m.joints()[1].continuous);
 }
 
 #[test]
 fn small_mesh_arm_never_reads_its_missing_meshes() {
     let m = load_robot("small_mesh_arm.urdf", &Selection::all());
     assert_lengths(&m, &[0.12, 0.08], 1e-12);
-    assert!(m.links.iter().all(|l| l.collision_radius.is_none()));
+    assert!(m.links().iter().all(|l| l.collision_radius.is_none()));
     assert!((m.length_scale() - 0.2).abs() < 1e-15);
 }
 
@@ -299,8 +311,8 @@ fn limit_without_velocity_and_joint_without_axis_are_notes() {
     ];
     let m = Morphology::from_urdf_str(&robot(&e)).unwrap();
     assert_eq!(m.lengths(), [0.3, 0.2]);
-    assert_eq!(m.joints[0].velocity, 0.0);
-    assert_eq!(m.joints[1].velocity, 2.0);
+    assert_eq!(m.joints()[0].velocity, 0.0);
+    assert_eq!(m.joints()[1].velocity, 2.0);
     assert!(has_note(
         &m,
         |n| matches!(n, Note::LimitWithoutVelocity { joints, count: 1 } if joints == "'j1'")
@@ -365,7 +377,7 @@ fn files_above_the_size_limit_are_refused_unread() {
     let path = dir.path().join("arm.urdf");
     std::fs::write(&path, robot(&two_link_elements())).unwrap();
     assert!(Morphology::from_file(&path).is_ok());
-    let e = Morphology::from_file_limited(&path, &Selection::all(), 100).unwrap_err();
+    let e = Morphology::loader().max_bytes(100).file(&path).unwrap_err();
     assert!(
         matches!(e, MorphologyError::TooLarge { limit: 100, ref size, .. } if size.ends_with(" bytes")),
         "{e}"
@@ -470,10 +482,11 @@ fn the_same_arm_at_0_2_2_and_20_metres_reaches_equally_well() {
 
 #[test]
 fn dynamic_mode_counts_torque_saturation() {
-    let config = SessionConfig {
-        updates: 10,
-        mode: Mode::Dynamic(DynamicsConfig::default()),
-        ..SessionConfig::default()
+    let config = {
+        let mut c = SessionConfig::default();
+        c.updates = 10;
+        c.mode = Mode::Dynamic(DynamicsConfig::default());
+        c
     };
     let weak = load_robot("saturating_arm.urdf", &Selection::all());
     let record = Session::new(&weak, [0.36, 0.48], config.clone(), 1)
@@ -494,9 +507,10 @@ fn dynamic_mode_counts_torque_saturation() {
     let record = Session::new(
         &strong,
         [0.36, 0.48],
-        SessionConfig {
-            updates: 2,
-            ..SessionConfig::default()
+        {
+            let mut c = SessionConfig::default();
+            c.updates = 2;
+            c
         },
         1,
     )
@@ -504,29 +518,6 @@ fn dynamic_mode_counts_torque_saturation() {
     .run(&mut [])
     .unwrap();
     assert!(!pdff::output::session_csv(&record).unwrap().contains("saturated"));
-}
-
-#[test]
-fn saturated_sessions_keep_their_count_in_session_files() {
-    use pdff::study::{SessionResult, decode_session, encode_session};
-    let mut r = SessionResult {
-        target_index: 1,
-        session: 2,
-        target: [0.1, 0.2],
-        seed: 3,
-        lambdas: vec![vec![0.05, 0.06]],
-        final_error: 0.5,
-        final_cost: Default::default(),
-        non_finite: 0,
-    };
-    let plain = encode_session(9, &r);
-    assert_eq!(&plain[..8], b"PDFFSES3");
-    r.final_cost.saturated = 17;
-    let bytes = encode_session(9, &r);
-    assert_eq!(&bytes[..8], b"PDFFSES4");
-    assert_eq!(bytes.len(), plain.len() + 8);
-    let (_, back) = decode_session(&bytes).unwrap();
-    assert_eq!(back.final_cost.saturated, 17);
 }
 
 #[test]

@@ -5,7 +5,7 @@ use pdff::analysis::ablation::{VARIANTS, variant_config};
 use pdff::analysis::{ArmCurves, Claim, SeedRun, replicate};
 use pdff::prelude::*;
 use pdff::sim::Kinematics;
-use pdff::study::{Preset, Silent, StudyConfig, run_arm};
+use pdff::study::{Experiment, Preset, StudyConfig};
 
 use crate::common::root;
 
@@ -36,19 +36,21 @@ fn the_2013_preset_is_as_close_to_the_authors_code_as_two_seeds_are_to_each_othe
         })
         .collect();
     let run = |preset: Preset, seed: u64| -> SeedRun {
-        let config = StudyConfig {
-            session: SessionConfig {
-                kinematics: Kinematics::Analytic,
-                ..preset.config()
-            },
-            seed,
-            ..StudyConfig::default()
+        let config = {
+            let mut c = StudyConfig::default();
+            c.session = {
+                let mut c = preset.config();
+                c.kinematics = Kinematics::Analytic;
+                c
+            };
+            c.seed = seed;
+            c
         };
         let curves = arms
             .iter()
             .map(|(n, m)| ArmCurves {
                 arm: n.clone(),
-                mean_lambda: run_arm(m, n, &config, &Silent).unwrap().summary.mean_lambda,
+                mean_lambda: Experiment::new(m, n, &config).run().unwrap().summary.mean_lambda,
             })
             .collect();
         SeedRun {
@@ -198,9 +200,10 @@ fn claim_fractions_from_hand_made_seeds() {
 
 #[test]
 fn the_ablation_has_128_distinct_configurations() {
-    let base = SessionConfig {
-        kinematics: Kinematics::Analytic,
-        ..Preset::Paper.config()
+    let base = {
+        let mut c = Preset::Paper.config();
+        c.kinematics = Kinematics::Analytic;
+        c
     };
     let configs: Vec<SessionConfig> = (0..VARIANTS).map(|i| variant_config(i, &base)).collect();
     for i in 0..VARIANTS {

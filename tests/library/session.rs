@@ -12,7 +12,11 @@ fn human() -> Morphology {
 /// Total exploration rises well above its start, peaks inside the session
 /// and falls back below half its peak by the end.
 fn rises_then_falls(total: &[f64]) -> Result<(), String> {
-    let (peak_at, peak) = pdff::study::statistics::argmax(total);
+    let (peak_at, peak) =
+        total.iter().copied().enumerate().fold(
+            (0, f64::NEG_INFINITY),
+            |b, (i, v)| if v > b.1 { (i, v) } else { b },
+        );
     let last = total[total.len() - 1];
     if peak > 10.0 * total[0] && (2..total.len() - 10).contains(&peak_at) && last < 0.5 * peak {
         Ok(())
@@ -88,9 +92,10 @@ fn observers_see_every_update_in_order() {
         }
     }
     let arm = human();
-    let config = SessionConfig {
-        updates: 5,
-        ..SessionConfig::default()
+    let config = {
+        let mut c = SessionConfig::default();
+        c.updates = 5;
+        c
     };
     let mut log = Log::default();
     let record = Session::new(&arm, [0.0, 0.85], config, 1)
@@ -137,9 +142,10 @@ fn any_chain_learns_ten_and_three_joints() {
 #[test]
 fn bad_session_parameters_are_refused() {
     let arm = human();
-    let zero_updates = SessionConfig {
-        updates: 0,
-        ..SessionConfig::default()
+    let zero_updates = {
+        let mut c = SessionConfig::default();
+        c.updates = 0;
+        c
     };
     assert!(Session::new(&arm, [0.0, 0.85], zero_updates, 1).is_err());
     assert!(Session::new(&arm, [f64::NAN, 0.85], SessionConfig::default(), 1).is_err());
@@ -188,15 +194,29 @@ fn an_observer_can_stop_a_run_and_a_failing_one_stops_it_with_its_error() {
 }
 
 #[test]
-fn a_hand_built_morphology_without_joints_is_an_error_not_a_panic() {
-    let mut empty = human();
-    empty.joints.clear();
-    empty.links.clear();
-    assert!(Arm::new(&empty).is_err());
-    assert!(Session::new(&empty, [0.0, 0.5], SessionConfig::default(), 1).is_err());
-    let mut mismatched = human();
-    mismatched.links.pop();
-    assert!(Arm::new(&mismatched).is_err());
+fn no_morphology_without_joints_or_with_a_broken_link_can_be_made() {
+    // A morphology's invariants hold by construction: there is no way to
+    // build one without joints, or to edit one into an invalid arm.
+    assert!(matches!(
+        Morphology::planar_chain("empty", &[]),
+        Err(pdff::error::MorphologyError::NoMovableJoint)
+    ));
+    let arm = human();
+    assert!(matches!(
+        arm.with_link(6, |l| l.length = 0.1),
+        Err(pdff::error::MorphologyError::NoSuchIndex {
+            index: 6,
+            count: 6,
+            ..
+        })
+    ));
+    assert!(arm.with_link(2, |l| l.length = 0.0).is_err());
+    assert!(arm.with_link(2, |l| l.mass = f64::NAN).is_err());
+    assert!(arm.with_joint(0, |j| j.sign = 0.5).is_err());
+    // An edit that keeps the arm valid gives a valid arm.
+    let heavier = arm.with_link(0, |l| l.mass *= 2.0).unwrap();
+    assert_eq!(heavier.links()[0].mass, 2.0 * arm.links()[0].mass);
+    assert!(Session::new(&heavier, [0.0, 0.5], SessionConfig::default(), 1).is_ok());
 }
 
 #[test]
@@ -204,9 +224,10 @@ fn sessions_sharing_one_arm_give_the_numbers_of_sessions_building_their_own() {
     let m = human();
     let arm = Arm::new(&m).unwrap();
     for preset in [Preset::Paper, Preset::Matlab2013] {
-        let config = SessionConfig {
-            updates: 15,
-            ..preset.config()
+        let config = {
+            let mut c = preset.config();
+            c.updates = 15;
+            c
         };
         for (seed, target) in [(1, [0.0, 0.85]), (2, [0.4, 0.5])] {
             let session = Session::new(&m, target, config.clone(), seed).unwrap();

@@ -14,7 +14,7 @@ fn close(a: [f64; 3], b: [f64; 3]) -> bool {
 #[test]
 fn the_shipped_arms_carry_one_cylinder_along_each_link() {
     let arm = Morphology::from_file(root().join("urdf/human.urdf")).unwrap();
-    for link in &arm.links {
+    for link in arm.links() {
         assert_eq!(link.shapes.len(), 1, "{}", link.name);
         let s = &link.shapes[0];
         assert_eq!(s.source, ShapeSource::Visual);
@@ -41,7 +41,7 @@ fn the_shipped_arms_carry_one_cylinder_along_each_link() {
         ];
         assert!(close(axis, [1.0, 0.0, 0.0]), "{axis:?}");
     }
-    assert!(arm.base_shapes.is_empty());
+    assert!(arm.base_shapes().is_empty());
 }
 
 /// An arm in the x-z plane (axes along y): the link frames are the plane's,
@@ -62,17 +62,17 @@ fn shapes_are_placed_in_the_plane_frame_of_their_link() {
     </robot>"#;
     let arm = Morphology::from_urdf_str(urdf).unwrap();
     // Plane normal +y, +x towards the tip, so the plane's +y is y × x = -z.
-    assert_eq!(arm.normal, [0.0, 1.0, 0.0]);
-    let a = &arm.links[0].shapes;
+    assert_eq!(arm.normal(), [0.0, 1.0, 0.0]);
+    let a = &arm.links()[0].shapes;
     assert_eq!(a.len(), 1, "visuals only when a link has them");
     assert!(close(a[0].position, [0.1, -0.02, 0.0]), "{:?}", a[0].position);
-    let b = &arm.links[1].shapes;
+    let b = &arm.links()[1].shapes;
     assert_eq!(b.len(), 1, "the collision sphere; the zero-size box is skipped");
     assert_eq!(b[0].source, ShapeSource::Collision);
     assert!(close(b[0].position, [0.05, 0.0, 0.0]));
-    assert_eq!(arm.base_shapes.len(), 1);
+    assert_eq!(arm.base_shapes().len(), 1);
     assert_eq!(
-        arm.base_shapes[0].geometry,
+        arm.base_shapes()[0].geometry,
         ShapeGeometry::Sphere { radius: 0.05 }
     );
 }
@@ -94,7 +94,7 @@ fn meshes_are_found_next_to_the_urdf_file_and_never_through_ros() {
     let path = dir.path().join("m.urdf");
     std::fs::write(&path, urdf).unwrap();
     let arm = Morphology::from_file(&path).unwrap();
-    let files: Vec<Option<std::path::PathBuf>> = arm.links[0]
+    let files: Vec<Option<std::path::PathBuf>> = arm.links()[0]
         .shapes
         .iter()
         .map(|s| match &s.geometry {
@@ -104,8 +104,7 @@ fn meshes_are_found_next_to_the_urdf_file_and_never_through_ros() {
         .collect();
     assert_eq!(files, vec![Some(dir.path().join("meshes/a.stl")), None, None]);
     // Shapes are not part of what a study's fingerprint hashes.
-    let mut plain = arm.clone();
-    plain.links[0].shapes.clear();
+    let plain = arm.with_link(0, |l| l.shapes.clear()).unwrap();
     assert_eq!(
         serde_json::to_string(&plain).unwrap(),
         serde_json::to_string(&arm).unwrap()

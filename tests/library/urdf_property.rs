@@ -211,10 +211,10 @@ fn random_text(rng: &mut Xoshiro256PlusPlus) -> String {
 /// `Morphology::validate`, and that it becomes an arm with a finite hand.
 fn check_accepted(m: &Morphology) -> Result<(), String> {
     let fin = |v: f64| v.is_finite();
-    if m.dofs() == 0 || m.links.len() != m.dofs() {
-        return Err(format!("{} joints, {} links", m.dofs(), m.links.len()));
+    if m.dofs() == 0 || m.links().len() != m.dofs() {
+        return Err(format!("{} joints, {} links", m.dofs(), m.links().len()));
     }
-    for l in &m.links {
+    for l in m.links() {
         if !(fin(l.length) && l.length > 0.0) {
             return Err(format!("link {} length {}", l.name, l.length));
         }
@@ -234,7 +234,7 @@ fn check_accepted(m: &Morphology) -> Result<(), String> {
     if !fin(m.total_length()) {
         return Err(format!("total length {}", m.total_length()));
     }
-    for j in &m.joints {
+    for j in m.joints() {
         let limits = if j.continuous {
             j.lower == f64::NEG_INFINITY && j.upper == f64::INFINITY
         } else {
@@ -245,11 +245,12 @@ fn check_accepted(m: &Morphology) -> Result<(), String> {
             return Err(format!("joint {j:?}"));
         }
     }
-    let n = m.normal;
+    let n = m.normal();
     if ((n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt() - 1.0).abs() > 1e-9 {
         return Err(format!("normal {n:?}"));
     }
-    m.validate().map_err(|e| format!("validate: {e}"))?;
+    // Editing nothing re-checks every invariant of the loaded arm.
+    m.with_joint(0, |_| ()).map_err(|e| format!("validate: {e}"))?;
     let arm = Arm::new(m).map_err(|e| format!("Arm::new: {e}"))?;
     let q: Vec<f64> = (0..m.dofs()).map(|i| 0.1 * i as f64).collect();
     let tip = arm.end_effector(&q).map_err(|e| format!("end effector: {e}"))?;

@@ -7,17 +7,23 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use anyhow::{Result, bail};
 use clap::Args;
 
-use pdff::reproduce::{Ablation, ablate, ablate_shard};
+use pdff::reproduce::{Ablation, Outcome, ablate};
 use pdff::sim::Kinematics;
-use pdff::study::{DEFAULT_SESSIONS_PER_TARGET, Mode, Preset, SessionResult, StudyConfig, StudyObserver};
+use pdff::study::{
+    DEFAULT_SESSIONS_PER_TARGET, Mode, Preset, SessionResult, Shard, StudyConfig, StudyObserver,
+};
 
 use crate::args::{LearningOptions, Notices, UrdfOptions, check_threads, load_arms, pick_targets};
+
+/// The variants, as the library counts them.
+const VARIANTS: usize = Ablation::VARIANTS;
 
 /// `pdff ablate`.
 #[derive(Args, Debug)]
 pub struct AblateArgs {
-    /// The three paper arms' URDF files (named by their stems: human, equidistant, inverted_human).
-    #[arg(long, num_args = 3, default_values = crate::args::PAPER_URDFS)]
+    /// The three paper arms' URDF files (named by their stems: human, equidistant,
+    /// inverted_human; default: the paper's, built into pdff).
+    #[arg(long, num_args = 3)]
     pub urdf: Vec<PathBuf>,
     /// Sessions per target of every variant's study.
     #[arg(long, default_value_t = DEFAULT_SESSIONS_PER_TARGET)]
@@ -85,39 +91,42 @@ pub fn run(args: &AblateArgs) -> Result<()> {
     }
     let targets = pick_targets(args.targets)?;
     let arms = load_arms(&args.urdf, &UrdfOptions::default())?;
-    let a = Ablation {
+    let session = args
+        .learning
+        .config(Preset::Paper, Kinematics::Analytic, &Mode::Kinematic);
+    let mut a = Ablation::new(
         arms,
-        base: StudyConfig {
-            session: args
-                .learning
-                .config(Preset::Paper, Kinematics::Analytic, &Mode::Kinematic),
-            targets,
-            sessions_per_target: args.sessions,
-            seed: args.seed,
-        },
-        out: args.out.clone(),
-        resume: args.resume,
-        shown: args.shown,
-    };
-    let total = 128 * a.arms.len() * a.base.targets.len() * a.base.sessions_per_target;
+        StudyConfig::new(session, targets, args.sessions, args.seed),
+        &args.out,
+    );
+    a.resume = args.resume;
+    a.shown = args.shown;
+    a.shard = args.shard;
+    let count = Count(
+        AtomicUsize::new(0),
+        a.sessions(args.shard.unwrap_or_else(Shard::whole)),
+        args.quiet,
+    );
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads)
         .build()?;
     let started = std::time::Instant::now();
-    if let Some(shard) = args.shard {
-        let count = Count(AtomicUsize::new(0), shard.share(128) * total / 128, args.quiet);
-        let work = pool.install(|| ablate_shard(&a, shard, &count))?;
-        println!(
-            "shard {shard}: {} of 128 variants ({} read from the folder) stored in '{}' in {:.1} s; when \
-             every shard is done, run the same command with --resume instead of --shard to write the tables",
-            work.owned,
-            work.resumed,
-            args.out.join("ablation/variants").display(),
-            started.elapsed().as_secs_f64()
-        );
-        return Ok(());
-    }
-    let done = pool.install(|| ablate(&a, &Count(AtomicUsize::new(0), total, args.quiet)))?;
+    let done = match pool.install(|| ablate(&a, &count))? {
+        Outcome::Complete(done) => done,
+        Outcome::Shard(report) => {
+            let work = report.variants.unwrap_or_default();
+            println!(
+                "shard {}: {} of {VARIANTS} variants ({} read from the folder) stored in '{}' in {:.1} s; when \
+                 every shard is done, run the same command with --resume instead of --shard to write the tables",
+                report.shard,
+                work.owned,
+                work.resumed,
+                args.out.join("ablation/variants").display(),
+                started.elapsed().as_secs_f64()
+            );
+            return Ok(());
+        }
+    };
     let mut ranked = done.analysis.variants.clone();
     ranked.sort_by(|x, y| x.score.total_cmp(&y.score));
     println!("best variants (score: mean normalised error against the published numbers):");

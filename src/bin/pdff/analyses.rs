@@ -8,13 +8,14 @@ use clap::Args;
 use pdff::analysis::Analyses;
 use pdff::output::write_analyses;
 
-use crate::args::{PAPER_URDFS, UrdfOptions, load_arms};
+use crate::args::{UrdfOptions, load_arms};
 
 /// `pdff sensitivity` and `pdff interactions`.
 #[derive(Args, Debug)]
 pub struct AnalysisArgs {
-    /// The arms' URDF files (each file's stem names the arm).
-    #[arg(long, num_args = 1.., default_values = PAPER_URDFS)]
+    /// The arms' URDF files (each file's stem names the arm; default: the paper's three
+    /// arms, built into pdff).
+    #[arg(long, num_args = 1..)]
     pub urdf: Vec<PathBuf>,
     #[command(flatten)]
     pub urdf_options: UrdfOptions,

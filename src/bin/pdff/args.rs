@@ -12,7 +12,7 @@ use pdff::error::ParameterError;
 use pdff::learn::{
     DEFAULT_DT, DEFAULT_DURATION, DEFAULT_HORIZON, DEFAULT_N_BASIS, DEFAULT_WIDTH, paper_targets,
 };
-use pdff::model::{MAX_URDF_BYTES, Morphology, PaperArm, Selection};
+use pdff::model::{Loader, MAX_URDF_BYTES, Morphology, PaperArm, Selection};
 use pdff::optim::{
     DEFAULT_ELITES, DEFAULT_FLOOR, DEFAULT_H, DEFAULT_LAMBDA_INIT, DEFAULT_SAMPLES, Weighting,
 };
@@ -191,27 +191,26 @@ impl DynamicsOptions {
             None => Vec::new(),
         };
         obstacles.extend(self.obstacle.iter().copied());
-        let config = DynamicsConfig {
-            controller: match self.controller {
-                ControllerArg::ComputedTorque => Controller::ComputedTorque {
-                    gravity_compensation: self.gravity_compensation,
-                    feedback: self.ct_feedback,
-                },
-                ControllerArg::Pd => Controller::Pd {
-                    kp: self.kp,
-                    kd: self.kd,
-                },
+        let mut config = DynamicsConfig::default();
+        config.controller = match self.controller {
+            ControllerArg::ComputedTorque => Controller::ComputedTorque {
+                gravity_compensation: self.gravity_compensation,
+                feedback: self.ct_feedback,
             },
-            gravity: if self.gravity {
-                [0.0, -STANDARD_GRAVITY]
-            } else {
-                [0.0, 0.0]
+            ControllerArg::Pd => Controller::Pd {
+                kp: self.kp,
+                kd: self.kd,
             },
-            substeps: self.substeps,
-            solver_iterations: self.solver_iterations,
-            obstacles,
-            collision_weight: self.collision_weight,
         };
+        config.gravity = if self.gravity {
+            [0.0, -STANDARD_GRAVITY]
+        } else {
+            [0.0, 0.0]
+        };
+        config.substeps = self.substeps;
+        config.solver_iterations = self.solver_iterations;
+        config.obstacles = obstacles;
+        config.collision_weight = self.collision_weight;
         config.validate()?;
         Ok(Mode::Dynamic(config))
     }
@@ -283,6 +282,8 @@ pub enum WeightingArg {
 pub enum PaperArmArg {
     Human,
     Equidistant,
+    /// Also `inverted_human`, the arm's name in files and reports.
+    #[value(alias = "inverted_human")]
     InvertedHuman,
 }
 
@@ -415,13 +416,6 @@ pub fn parse_pair(text: &str) -> Result<[usize; 2], String> {
     }
 }
 
-/// The paper's three arms, the default of every study.
-pub const PAPER_URDFS: [&str; 3] = [
-    "urdf/human.urdf",
-    "urdf/equidistant.urdf",
-    "urdf/inverted_human.urdf",
-];
-
 /// Which planar chain to carve out of each URDF file, and how large a file
 /// may be (every command that reads URDF files).
 #[derive(Args, Debug, Clone)]
@@ -435,7 +429,7 @@ pub struct UrdfOptions {
     /// angle must lie within the joint's limits).
     #[arg(long, value_delimiter = ',', value_parser = parse_lock, allow_negative_numbers = true)]
     pub lock: Vec<(String, f64)>,
-    /// The end-effector link (default: the rule of the README, "Bringing your own robot").
+    /// The end-effector link (default: the rule of the guide's chapter "Bringing your own robot").
     #[arg(long)]
     pub tip: Option<String>,
     /// The largest URDF file read, in bytes (16 MiB); larger ones are refused unread.
@@ -458,11 +452,24 @@ impl Default for UrdfOptions {
 impl UrdfOptions {
     /// The library's selection.
     pub fn selection(&self) -> Selection {
-        Selection {
-            joints: self.joints.clone(),
-            locks: self.lock.clone(),
-            tip: self.tip.clone(),
+        let mut selection = match &self.joints {
+            Some(joints) => Selection::joints(joints.iter().cloned()),
+            None => Selection::all(),
+        };
+        for (joint, angle) in &self.lock {
+            selection = selection.lock(joint.clone(), *angle);
         }
+        match &self.tip {
+            Some(tip) => selection.tip(tip.clone()),
+            None => selection,
+        }
+    }
+
+    /// The library's loader with these options.
+    pub fn loader(&self) -> Loader {
+        Morphology::loader()
+            .selection(self.selection())
+            .max_bytes(self.max_urdf_bytes)
     }
 }
 
@@ -483,8 +490,20 @@ pub fn parse_lock(text: &str) -> std::result::Result<(String, f64), String> {
 
 /// Loads one arm, saying which file is not usable.
 pub fn load(path: &Path, urdf: &UrdfOptions) -> Result<Morphology> {
-    Morphology::from_file_limited(path, &urdf.selection(), urdf.max_urdf_bytes)
+    urdf.loader()
+        .file(path)
         .with_context(|| format!("'{}' is not a usable arm", path.display()))
+}
+
+/// Loads one of the paper's arms from the URDF compiled into pdff, with the
+/// same options as a file.
+pub fn load_paper(arm: PaperArm, urdf: &UrdfOptions) -> Result<Morphology> {
+    urdf.loader().text(arm.urdf()).with_context(|| {
+        format!(
+            "the built-in arm '{}' is not usable with these options",
+            arm.name()
+        )
+    })
 }
 
 fn arm_name(path: &Path) -> String {
@@ -493,8 +512,15 @@ fn arm_name(path: &Path) -> String {
 }
 
 /// Loads every arm, naming each by its file stem; refuses two equal names.
-/// The same selection applies to every file.
+/// The same selection applies to every file. No files: the paper's three
+/// arms, compiled into pdff (named human, equidistant, inverted_human).
 pub fn load_arms(paths: &[PathBuf], urdf: &UrdfOptions) -> Result<Vec<(String, Morphology)>> {
+    if paths.is_empty() {
+        return PaperArm::ALL
+            .into_iter()
+            .map(|arm| Ok((arm.name().to_string(), load_paper(arm, urdf)?)))
+            .collect();
+    }
     let mut arms: Vec<(String, Morphology)> = Vec::new();
     for path in paths {
         let name = arm_name(path);

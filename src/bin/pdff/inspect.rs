@@ -32,22 +32,22 @@ fn vector(v: [f64; 3]) -> String {
 
 /// Prints one morphology.
 fn print(path: &std::path::Path, m: &Morphology) {
-    let info = &m.info;
+    let info = m.info();
     println!(
         "{}: '{}', {} joints, reach {:.6}, base link '{}', tip link '{}'",
         path.display(),
-        m.name,
+        m.name(),
         m.dofs(),
         m.total_length(),
         info.base_link,
-        m.tip_link
+        m.tip_link()
     );
     println!(
         "  plane: normal {} and +x {} in the root frame (+x: from the first joint towards the tip)",
-        vector(m.normal),
+        vector(m.normal()),
         vector(info.plane_x)
     );
-    for (i, (j, l)) in m.joints.iter().zip(&m.links).enumerate() {
+    for (i, (j, l)) in m.joints().iter().zip(m.links()).enumerate() {
         let limits = if j.continuous {
             "unlimited".to_string()
         } else {
@@ -73,7 +73,7 @@ fn print(path: &std::path::Path, m: &Morphology) {
     }
     println!(
         "  tip '{}' out of plane {:+.6}",
-        m.tip_link,
+        m.tip_link(),
         rounded(info.out_of_plane.last().copied().unwrap_or(0.0), 6)
     );
     if info.locked.is_empty() {

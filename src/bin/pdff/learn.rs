@@ -8,21 +8,21 @@ use clap::Args;
 use pdff::error::ObserverError;
 use pdff::learn::Cost;
 use pdff::model::Note;
+use pdff::model::PaperArm;
 use pdff::optim::{Flow, Observer, UpdateState};
 use pdff::output::{session_csv, write_result};
 use pdff::sim::Kinematics;
-use pdff::study::statistics::argmax;
 use pdff::study::{Mode, Preset, REACHED_FRACTION, Session};
 
-use crate::args::{LearningOptions, RerunArgs, UrdfOptions, load, parse_point};
+use crate::args::{LearningOptions, RerunArgs, UrdfOptions, load, load_paper, parse_point};
 use crate::live::{finish_live, open_live};
 
 /// `pdff learn`.
 #[derive(Args, Debug)]
 pub struct LearnArgs {
-    /// The arm's URDF file.
-    #[arg(long, default_value = "urdf/human.urdf")]
-    pub urdf: PathBuf,
+    /// The arm's URDF file (default: the paper's human arm, built into pdff).
+    #[arg(long)]
+    pub urdf: Option<PathBuf>,
     #[command(flatten)]
     pub urdf_options: UrdfOptions,
     /// The target x,y in the arm's plane (metres; the paper's arms have reach 1).
@@ -71,7 +71,13 @@ impl Observer<Cost> for Progress {
 
 /// Runs `pdff learn`.
 pub fn learn(args: &LearnArgs) -> Result<()> {
-    let morphology = load(&args.urdf, &args.urdf_options)?;
+    let (morphology, source) = match &args.urdf {
+        Some(path) => (load(path, &args.urdf_options)?, path.display().to_string()),
+        None => (
+            load_paper(PaperArm::Human, &args.urdf_options)?,
+            "the built-in paper arm".to_string(),
+        ),
+    };
     let target = args.target;
     let mode = args.learning.dynamics.mode()?;
     let config = args.learning.config(
@@ -81,7 +87,7 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
     );
     let session = Session::new(&morphology, target, config.clone(), args.seed)?;
     let dynamic = matches!(config.mode, Mode::Dynamic(_));
-    for note in &morphology.info.notes {
+    for note in &morphology.info().notes {
         // Unlimited joints matter in dynamic mode only: there they are a warning.
         if dynamic && matches!(note, Note::UnlimitedRevolute { .. }) {
             eprintln!("warning: {note}");
@@ -101,10 +107,10 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
     if !args.quiet {
         eprintln!(
             "learning: arm '{}' ({} joints, reach {:.3}) from {}, target ({}, {}), {} updates x {} rollouts, seed {}, {}",
-            morphology.name,
+            morphology.name(),
             morphology.dofs(),
             morphology.total_length(),
-            args.urdf.display(),
+            source,
             target[0],
             target[1],
             config.updates,
@@ -128,12 +134,15 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
     };
     let title = format!(
         "learn {} ({}, {}) seed {}",
-        morphology.name, target[0], target[1], args.seed
+        morphology.name(),
+        target[0],
+        target[1],
+        args.seed
     );
     let live = open_live(
         &args.rerun,
         &title,
-        &PathBuf::from(format!("learn_{}.rrd", morphology.name)),
+        &PathBuf::from(format!("learn_{}.rrd", morphology.name())),
     )?;
     let mut viewer = match &live {
         Some(live) => {
@@ -157,7 +166,7 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
     drop(viewer);
     // Results first: a viewer problem must never cost them.
     let total = record.total_exploration();
-    let (peak_at, peak) = argmax(&total);
+    let (peak_update, peak) = record.total_peak();
     println!(
         "final: end effector ({:.4}, {:.4}), reach error {:.4}, cost {:.5} (reach {:.5}, comfort {:.5}, accel {:.5})",
         record.final_tip[0],
@@ -172,7 +181,7 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
         "exploration: sum lambda {:.4} at update 1, peak {:.4} at update {}, {:.4} at update {}",
         total[0],
         peak,
-        peak_at + 1,
+        peak_update,
         total[total.len() - 1],
         total.len()
     );

@@ -77,11 +77,11 @@ enum Command {
     /// the plane, axis signs, base and tip links, locked joints, out-of-plane offsets
     /// and every assumption the loader made (notes).
     Inspect(inspect::InspectArgs),
-    /// Write the URDF of a straight planar arm with the given link lengths
-    /// (the files in urdf/ were written by this command).
+    /// Write the URDF of a straight planar arm with the given link lengths, or one of the
+    /// paper's arms as built into pdff (the files in urdf/ were written by this command).
     Urdf {
-        /// The robot's name (default: the paper arm's name).
-        #[arg(long, required_unless_present = "paper")]
+        /// The robot's name.
+        #[arg(long, required_unless_present = "paper", conflicts_with = "paper")]
         name: Option<String>,
         /// Link lengths, proximal first, comma separated (e.g. 0.5,0.3,0.2).
         #[arg(
@@ -91,7 +91,8 @@ enum Command {
             conflicts_with = "paper"
         )]
         lengths: Vec<f64>,
-        /// One of the paper's arms instead of --lengths.
+        /// One of the paper's arms, written as built into pdff (to edit it, or to see what
+        /// the default arms are), instead of --name and --lengths.
         #[arg(long, value_enum)]
         paper: Option<PaperArmArg>,
         /// Output file (default: standard output). An existing file is replaced only when complete.
@@ -170,13 +171,10 @@ fn main() -> ExitCode {
             lengths,
             paper,
             out,
-        } => {
-            let (default_name, lengths) = match paper.map(PaperArm::from) {
-                Some(arm) => (arm.name(), arm.lengths()),
-                None => ("arm", lengths.clone()),
-            };
-            urdf::run(name.as_deref().unwrap_or(default_name), &lengths, out.as_deref())
-        }
+        } => match paper.map(PaperArm::from) {
+            Some(arm) => urdf::paper(arm, out.as_deref()),
+            None => urdf::run(name.as_deref().unwrap_or("arm"), lengths, out.as_deref()),
+        },
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -10,19 +10,13 @@ use clap::Args;
 use pdff::error::{Error, ParameterError};
 use pdff::model::Note;
 use pdff::observer::RerunSink;
-use pdff::reproduce::{
-    Ablation, Extent, Reproduction, Sweep, ablate, ablate_shard, reproduce_seeds, reproduce_seeds_shard,
-    sweep_shard,
-};
+use pdff::reproduce::{Ablation, Extent, Outcome, PAPER_DRAWS, PAPER_SEEDS, Reproduction, Sweep, reproduce};
 use pdff::sim::Kinematics;
 use pdff::study::published;
-use pdff::study::{
-    DEFAULT_SESSIONS_PER_TARGET, Mode, Preset, SessionResult, Shard, ShardWork, StudyObserver,
-};
+use pdff::study::{DEFAULT_SESSIONS_PER_TARGET, Mode, Preset, SessionResult, Shard, StudyObserver};
 
 use crate::args::{
-    LearningOptions, PAPER_URDFS, RerunArgs, UrdfOptions, check_threads, load_arms, parse_pair, parse_shard,
-    pick_targets,
+    LearningOptions, RerunArgs, UrdfOptions, check_threads, load_arms, parse_pair, parse_shard, pick_targets,
 };
 use crate::live::{finish_live, open_live};
 
@@ -30,14 +24,15 @@ use crate::live::{finish_live, open_live};
 #[derive(Args, Debug)]
 pub struct ReproduceArgs {
     /// Draws per target of the interaction analysis (pdff paper only).
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = PAPER_DRAWS)]
     pub draws: usize,
     /// Sakoe-Chiba band (in updates) of the DTW alignment of the variance figure
     /// (pdff paper only; default: no band).
     #[arg(long)]
     pub dtw_band: Option<usize>,
-    /// The arms' URDF files (each file's stem names the arm).
-    #[arg(long, num_args = 1.., default_values = PAPER_URDFS)]
+    /// The arms' URDF files (each file's stem names the arm; default: the paper's three
+    /// arms, built into pdff).
+    #[arg(long, num_args = 1..)]
     pub urdf: Vec<PathBuf>,
     #[command(flatten)]
     pub urdf_options: UrdfOptions,
@@ -142,9 +137,6 @@ pub fn parse_seeds(text: &str) -> Result<Seeds, String> {
     Ok(Seeds(seeds))
 }
 
-/// Seeds `pdff paper` replicates over by default.
-pub const PAPER_REPLICATES: u64 = 10;
-
 /// A progress bar over all sessions of a study, fed from worker threads;
 /// sessions read from the study folder count as done. It stops the study
 /// after `stop_after` computed sessions.
@@ -199,14 +191,12 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
     };
     // The draws are checked before any file is read, so that `pdff paper`
     // fails at once.
-    if let Extent::Paper { draws, .. } = extent {
-        pdff::analysis::check_draws(draws)?;
-    }
+    extent.validate()?;
     let arms = load_arms(&args.urdf, &args.urdf_options)?;
     let mode = args.learning.dynamics.mode()?;
     let dynamic = matches!(mode, Mode::Dynamic(_));
     for (name, m) in &arms {
-        for note in &m.info.notes {
+        for note in &m.info().notes {
             // Unlimited joints matter in dynamic mode only: there they are a warning.
             if dynamic && matches!(note, Note::UnlimitedRevolute { .. }) {
                 eprintln!("warning: {name}: {note}");
@@ -222,7 +212,8 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
         None if dynamic => vec![Preset::Paper],
         None => Preset::ALL.to_vec(),
     };
-    let runs = Reproduction::plan(
+    let mut r = Reproduction::new(extent, arms, &args.out);
+    r.runs = Reproduction::plan(
         &presets,
         &args.learning.switches(),
         |p| args.learning.config(p, Kinematics::Analytic, &mode),
@@ -230,17 +221,30 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
         args.sessions,
         args.seed,
     );
-    let reproduction = Reproduction {
-        extent,
-        arms,
-        runs,
-        seed: args.seed,
-        out: args.out.clone(),
-        resume: args.resume,
-        force: args.force,
-        timings: !args.no_timings,
+    r.seeds = match &args.seeds {
+        Some(Seeds(s)) => s.clone(),
+        None if paper => (args.seed..args.seed.saturating_add(PAPER_SEEDS)).collect(),
+        None => vec![args.seed],
     };
-    reproduction.validate()?;
+    r.resume = args.resume;
+    r.force = args.force;
+    r.timings = !args.no_timings;
+    r.shard = args.shard;
+    if paper && !args.no_ablation {
+        let session = args
+            .learning
+            .config(Preset::Paper, Kinematics::Analytic, &Mode::Kinematic);
+        match Ablation::beside(&r, session, args.seed) {
+            Ok(a) => r.ablation = Some(a),
+            Err(why) => eprintln!("note: {why}; left out"),
+        }
+    }
+    if paper && !args.no_sweep {
+        let options = crate::sweep::SweepOptions::default();
+        let study = options.study(&args.learning, args.seed)?;
+        r.sweep = Some(Sweep::beside(&r, study));
+    }
+    r.validate()?;
     let [t, s] = args.rerun_session;
     if t > targets.len() || s > args.sessions {
         return Err(ParameterError::new(
@@ -260,11 +264,11 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
         .num_threads(args.threads)
         .build()
         .context("cannot start the worker threads")?;
-    let total = reproduction.sessions();
+    let total = r.sessions();
     let bar = if args.quiet {
         indicatif::ProgressBar::hidden()
     } else {
-        indicatif::ProgressBar::new(total as u64).with_style(
+        indicatif::ProgressBar::new(r.planned_sessions() as u64).with_style(
             indicatif::ProgressStyle::with_template(
                 "{msg:28} [{bar:40}] {pos}/{len} sessions, {elapsed_precise} elapsed, ETA {eta}",
             )?
@@ -278,117 +282,55 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
         stop_after: args.stop_after,
         hang_after: args.hang_after,
     };
-    let seeds: Vec<u64> = match &args.seeds {
-        Some(Seeds(s)) => s.clone(),
-        None if paper => (args.seed..args.seed.saturating_add(PAPER_REPLICATES)).collect(),
-        None => vec![args.seed],
-    };
-    let ablation = (paper && !args.no_ablation)
-        .then(|| ablation_plan(args, &reproduction, &targets, &mode))
-        .transpose()?
-        .flatten();
-    let sweep = (paper && !args.no_sweep)
-        .then(|| sweep_plan(args, &reproduction))
-        .transpose()?;
-    let whole = Shard::whole();
-    let share = args.shard.unwrap_or(whole);
-    bar.set_length(
-        (seeds.len()
-            * reproduction
-                .runs
-                .iter()
-                .map(|run| {
-                    reproduction.arms.len()
-                        * share.share(run.config.targets.len() * run.config.sessions_per_target)
-                })
-                .sum::<usize>()
-            + ablation.as_ref().map_or(0, |a| {
-                share.share(128) * a.arms.len() * a.base.targets.len() * a.base.sessions_per_target
-            })
-            + sweep.as_ref().map_or(0, |s| {
-                share.share(s.ratios.len() + s.marks.len())
-                    * s.config.targets.len()
-                    * s.config.sessions_per_target
-            })) as u64,
-    );
-    if let Some(shard) = args.shard {
-        let work = pool.install(|| -> Result<[ShardWork; 3], Error> {
-            let e1 = reproduce_seeds_shard(&reproduction, &seeds, shard, &observer)?;
-            let ab = match &ablation {
-                Some(a) => ablate_shard(a, shard, &observer)?,
-                None => ShardWork::default(),
-            };
-            let sw = match &sweep {
-                Some(s) => sweep_shard(s, shard, &observer)?,
-                None => ShardWork::default(),
-            };
-            Ok([e1, ab, sw])
-        });
-        bar.finish_and_clear();
-        let [e1, ab, sw] = match work {
-            Err(Error::Interrupted) => bail!(
+    let outcome = pool.install(|| reproduce(&r, &observer));
+    bar.finish_and_clear();
+    let done = match outcome {
+        Ok(Outcome::Complete(done)) => done,
+        Ok(Outcome::Shard(report)) => {
+            let mut parts = vec![format!(
+                "{} of {} sessions ({} read from the folder)",
+                report.sessions.owned,
+                total * r.seeds.len(),
+                report.sessions.resumed
+            )];
+            if let Some(v) = report.variants {
+                parts.push(format!(
+                    "{} of {} ablation variants ({} read)",
+                    v.owned,
+                    Ablation::VARIANTS,
+                    v.resumed
+                ));
+            }
+            if let (Some(a), Some(s)) = (report.arms, &r.sweep) {
+                parts.push(format!(
+                    "{} of {} sweep arms ({} read)",
+                    a.owned,
+                    s.arms(),
+                    a.resumed
+                ));
+            }
+            println!(
+                "shard {}: {} stored in '{}'; when every shard is done, run the same command with \
+                 --resume instead of --shard to write the reports",
+                report.shard,
+                parts.join(", "),
+                args.out.display()
+            );
+            return Ok(());
+        }
+        Err(Error::Interrupted) => match args.shard {
+            Some(shard) => bail!(
                 "shard {shard}: stopped after {} computed sessions, as --stop-after asked; run the same \
                  command with --resume to finish the shard",
                 args.stop_after.unwrap_or(0)
             ),
-            other => other?,
-        };
-        let mut parts = vec![format!(
-            "{} of {} sessions ({} read from the folder)",
-            e1.owned,
-            total * seeds.len(),
-            e1.resumed
-        )];
-        if ablation.is_some() {
-            parts.push(format!(
-                "{} of 128 ablation variants ({} read)",
-                ab.owned, ab.resumed
-            ));
-        }
-        if let Some(s) = &sweep {
-            let arms = s.ratios.len() + s.marks.len();
-            parts.push(format!("{} of {arms} sweep arms ({} read)", sw.owned, sw.resumed));
-        }
-        println!(
-            "shard {shard}: {} stored in '{}'; when every shard is done, run the same command with \
-             --resume instead of --shard to write the reports",
-            parts.join(", "),
-            args.out.display()
-        );
-        return Ok(());
-    }
-    let done = pool.install(|| reproduce_seeds(&reproduction, &seeds, &observer));
-    let extra = done.as_ref().ok().map(|_| {
-        pool.install(|| -> Result<String, Error> {
-            let mut md = String::new();
-            if let Some(a) = &ablation {
-                md.push('\n');
-                md.push_str(&ablate(a, &observer)?.markdown);
-            }
-            if let Some(s) = &sweep {
-                md.push('\n');
-                md.push_str(&pdff::reproduce::sweep(s, &observer)?.markdown);
-            }
-            Ok(md)
-        })
-    });
-    bar.finish_and_clear();
-    let done = match done.and_then(|d| {
-        let extra = extra.unwrap_or_else(|| Ok(String::new()))?;
-        if !extra.is_empty() {
-            let mut report = d.main.report_text.clone();
-            report.push_str(&extra);
-            pdff::output::write_result(&d.main.report, &report)?;
-        }
-        Ok(d)
-    }) {
-        Ok(d) => d,
-        Err(Error::Interrupted) => bail!(
-            "stopped after {} computed sessions, as --stop-after asked; the finished sessions are in '{}': \
-             run the same command with --resume to finish",
-            args.stop_after.unwrap_or(0),
-            args.out.display()
-        ),
+            None => bail!(
+                "stopped after {} computed sessions, as --stop-after asked; the finished sessions are in '{}': \
+                 run the same command with --resume to finish",
+                args.stop_after.unwrap_or(0),
+                args.out.display()
+            ),
+        },
         Err(e) if dynamic => {
             return Err(anyhow::Error::from(e).context(
                 "the dynamic study failed (if every cost is NaN the simulation diverged: try --substeps 4 or \
@@ -397,8 +339,7 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
         }
         Err(e) => return Err(e.into()),
     };
-    let replication = done.replication;
-    let done = done.main;
+    let replication = &done.replication;
     if let (n @ 1.., first) = &done.discarded {
         eprintln!(
             "warning: {n} stored sessions could not be used and were computed again (the first: {})",
@@ -470,7 +411,7 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
             );
         }
     }
-    let first = &reproduction.runs[0].config.session;
+    let first = &r.runs[0].config.session;
     let computed_rollouts = (total - done.resumed) * first.updates * (first.optimizer.samples + 1);
     println!(
         "{total} sessions ({computed_rollouts} rollouts computed) in {:.2} s; wrote {}",
@@ -480,70 +421,12 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
     // The results are written and printed: only now the stream, whose
     // viewer may be slow or absent.
     if let Some(live) = &live {
-        for (_, morphology) in &reproduction.arms {
+        for (_, morphology) in &r.arms {
             for note in live.shape_notes(morphology) {
                 eprintln!("rerun: {note}");
             }
         }
-        live.stream_study(&done.runs, &reproduction.arms, args.rerun_session)?;
+        live.stream_study(&done.runs, &r.arms, args.rerun_session)?;
     }
     finish_live(live)
-}
-
-/// The ablation `pdff paper` runs: the main study's targets, sessions,
-/// seed and numeric options on the paper's three arms; `None` (with a
-/// notice) when the study's arms are not the paper's.
-fn ablation_plan(
-    args: &ReproduceArgs,
-    r: &Reproduction,
-    targets: &[[f64; 2]],
-    mode: &Mode,
-) -> Result<Option<Ablation>> {
-    let arms: Vec<_> = r
-        .arms
-        .iter()
-        .filter(|(n, _)| ["human", "equidistant", "inverted_human"].contains(&n.as_str()))
-        .cloned()
-        .collect();
-    if arms.len() != 3 {
-        eprintln!(
-            "note: the ablation needs the paper's three arms (human, equidistant, inverted_human); left out"
-        );
-        return Ok(None);
-    }
-    if matches!(mode, Mode::Dynamic(_)) {
-        eprintln!("note: the ablation runs kinematic studies only; left out in dynamic mode");
-        return Ok(None);
-    }
-    Ok(Some(Ablation {
-        arms,
-        base: pdff::study::StudyConfig {
-            session: args
-                .learning
-                .config(Preset::Paper, Kinematics::Analytic, &Mode::Kinematic),
-            targets: targets.to_vec(),
-            sessions_per_target: args.sessions,
-            seed: args.seed,
-        },
-        out: args.out.clone(),
-        resume: args.resume,
-        shown: 10,
-    }))
-}
-
-/// The sweep `pdff paper` runs: the defaults of `pdff sweep` beside the
-/// study's paper arms.
-fn sweep_plan(args: &ReproduceArgs, r: &Reproduction) -> Result<Sweep> {
-    crate::sweep::plan(
-        &crate::sweep::SweepOptions::default(),
-        r.arms
-            .iter()
-            .filter(|(n, _)| ["human", "equidistant", "inverted_human"].contains(&n.as_str()))
-            .cloned()
-            .collect(),
-        &args.learning,
-        args.seed,
-        &args.out,
-        args.resume,
-    )
 }

@@ -8,9 +8,9 @@ use clap::Args;
 
 use pdff::learn::paper_targets;
 use pdff::model::Morphology;
-use pdff::reproduce::{Sweep, sweep, sweep_shard};
+use pdff::reproduce::{Outcome, Sweep, sweep};
 use pdff::sim::Kinematics;
-use pdff::study::{Mode, Preset, StudyConfig};
+use pdff::study::{Mode, StudyConfig};
 
 use crate::args::{LearningOptions, Notices, PresetArg, UrdfOptions, check_threads, load_arms, pick_targets};
 
@@ -40,9 +40,9 @@ pub struct SweepOptions {
 impl Default for SweepOptions {
     fn default() -> Self {
         Self {
-            from: 0.5,
-            to: 2.0,
-            steps: 9,
+            from: Sweep::FROM,
+            to: Sweep::TO,
+            steps: Sweep::STEPS,
             targets: 20,
             sessions: 10,
             preset: PresetArg::Matlab2013,
@@ -55,9 +55,10 @@ impl Default for SweepOptions {
 pub struct SweepArgs {
     #[command(flatten)]
     pub sweep: SweepOptions,
-    /// Arms studied beside the family and marked in the figure (default: the paper's).
-    #[arg(long, num_args = 0.., default_values = crate::args::PAPER_URDFS)]
-    pub urdf: Vec<PathBuf>,
+    /// Arms studied beside the family and marked in the figure (default: the paper's three,
+    /// built into pdff; `--urdf` alone: none).
+    #[arg(long, num_args = 0..)]
+    pub urdf: Option<Vec<PathBuf>>,
     /// Master seed.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -79,88 +80,61 @@ pub struct SweepArgs {
     pub learning: LearningOptions,
 }
 
-/// Numeric options that override a preset's.
-trait Overrides {
-    fn config(&self, preset: Preset) -> pdff::study::SessionConfig;
-}
-
-impl Overrides for LearningOptions {
-    fn config(&self, preset: Preset) -> pdff::study::SessionConfig {
-        LearningOptions::config(self, preset, Kinematics::Analytic, &Mode::Kinematic)
+impl SweepOptions {
+    /// Every arm's study: `learning`'s switches and numeric options over the
+    /// sweep's preset (kinematic, closed-form kinematics unless `--fk`
+    /// says otherwise), the sweep's targets and sessions, master seed `seed`.
+    pub fn study(&self, learning: &LearningOptions, seed: u64) -> Result<StudyConfig> {
+        let all = paper_targets();
+        let targets = if self.targets == all.len() {
+            all
+        } else {
+            pick_targets(self.targets)?
+        };
+        let session = learning.config(self.preset.into(), Kinematics::Analytic, &Mode::Kinematic);
+        Ok(StudyConfig::new(session, targets, self.sessions, seed))
     }
-}
 
-/// The sweep of `o` beside `marks`, each study with `learning`'s numeric
-/// options over the sweep's preset.
-pub fn plan(
-    o: &SweepOptions,
-    marks: Vec<(String, Morphology)>,
-    learning: &LearningOptions,
-    seed: u64,
-    out: &Path,
-    resume: bool,
-) -> Result<Sweep> {
-    plan_with(o, marks, seed, out, resume, learning)
-}
-
-fn plan_with(
-    o: &SweepOptions,
-    marks: Vec<(String, Morphology)>,
-    seed: u64,
-    out: &Path,
-    resume: bool,
-    overrides: &dyn Overrides,
-) -> Result<Sweep> {
-    let all = paper_targets();
-    let targets = if o.targets == all.len() {
-        all
-    } else {
-        pick_targets(o.targets)?
-    };
-    Ok(Sweep {
-        ratios: pdff::analysis::sweep::ratios(o.from, o.to, o.steps)?,
-        marks,
-        config: StudyConfig {
-            session: overrides.config(o.preset.into()),
-            targets,
-            sessions_per_target: o.sessions,
-            seed,
-        },
-        out: out.to_path_buf(),
-        resume,
-    })
+    /// The sweep of this family beside `marks`, every arm studied with `study`.
+    pub fn sweep(&self, marks: Vec<(String, Morphology)>, study: StudyConfig, out: &Path) -> Result<Sweep> {
+        Ok(Sweep::new(marks, study, out).with_ratios(self.from, self.to, self.steps)?)
+    }
 }
 
 /// Runs `pdff sweep`.
 pub fn run(args: &SweepArgs) -> Result<()> {
     check_threads(args.threads)?;
-    let marks = load_arms(&args.urdf, &UrdfOptions::default())?;
-    let s = plan_with(
-        &args.sweep,
-        marks,
-        args.seed,
-        &args.out,
-        args.resume,
-        &args.learning,
-    )?;
+    let marks = match &args.urdf {
+        None => load_arms(&[], &UrdfOptions::default())?,
+        Some(paths) if paths.is_empty() => Vec::new(),
+        Some(paths) => load_arms(paths, &UrdfOptions::default())?,
+    };
+    let mut s = args
+        .sweep
+        .sweep(marks, args.sweep.study(&args.learning, args.seed)?, &args.out)?;
+    s.resume = args.resume;
+    s.shard = args.shard;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads)
         .build()?;
     let started = std::time::Instant::now();
-    if let Some(shard) = args.shard {
-        let work = pool.install(|| sweep_shard(&s, shard, &Notices))?;
-        println!(
-            "shard {shard}: {} of {} arms ({} read from the folder) stored in '{}' in {:.1} s; when every \
-             shard is done, run the same command with --resume instead of --shard to write the table",
-            work.owned,
-            s.ratios.len() + s.marks.len(),
-            work.resumed,
-            args.out.join("sweep/arms").display(),
-            started.elapsed().as_secs_f64()
-        );
-        return Ok(());
-    }
-    let done = pool.install(|| sweep(&s, &Notices))?;
+    let done = match pool.install(|| sweep(&s, &Notices))? {
+        Outcome::Complete(done) => done,
+        Outcome::Shard(report) => {
+            let work = report.arms.unwrap_or_default();
+            println!(
+                "shard {}: {} of {} arms ({} read from the folder) stored in '{}' in {:.1} s; when every \
+                 shard is done, run the same command with --resume instead of --shard to write the table",
+                report.shard,
+                work.owned,
+                s.arms(),
+                work.resumed,
+                args.out.join("sweep/arms").display(),
+                started.elapsed().as_secs_f64()
+            );
+            return Ok(());
+        }
+    };
     println!(
         "{:<16} {:>6} {:>7} {:>6} {:>9}  order",
         "arm", "r", "index", "freed", "shoulder"

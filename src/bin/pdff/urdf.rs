@@ -5,7 +5,7 @@ use std::path::Path;
 use anyhow::{Context, Result};
 
 use pdff::error::ParameterError;
-use pdff::model::{Morphology, planar_arm_urdf};
+use pdff::model::{Morphology, PaperArm, planar_arm_urdf};
 use pdff::output::write_result;
 
 /// Writes the arm `name` with link `lengths` to `out` (or standard output).
@@ -30,8 +30,17 @@ pub fn run(name: &str, lengths: &[f64], out: Option<&Path>) -> Result<()> {
     // Validate through the loader: the written file must load.
     let text = planar_arm_urdf(name, lengths);
     Morphology::from_urdf_str(&text).context("these lengths do not make a valid arm")?;
+    write(&text, out)
+}
+
+/// Writes the paper's arm `arm`, as built into pdff, to `out` (or standard output).
+pub fn paper(arm: PaperArm, out: Option<&Path>) -> Result<()> {
+    write(arm.urdf(), out)
+}
+
+fn write(text: &str, out: Option<&Path>) -> Result<()> {
     match out {
-        Some(path) => Ok(write_result(path, &text)?),
+        Some(path) => Ok(write_result(path, text)?),
         None => {
             print!("{text}");
             Ok(())

@@ -14,7 +14,7 @@ use rerun::external::re_sdk_types::blueprint::components as bpc;
 use rerun::{AsComponents, RecordingStream, RecordingStreamBuilder, SerializedComponentBatch};
 
 use crate::observer::sink::StreamError;
-use crate::study::seeds::fnv1a;
+use crate::study::fnv1a;
 
 /// A blueprint id (a UUID) derived from `key`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

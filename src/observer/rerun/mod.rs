@@ -8,7 +8,7 @@
 //! [`Session::run`](crate::study::Session::run) and logs, for every update,
 //! the arm's mean movement, the exploratory rollouts, the exploration
 //! magnitudes and the costs; [`log_summary`] logs a study's curves; the
-//! layouts ([`session_layout`], [`study_part`], [`tabs_layout`]) arrange the
+//! layouts ([`session_layout`], and those of studies) arrange the
 //! viewer; [`Readback`] decodes a recording for tests and scripts.
 //!
 //! * `stream.rs`: [`Stream`]; `relay.rs`: the sink that relays to a viewer
@@ -28,13 +28,11 @@ mod stream;
 mod study;
 mod viewer;
 
-pub use blueprint::{Layout, Part, View};
-pub use layout::{
-    EYE_FOV_DEGREES, Legend, SHARE_RANGE, StudyTab, VIEW_MARGIN, arm_view, plot, session_layout,
-    session_part, study_part, tabs_layout,
-};
+pub use blueprint::Layout;
+pub use layout::session_layout;
+pub(crate) use layout::{StudyTab, session_part, study_part, tabs_layout};
 pub use readback::Readback;
 pub use session::{MOVEMENT_TIMELINE, RerunObserver, UPDATE_TIMELINE, movement_period, shape_notes};
 pub use stream::{APPLICATION_ID, DEFAULT_TIMEOUT, Stream};
 pub use study::log_summary;
-pub use viewer::{PORT_VARIABLE, VIEWER_VARIABLE, install_hint};
+pub use viewer::{PORT_VARIABLE, VIEWER_VARIABLE};

@@ -469,7 +469,7 @@ impl<'a> RerunObserver<'a> {
             };
         }
         let mut trajectory = std::mem::take(&mut self.trajectory);
-        self.policy.rollout_into_unchecked(theta, &mut trajectory);
+        self.policy.integrate_into(theta, &mut trajectory);
         // The kinematic arm's own (rapier) forward kinematics, as learning uses.
         let out = (0..trajectory.n_steps())
             .map(|s| self.arm.joint_positions(trajectory.angles(s)).unwrap_or_default())
@@ -489,7 +489,7 @@ impl<'a> RerunObserver<'a> {
             };
         }
         let mut trajectory = std::mem::take(&mut self.trajectory);
-        self.policy.rollout_into_unchecked(theta, &mut trajectory);
+        self.policy.integrate_into(theta, &mut trajectory);
         let path = (0..trajectory.n_steps())
             .map(|s| self.arm.morphology().end_effector(trajectory.angles(s)))
             .collect();
