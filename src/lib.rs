@@ -7,11 +7,26 @@
 //! strategy whose per-joint exploration freezes and frees degrees of
 //! freedom in a proximodistal order.
 //!
+//! **Start with [the guide](guide)**: a [tutorial](guide::tutorial) of
+//! the library, [the command line](guide::cli), [the viewer](guide::viewer),
+//! [URDF arms](guide::urdf) and [your own robot](guide::robots),
+//! [the science](guide::science), and the rest; [`prelude`] imports the
+//! usual names.
+//!
+//! ```
+//! use pdff::prelude::*;
+//!
+//! let human = Morphology::paper(PaperArm::Human)?;
+//! let record = Session::new(&human, [0.0, 0.85], SessionConfig::default(), 1)?.run(&mut [])?;
+//! println!("the hand ends {:.3} from the target", record.final_error);
+//! # Ok::<(), pdff::error::Error>(())
+//! ```
+//!
 //! The crate is built in layers; each imports only the ones above it in
-//! this list (a test, `tests/layers.rs`, holds the code to it):
+//! this list (a test, `tests/library/layers.rs`, holds the code to it):
 //!
 //! ```text
-//! error, files   the foundation: typed errors, atomic file writes
+//! error, files   the foundation: typed errors, atomic file writes (crate-private)
 //! model          Morphology: URDF loading and generation
 //! sim            the rapier2d chain: kinematic Arm, DynamicArm, controllers, obstacles
 //! learn          Policy, Trajectory, Task, the one Cost, Rollout, DynamicRollout
@@ -21,11 +36,12 @@
 //! output         CSV, JSON, Markdown, SVG figures (render only)
 //! observer       rerun sinks and the live stream
 //! reproduce      the E1 study and the whole paper into a folder, one call
+//! guide          the user's guide (documentation only)
 //! ```
 //!
 //! The core (model, sim, learn, optim) never imports study, analysis,
-//! output, observer or reproduce. See the README for a tutorial; [`prelude`]
-//! imports the usual names.
+//! output, observer or reproduce. What the public API covers, and which file
+//! formats are versioned: [the architecture chapter](guide::architecture).
 #![warn(missing_docs)]
 // docs.rs (`--cfg docsrs`, nightly) marks what a cargo feature gates.
 #![cfg_attr(docsrs, feature(doc_cfg))]
@@ -51,6 +67,7 @@ pub mod observer;
 
 pub mod reproduce;
 
+pub mod guide;
 
 /// rapier2d (the `f64` build), whose types [`sim::Arm`], [`sim::DynamicArm`]
 /// and [`sim::Chain`] expose.

@@ -7,7 +7,9 @@ mod common;
 
 mod analyses;
 mod bad_input;
+mod docs;
 mod dynamic;
+mod guide;
 mod helpers;
 mod inspect;
 mod learn;
