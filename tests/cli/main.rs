@@ -13,6 +13,7 @@ mod guide;
 mod helpers;
 mod inspect;
 mod learn;
+mod package;
 mod paper;
 mod reproduce;
 mod resume;
