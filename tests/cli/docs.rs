@@ -151,7 +151,10 @@ fn every_relative_link_and_guide_anchor_of_the_readme_and_the_guide_exists() {
         let is_guide = name.starts_with("src/guide/");
         for (line, target) in link_targets(&prose) {
             let at = format!("{name}:{line}: {target}");
-            if target.starts_with("http://") || target.starts_with("https://") || target.starts_with("mailto:") {
+            if target.starts_with("http://")
+                || target.starts_with("https://")
+                || target.starts_with("mailto:")
+            {
                 continue;
             }
             if let Some(item) = target.strip_prefix("crate::guide::") {
@@ -257,5 +260,9 @@ fn every_pdff_command_and_flag_the_readme_and_the_guide_show_is_in_its_help() {
             }
         }
     }
-    assert!(problems.is_empty(), "stale commands or flags:\n{}", problems.join("\n"));
+    assert!(
+        problems.is_empty(),
+        "stale commands or flags:\n{}",
+        problems.join("\n")
+    );
 }

@@ -64,13 +64,19 @@ fn rust_version_is_the_highest_a_default_dependency_declares() {
             }
         }
     }
-    assert!(seen.len() > 100, "the default build has rerun's tree: {}", seen.len());
+    assert!(
+        seen.len() > 100,
+        "the default build has rerun's tree: {}",
+        seen.len()
+    );
     let highest = seen
         .iter()
         .filter(|id| **id != root_id)
         .filter_map(|id| {
             let p = package(id);
-            p["rust_version"].as_str().map(|v| (version(v), p["name"].to_string()))
+            p["rust_version"]
+                .as_str()
+                .map(|v| (version(v), p["name"].to_string()))
         })
         .max()
         .unwrap();
@@ -122,7 +128,10 @@ fn the_package_ships_the_source_the_guide_the_arms_and_the_licenses_only() {
             "{f} is packaged"
         );
         if f.starts_with("docs/") {
-            assert!(readme.contains(f), "{f} is packaged but the README does not show it");
+            assert!(
+                readme.contains(f),
+                "{f} is packaged but the README does not show it"
+            );
         }
     }
 }
