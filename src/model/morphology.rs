@@ -175,7 +175,7 @@ impl Morphology {
                 shapes: Vec::new(),
             });
         }
-        Ok(Self {
+        let chain = Self {
             name: name.to_string(),
             joints,
             links,
@@ -188,7 +188,10 @@ impl Morphology {
                 out_of_plane: vec![0.0; lengths.len() + 1],
                 ..LoadInfo::default()
             },
-        })
+        };
+        // A sum of finite lengths can still overflow.
+        chain.validate()?;
+        Ok(chain)
     }
 
     /// Checks the invariants every morphology obeys: at least one joint,

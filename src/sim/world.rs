@@ -188,7 +188,6 @@ impl DynamicArm {
     /// data ([`DynamicsError::MissingInertia`]) and invalid parameters.
     pub fn new(morphology: &Morphology, config: &DynamicsConfig) -> Result<Self, Error> {
         config.validate()?;
-        morphology.validate()?;
         check_inertia(morphology)?;
         let mut bodies = RigidBodySet::new();
         let mut colliders = ColliderSet::new();

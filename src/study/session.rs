@@ -207,9 +207,8 @@ pub struct Session<'a> {
 }
 
 impl<'a> Session<'a> {
-    /// Prepares a session; checks the configuration, the morphology and the
-    /// target, and in dynamic mode that the arm has the inertial data
-    /// dynamics needs.
+    /// Prepares a session; checks the configuration and the target, and in
+    /// dynamic mode that the arm has the inertial data dynamics needs.
     pub fn new(
         morphology: &'a Morphology,
         target: [f64; 2],
@@ -217,7 +216,6 @@ impl<'a> Session<'a> {
         seed: u64,
     ) -> Result<Self, Error> {
         config.validate()?;
-        morphology.validate()?;
         if let Mode::Dynamic(_) = &config.mode {
             check_inertia(morphology)?;
         }
