@@ -32,7 +32,7 @@ pub struct Interactions {
 /// its own random stream derived from `seed`. The hand is placed by
 /// `kinematics`: rapier's forward kinematics or the closed form, which
 /// agree to 1e-12, so the two differ only when two distances tie that
-/// closely (in the paper's studies, never: the README's speed section).
+/// closely (in the paper's studies, never: the guide's speed chapter).
 /// Refuses a `sigma` that is not finite and positive, no draws, no targets.
 pub fn interactions(
     arm: &Arm,

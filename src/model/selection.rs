@@ -82,7 +82,7 @@ impl Selection {
 }
 
 /// Something the loader assumed or left out: each a documented leniency
-/// (README, "Bringing your own robot"), shown by `pdff inspect`.
+/// (the guide, chapter *Bringing your own robot*), shown by `pdff inspect`.
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum Note {

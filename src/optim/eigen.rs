@@ -12,7 +12,7 @@
 //! bit (tested), about twice as fast. nalgebra's `SymmetricEigen`
 //! (Householder tridiagonalisation, then implicit QL) is slower on these
 //! matrices, dynamically or statically sized: `cargo bench -p pdff-benches
-//! --bench rollout -- eigen` compares them (README, "Speed and memory").
+//! --bench rollout -- eigen` compares them (the guide, chapter *Speed and memory*).
 //! Jacobi's zeros are exact and its eigenvalues accurate to a few ulps of
 //! the matrix's norm.
 

@@ -234,7 +234,7 @@ pub fn ablation_markdown(a: &AblationAnalysis, figure: &str, shown: usize) -> St
          acceleration factor, covariance, bounds, first sample, terminal time: `b c a v n f t` in the \
          variant names, a letter where the variant takes the 2013 code's choice), each a full study of \
          the three arms with the same seeds. The score is the mean of eleven normalised errors against the \
-         published numbers (0: all of them; README, \"Which claims hold\"): human joints 1-3 value and \
+         published numbers (0: all of them; the guide, chapter *What the study shows*): human joints 1-3 value and \
          update, the equidistant arm's largest peak above 0.3, the inverted arm's joint 6 below 0.42 and \
          away from update 50, its other joints above 0.3, the human total's peak outside 20-25.\n",
         a.variants.len()

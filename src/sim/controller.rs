@@ -68,9 +68,9 @@ impl Default for Controller {
 /// stable for `ω h < 0.83`; 0.5 leaves it well damped.
 pub const CT_FEEDBACK: f64 = 0.5;
 
-/// Default PD stiffness (N m/rad), chosen by measurement (README, "Dynamic mode").
+/// Default PD stiffness (N m/rad), chosen by measurement (the guide, chapter *Dynamic mode*).
 pub const DEFAULT_KP: f64 = 2000.0;
-/// Default PD damping (N m s/rad), chosen by measurement (README, "Dynamic mode").
+/// Default PD damping (N m s/rad), chosen by measurement (the guide, chapter *Dynamic mode*).
 pub const DEFAULT_KD: f64 = 50.0;
 
 impl Controller {

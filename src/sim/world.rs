@@ -51,9 +51,9 @@ pub struct DynamicsConfig {
     pub collision_weight: f64,
 }
 
-/// Default physics substeps per policy step, chosen by measurement (README).
+/// Default physics substeps per policy step, chosen by measurement (the guide, chapter *Dynamic mode*).
 pub const DEFAULT_SUBSTEPS: usize = 1;
-/// Default solver iterations, chosen by measurement (README).
+/// Default solver iterations, chosen by measurement (the guide, chapter *Dynamic mode*).
 pub const DEFAULT_SOLVER_ITERATIONS: usize = 1;
 
 impl Default for DynamicsConfig {

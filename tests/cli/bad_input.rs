@@ -1,4 +1,4 @@
-//! The README's table "Bad input and what it gets", one test per row, so
+//! The guide's table "Bad input and what it gets" (chapter *Command line*), one test per row, so
 //! that a failing row does not hide the others. Each row runs every example
 //! the table gives and checks the message and the exit code. The rows on
 //! URDF files, study folders and rerun sinks are tested with them

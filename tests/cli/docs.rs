@@ -91,9 +91,11 @@ fn slug(heading: &str) -> String {
         .collect()
 }
 
-/// The lines of `text` outside fenced code blocks, and those inside them
-/// (each with its 1-based line number).
-fn split_fences(text: &str) -> (Vec<(usize, &str)>, Vec<(usize, &str)>) {
+/// Lines of a document, each with its 1-based number.
+type Lines<'a> = Vec<(usize, &'a str)>;
+
+/// The lines of `text` outside fenced code blocks, and those inside them.
+fn split_fences(text: &str) -> (Lines<'_>, Lines<'_>) {
     let (mut prose, mut code) = (Vec::new(), Vec::new());
     let mut fenced = false;
     for (i, line) in text.lines().enumerate() {

@@ -126,7 +126,7 @@ fn a_failed_shard_cancels_the_merge_and_a_rerun_of_it_completes_the_study() {
         "the merge never ran: {states}"
     );
     assert_eq!(session_files(&parts), 16, "shards 1 and 3 stored theirs");
-    // The README's recovery: the failed shard again, then the merge.
+    // The guide's recovery (chapter *Sharded studies and Slurm*): the failed shard again, then the merge.
     assert!(
         small_study(&parts, &["--shard", "2/3", "--resume"])
             .status

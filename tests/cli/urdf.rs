@@ -43,17 +43,17 @@ fn urdf_command_writes_loadable_arms_and_refuses_bad_lengths() {
 fn an_installed_pdff_runs_the_paper_arms_in_an_empty_folder() {
     let dir = tempfile::tempdir().unwrap();
     let run = |args: &[&str]| {
-        std::process::Command::new(env!("CARGO_BIN_EXE_pdff"))
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_pdff"))
             .args(args)
             .current_dir(dir.path())
             .output()
-            .expect("the binary runs")
+            .expect("the binary runs");
+        let (out, err) = text(&o);
+        assert!(o.status.success(), "{args:?}: {out}\n{err}");
+        out
     };
-    let o = run(&["learn", "--target", "0,0.85", "--quiet"]);
-    let (out, err) = text(&o);
-    assert!(o.status.success(), "{out}\n{err}");
-    assert!(out.contains("reach error"), "{out}");
-    let o = run(&[
+    assert!(run(&["learn", "--target", "0,0.85", "--quiet"]).contains("reach error"));
+    const STUDY: [&str; 8] = [
         "reproduce",
         "--targets",
         "2",
@@ -61,61 +61,40 @@ fn an_installed_pdff_runs_the_paper_arms_in_an_empty_folder() {
         "1",
         "--updates",
         "10",
-        "--quiet",
-        "--out",
-        "study",
-    ]);
-    let (out, err) = text(&o);
-    assert!(o.status.success(), "{out}\n{err}");
+        "-q",
+    ];
+    let built_in = [&STUDY[..], &["--no-timings", "--out", "built_in"]].concat();
+    let out = run(&built_in);
     for arm in ["human", "equidistant", "inverted_human"] {
         assert!(out.contains(arm), "{arm}: {out}");
-        assert!(dir.path().join(format!("study/paper/curves_{arm}.csv")).exists());
+        assert!(
+            dir.path()
+                .join(format!("built_in/paper/curves_{arm}.csv"))
+                .exists()
+        );
     }
-    // The built-in arms are the files of urdf/: their studies are the same,
-    // bit for bit, as those of the files.
-    let o = pdff(&[
-        "reproduce",
-        "--targets",
-        "2",
-        "--sessions",
-        "1",
-        "--updates",
-        "10",
-        "--quiet",
-        "--no-timings",
-        "--out",
-        dir.path().join("from_files").to_str().unwrap(),
-        "--urdf",
+    // The built-in arms are the files of urdf/: the same study, bit for bit.
+    let from_files = dir.path().join("from_files");
+    let paths = [
         "urdf/human.urdf",
         "urdf/equidistant.urdf",
         "urdf/inverted_human.urdf",
-    ]);
+    ];
+    let with_files = [
+        &STUDY[..],
+        &["--no-timings", "--out", from_files.to_str().unwrap(), "--urdf"],
+        &paths,
+    ]
+    .concat();
+    let o = pdff(&with_files);
     assert!(o.status.success(), "{:?}", text(&o));
-    let o = run(&[
-        "reproduce",
-        "--targets",
-        "2",
-        "--sessions",
-        "1",
-        "--updates",
-        "10",
-        "--quiet",
-        "--no-timings",
-        "--out",
-        "built_in",
-    ]);
-    assert!(o.status.success(), "{:?}", text(&o));
-    assert!(
-        tree(&dir.path().join("built_in")) == tree(&dir.path().join("from_files")),
-        "the same study"
-    );
+    same_tree(&dir.path().join("built_in"), &from_files);
     // `pdff urdf --paper` writes the built-in file, byte for byte urdf/'s.
-    for arm in ["human", "equidistant", "inverted_human"] {
-        let o = run(&["urdf", "--paper", arm, "--out", &format!("{arm}.urdf")]);
-        assert!(o.status.success(), "{:?}", text(&o));
+    for (arm, path) in ["human", "equidistant", "inverted_human"].iter().zip(paths) {
+        run(&["urdf", "--paper", arm, "--out", "out.urdf"]);
         assert_eq!(
-            std::fs::read(dir.path().join(format!("{arm}.urdf"))).unwrap(),
-            std::fs::read(crate::common::root().join(format!("urdf/{arm}.urdf"))).unwrap(),
+            std::fs::read(dir.path().join("out.urdf")).unwrap(),
+            std::fs::read(crate::common::root().join(path)).unwrap(),
             "{arm}"
         );
     }

@@ -292,7 +292,7 @@ fn position_and_effort_limits_hold() {
     }
     // PD motors aim at most at the limit, but at one solver iteration their
     // momentum carries the joint past it by up to 0.036 rad before rapier's
-    // limit and the motor bring it back (README, "Dynamic mode").
+    // limit and the motor bring it back (the guide, chapter *Dynamic mode*).
     let config = {
         let mut c = DynamicsConfig::default();
         c.controller = Controller::pd();

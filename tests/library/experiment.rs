@@ -88,7 +88,7 @@ fn reduced_study_2013_preset_frees_the_shoulder_first_and_exploration_rises_then
 
 #[test]
 fn full_human_study_paper_preset_frees_the_shoulder_first() {
-    // The paper preset's sessions are far noisier (see the README), so its
+    // The paper preset's sessions are far noisier (see the guide, chapter *What the study shows*), so its
     // structural facts are checked on the full 200-session study.
     let s = study(&human(), Preset::Paper, 10, 100, 2);
     assert_eq!(s.sessions.len(), 200);
@@ -237,4 +237,39 @@ fn a_dynamic_study_is_the_same_on_one_thread_and_on_two() {
     kinematic.session.mode = Mode::Kinematic;
     let k = Experiment::new(&arm, "human", &kinematic).run().unwrap();
     assert_ne!(k.sessions, one.sessions, "the mode matters");
+}
+
+#[test]
+fn the_paper_as_one_library_call_holds_pdff_papers_defaults() {
+    use pdff::reproduce::{Ablation, Extent, Reproduction};
+    let arms: Vec<(String, Morphology)> = PaperArm::ALL
+        .into_iter()
+        .map(|a| (a.name().to_string(), Morphology::paper(a).unwrap()))
+        .collect();
+    let paper = Reproduction::paper(arms.clone(), "out");
+    assert_eq!(paper.extent, Extent::paper());
+    assert_eq!(paper.seeds, (1..=10).collect::<Vec<u64>>());
+    assert_eq!(paper.runs.len(), 2, "both presets");
+    let ablation = paper.ablation.as_ref().expect("the paper's arms: an ablation");
+    assert_eq!(ablation.arms.len(), 3);
+    assert_eq!(ablation.base.session.kinematics, Kinematics::Analytic);
+    let sweep = paper.sweep.as_ref().expect("a sweep");
+    assert_eq!((sweep.ratios.len(), sweep.marks.len()), (9, 3));
+    assert_eq!(sweep.config.session.policy, Preset::Matlab2013.config().policy);
+    // Every session it will go through: ten seeds of both presets' 3 x 200,
+    // 128 variants of 3 x 200, and 12 sweep arms of 200.
+    assert_eq!(
+        paper.planned_sessions(),
+        10 * 2 * 3 * 200 + Ablation::VARIANTS * 3 * 200 + 12 * 200
+    );
+    paper.validate().unwrap();
+    // Without the paper's three arms there is no ablation, and it says why.
+    let two = Reproduction::paper(arms[..2].to_vec(), "out");
+    assert!(two.ablation.is_none());
+    let why = Ablation::beside(&two, Preset::Paper.config(), 1).unwrap_err();
+    assert!(why.contains("three arms"), "{why}");
+    // A shard's share of the sessions.
+    let mut shard = Reproduction::paper(arms, "out");
+    shard.shard = Some(pdff::study::Shard::new(1, 4).unwrap());
+    assert!(shard.planned_sessions() < paper.planned_sessions() / 3);
 }

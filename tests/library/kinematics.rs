@@ -35,7 +35,7 @@ fn rapier_fk_matches_the_analytic_formula_on_every_shipped_arm() {
             let want = spec_fk(&m.lengths(), &q);
             let got = arm.end_effector(&q).unwrap();
             let err = ((got[0] - want[0]).powi(2) + (got[1] - want[1]).powi(2)).sqrt();
-            // The README says: rapier's FK equals the closed form to 1e-12.
+            // The guide says: rapier's FK equals the closed form to 1e-12.
             assert!(
                 err < 1e-12,
                 "{}: q {q:?}: rapier {got:?} vs analytic {want:?}",

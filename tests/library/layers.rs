@@ -25,7 +25,7 @@ const LAYERS: [&[&str]; 10] = [
 ];
 
 /// The core must never import these (the layer order says so too; this
-/// states the README's promise on its own).
+/// states the guide's promise on its own).
 const CORE: [&str; 4] = ["model", "sim", "learn", "optim"];
 const ABOVE_CORE: [&str; 5] = ["study", "analysis", "output", "observer", "reproduce"];
 

@@ -562,7 +562,7 @@ fn dynamic_mode_streams_the_simulated_movement_with_the_desired_as_a_ghost() {
     assert!((ghost_hand[1] as f64 - expected[1]).abs() < 1e-5);
 }
 
-/// The README's obstacle command, drawn: the viewer simulates each update's
+/// The guide's obstacle command (chapter *Dynamic mode*), drawn: the viewer simulates each update's
 /// whole movement (past t_N) with the arm pressed on the ball, then the next
 /// rollout; rapier's own consistency check once stopped this at an early
 /// update (a contact left behind by the reset).

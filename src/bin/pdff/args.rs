@@ -116,7 +116,7 @@ pub struct LearningOptions {
     pub dynamics: DynamicsOptions,
 }
 
-/// Dynamic mode: the arm simulated by rapier2d (README, "Dynamic mode").
+/// Dynamic mode: the arm simulated by rapier2d (the guide, chapter "Dynamic mode").
 #[derive(Args, Debug, Clone)]
 pub struct DynamicsOptions {
     /// kinematic (the paper: accelerations integrated exactly) or dynamic (a rapier2d

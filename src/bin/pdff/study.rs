@@ -95,7 +95,7 @@ pub struct ReproduceArgs {
     /// modulo N, of every seed, and likewise the paper's ablation variants and sweep arms)
     /// into --out, which all shards share; no report. When every shard is done, the same
     /// command with --resume instead of --shard writes the reports, byte for byte those of
-    /// an unsharded run (README, "Sharded studies and Slurm").
+    /// an unsharded run (the guide, chapter "Sharded studies and Slurm").
     #[arg(long, value_parser = parse_shard, value_name = "I/N")]
     pub shard: Option<Shard>,
     #[command(flatten)]
