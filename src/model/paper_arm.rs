@@ -49,7 +49,7 @@ impl PaperArm {
 
     /// The short name used for files and reports: `human`, `equidistant`,
     /// `inverted_human`.
-    pub fn name(self) -> &'static str {
+    pub const fn name(self) -> &'static str {
         match self {
             PaperArm::Human => "human",
             PaperArm::Equidistant => "equidistant",

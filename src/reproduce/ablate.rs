@@ -15,7 +15,7 @@ use crate::analysis::ablation::{
     variant_config, variant_name,
 };
 use crate::error::{Error, ParameterError, StoreError};
-use crate::model::Morphology;
+use crate::model::{Morphology, PaperArm};
 use crate::output::figures::effects_figure;
 use crate::output::robustness::ablation_markdown;
 use crate::output::{ablation_effects_csv, ablation_variants_csv, write_result};
@@ -48,7 +48,11 @@ pub struct Ablation {
 }
 
 /// The paper's three arms, by the names the ablation needs.
-pub(crate) const PAPER_ARMS: [&str; 3] = ["human", "equidistant", "inverted_human"];
+pub(crate) const PAPER_ARMS: [&str; 3] = [
+    PaperArm::Human.name(),
+    PaperArm::Equidistant.name(),
+    PaperArm::InvertedHuman.name(),
+];
 
 impl Ablation {
     /// How many variants the ablation runs: every combination of the

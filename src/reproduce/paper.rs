@@ -8,7 +8,7 @@ use std::path::PathBuf;
 
 use crate::error::Error;
 use crate::learn::paper_targets;
-use crate::model::{Morphology, PaperArm};
+use crate::model::Morphology;
 use crate::output::write_result;
 use crate::reproduce::ablate::{Ablation, PAPER_ARMS, ablate_all, ablate_shard};
 use crate::reproduce::outcome::{Outcome, ShardReport};
@@ -69,15 +69,11 @@ impl Ablation {
         {
             return Err("the ablation runs kinematic studies only (this study is dynamic)");
         }
-        let (targets, sessions) = r.runs.first().map_or_else(
-            || {
-                (
-                    StudyConfig::default().targets,
-                    StudyConfig::default().sessions_per_target,
-                )
-            },
-            |run| (run.config.targets.clone(), run.config.sessions_per_target),
-        );
+        let study = r
+            .runs
+            .first()
+            .map_or_else(StudyConfig::default, |run| run.config.clone());
+        let (targets, sessions) = (study.targets, study.sessions_per_target);
         let mut a = Self::new(arms, StudyConfig::new(session, targets, sessions, seed), &r.out);
         a.resume = r.resume;
         Ok(a)
@@ -93,7 +89,7 @@ impl Sweep {
         let marks = r
             .arms
             .iter()
-            .filter(|(n, _)| PaperArm::from_name(n).is_some())
+            .filter(|(n, _)| PAPER_ARMS.contains(&n.as_str()))
             .cloned()
             .collect();
         let mut s = Self::new(marks, config, &r.out);
