@@ -55,13 +55,10 @@ fn main() -> Result<(), pdff::error::Error> {
     for controller in controllers {
         for substeps in [1, 2, 4] {
             for solver_iterations in [1, 4] {
-                let dynamics = {
-                    let mut c = DynamicsConfig::default();
-                    c.controller = controller;
-                    c.substeps = substeps;
-                    c.solver_iterations = solver_iterations;
-                    c
-                };
+                let mut dynamics = DynamicsConfig::default();
+                dynamics.controller = controller;
+                dynamics.substeps = substeps;
+                dynamics.solver_iterations = solver_iterations;
                 let mut rollout = DynamicRollout::new(DynamicArm::new(&m, &dynamics)?, &policy, &task)?;
                 let terminal = rollout.terminal_step();
                 let (mut max, mut sum, mut max_all, mut sum_all) = (0.0f64, 0.0, 0.0f64, 0.0);
