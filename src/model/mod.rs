@@ -6,9 +6,9 @@
 //! * [`Loader`] (`loader.rs`): a URDF file, text or parsed robot into a
 //!   morphology, with a [`Selection`] and a size limit;
 //!   [`Morphology::paper`]: the paper's arms, compiled in.
-//! * `urdf.rs`: the loader's phases; `urdf_xml.rs`: the first pass over the
-//!   text (quick-xml) that refuses what is no URDF and completes what
-//!   urdf-rs requires.
+//! * `urdf/`: the loader's phases, a file each; `urdf_xml.rs`: the first
+//!   pass over the text (quick-xml) that refuses what is no URDF and
+//!   completes what urdf-rs requires.
 //! * `selection.rs`: [`Selection`] (which sub-chain), [`Note`] (what was
 //!   assumed), [`LoadInfo`], the bounded reading of files.
 //! * [`planar_arm_urdf`] (`generate.rs`) and [`PaperArm`] (`paper_arm.rs`).

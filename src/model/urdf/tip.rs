@@ -1,0 +1,251 @@
+//! Phase 5, the tip: a link of the end group, or the far end of the last
+//! link's geometry.
+
+use std::collections::{HashMap, HashSet};
+
+use nalgebra::{Isometry3, Vector3};
+use urdf_rs::{Geometry, JointType};
+
+use crate::error::MorphologyError;
+use crate::model::morphology::LENGTH_EPS;
+use crate::model::selection::{Note, Selection, capped_list};
+use crate::model::urdf::common::{Problems, check_lock, is_movable, isometry, lock_angle, positive_size};
+use crate::model::urdf::frames::Frames;
+use crate::model::urdf::select::Chain;
+use crate::model::urdf::structure::Tree;
+use crate::model::urdf_xml::Prepared;
+
+/// The tip: a link, and the point in the root frame.
+pub(super) struct Tip<'a> {
+    pub(super) link: &'a str,
+    pub(super) point: Vector3<f64>,
+    /// The links from the last joint's child to the tip link.
+    pub(super) path: Vec<&'a str>,
+}
+
+/// The largest of `p · d` over the points `p` of a primitive shape centred
+/// at its origin (`d` a unit vector of the shape's frame), and the shape's name.
+fn support(
+    g: &Geometry,
+    d: &Vector3<f64>,
+    link: &str,
+    element: &str,
+) -> Result<Option<(f64, &'static str)>, MorphologyError> {
+    let size = |v: f64| positive_size(v, link, element);
+    Ok(Some(match g {
+        Geometry::Box { size: s } => {
+            let [x, y, z] = s.0;
+            (
+                (size(x)? * d.x.abs() + size(y)? * d.y.abs() + size(z)? * d.z.abs()) / 2.0,
+                "box",
+            )
+        }
+        Geometry::Cylinder { radius, length } => {
+            let (r, h) = (size(*radius)?, size(*length)? / 2.0);
+            (h * d.z.abs() + r * (1.0 - d.z * d.z).max(0.0).sqrt(), "cylinder")
+        }
+        Geometry::Capsule { radius, length } => {
+            (size(*length)? / 2.0 * d.z.abs() + size(*radius)?, "capsule")
+        }
+        Geometry::Sphere { radius } => (size(*radius)?, "sphere"),
+        Geometry::Mesh { .. } => return Ok(None),
+    }))
+}
+
+/// The far end of `link`'s first collision (else visual) primitive along
+/// the link in the plane, from the joint at `joint` (root frame).
+fn geometry_tip(
+    link: &urdf_rs::Link,
+    frame: &Isometry3<f64>,
+    joint: &Vector3<f64>,
+    normal: &Vector3<f64>,
+    scale: f64,
+) -> Result<Option<(Vector3<f64>, Note)>, MorphologyError> {
+    let shapes = link
+        .collision
+        .iter()
+        .map(|c| ("collision", &c.origin, &c.geometry))
+        .chain(link.visual.iter().map(|v| ("visual", &v.origin, &v.geometry)));
+    for (element, origin, geometry) in shapes {
+        if matches!(geometry, Geometry::Mesh { .. }) {
+            continue;
+        }
+        let pose = frame * isometry(origin, || format!("link '{}' <{element}>", link.name))?;
+        let centre = pose.translation.vector;
+        let along = {
+            let d = centre - joint;
+            d - normal * d.dot(normal)
+        };
+        if along.norm() <= LENGTH_EPS * scale {
+            continue;
+        }
+        let d = along.normalize();
+        let Some((reach, shape)) = support(geometry, &(pose.rotation.inverse() * d), &link.name, element)?
+        else {
+            continue;
+        };
+        let far = (centre - joint).dot(&d) + reach;
+        let point = joint + d * far + normal * (centre - joint).dot(normal);
+        return Ok(Some((
+            point,
+            Note::TipFromGeometry {
+                link: link.name.clone(),
+                element,
+                shape,
+            },
+        )));
+    }
+    Ok(None)
+}
+
+/// Phase 5: the tip (see [`Loader`](crate::model::Loader)).
+#[allow(clippy::too_many_arguments)]
+pub(super) fn find_tip<'a>(
+    tree: &Tree<'a>,
+    frames: &Frames<'a>,
+    chain: &Chain<'a>,
+    driven: &HashSet<&str>,
+    selection: &Selection,
+    prepared: &Prepared,
+    normal: &Vector3<f64>,
+    notes: &mut Vec<Note>,
+    problems: &mut Problems,
+) -> Option<Tip<'a>> {
+    let last = *chain.links.last().expect("a path");
+    let joint = frames.joint[chain.driven.last().expect("a joint").name.as_str()]
+        .translation
+        .vector;
+    // The end group: what hangs on the last link through fixed and locked joints.
+    let mut group: Vec<&str> = Vec::new();
+    let mut leaves: Vec<&str> = Vec::new();
+    let mut stack = vec![last];
+    while let Some(link) = stack.pop() {
+        let mut has_child = false;
+        for j in tree.kids(link).iter().rev() {
+            let through = matches!(j.joint_type, JointType::Fixed)
+                || (is_movable(&j.joint_type) && !driven.contains(j.name.as_str()));
+            if through {
+                has_child = true;
+                if is_movable(&j.joint_type) {
+                    let angle = lock_angle(selection, &j.name);
+                    if let Err(e) = check_lock(j, angle, prepared)
+                        && !selection.locks.iter().any(|(n, _)| *n == j.name)
+                    {
+                        problems.push(e);
+                    }
+                }
+                stack.push(j.child.link.as_str());
+            }
+        }
+        if link != last {
+            group.push(link);
+            if !has_child {
+                leaves.push(link);
+            }
+        }
+    }
+    let path_to = |tip: &'a str| {
+        let mut path = vec![tip];
+        let mut cursor = tip;
+        while cursor != last {
+            cursor = tree.parent[cursor].parent.link.as_str();
+            path.push(cursor);
+        }
+        path.reverse();
+        path
+    };
+    let origin_of = |l: &str| frames.of[l].translation.vector;
+    let scale = chain
+        .links
+        .iter()
+        .chain(&group)
+        .map(|l| origin_of(l).norm())
+        .fold(1.0, f64::max);
+    let from_geometry = |notes: &mut Vec<Note>, problems: &mut Problems| -> Option<Vector3<f64>> {
+        let link = tree.links.get(last).copied().flatten()?;
+        match geometry_tip(link, &frames.of[last], &joint, normal, scale) {
+            Ok(Some((point, note))) => {
+                notes.push(note);
+                Some(point)
+            }
+            Ok(None) => None,
+            Err(e) => {
+                problems.push(e);
+                None
+            }
+        }
+    };
+    if let Some(asked) = &selection.tip {
+        let asked = asked.as_str();
+        if asked == last {
+            return match from_geometry(notes, problems) {
+                Some(point) => Some(Tip {
+                    link: last,
+                    point,
+                    path: vec![last],
+                }),
+                None => {
+                    problems.push(MorphologyError::MissingTip { link: last.into() });
+                    None
+                }
+            };
+        }
+        return match group.iter().find(|l| **l == asked) {
+            Some(&link) => Some(Tip {
+                link,
+                point: origin_of(link),
+                path: path_to(link),
+            }),
+            None => {
+                problems.push(MorphologyError::UnknownTip {
+                    link: asked.into(),
+                    candidates: capped_list(std::iter::once(last).chain(group.iter().copied()), "'"),
+                });
+                None
+            }
+        };
+    }
+    // Leaves in file order (the depth-first order of the document).
+    let position: HashMap<&str, usize> = frames.order.iter().enumerate().map(|(i, l)| (*l, i)).collect();
+    leaves.sort_by_key(|l| position[l]);
+    if let [only] = leaves.as_slice() {
+        return Some(Tip {
+            link: only,
+            point: origin_of(only),
+            path: path_to(only),
+        });
+    }
+    if let Some((&first, rest)) = leaves.split_first() {
+        let in_plane = |l: &str| {
+            let d = origin_of(l) - origin_of(first);
+            (d - normal * d.dot(normal)).norm()
+        };
+        if rest.iter().all(|l| in_plane(l) <= LENGTH_EPS * scale) {
+            notes.push(Note::CoincidentTips {
+                tip: first.into(),
+                others: capped_list(rest.iter().copied(), "'"),
+            });
+            return Some(Tip {
+                link: first,
+                point: origin_of(first),
+                path: path_to(first),
+            });
+        }
+    }
+    if let Some(point) = from_geometry(notes, problems) {
+        return Some(Tip {
+            link: last,
+            point,
+            path: vec![last],
+        });
+    }
+    problems.push(if leaves.is_empty() {
+        MorphologyError::MissingTip { link: last.into() }
+    } else {
+        MorphologyError::AmbiguousTip {
+            link: last.into(),
+            candidates: capped_list(leaves.iter().copied(), "'"),
+        }
+    });
+    None
+}
