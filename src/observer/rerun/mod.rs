@@ -13,17 +13,23 @@
 //!
 //! * `stream.rs`: [`Stream`]; `relay.rs`: the sink that relays to a viewer
 //!   without ever blocking; `viewer.rs`: finding and starting a viewer;
-//! * `session.rs`: [`RerunObserver`], the timelines, [`shape_notes`];
-//!   `study.rs`: [`log_summary`];
+//! * `session.rs`: [`RerunObserver`] and its static styles, the timelines;
+//!   `poses.rs`: the arm's movement of every update (stick figure, links,
+//!   strobe, path, rollouts, ghost); `shapes.rs`: the URDF shapes and the
+//!   obstacles, [`shape_notes`]; `curves.rs`: the exploration and cost
+//!   series; `study.rs`: [`log_summary`];
 //! * `blueprint.rs`: the layout written as blueprint archetypes;
 //!   `layout.rs`: pdff's layouts;
 //! * `readback.rs`: [`Readback`].
 
 mod blueprint;
+mod curves;
 mod layout;
+mod poses;
 mod readback;
 mod relay;
 mod session;
+mod shapes;
 mod stream;
 mod study;
 mod viewer;
@@ -32,7 +38,8 @@ pub use blueprint::Layout;
 pub use layout::session_layout;
 pub(crate) use layout::{StudyTab, session_part, study_part, tabs_layout};
 pub use readback::Readback;
-pub use session::{MOVEMENT_TIMELINE, RerunObserver, UPDATE_TIMELINE, movement_period, shape_notes};
+pub use session::{MOVEMENT_TIMELINE, RerunObserver, UPDATE_TIMELINE, movement_period};
+pub use shapes::shape_notes;
 pub use stream::{APPLICATION_ID, DEFAULT_TIMEOUT, Stream};
 pub use study::log_summary;
 pub use viewer::{PORT_VARIABLE, VIEWER_VARIABLE};
