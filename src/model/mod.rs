@@ -30,7 +30,7 @@ pub use generate::planar_arm_urdf;
 pub use loader::Loader;
 pub use morphology::{JointSpec, LinkSpec, Morphology};
 pub use paper_arm::PaperArm;
-pub use selection::{LoadInfo, MAX_URDF_BYTES, Note, Selection};
+pub use selection::{LoadInfo, MAX_URDF_BYTES, Note, PlaneRule, Selection};
 pub use shapes::{LinkShape, ShapeGeometry, ShapeSource};
 /// urdf-rs, whose [`Robot`](urdf_rs::Robot) [`Loader::robot`] takes.
 pub use urdf_rs;

@@ -185,6 +185,7 @@ impl Morphology {
             info: LoadInfo {
                 base_link: "base".into(),
                 plane_x: [1.0, 0.0, 0.0],
+                world_up: [0.0, 0.0, 1.0],
                 out_of_plane: vec![0.0; lengths.len() + 1],
                 ..LoadInfo::default()
             },

@@ -213,6 +213,38 @@ impl std::fmt::Display for Note {
     }
 }
 
+/// Which rule chose an arm's plane frame ([`LoadInfo::plane_rule`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[non_exhaustive]
+pub enum PlaneRule {
+    /// The plane is horizontal (its normal within 0.0001 rad of vertical:
+    /// an arm on a table, the paper's): +x from the first joint towards the
+    /// tip in the zero posture, +y = normal × x.
+    #[default]
+    Horizontal,
+    /// The plane contains the vertical (its normal within 0.0001 rad of
+    /// horizontal): +y is world up, +x horizontal (towards the tip), and
+    /// (x, y, normal) right-handed.
+    Vertical,
+    /// Neither: +y is world up projected into the plane, +x horizontal
+    /// (towards the tip), (x, y, normal) right-handed.
+    Tilted,
+}
+
+impl std::fmt::Display for PlaneRule {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            PlaneRule::Horizontal => {
+                "horizontal plane (normal within 0.0001 rad of vertical): +x from the first joint towards the tip"
+            }
+            PlaneRule::Vertical => {
+                "vertical plane (normal within 0.0001 rad of horizontal): +y is world up, +x horizontal towards the tip"
+            }
+            PlaneRule::Tilted => "tilted plane: +y is world up projected into the plane, +x horizontal towards the tip",
+        })
+    }
+}
+
 /// What the loader found besides the chain, for `pdff inspect` and users
 /// ([`Morphology::info`](crate::model::Morphology::info)). Not part of the
 /// arm's identity (the study fingerprint leaves it out).
@@ -221,9 +253,15 @@ impl std::fmt::Display for Note {
 pub struct LoadInfo {
     /// The fixed base: the URDF's root link.
     pub base_link: String,
-    /// The plane's +x axis in the root frame: from the first joint towards
-    /// the tip in the zero posture (unit vector).
+    /// The plane's +x axis in the root frame (unit vector): by
+    /// [`LoadInfo::plane_rule`].
     pub plane_x: [f64; 3],
+    /// Which rule chose the plane's axes.
+    pub plane_rule: PlaneRule,
+    /// World up (the root frame's +z) in plane coordinates: along +x, +y
+    /// and the normal. `(0, 1, 0)` for an arm in a vertical plane, `(0, 0,
+    /// ±1)` for one on a table.
+    pub world_up: [f64; 3],
     /// The locked joints and their angles (radians), proximal first.
     pub locked: Vec<(String, f64)>,
     /// Offsets along the plane normal, relative to the first joint, of every

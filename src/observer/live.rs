@@ -134,6 +134,21 @@ impl Live {
         match (self.never, morphology).0 {}
     }
 
+    /// Logs a free motion of `morphology` that felt `gravity` (plane frame,
+    /// m/s²), with its layout, in a tab called `title` ([`crate::sim::simulate`]).
+    pub fn show_motion(
+        &self,
+        title: &str,
+        morphology: &Morphology,
+        motion: &crate::sim::Motion,
+        gravity: [f64; 2],
+    ) -> Result<(), StreamError> {
+        #[cfg(feature = "rerun")]
+        return rerun::log_motion(self.stream.recording(), title, morphology, motion, gravity);
+        #[cfg(not(feature = "rerun"))]
+        match (self.never, title, morphology, motion, gravity).0 {}
+    }
+
     /// Lays the viewer out for `session`, logged under `prefix`, in a tab called `title`.
     pub fn show_session(&self, session: &Session<'_>, prefix: &str, title: &str) -> Result<(), StreamError> {
         #[cfg(feature = "rerun")]

@@ -6,7 +6,9 @@ use rayon::prelude::*;
 use crate::analysis::Analyses;
 use crate::analysis::ablation::{AblationAnalysis, STATISTICS, switches};
 use crate::error::OutputError;
+use crate::model::Morphology;
 use crate::output::robustness::SweepRow;
+use crate::sim::Motion;
 use crate::study::{ArmStudy, ArmSummary, Difference, SessionRecord};
 
 /// A CSV table being written: a header, then rows of already formatted
@@ -175,6 +177,32 @@ pub fn session_csv(record: &SessionRecord) -> Result<String, OutputError> {
             row.push(cost.saturated.to_string());
         }
         t.row(row)?;
+    }
+    t.finish()
+}
+
+/// A free motion ([`simulate`](crate::sim::simulate)) of `morphology`, one
+/// row per physics step: `time`, `angle_JOINT` and `velocity_JOINT` per joint
+/// (named after the URDF joints), `tip_x`, `tip_y`, `kinetic`, `potential`,
+/// `energy`.
+pub fn motion_csv(morphology: &Morphology, motion: &Motion) -> Result<String, OutputError> {
+    let names: Vec<&str> = morphology.joints().iter().map(|j| j.name.as_str()).collect();
+    let mut header = vec!["time".to_string()];
+    header.extend(names.iter().map(|n| format!("angle_{n}")));
+    header.extend(names.iter().map(|n| format!("velocity_{n}")));
+    header.extend(["tip_x", "tip_y", "kinetic", "potential", "energy"].map(String::from));
+    let mut t = Table::new(header)?;
+    let energy = motion.energy();
+    for (i, time) in motion.time.iter().enumerate() {
+        t.field(format_args!("{time}"))?;
+        for v in motion.angles[i].iter().chain(&motion.velocities[i]) {
+            t.field(format_args!("{v}"))?;
+        }
+        let [x, y] = motion.tip[i];
+        for v in [x, y, motion.kinetic[i], motion.potential[i], energy[i]] {
+            t.field(format_args!("{v}"))?;
+        }
+        t.end_row()?;
     }
     t.finish()
 }

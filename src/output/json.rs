@@ -27,6 +27,9 @@ struct JsonArm<'a> {
     /// Dynamic mode only: the fraction of sessions whose final movement saturates.
     #[serde(skip_serializing_if = "Option::is_none")]
     saturated_sessions: Option<f64>,
+    /// Dynamic mode only: the gravity the arm felt in its plane (m/s²).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    gravity: Option<[f64; 2]>,
     published_order: Option<&'a [usize]>,
     published: Option<&'a str>,
 }
@@ -53,7 +56,8 @@ struct JsonRun<'a> {
 #[derive(Serialize)]
 struct JsonDynamics {
     controller: String,
-    gravity: [f64; 2],
+    /// `world`, `off`, `plane` or `vector` (each arm's vector is its own `gravity`).
+    gravity: &'static str,
     substeps: usize,
     solver_iterations: usize,
     obstacles: usize,
@@ -79,7 +83,7 @@ pub fn summary_json(runs: &[PresetRun]) -> Result<String, OutputError> {
                 Mode::Kinematic => None,
                 Mode::Dynamic(d) => Some(JsonDynamics {
                     controller: d.controller.label(),
-                    gravity: d.gravity,
+                    gravity: d.gravity.name(),
                     substeps: d.substeps,
                     solver_iterations: d.solver_iterations,
                     obstacles: d.obstacles.len(),
@@ -107,6 +111,7 @@ pub fn summary_json(runs: &[PresetRun]) -> Result<String, OutputError> {
                         non_finite_rollouts: s.summary.non_finite,
                         saturated_mean: dynamic.then_some(s.summary.saturated_mean),
                         saturated_sessions: dynamic.then_some(s.summary.saturated_sessions),
+                        gravity: dynamic.then_some(s.gravity),
                         published_order: p.map(|p| p.order),
                         published: p.map(|p| p.statement),
                     }

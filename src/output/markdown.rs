@@ -260,12 +260,17 @@ pub fn dynamic_comparison_markdown(runs: &[PresetRun]) -> String {
         };
         let _ = writeln!(
             s,
-            "Run `{}`: rapier2d multibody, controller {}, gravity {:?} m/s², {} substep(s), {} solver \
-             iteration(s), {} obstacle(s){}. The cost is that of the simulated \
+            "Run `{}`: rapier2d multibody, controller {}, gravity {} (in each arm's plane: {} m/s²), {} \
+             substep(s), {} solver iteration(s), {} obstacle(s){}. The cost is that of the simulated \
              movement (angles reached, realised accelerations).\n",
             d.label,
             dc.controller.label(),
-            dc.gravity,
+            dc.gravity.name(),
+            d.studies
+                .iter()
+                .map(|st| format!("{} {:?}", st.name, st.gravity))
+                .collect::<Vec<_>>()
+                .join(", "),
             dc.substeps,
             dc.solver_iterations,
             dc.obstacles.len(),

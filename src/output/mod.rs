@@ -24,7 +24,7 @@ pub(crate) mod robustness;
 mod write;
 
 pub(crate) use csv::{ablation_effects_csv, ablation_variants_csv, sweep_csv};
-pub use csv::{curves_csv, interactions_csv, sensitivity_csv, session_csv, sessions_csv};
+pub use csv::{curves_csv, interactions_csv, motion_csv, sensitivity_csv, session_csv, sessions_csv};
 pub use json::summary_json;
 pub(crate) use markdown::{dynamic_comparison_markdown, report_markdown};
 pub use numbers::rounded;

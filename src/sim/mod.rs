@@ -9,6 +9,8 @@
 //!   (`obstacle.rs`), driven by a [`Controller`] (`controller.rs`: every
 //!   control law, including computed torque and its observer), whose model
 //!   is the chain's [`inverse_dynamics`] (`inverse_dynamics.rs`).
+//! * [`simulate`] (`simulate.rs`): a free motion of the simulated arm,
+//!   released from a state under constant torques, with its energies.
 //!
 //! Imports only the model layer (and the foundation).
 
@@ -17,6 +19,7 @@ mod chain;
 mod controller;
 mod inverse_dynamics;
 mod obstacle;
+mod simulate;
 mod world;
 
 pub use arm::{Arm, Kinematics, PoseScratch};
@@ -24,7 +27,9 @@ pub use chain::{Chain, ChainOptions, DEFAULT_LINK_RADIUS};
 pub use controller::{CT_FEEDBACK, ComputedTorque, Controller, DEFAULT_KD, DEFAULT_KP, Reference};
 pub use inverse_dynamics::{inverse_dynamics, mass_matrix};
 pub use obstacle::{Obstacle, Shape};
+pub use simulate::{Motion, Release, simulate};
 pub(crate) use world::check_inertia;
 pub use world::{
-    DEFAULT_SOLVER_ITERATIONS, DEFAULT_SUBSTEPS, DynamicArm, DynamicsConfig, STANDARD_GRAVITY, effort_limit,
+    DEFAULT_SOLVER_ITERATIONS, DEFAULT_SUBSTEPS, DynamicArm, DynamicsConfig, Gravity, STANDARD_GRAVITY,
+    effort_limit,
 };

@@ -25,10 +25,56 @@ use crate::error::{DynamicsError, Error, ParameterError};
 use crate::model::{JointSpec, Morphology};
 use crate::sim::chain::{Chain, ChainOptions};
 use crate::sim::controller::{ComputedTorque, Controller, Reference};
+use crate::sim::inverse_dynamics::mass_matrix;
 use crate::sim::obstacle::{Obstacle, Shape};
 
-/// Standard gravity (m/s²) used by `--gravity`.
+/// Standard gravity (m/s²): the URDF world's, and `--gravity plane`'s.
 pub const STANDARD_GRAVITY: f64 = 9.81;
+
+/// Which gravity the simulated arm feels.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+#[non_exhaustive]
+pub enum Gravity {
+    /// The URDF's world gravity, (0, 0, -9.81) m/s² in the root frame (z is
+    /// up, ROS REP 103), projected into the arm's plane: none for an arm on
+    /// a table (the paper's), all of it for an arm moving in a vertical
+    /// plane. The default.
+    #[default]
+    World,
+    /// No gravity.
+    Off,
+    /// 9.81 m/s² along the plane's -y, whatever the plane: an arm that lies
+    /// flat in its file, stood up with +y up.
+    Plane,
+    /// This vector in the plane frame (m/s²).
+    InPlane([f64; 2]),
+}
+
+impl Gravity {
+    /// The gravity `morphology` feels, in its plane frame (m/s²).
+    pub fn in_plane(&self, morphology: &Morphology) -> [f64; 2] {
+        match *self {
+            Gravity::World => {
+                let up = morphology.info().world_up;
+                // + 0.0: an arm on a table feels +0, not -0.
+                [-STANDARD_GRAVITY * up[0] + 0.0, -STANDARD_GRAVITY * up[1] + 0.0]
+            }
+            Gravity::Off => [0.0, 0.0],
+            Gravity::Plane => [0.0, -STANDARD_GRAVITY],
+            Gravity::InPlane(g) => g,
+        }
+    }
+
+    /// `world`, `off`, `plane` or `vector`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Gravity::World => "world",
+            Gravity::Off => "off",
+            Gravity::Plane => "plane",
+            Gravity::InPlane(_) => "vector",
+        }
+    }
+}
 
 /// Everything that defines the simulated arm besides its morphology.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -36,9 +82,9 @@ pub const STANDARD_GRAVITY: f64 = 9.81;
 pub struct DynamicsConfig {
     /// The joint controller.
     pub controller: Controller,
-    /// Gravity in the arm's plane frame (m/s²). Default `[0, 0]`: the arm
-    /// lies on a table. `[0, -9.81]` is a vertical plane with +y up.
-    pub gravity: [f64; 2],
+    /// The gravity the arm feels: by default the URDF world's, projected
+    /// into the arm's plane ([`Gravity::in_plane`]).
+    pub gravity: Gravity,
     /// Physics steps per policy step (the physics step is `dt / substeps`).
     /// The controller acts at every physics step.
     pub substeps: usize,
@@ -60,7 +106,7 @@ impl Default for DynamicsConfig {
     fn default() -> Self {
         Self {
             controller: Controller::default(),
-            gravity: [0.0, 0.0],
+            gravity: Gravity::World,
             substeps: DEFAULT_SUBSTEPS,
             solver_iterations: DEFAULT_SOLVER_ITERATIONS,
             obstacles: Vec::new(),
@@ -73,12 +119,10 @@ impl DynamicsConfig {
     /// Checks every number.
     pub fn validate(&self) -> Result<(), ParameterError> {
         self.controller.validate()?;
-        if !self.gravity.iter().all(|g| g.is_finite()) {
-            return Err(ParameterError::new(
-                "gravity",
-                format!("{:?}", self.gravity),
-                "must be finite",
-            ));
+        if let Gravity::InPlane(g) = self.gravity
+            && !g.iter().all(|g| g.is_finite())
+        {
+            return Err(ParameterError::new("gravity", format!("{g:?}"), "must be finite"));
         }
         if self.substeps == 0 || self.substeps > 1000 {
             return Err(ParameterError::new(
@@ -172,6 +216,8 @@ pub struct DynamicArm {
     /// Hand rapier a joint's limit only for the steps that start beyond it
     /// (see [`DynamicArm::set_lazy_limits`]).
     lazy_limits: bool,
+    /// The gravity in the plane frame (m/s²), resolved from the configuration.
+    gravity: [f64; 2],
 }
 
 impl std::fmt::Debug for DynamicArm {
@@ -251,6 +297,7 @@ impl DynamicArm {
             collider_handles: Vec::new(),
             limits: Vec::new(),
             lazy_limits: false,
+            gravity: config.gravity.in_plane(morphology),
         };
         arm.displacement = vec![0.0; arm.multibody().ndofs()];
         arm.collider_handles = arm.colliders.iter().map(|(h, _)| h).collect();
@@ -299,6 +346,11 @@ impl DynamicArm {
     /// The handles of the chain: base, link bodies and colliders, multibody.
     pub fn chain(&self) -> &Chain {
         &self.chain
+    }
+
+    /// The gravity the arm feels, in its plane frame (m/s²).
+    pub fn gravity(&self) -> [f64; 2] {
+        self.gravity
     }
 
     /// Each joint's effort limit (N m; `inf` where the URDF gives none or 0).
@@ -385,6 +437,81 @@ impl DynamicArm {
                 c.set_position(pose);
             }
         }
+    }
+
+    /// Puts the arm in the state `angles`, `velocities` (URDF
+    /// convention, one per joint, rad and rad/s) with no torque applied and
+    /// no contact remembered: where a free motion starts
+    /// ([`simulate`](crate::sim::simulate)). Refuses slices of the wrong
+    /// length and numbers that are not finite.
+    pub fn set_state(&mut self, angles: &[f64], velocities: &[f64]) -> Result<(), ParameterError> {
+        let n = self.dofs();
+        for (what, v) in [("angles", angles), ("velocities", velocities)] {
+            if v.len() != n {
+                return Err(ParameterError::new(
+                    what,
+                    format!("{} values", v.len()),
+                    "give one per joint of the arm",
+                ));
+            }
+            if let Some(x) = v.iter().find(|x| !x.is_finite()) {
+                return Err(ParameterError::new(what, x, "must be finite"));
+            }
+        }
+        self.reset();
+        let mut disp = std::mem::take(&mut self.displacement);
+        disp.fill(0.0);
+        let joints = self.morphology.joints.iter().zip(&self.chain.dof_index);
+        for ((joint, &dof), angle) in joints.clone().zip(angles) {
+            disp[dof] = joint.sign * angle;
+        }
+        let bodies = &mut self.bodies;
+        let mb = multibody_mut(&mut self.multibodies, self.chain.multibody);
+        mb.apply_displacements(&disp);
+        self.displacement = disp;
+        for ((joint, &dof), velocity) in joints.zip(velocities) {
+            mb.generalized_velocity_mut()[dof] = joint.sign * velocity;
+        }
+        mb.forward_kinematics(bodies, false);
+        mb.update_rigid_bodies(bodies, false);
+        Ok(())
+    }
+
+    /// The arm's kinetic energy (J), `½ θ̇ᵀ M(θ) θ̇`: the chain's mass matrix
+    /// ([`mass_matrix`](crate::sim::mass_matrix)) at the multibody's angles
+    /// and generalized velocities.
+    pub fn kinetic_energy(&self) -> f64 {
+        let n = self.dofs();
+        let v = self.multibody().generalized_velocity();
+        let theta: Vec<f64> = (0..n).map(|i| self.link(i).joint.coords()[2]).collect();
+        let omega: Vec<f64> = (0..n).map(|i| v[self.chain.dof_index[i]]).collect();
+        let Ok(m) = mass_matrix(&self.morphology, &theta) else {
+            return f64::NAN;
+        };
+        let mut energy = 0.0;
+        for i in 0..n {
+            for j in 0..n {
+                energy += 0.5 * omega[i] * m[i * n + j] * omega[j];
+            }
+        }
+        energy
+    }
+
+    /// The arm's potential energy (J) in the configured gravity, zero with
+    /// every centre of mass at the base: `-Σ m g·p`.
+    pub fn potential_energy(&self) -> f64 {
+        let g = self.gravity;
+        self.chain
+            .link_bodies
+            .iter()
+            .zip(&self.morphology.links)
+            .map(|(h, link)| {
+                let p = self.bodies[*h]
+                    .position()
+                    .transform_point(Vector::new(link.com[0], link.com[1]));
+                -link.mass * (g[0] * p.x + g[1] * p.y)
+            })
+            .sum()
     }
 
     /// Joint angles in the URDF's convention (one per joint, rad).
@@ -474,7 +601,7 @@ impl DynamicArm {
         };
         ct.torques(
             &self.morphology,
-            self.config.gravity,
+            self.gravity,
             &self.effort,
             (!contact).then_some(&self.realised[..]),
             (q, qd),
@@ -537,7 +664,7 @@ impl DynamicArm {
         if self.lazy_limits {
             self.hand_over_limits(false);
         }
-        let g = Vector::new(self.config.gravity[0], self.config.gravity[1]);
+        let g = Vector::new(self.gravity[0], self.gravity[1]);
         self.pipeline.step(
             g,
             &self.params,

@@ -20,6 +20,7 @@ use crate::sim::Arm;
 use crate::study::config::StudyConfig;
 use crate::study::job::{Job, SessionResult, run_job_on};
 use crate::study::seeds::bootstrap_seed;
+use crate::study::session::Mode;
 use crate::study::shard::{Shard, ShardWork};
 use crate::study::store::{Expected, SessionFiles, study_fingerprint};
 use crate::study::summary::ArmSummary;
@@ -63,6 +64,10 @@ pub struct ArmStudy {
     pub reach: f64,
     /// Its number of joints.
     pub dofs: usize,
+    /// The gravity its sessions felt in the arm's plane (m/s²): dynamic
+    /// mode's [`Gravity::in_plane`](crate::sim::Gravity::in_plane), `[0, 0]`
+    /// in kinematic mode.
+    pub gravity: [f64; 2],
     /// Every session, ordered by target then session.
     pub sessions: Vec<SessionResult>,
     /// The aggregate.
@@ -160,6 +165,10 @@ impl<'a> Experiment<'a> {
             name: self.name.to_string(),
             reach,
             dofs: self.morphology.dofs(),
+            gravity: match &config.session.mode {
+                Mode::Dynamic(d) => d.gravity.in_plane(self.morphology),
+                Mode::Kinematic => [0.0, 0.0],
+            },
             summary: ArmSummary::new(&sessions, reach, bootstrap_seed(config.seed, self.name))?,
             sessions,
         })

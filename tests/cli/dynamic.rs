@@ -59,6 +59,21 @@ fn dynamic_mode_learns_reproduces_and_refuses_bad_physics() {
         "{report}"
     );
     assert!(report.contains("| three_link | kinematic |") && report.contains("| three_link | dynamic |"));
+    // The gravity each arm felt: the world's, none for an arm on a table.
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out_dir.join("summary.json")).unwrap()).unwrap();
+    let dynamic_run = summary
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["dynamics"].is_object())
+        .expect("a dynamic run");
+    assert_eq!(dynamic_run["dynamics"]["gravity"], "world");
+    assert_eq!(dynamic_run["arms"][0]["gravity"], serde_json::json!([0.0, 0.0]));
+    assert!(
+        report.contains("gravity world (in each arm's plane: three_link [0.0, 0.0] m/s²)"),
+        "{report}"
+    );
     for bad in [
         vec!["--kp", "NaN", "--controller", "pd"],
         vec!["--kp", "-1", "--controller", "pd"],

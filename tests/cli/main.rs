@@ -20,5 +20,6 @@ mod resume;
 mod robots;
 mod robustness;
 mod shard;
+mod simulate;
 mod slurm;
 mod urdf;

@@ -5,7 +5,7 @@
 use pdff::learn::DynamicRollout;
 use pdff::prelude::*;
 use pdff::sim::{
-    ComputedTorque, Controller, DynamicArm, DynamicsConfig, Obstacle, Reference, STANDARD_GRAVITY,
+    ComputedTorque, Controller, DynamicArm, DynamicsConfig, Gravity, Obstacle, Reference, STANDARD_GRAVITY,
     effort_limit, inverse_dynamics, mass_matrix,
 };
 
@@ -185,7 +185,7 @@ fn the_allocation_free_controller_gives_the_torques_of_the_old_formula() {
 
 /// Every config the bit-for-bit comparison of lazy and eager limits runs.
 fn configs() -> Vec<(&'static str, DynamicsConfig)> {
-    let g = [0.0, -STANDARD_GRAVITY];
+    let g = Gravity::InPlane([0.0, -STANDARD_GRAVITY]);
     vec![
         ("computed torque", DynamicsConfig::default()),
         ("gravity", {

@@ -4,7 +4,9 @@ use pdff::error::{DynamicsError, Error};
 use pdff::learn::DynamicRollout;
 use pdff::prelude::*;
 use pdff::sim::Obstacle;
-use pdff::sim::{Controller, DynamicArm, DynamicsConfig, STANDARD_GRAVITY, inverse_dynamics, mass_matrix};
+use pdff::sim::{
+    Controller, DynamicArm, DynamicsConfig, Gravity, STANDARD_GRAVITY, inverse_dynamics, mass_matrix,
+};
 
 fn human() -> Morphology {
     Morphology::from_file(crate::common::root().join("urdf/human.urdf")).expect("human.urdf loads")
@@ -106,7 +108,7 @@ fn with_gravity_and_a_zero_policy_the_arm_falls_down() {
     // Pure feed-forward: nothing resists gravity.
     let config = {
         let mut c = DynamicsConfig::default();
-        c.gravity = [0.0, -STANDARD_GRAVITY];
+        c.gravity = Gravity::InPlane([0.0, -STANDARD_GRAVITY]);
         c.controller = Controller::ComputedTorque {
             gravity_compensation: false,
             feedback: 0.0,
@@ -448,7 +450,7 @@ fn invalid_dynamics_parameters_are_parameter_errors() {
         },
         {
             let mut c = DynamicsConfig::default();
-            c.gravity = [0.0, f64::INFINITY];
+            c.gravity = Gravity::InPlane([0.0, f64::INFINITY]);
             c
         },
         {

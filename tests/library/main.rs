@@ -8,6 +8,7 @@ mod dynamics;
 mod experiment;
 mod kinematics;
 mod layers;
+mod mechanics;
 mod morphology;
 mod optimizer;
 #[cfg(feature = "rerun")]
@@ -21,3 +22,4 @@ mod shapes;
 mod urdf_property;
 #[cfg(feature = "rerun")]
 mod viewer_server;
+mod world;

@@ -113,7 +113,7 @@ fn reversed_axis_turns_the_other_way() {
 
 #[test]
 fn arm_in_another_plane_is_measured_in_its_own_plane() {
-    // Axes along y, links along z: the plane is x-z; lengths still 0.3, 0.2.
+    // Axes along y, links along z (up): the plane is x-z; lengths still 0.3, 0.2.
     let e = vec![
         link("base"),
         link("a"),
@@ -125,11 +125,13 @@ fn arm_in_another_plane_is_measured_in_its_own_plane() {
     ];
     let m = load(&e).unwrap();
     assert!((m.lengths()[0] - 0.3).abs() < 1e-12 && (m.lengths()[1] - 0.2).abs() < 1e-12);
+    // A vertical plane: its +y is world up, so the arm stands along +y.
     let tip = m.end_effector(&[0.0, 0.0]);
     assert!(
-        (tip[0] - 0.5).abs() < 1e-12 && tip[1].abs() < 1e-12,
-        "zero posture points along +x: {tip:?}"
+        tip[0].abs() < 1e-12 && (tip[1] - 0.5).abs() < 1e-12,
+        "zero posture points up: {tip:?}"
     );
+    assert_eq!(m.info().plane_rule, pdff::model::PlaneRule::Vertical);
 }
 
 #[test]

@@ -66,10 +66,11 @@ fn ur_like_sub_chain_has_the_ur5_lengths_and_its_tool_frame_is_a_coincident_tip(
         &m,
         |n| matches!(n, Note::CoincidentTips { tip, others } if tip == "ee_link" && others.contains("tool0"))
     ));
-    // The offsets along the axes (0.13585 - 0.1197, then 0.093 + 0.0823) are out of the plane.
+    // The offsets along the axes (0.13585 - 0.1197, then 0.093 + 0.0823) are
+    // out of the plane, whose normal (x × y, +y world up) is the axes' -y.
     let off = &m.info().out_of_plane;
     assert!(
-        (off[1] + 0.1197).abs() < 1e-12 && (off[3] - (-0.1197 + 0.093 + 0.0823)).abs() < 1e-12,
+        (off[1] - 0.1197).abs() < 1e-12 && (off[3] - (0.1197 - 0.093 - 0.0823)).abs() < 1e-12,
         "{off:?}"
     );
     // The wrist link stands at a right angle to the forearm.

@@ -61,11 +61,12 @@ fn shapes_are_placed_in_the_plane_frame_of_their_link() {
       <joint name="t" type="fixed"><parent link="bad"/><child link="tip"/></joint>
     </robot>"#;
     let arm = Morphology::from_urdf_str(urdf).unwrap();
-    // Plane normal +y, +x towards the tip, so the plane's +y is y × x = -z.
-    assert_eq!(arm.normal(), [0.0, 1.0, 0.0]);
+    // A vertical plane: +x towards the tip, the plane's +y world up (+z),
+    // and the normal x × y = -y (the axes' opposite).
+    assert_eq!(arm.normal(), [0.0, -1.0, 0.0]);
     let a = &arm.links()[0].shapes;
     assert_eq!(a.len(), 1, "visuals only when a link has them");
-    assert!(close(a[0].position, [0.1, -0.02, 0.0]), "{:?}", a[0].position);
+    assert!(close(a[0].position, [0.1, 0.02, 0.0]), "{:?}", a[0].position);
     let b = &arm.links()[1].shapes;
     assert_eq!(b.len(), 1, "the collision sphere; the zero-size box is skipped");
     assert_eq!(b[0].source, ShapeSource::Collision);

@@ -18,7 +18,7 @@ use pdff::optim::{
 };
 use pdff::sim::{
     CT_FEEDBACK, Controller, DEFAULT_KD, DEFAULT_KP, DEFAULT_SOLVER_ITERATIONS, DEFAULT_SUBSTEPS,
-    DynamicsConfig, Kinematics, Obstacle, STANDARD_GRAVITY,
+    DynamicsConfig, Gravity, Kinematics, Obstacle,
 };
 use pdff::study::{DEFAULT_UPDATES, Difference, Mode, Preset, SessionConfig, StudyObserver};
 
@@ -136,9 +136,11 @@ pub struct DynamicsOptions {
     /// Computed torque's error-feedback bandwidth (omega x physics step, 0..1; 0: feed-forward only).
     #[arg(long, allow_negative_numbers = true, default_value_t = CT_FEEDBACK)]
     pub ct_feedback: f64,
-    /// Gravity -9.81 m/s² along the plane's -y (a vertical plane); default: off (the arm on a table).
-    #[arg(long)]
-    pub gravity: bool,
+    /// Dynamic mode's gravity: world (the URDF's (0, 0, -9.81) m/s², z up, projected into the
+    /// arm's plane: none for an arm on a table, all of it in a vertical plane), off, or plane
+    /// (-9.81 m/s² along the plane's -y whatever the plane; also `--gravity` alone).
+    #[arg(long, value_enum, num_args = 0..=1, default_value_t = GravityArg::World, default_missing_value = "plane")]
+    pub gravity: GravityArg,
     /// Computed torque compensates gravity (default: gravity is a disturbance).
     #[arg(long)]
     pub gravity_compensation: bool,
@@ -164,6 +166,31 @@ pub struct DynamicsOptions {
 pub enum ModeArg {
     Kinematic,
     Dynamic,
+}
+
+/// `--gravity`.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum GravityArg {
+    World,
+    Off,
+    Plane,
+}
+
+impl GravityArg {
+    /// `world`, `off` or `plane`.
+    pub fn name(self) -> &'static str {
+        Gravity::from(self).name()
+    }
+}
+
+impl From<GravityArg> for Gravity {
+    fn from(g: GravityArg) -> Self {
+        match g {
+            GravityArg::World => Gravity::World,
+            GravityArg::Off => Gravity::Off,
+            GravityArg::Plane => Gravity::Plane,
+        }
+    }
 }
 
 /// `--controller`.
@@ -202,11 +229,7 @@ impl DynamicsOptions {
                 kd: self.kd,
             },
         };
-        config.gravity = if self.gravity {
-            [0.0, -STANDARD_GRAVITY]
-        } else {
-            [0.0, 0.0]
-        };
+        config.gravity = self.gravity.into();
         config.substeps = self.substeps;
         config.solver_iterations = self.solver_iterations;
         config.obstacles = obstacles;

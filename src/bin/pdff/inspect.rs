@@ -43,9 +43,14 @@ fn print(path: &std::path::Path, m: &Morphology) {
         m.tip_link()
     );
     println!(
-        "  plane: normal {} and +x {} in the root frame (+x: from the first joint towards the tip)",
+        "  plane: normal {} and +x {} in the root frame",
         vector(m.normal()),
         vector(info.plane_x)
+    );
+    println!(
+        "  frame: {}; world up in plane coordinates (x, y, normal): {}",
+        info.plane_rule,
+        vector(info.world_up)
     );
     for (i, (j, l)) in m.joints().iter().zip(m.links()).enumerate() {
         let limits = if j.continuous {

@@ -119,9 +119,10 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
             match &config.mode {
                 Mode::Kinematic => "kinematic".to_string(),
                 Mode::Dynamic(d) => format!(
-                    "dynamic ({}, gravity {:?}, {} substep(s), {} obstacle(s))",
+                    "dynamic ({}, gravity {} {:?} m/s² in the plane, {} substep(s), {} obstacle(s))",
                     d.controller.label(),
-                    d.gravity,
+                    d.gravity.name(),
+                    d.gravity.in_plane(&morphology),
                     d.substeps,
                     d.obstacles.len()
                 ),

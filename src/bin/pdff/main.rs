@@ -8,6 +8,7 @@ mod args;
 mod inspect;
 mod learn;
 mod live;
+mod simulate;
 mod study;
 mod sweep;
 mod urdf;
@@ -73,6 +74,11 @@ enum Command {
     ///
     /// Writes OUT/sweep/: the generated URDFs, sweep.csv, sweep.svg, SWEEP.md.
     Sweep(sweep::SweepArgs),
+    /// A free motion of the simulated arm: released from --angles (and --velocities) under
+    /// constant --torques and gravity, no controller, for --seconds; prints the energy at
+    /// release and at the end, and writes the motion as a CSV with --out (and a recording with
+    /// --rerun). How to check a URDF's physics before learning on it.
+    Simulate(simulate::SimulateArgs),
     /// Check URDF files and print each morphology: joints, link lengths, masses,
     /// the plane, axis signs, base and tip links, locked joints, out-of-plane offsets
     /// and every assumption the loader made (notes).
@@ -165,6 +171,7 @@ fn main() -> ExitCode {
         Command::Interactions(args) => analyses::run(args, true),
         Command::Ablate(args) => ablate::run(args),
         Command::Sweep(args) => sweep::run(args),
+        Command::Simulate(args) => simulate::run(args),
         Command::Inspect(args) => inspect::run(args),
         Command::Urdf {
             name,

@@ -382,6 +382,14 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
                 s.total_peak.0,
                 s.final_error_mean
             );
+            if let Mode::Dynamic(d) = &run.config.session.mode {
+                println!(
+                    "  {:<16} gravity ({}) in its plane: {:?} m/s²",
+                    st.name,
+                    d.gravity.name(),
+                    st.gravity
+                );
+            }
             if s.non_finite > 0 {
                 println!(
                     "  warning: {} rollouts of {} had a NaN or infinite cost and got weight 0",

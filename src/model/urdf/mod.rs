@@ -130,6 +130,13 @@ fn build(
     problems.check()?;
     let tip = tip.expect("no problem, so a tip");
     let plane = PlaneFrame::new(&chain, &frames, &tip, normal)?;
+    // A normal flipped to make the plane's frame right-handed turns every
+    // joint's sign with it.
+    let signs: Vec<f64> = signs
+        .iter()
+        .map(|s| if plane.flipped { -s } else { *s })
+        .collect();
+    let normal = plane.normal;
     let (joints, unlimited) = joint_specs(&chain.driven, &signs, prepared)?;
     let body = bodies(&tree, &driven, &chain);
     let mut links = link_specs(&tree, &frames, &chain, &body, &plane)?;
@@ -209,6 +216,8 @@ fn build(
         info: LoadInfo {
             base_link: tree.root.to_string(),
             plane_x: [plane.x_axis.x, plane.x_axis.y, plane.x_axis.z],
+            plane_rule: plane.rule,
+            world_up: plane.world_up(),
             locked,
             out_of_plane,
             notes,

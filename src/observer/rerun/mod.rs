@@ -25,6 +25,7 @@
 mod blueprint;
 mod curves;
 mod layout;
+mod motion;
 mod poses;
 mod readback;
 mod relay;
@@ -37,6 +38,7 @@ mod viewer;
 pub use blueprint::Layout;
 pub use layout::session_layout;
 pub(crate) use layout::{StudyTab, session_part, study_part, tabs_layout};
+pub use motion::{TIME_TIMELINE, log_motion};
 pub use readback::Readback;
 pub use session::{MOVEMENT_TIMELINE, RerunObserver, UPDATE_TIMELINE, movement_period};
 pub use shapes::shape_notes;

@@ -47,6 +47,25 @@ pub fn movement_period(duration: f64) -> f64 {
     (duration + 0.25).ceil().max(1.0)
 }
 
+/// The gravity arrow of an arm of reach `radius` feeling `gravity` (plane
+/// frame, m/s²): from a point up and left of the base, a fifth of the reach
+/// long, pointing where gravity pulls. `None` without gravity.
+pub(crate) fn gravity_arrow(gravity: [f64; 2], radius: f64) -> Option<rerun::Arrows3D> {
+    let g = gravity[0].hypot(gravity[1]);
+    if !(g.is_finite() && g > 0.0) {
+        return None;
+    }
+    let length = 0.2 * radius;
+    let origin = [-0.85 * radius, 0.85 * radius];
+    let vector = [gravity[0] / g * length, gravity[1] / g * length];
+    Some(
+        rerun::Arrows3D::from_vectors([xyz(vector)])
+            .with_origins([xyz(origin)])
+            .with_colors([colour(NEUTRAL, 255)])
+            .with_labels([format!("gravity {g:.2} m/s²")]),
+    )
+}
+
 /// A palette colour with `alpha`.
 pub(crate) fn colour(c: Rgb, alpha: u8) -> Color {
     Color::from_unmultiplied_rgba(c.0, c.1, c.2, alpha)
@@ -257,6 +276,9 @@ impl<'a> RerunObserver<'a> {
         }
         if let Some(d) = &self.dynamic {
             self.log_obstacles(&d.arm().config().obstacles);
+            if let Some(arrow) = gravity_arrow(d.arm().gravity(), reach) {
+                self.log_static("arm/gravity", &arrow);
+            }
         }
     }
 
