@@ -205,6 +205,14 @@ pub enum MorphologyError {
     /// The chain has no revolute or continuous joint.
     #[error("the URDF has no revolute or continuous joint: nothing to move")]
     NoMovableJoint,
+    /// No revolute or continuous joint is left to move: `set_aside` says
+    /// which joints there are and why none is the arm's (their types, or
+    /// that they are locked).
+    #[error("no revolute or continuous joint to move (ignored: {set_aside})")]
+    NothingToMove {
+        /// The joints set aside, by kind: `prismatic 'slider'`, `locked 'elbow'`.
+        set_aside: String,
+    },
     /// A movable joint's axis is zero or not a finite vector.
     #[error("joint '{joint}' has an invalid axis {axis:?}: give a non-zero <axis xyz=\"...\"/>")]
     InvalidAxis {
@@ -242,6 +250,19 @@ pub enum MorphologyError {
     MissingTip {
         /// The last link of the chain.
         link: String,
+    },
+    /// The last link's only geometry is meshes, and the one the tip would
+    /// come from cannot be used.
+    #[error(
+        "link '{link}' ends the chain and its tip would be the far end of mesh '{mesh}', which cannot be used: {why}; or add a fixed joint from it to a tip link whose <origin> is the end of the link"
+    )]
+    MeshTipUnavailable {
+        /// The last link of the chain.
+        link: String,
+        /// The mesh's file name, as the URDF writes it.
+        mesh: String,
+        /// Why it cannot be used (not found, too large, not a mesh).
+        why: String,
     },
     /// A revolute joint whose limits are empty or inverted.
     #[error(

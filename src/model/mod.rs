@@ -14,11 +14,15 @@
 //! * [`planar_arm_urdf`] (`generate.rs`) and [`PaperArm`] (`paper_arm.rs`).
 //! * `shapes.rs`: the URDF's visual (or collision) shapes of every link,
 //!   for viewers ([`LinkShape`]).
+//! * `meshes.rs`: the mesh files those shapes name, found without ROS
+//!   (`package://` URIs of robot description packages) and read
+//!   (`mesh-loader`) for the tip, within [`MAX_MESH_BYTES`].
 //!
 //! The lowest layer above the foundation: it imports only `crate::error`.
 
 mod generate;
 mod loader;
+mod meshes;
 mod morphology;
 mod paper_arm;
 mod selection;
@@ -28,6 +32,7 @@ mod urdf_xml;
 
 pub use generate::planar_arm_urdf;
 pub use loader::Loader;
+pub use meshes::MAX_MESH_BYTES;
 pub use morphology::{JointSpec, LinkSpec, Morphology};
 pub use paper_arm::PaperArm;
 pub use selection::{LoadInfo, MAX_URDF_BYTES, Note, PlaneRule, Selection};

@@ -17,10 +17,19 @@ pub(crate) const LISTED_NAMES: usize = 10;
 /// `'a', 'b', ... and N more`: the first [`LISTED_NAMES`] items, each
 /// between `quote`s, and how many were left out.
 pub(crate) fn capped_list<S: AsRef<str>>(items: impl IntoIterator<Item = S>, quote: &str) -> String {
+    capped_list_of(items, quote, LISTED_NAMES)
+}
+
+/// [`capped_list`] with the first `listed` items (for long names: files).
+pub(crate) fn capped_list_of<S: AsRef<str>>(
+    items: impl IntoIterator<Item = S>,
+    quote: &str,
+    listed: usize,
+) -> String {
     let mut shown = Vec::new();
     let mut more = 0usize;
     for item in items {
-        if shown.len() < LISTED_NAMES {
+        if shown.len() < listed {
             shown.push(format!("{quote}{}{quote}", item.as_ref()));
         } else {
             more += 1;
@@ -86,6 +95,15 @@ impl Selection {
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum Note {
+    /// Extension elements (`<gazebo>` blocks, `<transmission>`s, ...),
+    /// children of `<robot>` that are no link, joint or material: ignored,
+    /// with what they hold.
+    ExtensionsIgnored {
+        /// How many `<gazebo>` blocks.
+        gazebo: usize,
+        /// The others, counted by name: `1 <transmission>`.
+        others: String,
+    },
     /// `<material>` elements without `name` (urdf-rs requires one): read
     /// as unnamed; materials are not used.
     UnnamedMaterial {
@@ -156,8 +174,46 @@ pub enum Note {
         link: String,
         /// `collision` or `visual`.
         element: &'static str,
-        /// The shape's kind (`box`, `cylinder`, `capsule`, `sphere`).
+        /// The shape's kind (`box`, `cylinder`, `capsule`, `sphere`, `mesh`).
         shape: &'static str,
+    },
+    /// The one end link after the last joint lies on that joint in the
+    /// plane, so it marks no tip (exporters that put the tool frame at the
+    /// joint and the hand in the mesh): the tip is the last link's geometry
+    /// instead ([`Note::TipFromGeometry`] follows).
+    TipMarkerAtJoint {
+        /// The end link that was set aside.
+        marker: String,
+        /// The last joint of the arm.
+        joint: String,
+    },
+    /// `package://NAME/...` mesh URIs resolved without ROS: which package
+    /// folders were found, and how.
+    PackagesFound {
+        /// `'NAME' in DIR (how)`, capped.
+        packages: String,
+        /// How many packages.
+        count: usize,
+    },
+    /// Mesh files the URDF names that were not found: those shapes are not
+    /// drawn (the tip never depended on them, or loading would have failed).
+    MeshesNotFound {
+        /// The file names, capped.
+        meshes: String,
+        /// How many.
+        count: usize,
+        /// Why the first was not found (and what to do).
+        why: String,
+    },
+    /// Mesh files larger than the bound ([`Loader::max_mesh_bytes`](crate::model::Loader::max_mesh_bytes)):
+    /// not read, so not drawn; their links are drawn by their other shapes.
+    MeshesTooLarge {
+        /// The file names, capped.
+        meshes: String,
+        /// How many.
+        count: usize,
+        /// The bound (bytes).
+        max_bytes: u64,
     },
     /// Revolute or continuous joints between the base and the tip that are
     /// not joints of the arm: held at fixed angles.
@@ -208,7 +264,38 @@ impl std::fmt::Display for Note {
                 f,
                 "no end-effector link after '{link}': the tip is the far end of its <{element}> {shape}, along the link in the plane"
             ),
+            Note::TipMarkerAtJoint { marker, joint } => write!(
+                f,
+                "the end link '{marker}' lies on the last joint '{joint}' in the plane, so it marks no tip: the tip comes from the geometry"
+            ),
+            Note::PackagesFound { packages, count } => {
+                write!(
+                    f,
+                    "{count} ROS package(s) found for package:// meshes: {packages}"
+                )
+            }
+            Note::MeshesNotFound { meshes, count, why } => {
+                write!(f, "{count} mesh file(s) not found, not drawn ({meshes}): {why}")
+            }
+            Note::MeshesTooLarge {
+                meshes,
+                count,
+                max_bytes,
+            } => write!(
+                f,
+                "{count} mesh file(s) larger than {max_bytes} bytes not read, not drawn ({meshes}); raise the bound with --max-mesh-bytes"
+            ),
             Note::Locked { joints, count } => write!(f, "{count} joint(s) locked: {joints}"),
+            Note::ExtensionsIgnored { gazebo, others } => {
+                let mut parts = Vec::new();
+                if *gazebo > 0 {
+                    parts.push(format!("Gazebo extension elements ignored: {gazebo}"));
+                }
+                if !others.is_empty() {
+                    parts.push(format!("other extension elements ignored: {others}"));
+                }
+                f.write_str(&parts.join("; "))
+            }
         }
     }
 }

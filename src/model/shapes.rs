@@ -11,7 +11,7 @@
 //! non-finite or non-positive size is skipped rather than refused.
 
 use std::collections::HashMap;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use nalgebra::{Isometry3, Translation3, UnitQuaternion};
 
@@ -49,10 +49,10 @@ pub enum ShapeGeometry {
         filename: String,
         /// Scale per axis.
         scale: [f64; 3],
-        /// The file on this machine, when the name could be resolved: a path
-        /// (relative to the URDF file's folder) or a `file://` URI that
-        /// names an existing file. `package://` URIs are never resolved (no
-        /// ROS tools are called).
+        /// The file on this machine, when the name could be resolved and the
+        /// file is within the size bound: a path (relative to the URDF
+        /// file's folder), a `file://` URI, or a `package://NAME/...` URI
+        /// resolved without ROS (see [`Loader::package_path`](crate::model::Loader::package_path)).
         file: Option<PathBuf>,
     },
 }
@@ -190,20 +190,6 @@ fn geometry(g: &urdf_rs::Geometry) -> Option<ShapeGeometry> {
             })
         }
     }
-}
-
-/// The local file a mesh's `filename` names, relative to `folder` (the
-/// URDF file's folder), if it exists: a plain path or a `file://` URI.
-/// `package://` and other URIs are not resolved.
-pub(crate) fn resolve_mesh(filename: &str, folder: &Path) -> Option<PathBuf> {
-    let path = if let Some(rest) = filename.strip_prefix("file://") {
-        PathBuf::from(rest)
-    } else if filename.contains("://") {
-        return None;
-    } else {
-        folder.join(filename)
-    };
-    path.is_file().then_some(path)
 }
 
 impl ShapeGeometry {

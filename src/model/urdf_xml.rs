@@ -156,6 +156,12 @@ fn has_attribute(e: &BytesStart<'_>, key: &[u8]) -> bool {
     e.attributes().flatten().any(|a| a.key.as_ref() == key)
 }
 
+/// Whether a child of `<robot>` named `name` is an extension element (not
+/// a link, a joint or a material).
+fn is_extension(name: &[u8]) -> bool {
+    !matches!(name, b"link" | b"joint" | b"material")
+}
+
 /// The first pass (see the module documentation).
 pub(crate) fn prepare(text: &str) -> Result<Prepared, MorphologyError> {
     let mut reader = quick_xml::Reader::from_str(text);
@@ -167,6 +173,9 @@ pub(crate) fn prepare(text: &str) -> Result<Prepared, MorphologyError> {
     let mut prepared = Prepared::default();
     let mut insertions: Vec<Insertion> = Vec::new();
     let mut unnamed_materials = Vec::new();
+    // Extension elements (children of <robot> other than links, joints and
+    // materials: <gazebo>, <transmission>, ...), by name, and how many.
+    let mut extensions: Vec<(String, usize)> = Vec::new();
     let mut without_velocity = Vec::new();
     // The open elements, and the joint we are in.
     let mut stack: Vec<Open> = Vec::new();
@@ -262,7 +271,19 @@ pub(crate) fn prepare(text: &str) -> Result<Prepared, MorphologyError> {
         {
             open.children.push(name.clone());
         }
+        let top_level = stack.len() == 1 && parent == b"robot";
+        let in_extension = stack.get(1).is_some_and(|o| is_extension(&o.name));
+        if top_level && is_extension(&name) {
+            let n = String::from_utf8_lossy(&name).into_owned();
+            match extensions.iter_mut().find(|(e, _)| *e == n) {
+                Some((_, count)) => *count += 1,
+                None => extensions.push((n, 1)),
+            }
+        }
         match name.as_slice() {
+            // What an extension holds is not URDF (a Gazebo <material> is a
+            // name in its text): urdf-rs skips it, and so does this pass.
+            _ if in_extension => {}
             b"joint" if parent == b"robot" => {
                 let n = attribute(e, b"name").unwrap_or_default();
                 prepared.joints.insert(n.clone(), JointText::default());
@@ -319,6 +340,21 @@ pub(crate) fn prepare(text: &str) -> Result<Prepared, MorphologyError> {
         prepared.notes.push(Note::UnnamedMaterial {
             lines: capped_list(unnamed_materials.iter().map(|l| l.to_string()), ""),
             count: unnamed_materials.len(),
+        });
+    }
+    if !extensions.is_empty() {
+        let gazebo = extensions
+            .iter()
+            .find(|(e, _)| e == "gazebo")
+            .map_or(0, |(_, n)| *n);
+        let others: Vec<String> = extensions
+            .iter()
+            .filter(|(e, _)| e != "gazebo")
+            .map(|(e, n)| format!("{n} <{e}>"))
+            .collect();
+        prepared.notes.push(Note::ExtensionsIgnored {
+            gazebo,
+            others: others.join(", "),
         });
     }
     if !without_velocity.is_empty() {

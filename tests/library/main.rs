@@ -11,6 +11,7 @@ mod layers;
 mod mechanics;
 mod morphology;
 mod optimizer;
+mod packages;
 #[cfg(feature = "rerun")]
 mod rerun;
 #[cfg(feature = "rerun")]

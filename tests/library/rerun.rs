@@ -511,8 +511,25 @@ fn the_robots_own_shapes_are_drawn_and_what_cannot_be_is_said() {
     );
     let notes = pdff::observer::rerun::shape_notes(&arm);
     assert_eq!(notes.len(), 2, "{notes:?}");
-    assert!(notes[0].contains("package://robot/meshes/finger.dae") && notes[0].contains("not resolved"));
+    assert!(notes[0].contains("package://robot/meshes/finger.dae") && notes[0].contains("not found"));
     assert!(notes[1].contains("missing.obj") && notes[1].contains("not found"));
+    // The loader's notes say why, each file with its own reason.
+    let why: Vec<String> = arm
+        .info()
+        .notes
+        .iter()
+        .filter(|n| matches!(n, pdff::model::Note::MeshesNotFound { .. }))
+        .map(|n| n.to_string())
+        .collect();
+    assert_eq!(why.len(), 2, "{why:?}");
+    assert!(
+        why[0].contains("finger.dae") && why[0].contains("no package 'robot' was found"),
+        "{why:?}"
+    );
+    assert!(
+        why[1].contains("missing.obj") && why[1].contains("does not exist"),
+        "{why:?}"
+    );
     // Each link's shapes move with it: its pose is at its joint.
     for update in 1..=4 {
         let joints = readback.points_at_time("arm/joints", UPDATE_TIMELINE, update);

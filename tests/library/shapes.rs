@@ -1,7 +1,7 @@
 //! The URDF's shapes kept on each link, for viewers: in the link's frame
 //! (x along the link in the arm's plane, z the plane's normal), visuals
 //! first, collision elements for links without visuals, and meshes
-//! resolved relative to the URDF file.
+//! resolved relative to the URDF file (`package://` URIs: `meshes.rs`).
 
 use pdff::model::{Morphology, ShapeGeometry, ShapeSource};
 
@@ -79,14 +79,14 @@ fn shapes_are_placed_in_the_plane_frame_of_their_link() {
 }
 
 #[test]
-fn meshes_are_found_next_to_the_urdf_file_and_never_through_ros() {
+fn meshes_are_found_next_to_the_urdf_file() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::create_dir(dir.path().join("meshes")).unwrap();
     std::fs::write(dir.path().join("meshes/a.stl"), "solid a\nendsolid a\n").unwrap();
     let urdf = r#"<robot name="m">
       <link name="base"/>
       <link name="a"><visual><geometry><mesh filename="meshes/a.stl"/></geometry></visual>
-        <visual><geometry><mesh filename="package://m/meshes/a.stl"/></geometry></visual>
+        <visual><geometry><mesh filename="package://no_such_package_of_pdff/meshes/a.stl"/></geometry></visual>
         <visual><geometry><mesh filename="meshes/none.stl" scale="2 2 2"/></geometry></visual></link>
       <link name="tip"/>
       <joint name="j" type="continuous"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/></joint>
@@ -94,7 +94,7 @@ fn meshes_are_found_next_to_the_urdf_file_and_never_through_ros() {
     </robot>"#;
     let path = dir.path().join("m.urdf");
     std::fs::write(&path, urdf).unwrap();
-    let arm = Morphology::from_file(&path).unwrap();
+    let arm = Morphology::loader().ros_package_path(None).file(&path).unwrap();
     let files: Vec<Option<std::path::PathBuf>> = arm.links()[0]
         .shapes
         .iter()

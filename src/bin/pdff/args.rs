@@ -12,7 +12,7 @@ use pdff::error::ParameterError;
 use pdff::learn::{
     DEFAULT_DT, DEFAULT_DURATION, DEFAULT_HORIZON, DEFAULT_N_BASIS, DEFAULT_WIDTH, paper_targets,
 };
-use pdff::model::{Loader, MAX_URDF_BYTES, Morphology, PaperArm, Selection};
+use pdff::model::{Loader, MAX_MESH_BYTES, MAX_URDF_BYTES, Morphology, PaperArm, Selection};
 use pdff::optim::{
     DEFAULT_ELITES, DEFAULT_FLOOR, DEFAULT_H, DEFAULT_LAMBDA_INIT, DEFAULT_SAMPLES, Weighting,
 };
@@ -242,9 +242,9 @@ impl DynamicsOptions {
 /// Live streaming to the rerun viewer, shared by the learning commands.
 #[derive(Args, Debug, Clone)]
 pub struct RerunArgs {
-    /// Stream learning to the rerun viewer: off, spawn (start a viewer; without a
-    /// viewer of the same version on PATH, save an .rrd file instead), connect[=URL]
-    /// (a running viewer), or save=PATH.rrd.
+    /// Stream to the rerun viewer (learning, or the simulated motion): off, spawn
+    /// (start a viewer; without a viewer of the same version on PATH, save an .rrd file
+    /// instead), connect[=URL] (a running viewer), or save=PATH.rrd.
     #[arg(long, default_value = "off", value_name = "SINK")]
     pub rerun: pdff::observer::RerunSink,
     /// Seconds a viewer (spawn, connect) gets at the end to connect and take the whole
@@ -458,6 +458,16 @@ pub struct UrdfOptions {
     /// The largest URDF file read, in bytes (16 MiB); larger ones are refused unread.
     #[arg(long, default_value_t = MAX_URDF_BYTES)]
     pub max_urdf_bytes: u64,
+    /// The folder of ROS package NAME, for meshes named package://NAME/...; repeatable.
+    /// Without it, the package is looked for without ROS: the nearest folder above the
+    /// URDF whose package.xml names it, a folder named NAME above or beside one, then
+    /// ROS_PACKAGE_PATH.
+    #[arg(long, value_name = "NAME=DIR", value_parser = parse_package)]
+    pub package_path: Vec<(String, PathBuf)>,
+    /// The largest mesh file read, in bytes (64 MiB); a larger one is not drawn, and is
+    /// refused as the source of the tip.
+    #[arg(long, default_value_t = MAX_MESH_BYTES)]
+    pub max_mesh_bytes: u64,
 }
 
 impl Default for UrdfOptions {
@@ -468,6 +478,8 @@ impl Default for UrdfOptions {
             lock: Vec::new(),
             tip: None,
             max_urdf_bytes: MAX_URDF_BYTES,
+            package_path: Vec::new(),
+            max_mesh_bytes: MAX_MESH_BYTES,
         }
     }
 }
@@ -490,9 +502,26 @@ impl UrdfOptions {
 
     /// The library's loader with these options.
     pub fn loader(&self) -> Loader {
-        Morphology::loader()
+        let mut loader = Morphology::loader()
             .selection(self.selection())
             .max_bytes(self.max_urdf_bytes)
+            .max_mesh_bytes(self.max_mesh_bytes);
+        for (name, dir) in &self.package_path {
+            loader = loader.package_path(name.clone(), dir.clone());
+        }
+        loader
+    }
+}
+
+/// Parses `NAME=DIR` (a ROS package's folder).
+pub fn parse_package(text: &str) -> std::result::Result<(String, PathBuf), String> {
+    match text.split_once('=') {
+        Some((name, dir)) if !name.trim().is_empty() && !dir.is_empty() => {
+            Ok((name.trim().to_string(), PathBuf::from(dir)))
+        }
+        _ => Err(format!(
+            "expected NAME=DIR (a package name and its folder), got '{text}'"
+        )),
     }
 }
 

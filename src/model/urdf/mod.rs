@@ -39,14 +39,12 @@ mod structure;
 mod tip;
 
 use std::collections::HashSet;
-use std::path::Path;
-
 use urdf_rs::JointType;
 
 use crate::error::MorphologyError;
+use crate::model::meshes::{MeshFinder, resolve_shapes};
 use crate::model::morphology::Morphology;
 use crate::model::selection::{LoadInfo, Note, Selection, capped_list};
-use crate::model::shapes::{ShapeGeometry, resolve_mesh};
 use crate::model::urdf::axes::axes;
 use crate::model::urdf::common::{Problems, is_movable, lock_angle};
 use crate::model::urdf::frames::frames;
@@ -57,26 +55,13 @@ use crate::model::urdf::structure::structure;
 use crate::model::urdf::tip::find_tip;
 use crate::model::urdf_xml::{Prepared, prepare};
 
-impl Morphology {
-    /// Finds the files of the mesh shapes, relative to `folder` (the URDF
-    /// file's folder; [`Loader::file`](crate::model::Loader::file) does
-    /// this): see [`ShapeGeometry::Mesh`].
-    pub(crate) fn resolve_meshes(&mut self, folder: &Path) {
-        let shapes = self
-            .base_shapes
-            .iter_mut()
-            .chain(self.links.iter_mut().flat_map(|l| &mut l.shapes));
-        for shape in shapes {
-            if let ShapeGeometry::Mesh { filename, file, .. } = &mut shape.geometry {
-                *file = resolve_mesh(filename, folder);
-            }
-        }
-    }
-}
-
 /// Parses URDF text and carves the planar chain `selection` asks for out of
 /// it (the rules are [`Loader`](crate::model::Loader)'s).
-pub(crate) fn from_text(text: &str, selection: &Selection) -> Result<Morphology, MorphologyError> {
+pub(crate) fn from_text(
+    text: &str,
+    selection: &Selection,
+    meshes: &MeshFinder,
+) -> Result<Morphology, MorphologyError> {
     let prepared = prepare(text)?;
     let robot = urdf_rs::read_from_string(prepared.text.as_deref().unwrap_or(text)).map_err(|e| {
         let mut message = e.to_string();
@@ -87,7 +72,7 @@ pub(crate) fn from_text(text: &str, selection: &Selection) -> Result<Morphology,
         }
         MorphologyError::Xml { message }
     })?;
-    build(&robot, &prepared, selection)
+    build(&robot, &prepared, selection, meshes)
 }
 
 /// Validates an already parsed urdf-rs robot (which cannot tell a missing
@@ -95,14 +80,16 @@ pub(crate) fn from_text(text: &str, selection: &Selection) -> Result<Morphology,
 pub(crate) fn from_robot(
     robot: &urdf_rs::Robot,
     selection: &Selection,
+    meshes: &MeshFinder,
 ) -> Result<Morphology, MorphologyError> {
-    build(robot, &Prepared::default(), selection)
+    build(robot, &Prepared::default(), selection, meshes)
 }
 
 fn build(
     robot: &urdf_rs::Robot,
     prepared: &Prepared,
     selection: &Selection,
+    meshes: &MeshFinder,
 ) -> Result<Morphology, MorphologyError> {
     let mut notes = prepared.notes.clone();
     let tree = structure(robot, &mut notes)?;
@@ -124,6 +111,7 @@ fn build(
         selection,
         prepared,
         &normal,
+        meshes,
         &mut notes,
         &mut problems,
     );
@@ -140,7 +128,14 @@ fn build(
     let (joints, unlimited) = joint_specs(&chain.driven, &signs, prepared)?;
     let body = bodies(&tree, &driven, &chain);
     let mut links = link_specs(&tree, &frames, &chain, &body, &plane)?;
-    let base_shapes = attach_shapes(robot, &tree, &frames, &driven, &body, &plane, &mut links);
+    let mut base_shapes = attach_shapes(robot, &tree, &frames, &driven, &body, &plane, &mut links);
+    resolve_shapes(
+        base_shapes
+            .iter_mut()
+            .chain(links.iter_mut().flat_map(|l| &mut l.shapes)),
+        meshes,
+        &mut notes,
+    );
 
     // What was assumed, for inspect.
     let default_axis: Vec<&str> = chain

@@ -85,7 +85,31 @@ pub(super) fn select<'a>(
     };
     problems.check()?;
     if driven_names.is_empty() {
-        return Err(MorphologyError::NoMovableJoint);
+        let mut kinds: Vec<(String, Vec<&str>)> = Vec::new();
+        for j in robot
+            .joints
+            .iter()
+            .filter(|j| !matches!(j.joint_type, JointType::Fixed))
+        {
+            let kind = if locked_names.contains(j.name.as_str()) {
+                "locked".to_string()
+            } else {
+                joint_kind(&j.joint_type).to_string()
+            };
+            match kinds.iter_mut().find(|(k, _)| *k == kind) {
+                Some((_, names)) => names.push(j.name.as_str()),
+                None => kinds.push((kind, vec![j.name.as_str()])),
+            }
+        }
+        if kinds.is_empty() {
+            return Err(MorphologyError::NoMovableJoint);
+        }
+        let set_aside = kinds
+            .iter()
+            .map(|(kind, names)| format!("{kind} {}", capped_list(names.iter().copied(), "'")))
+            .collect::<Vec<_>>()
+            .join("; ");
+        return Err(MorphologyError::NothingToMove { set_aside });
     }
     // The path: from the root to the child of the deepest joint of the arm.
     let deepest = driven_names

@@ -8,7 +8,8 @@ use crate::observer::rerun::session::{RerunObserver, colour};
 use crate::output::palette::{NEUTRAL, Rgb};
 
 /// What cannot be drawn of a morphology's shapes, one line per shape
-/// (meshes whose file is missing or of a kind rerun cannot read).
+/// (meshes whose file was not found or not read, or of a kind rerun cannot
+/// read); the loader's notes say why a file was not found.
 pub fn shape_notes(morphology: &Morphology) -> Vec<String> {
     let mut notes = Vec::new();
     let all = morphology
@@ -18,10 +19,7 @@ pub fn shape_notes(morphology: &Morphology) -> Vec<String> {
     for shape in all {
         if let ShapeGeometry::Mesh { filename, file, .. } = &shape.geometry {
             let why = match file {
-                None if filename.starts_with("package://") => {
-                    Some("package:// URIs are not resolved (no ROS tools are called)".to_string())
-                }
-                None => Some("the file was not found".to_string()),
+                None => Some("its file was not found or is too large (see the loader's notes)".to_string()),
                 Some(path) => mesh_media_type(path)
                     .is_none()
                     .then(|| "rerun shows .stl, .obj, .glb and .gltf meshes only".to_string()),
