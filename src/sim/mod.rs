@@ -4,6 +4,8 @@
 //!   into sets the caller owns.
 //! * [`Arm`] (`arm.rs`): the kinematic arm, posed by rapier's forward
 //!   kinematics (the paper's mode).
+//! * [`DynamicsConfig`] and [`Gravity`] (`config.rs`): what defines the
+//!   simulated arm besides its morphology.
 //! * [`DynamicArm`] (`world.rs`): a whole rapier world stepping the chain
 //!   under gravity, limits, effort limits and contacts with [`Obstacle`]s
 //!   (`obstacle.rs`), driven by a [`Controller`] (`controller.rs`: every
@@ -16,6 +18,7 @@
 
 mod arm;
 mod chain;
+mod config;
 mod controller;
 mod inverse_dynamics;
 mod obstacle;
@@ -24,12 +27,10 @@ mod world;
 
 pub use arm::{Arm, Kinematics, PoseScratch};
 pub use chain::{Chain, ChainOptions, DEFAULT_LINK_RADIUS};
+pub use config::{DEFAULT_SOLVER_ITERATIONS, DEFAULT_SUBSTEPS, DynamicsConfig, Gravity, STANDARD_GRAVITY};
 pub use controller::{CT_FEEDBACK, ComputedTorque, Controller, DEFAULT_KD, DEFAULT_KP, Reference};
 pub use inverse_dynamics::{inverse_dynamics, mass_matrix};
 pub use obstacle::{Obstacle, Shape};
-pub use simulate::{Motion, Release, simulate};
+pub use simulate::{Motion, Release, pendulum_period, simulate};
 pub(crate) use world::check_inertia;
-pub use world::{
-    DEFAULT_SOLVER_ITERATIONS, DEFAULT_SUBSTEPS, DynamicArm, DynamicsConfig, Gravity, STANDARD_GRAVITY,
-    effort_limit,
-};
+pub use world::{DynamicArm, effort_limit};

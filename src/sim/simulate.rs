@@ -6,8 +6,9 @@
 
 use crate::error::{Error, ParameterError};
 use crate::model::Morphology;
+use crate::sim::config::DynamicsConfig;
 use crate::sim::controller::Controller;
-use crate::sim::world::{DynamicArm, DynamicsConfig};
+use crate::sim::world::DynamicArm;
 
 /// Where a free motion starts and what drives it.
 #[derive(Debug, Clone, PartialEq)]
@@ -69,6 +70,110 @@ impl Motion {
             .map(|(k, u)| k + u)
             .collect()
     }
+
+    /// The energy drift: the largest change of the total energy from the
+    /// release, as a fraction of the largest kinetic energy of the motion
+    /// (for a pendulum released at rest, the energy it swings with). `None`
+    /// when nothing moves.
+    pub fn energy_drift(&self) -> Option<f64> {
+        let energy = self.energy();
+        let first = *energy.first()?;
+        let largest = energy.iter().map(|e| (e - first).abs()).fold(0.0, f64::max);
+        let swing = self.kinetic.iter().copied().fold(0.0, f64::max);
+        (swing > 0.0).then(|| largest / swing)
+    }
+
+    /// One joint's angle over the motion, about its mean, with the mean.
+    fn about_mean(&self, joint: usize) -> Option<(Vec<f64>, f64)> {
+        let q: Vec<f64> = self
+            .angles
+            .iter()
+            .map(|a| a.get(joint).copied())
+            .collect::<Option<_>>()?;
+        let mean = q.iter().sum::<f64>() / q.len().max(1) as f64;
+        Some((q.iter().map(|x| x - mean).collect(), mean))
+    }
+
+    /// The mean period (s) of joint `joint`'s oscillation: the time between
+    /// its first and last upward crossings of its mean angle (interpolated
+    /// between rows), over their number less one. `None` with fewer than two
+    /// crossings (no full swing), or no such joint.
+    pub fn period(&self, joint: usize) -> Option<f64> {
+        let (q, _) = self.about_mean(joint)?;
+        let crossings: Vec<f64> = (1..q.len())
+            .filter(|&i| q[i - 1] < 0.0 && q[i] >= 0.0)
+            .map(|i| {
+                let f = -q[i - 1] / (q[i] - q[i - 1]);
+                self.time[i - 1] + f * (self.time[i] - self.time[i - 1])
+            })
+            .collect();
+        match crossings.as_slice() {
+            [first, .., last] => Some((last - first) / (crossings.len() - 1) as f64),
+            _ => None,
+        }
+    }
+
+    /// The rate (1/s) at which joint `joint`'s oscillation grows: the slope
+    /// of the least-squares line through the logarithms of its peaks above
+    /// its mean angle (each refined by the parabola through it and its
+    /// neighbours) against time. Negative when it decays: −c / 2I for a
+    /// pendulum with viscous damping c and inertia I about its pivot.
+    /// `None` with fewer than three peaks.
+    pub fn amplitude_rate(&self, joint: usize) -> Option<f64> {
+        let (q, _) = self.about_mean(joint)?;
+        if q.len() < 3 {
+            return None;
+        }
+        let peaks: Vec<(f64, f64)> = (1..q.len() - 1)
+            .filter(|&k| q[k] > 0.0 && q[k] > q[k - 1] && q[k] >= q[k + 1])
+            .map(|k| {
+                let (a, b, c) = (q[k - 1], q[k], q[k + 1]);
+                let h = 0.5 * (self.time[k + 1] - self.time[k - 1]);
+                let curvature = a - 2.0 * b + c;
+                let offset = if curvature < 0.0 {
+                    0.5 * (a - c) / curvature
+                } else {
+                    0.0
+                };
+                (self.time[k] + offset * h, b - 0.25 * (a - c) * offset)
+            })
+            .filter(|p| p.1 > 0.0)
+            .collect();
+        if peaks.len() < 3 {
+            return None;
+        }
+        let n = peaks.len() as f64;
+        let mean_t = peaks.iter().map(|p| p.0).sum::<f64>() / n;
+        let mean_l = peaks.iter().map(|p| p.1.ln()).sum::<f64>() / n;
+        let spread = peaks.iter().map(|p| (p.0 - mean_t).powi(2)).sum::<f64>();
+        let slope = peaks
+            .iter()
+            .map(|p| (p.0 - mean_t) * (p.1.ln() - mean_l))
+            .sum::<f64>()
+            / spread;
+        slope.is_finite().then_some(slope)
+    }
+}
+
+/// The closed-form period (s) of a rigid pendulum released at rest from
+/// `amplitude` (rad from hanging straight down, |amplitude| < π): with
+/// `inertia` its moment of inertia about the pivot (kg m²) and `torque` the
+/// gravity torque per unit sine of its angle, m g d (N m, d the distance
+/// from the pivot to its centre of mass), T = 4 √(I / (m g d)) K(sin(θ₀/2)),
+/// K the complete elliptic integral of the first kind (by the
+/// arithmetic-geometric mean). At small amplitudes this is 2π √(I / (m g d)).
+/// What [`Motion::period`] of a URDF pendulum is checked against.
+pub fn pendulum_period(inertia: f64, torque: f64, amplitude: f64) -> f64 {
+    let k = (amplitude / 2.0).sin().abs();
+    let (mut a, mut b) = (1.0f64, (1.0 - k * k).sqrt());
+    for _ in 0..64 {
+        if (a - b).abs() <= 1e-15 * a {
+            break;
+        }
+        (a, b) = ((a + b) / 2.0, (a * b).sqrt());
+    }
+    let elliptic_k = std::f64::consts::PI / (2.0 * a);
+    4.0 * (inertia / torque).sqrt() * elliptic_k
 }
 
 /// The most rows one free motion may record.
@@ -139,4 +244,24 @@ pub fn simulate(
         motion.potential.push(arm.potential_energy());
     }
     Ok(motion)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::pendulum_period;
+
+    #[test]
+    fn the_pendulum_period_is_the_elliptic_integrals() {
+        let two_pi = 2.0 * std::f64::consts::PI;
+        // Unit I / (m g d): 2π at zero amplitude, K(sin 45°) = 1.8540746773
+        // at 90°, and the series 1 + θ²/16 + 11 θ⁴/3072 at 0.1 rad.
+        assert!((pendulum_period(1.0, 1.0, 0.0) - two_pi).abs() < 1e-12);
+        let quarter = pendulum_period(1.0, 1.0, std::f64::consts::FRAC_PI_2);
+        assert!((quarter - 4.0 * 1.854_074_677_3).abs() < 1e-9, "{quarter}");
+        let t = 0.1f64;
+        let series = two_pi * (1.0 + t * t / 16.0 + 11.0 * t.powi(4) / 3072.0);
+        assert!((pendulum_period(1.0, 1.0, t) / series - 1.0).abs() < 1e-8);
+        // It scales with √(I / (m g d)).
+        assert!((pendulum_period(4.0, 1.0, 0.0) - 2.0 * two_pi).abs() < 1e-12);
+    }
 }

@@ -85,3 +85,100 @@ fn gravity_is_world_by_default_and_a_bare_gravity_flag_is_the_plane_rule() {
     fails_with(&pdff(&["simulate", "--seconds", "0"]), 2, &["seconds"]);
     fails_with(&pdff(&["simulate", "--gravity", "sideways"]), 2, &["sideways"]);
 }
+
+/// One row of the dynamic chapter's table of rapier against closed-form
+/// mechanics: the command, what it measures, the closed form and rapier's
+/// value, as `pdff simulate` prints them.
+fn mechanics_row(args: &str, what: &str, closed: f64, unit: &str) -> String {
+    let argv: Vec<&str> = args.split(' ').collect();
+    let o = pdff(&argv);
+    let (out, err) = text(&o);
+    assert!(o.status.success(), "pdff {args}: {err}");
+    // The number after `what`'s label in the output, e.g. "period 1.93333 s".
+    let (label, pattern) = match what {
+        "period" => ("period ", " s"),
+        "amplitude rate" => ("amplitude rate ", " /s"),
+        _ => ("= ", " % of the largest kinetic energy"),
+    };
+    let at = out.find(label).unwrap_or_else(|| panic!("{label} in: {out}"));
+    let rest = &out[at + label.len()..];
+    let value_text = &rest[..rest
+        .find(pattern)
+        .unwrap_or_else(|| panic!("{pattern} in: {out}"))];
+    let value: f64 = value_text.parse().unwrap();
+    if what == "energy drift" {
+        format!(
+            "| `pdff {args}` | largest change of the energy | 0 | {value_text} % of the largest kinetic energy |"
+        )
+    } else {
+        format!(
+            "| `pdff {args}` | {what} | {closed:.5} {unit} | {value:.5} {unit} ({:+.3} %) |",
+            100.0 * (value / closed - 1.0)
+        )
+    }
+}
+
+#[test]
+// 1.5708 is what the guide's command types, not π/2.
+#[allow(clippy::approx_constant)]
+fn the_guides_mechanics_table_is_what_pdff_simulate_measures() {
+    use pdff::sim::{STANDARD_GRAVITY, pendulum_period};
+    // The test pendulum: a 1 kg, 1 m rod, I = 1/3 kg m² about its pivot,
+    // its centre of mass d = 0.5 m below it; the damped one has c = 0.05 N m s.
+    let (inertia, mgd) = (1.0 / 3.0, 0.5 * STANDARD_GRAVITY);
+    let guide = std::fs::read_to_string("src/guide/dynamic.md").unwrap();
+    let single = "simulate --urdf urdf/robots/pendulum.urdf --seconds 20 --angles";
+    let double = "simulate --urdf urdf/robots/double_pendulum.urdf --seconds 20 --angles 0.5,0.25";
+    let mut rows = vec![
+        mechanics_row(
+            &format!("{single} 0.0873"),
+            "period",
+            pendulum_period(inertia, mgd, 0.0873),
+            "s",
+        ),
+        mechanics_row(
+            &format!("{single} 1.5708"),
+            "period",
+            pendulum_period(inertia, mgd, 1.5708),
+            "s",
+        ),
+        mechanics_row(
+            "simulate --urdf urdf/robots/damped_pendulum.urdf --seconds 20 --angles 0.0524",
+            "amplitude rate",
+            -0.05 / (2.0 * inertia),
+            "/s",
+        ),
+    ];
+    for steps in [
+        "1 --solver-iterations 1",
+        "4 --solver-iterations 4",
+        "10 --solver-iterations 10",
+        "50 --solver-iterations 10",
+    ] {
+        rows.push(mechanics_row(
+            &format!("{single} 1.5708 --substeps {steps}"),
+            "energy drift",
+            0.0,
+            "",
+        ));
+    }
+    for steps in [
+        "1 --solver-iterations 1",
+        "10 --solver-iterations 10",
+        "50 --solver-iterations 10",
+        "50 --solver-iterations 50",
+    ] {
+        rows.push(mechanics_row(
+            &format!("{double} --substeps {steps}"),
+            "energy drift",
+            0.0,
+            "",
+        ));
+    }
+    let missing: Vec<&String> = rows.iter().filter(|r| !guide.contains(r.as_str())).collect();
+    assert!(
+        missing.is_empty(),
+        "src/guide/dynamic.md should have these rows, as measured now:\n{}",
+        rows.join("\n")
+    );
+}

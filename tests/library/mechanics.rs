@@ -7,7 +7,7 @@
 //! and feel the URDF world's gravity.
 
 use pdff::model::Morphology;
-use pdff::sim::{DynamicsConfig, Motion, Release, STANDARD_GRAVITY, simulate};
+use pdff::sim::{DynamicsConfig, Motion, Release, STANDARD_GRAVITY, pendulum_period, simulate};
 
 use crate::common::root;
 
@@ -28,67 +28,25 @@ fn swing(file: &str, angles: &[f64], seconds: f64, d: &DynamicsConfig) -> Motion
     simulate(&robot(file), d, &Release::new(angles.to_vec(), seconds, 0.02)).unwrap()
 }
 
-/// The mean period of a joint's oscillation about 0: the time between its
-/// first and last upward zero crossings (interpolated), over their count.
-fn period(motion: &Motion, joint: usize) -> f64 {
-    let q: Vec<f64> = motion.angles.iter().map(|a| a[joint]).collect();
-    let crossings: Vec<f64> = (1..q.len())
-        .filter(|&i| q[i - 1] < 0.0 && q[i] >= 0.0)
-        .map(|i| {
-            let f = -q[i - 1] / (q[i] - q[i - 1]);
-            motion.time[i - 1] + f * (motion.time[i] - motion.time[i - 1])
-        })
-        .collect();
-    assert!(
-        crossings.len() >= 3,
-        "it oscillates: {} crossings",
-        crossings.len()
-    );
-    (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64
-}
-
-/// The complete elliptic integral of the first kind, K(k), by the
-/// arithmetic-geometric mean: K = π / (2 AGM(1, √(1 - k²))).
-fn elliptic_k(k: f64) -> f64 {
-    let (mut a, mut b) = (1.0f64, (1.0 - k * k).sqrt());
-    while (a - b).abs() > 1e-15 {
-        (a, b) = ((a + b) / 2.0, (a * b).sqrt());
-    }
-    std::f64::consts::PI / (2.0 * a)
-}
-
 /// The pendulum's rod: 1 kg, centre of mass 0.5 m from the pivot, 1/3 kg m²
 /// about the pivot (1/12 about its centre, plus m d²).
 const ROD: (f64, f64, f64) = (1.0, 0.5, 1.0 / 12.0 + 0.25);
-
-/// The largest change of the total energy over a motion, as a fraction of
-/// the energy the swing has above rest (`above_rest`).
-fn drift(motion: &Motion, above_rest: f64) -> f64 {
-    let e = motion.energy();
-    e.iter().map(|x| (x - e[0]).abs()).fold(0.0, f64::max) / above_rest
-}
 
 #[test]
 fn a_urdf_pendulum_swings_with_the_closed_form_period_at_the_default_step() {
     let (m, d, i) = ROD;
     let mgd = m * STANDARD_GRAVITY * d;
-    let small = 2.0 * std::f64::consts::PI * (i / mgd).sqrt();
-    for (degrees, expected) in [
-        // Small angles: 2π √(I / (m g d)) (the exact period is 0.05 % longer at 5°).
-        (5.0f64, small),
-        // Large: 4 √(I / (m g d)) K(sin(θ₀/2)).
-        (
-            90.0,
-            4.0 * (i / mgd).sqrt() * elliptic_k((90.0f64.to_radians() / 2.0).sin()),
-        ),
-    ] {
+    // 4 √(I / (m g d)) K(sin(θ₀/2)); 2π √(I / (m g d)) at small angles,
+    // which the exact period at 5° exceeds by 0.05 %.
+    for degrees in [5.0f64, 90.0] {
+        let expected = pendulum_period(i, mgd, degrees.to_radians());
         let motion = swing(
             "pendulum.urdf",
             &[degrees.to_radians()],
             20.0,
             &DynamicsConfig::default(),
         );
-        let t = period(&motion, 0);
+        let t = motion.period(0).expect("it swings");
         assert!(
             (t / expected - 1.0).abs() < 0.005,
             "released at {degrees}°: period {t:.5} s, closed form {expected:.5} s"
@@ -99,21 +57,26 @@ fn a_urdf_pendulum_swings_with_the_closed_form_period_at_the_default_step() {
 #[test]
 fn the_energy_of_free_single_and_double_pendulums_drifts_less_than_a_thousandth_at_fine_steps() {
     // 20 s of free swing without damping. The default step (0.02 s, one
-    // solver iteration) drifts by percents; these settings keep the drift
-    // under 0.1 % of the swing's energy above rest.
-    let (m, d, _) = ROD;
+    // solver iteration) drifts by percents; these settings keep the largest
+    // change of the total energy under 0.1 % of the largest kinetic energy.
     let single = swing(
         "pendulum.urdf",
         &[std::f64::consts::FRAC_PI_2],
         20.0,
         &dynamics(10, 10),
     );
-    let drift_single = drift(&single, m * STANDARD_GRAVITY * d);
+    // Released at rest from 90°, the rod swings through the bottom with
+    // all its potential energy above rest, m g d, as kinetic energy.
+    let (m, d, _) = ROD;
+    let swing_energy = single.kinetic.iter().copied().fold(0.0, f64::max);
+    assert!(
+        (swing_energy / (m * STANDARD_GRAVITY * d) - 1.0).abs() < 0.01,
+        "kinetic energy at the bottom {swing_energy} J"
+    );
+    let drift_single = single.energy_drift().expect("it moves");
     assert!(drift_single < 1e-3, "single pendulum at 90°: {drift_single}");
-    // Two 0.5 kg, 0.5 m rods; at rest their centres hang 0.25 and 0.75 m down.
     let double = swing("double_pendulum.urdf", &[0.5, 0.25], 20.0, &dynamics(50, 10));
-    let rest = -STANDARD_GRAVITY * (0.5 * 0.25 + 0.5 * 0.75);
-    let drift_double = drift(&double, double.energy()[0] - rest);
+    let drift_double = double.energy_drift().expect("it moves");
     assert!(
         drift_double < 1e-3,
         "double pendulum from (0.5, 0.25): {drift_double}"
@@ -125,7 +88,11 @@ fn the_energy_of_free_single_and_double_pendulums_drifts_less_than_a_thousandth_
         20.0,
         &dynamics(1, 1),
     );
-    assert!(drift(&coarse, m * STANDARD_GRAVITY * d) > 10.0 * drift_single);
+    assert!(coarse.energy_drift().expect("it moves") > 10.0 * drift_single);
+    // Nothing moves at rest hanging down: no drift to speak of.
+    let rest = swing("pendulum.urdf", &[0.0], 1.0, &DynamicsConfig::default());
+    assert_eq!(rest.energy_drift(), None);
+    assert_eq!(rest.period(0), None);
 }
 
 #[test]
@@ -141,26 +108,7 @@ fn a_damped_joint_decays_at_the_closed_form_rate() {
         20.0,
         &DynamicsConfig::default(),
     );
-    let q: Vec<f64> = motion.angles.iter().map(|a| a[0]).collect();
-    let h = motion.time[1] - motion.time[0];
-    // Each peak refined by the parabola through it and its neighbours.
-    let peaks: Vec<(f64, f64)> = (1..q.len() - 1)
-        .filter(|&k| q[k] > 0.0 && q[k] > q[k - 1] && q[k] >= q[k + 1])
-        .map(|k| {
-            let (a, b, c) = (q[k - 1], q[k], q[k + 1]);
-            let offset = 0.5 * (a - c) / (a - 2.0 * b + c);
-            (motion.time[k] + offset * h, b - 0.25 * (a - c) * offset)
-        })
-        .collect();
-    assert!(peaks.len() >= 10, "{} peaks", peaks.len());
-    let n = peaks.len() as f64;
-    let mean_t = peaks.iter().map(|p| p.0).sum::<f64>() / n;
-    let mean_l = peaks.iter().map(|p| p.1.ln()).sum::<f64>() / n;
-    let slope = peaks
-        .iter()
-        .map(|p| (p.0 - mean_t) * (p.1.ln() - mean_l))
-        .sum::<f64>()
-        / peaks.iter().map(|p| (p.0 - mean_t).powi(2)).sum::<f64>();
+    let slope = motion.amplitude_rate(0).expect("it swings");
     let expected = -c / (2.0 * i);
     assert!(
         (slope / expected - 1.0).abs() < 0.02,

@@ -105,7 +105,38 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         motion.tip[motion.tip.len() - 1][0],
         motion.tip[motion.tip.len() - 1][1]
     );
-    println!("energy: {first:.6} J at release, {last:.6} J at the end, the largest change {largest:.6} J");
+    let dissipative = morphology
+        .joints()
+        .iter()
+        .any(|j| j.damping > 0.0 || j.friction > 0.0)
+        || !args.torques.iter().all(|t| *t == 0.0);
+    let drift = match motion.energy_drift() {
+        Some(d) => format!(
+            " = {:.4} % of the largest kinetic energy{}",
+            100.0 * d,
+            if dissipative {
+                " (the joints' damping, friction or torques change it: not all of it is drift)"
+            } else {
+                ""
+            }
+        ),
+        None => String::new(),
+    };
+    println!(
+        "energy: {first:.6} J at release, {last:.6} J at the end, the largest change {largest:.6} J{drift}"
+    );
+    for (j, name) in names.iter().enumerate() {
+        let mut parts = Vec::new();
+        if let Some(p) = motion.period(j) {
+            parts.push(format!("period {p:.5} s"));
+        }
+        if let Some(r) = motion.amplitude_rate(j) {
+            parts.push(format!("amplitude rate {r:.3e} /s"));
+        }
+        if !parts.is_empty() {
+            println!("{name}: {}", parts.join(", "));
+        }
+    }
     if let Some(out) = &args.out {
         write_result(out, &motion_csv(&morphology, &motion)?)?;
         println!("wrote {}", out.display());

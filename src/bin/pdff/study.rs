@@ -7,7 +7,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use anyhow::{Context, Result, bail};
 use clap::Args;
 
-use pdff::error::{Error, ParameterError};
+use pdff::error::{Error, OptimizerError, ParameterError};
 use pdff::model::Note;
 use pdff::observer::RerunSink;
 use pdff::reproduce::{Ablation, Extent, Outcome, PAPER_DRAWS, PAPER_SEEDS, Reproduction, Sweep, reproduce};
@@ -331,9 +331,9 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
                 args.out.display()
             ),
         },
-        Err(e) if dynamic => {
+        Err(e @ Error::Optimizer(OptimizerError::NoFiniteCost { .. })) if dynamic => {
             return Err(anyhow::Error::from(e).context(
-                "the dynamic study failed (if every cost is NaN the simulation diverged: try --substeps 4 or \
+                "the dynamic study failed: every cost of an update is NaN, so the simulation diverged (try --substeps 4 or \
                  --gravity-compensation)",
             ));
         }
