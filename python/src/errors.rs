@@ -1,0 +1,67 @@
+//! The library's errors as the Python exceptions of `pdff/_errors.py`,
+//! with the library's messages.
+
+use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError};
+use pyo3::prelude::*;
+
+use pdff::error::{Error, MorphologyError, OptimizerError, ParameterError};
+
+/// An instance of the exception class `name` of `pdff._errors` with
+/// `message` (a `RuntimeError` if the module cannot be imported).
+pub fn raise(name: &str, message: String) -> PyErr {
+    Python::attach(|py| {
+        let class = py.import("pdff._errors").and_then(|m| m.getattr(name));
+        match class {
+            Ok(class) => match class.call1((message.clone(),)) {
+                Ok(instance) => PyErr::from_value(instance),
+                Err(e) => e,
+            },
+            Err(_) => PyRuntimeError::new_err(message),
+        }
+    })
+}
+
+/// Any library error.
+pub fn to_py(e: Error) -> PyErr {
+    let message = e.to_string();
+    match e {
+        Error::Morphology(_) => raise("UrdfError", message),
+        Error::Parameter(_) => raise("ParameterError", message),
+        Error::Optimizer(_) => raise("OptimizerError", message),
+        Error::Interrupted => PyKeyboardInterrupt::new_err(message),
+        Error::Store(_) | Error::File(_) | Error::Output(_) => raise("StudyError", message),
+        Error::Dynamics(_) | Error::Chain(_) | Error::Obstacle(_) => raise("SimulationError", message),
+        _ => raise("PdffError", message),
+    }
+}
+
+/// A morphology error.
+pub fn morphology(e: MorphologyError) -> PyErr {
+    raise("UrdfError", e.to_string())
+}
+
+/// A parameter error.
+pub fn parameter(e: ParameterError) -> PyErr {
+    raise("ParameterError", e.to_string())
+}
+
+/// An optimizer error.
+pub fn optimizer(e: OptimizerError) -> PyErr {
+    raise("OptimizerError", e.to_string())
+}
+
+/// A parameter error from its parts, as the library words them.
+pub fn bad(name: &'static str, value: impl std::fmt::Display, why: &'static str) -> PyErr {
+    parameter(ParameterError::new(name, value, why))
+}
+
+/// `rerun=` was given: live viewing is not in the Python bindings yet.
+pub fn no_rerun(sink: &str) -> PyErr {
+    raise(
+        "RerunUnavailable",
+        format!(
+            "rerun='{sink}': live viewing is not available from Python in this version of pdff; \
+             stream with the command line instead (pdff learn --rerun {sink}), or plot the returned arrays"
+        ),
+    )
+}

@@ -1,0 +1,267 @@
+"""The Python bindings against the Rust library, the exceptions, the GIL,
+Ctrl-C and resuming.
+
+Run from the repository's root, after ``pip install ./python``:
+``python -m pytest python/tests``.
+"""
+
+import os
+import pathlib
+import signal
+import subprocess
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import pdff
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+def rust_session_numbers():
+    """The numbers of examples/session_numbers.rs, from the Rust library."""
+    out = subprocess.run(
+        ["cargo", "run", "-q", "-p", "pdff-python", "--example", "session_numbers"],
+        cwd=ROOT,
+        check=True,
+        capture_output=True,
+        text=True,
+    ).stdout
+    lambdas, final_cost, tip = [], None, None
+    for line in out.splitlines():
+        key, *values = line.split()
+        if key == "lambdas":
+            lambdas.append([float(v) for v in values])
+        elif key == "final_cost":
+            final_cost = float(values[0])
+        elif key == "tip":
+            tip = [float(v) for v in values]
+    return np.array(lambdas), final_cost, np.array(tip)
+
+
+def test_a_session_from_python_gives_the_rust_librarys_numbers_bit_for_bit():
+    lambdas, final_cost, tip = rust_session_numbers()
+    record = pdff.Session(pdff.Morphology.paper("human"), (0, 0.85), seed=7).run()
+    assert record.lambdas.shape == (100, 6)
+    assert np.array_equal(record.lambdas, lambdas)
+    assert record.final_cost == final_cost
+    assert np.array_equal(record.tip, tip)
+    # The same seed twice: the same numbers; another seed: others.
+    again = pdff.Session(pdff.Morphology.paper("human"), (0, 0.85), seed=7).run()
+    assert np.array_equal(again.lambdas, record.lambdas)
+    other = pdff.Session(pdff.Morphology.paper("human"), (0, 0.85), seed=8).run()
+    assert not np.array_equal(other.lambdas, record.lambdas)
+
+
+def test_the_record_holds_the_curves_the_movements_and_the_final_posture():
+    human = pdff.Morphology.paper("human")
+    record = pdff.Session(human, (0, 0.85), preset="matlab2013", updates=30).run()
+    assert record.updates == 30
+    assert record.relative.shape == (30, 6)
+    assert np.allclose(record.relative.sum(axis=1), 1.0)
+    assert np.allclose(record.costs, record.reach_costs + record.comfort_costs + record.acceleration_costs)
+    assert record.sample_costs.shape == (30, 20)
+    assert np.array_equal(record.lambda_of(0), record.lambdas[:, 0])
+    learned = record.movement(31)
+    assert learned["angles"].shape[1] == 6 and learned["tip"].shape[1] == 2
+    # The final posture is where the hand ends: the recorded tip.
+    arm = pdff.Arm(human)
+    assert np.allclose(arm.end_effector(record.final_angles), record.tip, atol=1e-9)
+    assert abs(np.hypot(*(record.tip - np.array([0, 0.85]))) - record.final_error) < 1e-12
+    with pytest.raises(pdff.ParameterError, match="from 1 to U"):
+        record.movement(0)
+
+
+def test_a_callback_sees_every_update_and_can_stop_the_run():
+    seen = []
+
+    def callback(info):
+        seen.append(info["update"])
+        assert info["lambdas"].shape == (6,)
+        return info["update"] < 5
+
+    record = pdff.Session(pdff.Morphology.paper("human"), (0, 0.85)).run(callback)
+    assert seen == [1, 2, 3, 4, 5]
+    assert record.updates == 5
+    # An exception in the callback is raised from run().
+    def failing(info):
+        raise RuntimeError("stop here")
+
+    with pytest.raises(RuntimeError, match="stop here"):
+        pdff.Session(pdff.Morphology.paper("human"), (0, 0.85)).run(failing)
+
+
+def test_batch_end_effectors_equal_the_single_posture_ones():
+    arm = pdff.Arm(pdff.Morphology.paper("inverted_human"))
+    q = np.random.default_rng(3).uniform(-1, 1, size=(50, 6))
+    batch = arm.end_effector(q)
+    assert batch.shape == (50, 2)
+    for row, tip in zip(q, batch):
+        assert np.array_equal(arm.end_effector(row), tip)
+    points = arm.joint_positions(q)
+    assert points.shape == (50, 7, 2)
+    assert np.array_equal(points[:, -1, :], batch)
+    assert np.array_equal(arm.end_effector(list(q[0])), batch[0])
+    with pytest.raises(pdff.ParameterError, match="shape"):
+        arm.end_effector(np.zeros(5))
+
+
+def test_pibb_asks_and_tells_on_a_python_cost():
+    opt = pdff.PiBB(np.ones(30), blocks=[5] * 6, seed=2)
+    assert opt.ask().shape == (20, 30)
+    opt.tell(np.zeros(20))
+    assert opt.updates == 1
+    assert opt.lambdas.shape == (6,)
+    assert opt.covariance.shape == (30, 30)
+    # Block diagonal: nothing couples two joints' weights.
+    assert np.all(opt.covariance[:5, 5:] == 0)
+    one = pdff.PiBB(np.zeros(4), sigma=0.1, floor=1e-6)
+    assert np.allclose(one.covariance, 0.01 * np.eye(4))
+    assert one.lambdas.shape == (1,)
+    # Below the eigenvalue floor the floor would win: refused, with the fix.
+    with pytest.raises(pdff.ParameterError, match="give a smaller floor"):
+        pdff.PiBB(np.zeros(4), sigma=0.1)
+
+
+def test_minimize_solves_a_30_dimensional_quadratic():
+    target = np.arange(30) / 30
+
+    def cost(x):
+        return float(((x - target) ** 2).sum())
+
+    # A relative eigenvalue floor keeps each Gaussian from collapsing along
+    # some directions before the others (the 2013 code's bound).
+    result = pdff.minimize(cost, np.zeros(30), blocks=[5] * 6, updates=500, floor=1e-8, relative_floor=0.05)
+    assert result.fun < 1e-4, result.fun
+    assert np.allclose(result.x, target, atol=1e-2)
+    assert result.means.shape == (501, 30)
+    assert result.costs.shape == (501,)
+    assert result.lambdas.shape == (501, 6)
+    assert result.evaluations == 500 * 21 + 1
+
+
+def test_errors_are_python_exceptions_with_the_librarys_messages(tmp_path):
+    bad = tmp_path / "bad.urdf"
+    bad.write_text('<robot name="r"><link name="a"/><joint name="j" type="revolute"><parent link="a"/>')
+    with pytest.raises(pdff.UrdfError) as e:
+        pdff.Morphology.from_urdf(bad)
+    assert isinstance(e.value, ValueError) and isinstance(e.value, pdff.PdffError)
+    with pytest.raises(pdff.UrdfError, match="cannot read URDF file"):
+        pdff.Morphology.from_urdf(tmp_path / "missing.urdf")
+    slider = tmp_path / "slider.urdf"
+    slider.write_text(
+        '<robot name="s"><link name="a"/><link name="b"/>'
+        '<joint name="slider" type="prismatic"><parent link="a"/><child link="b"/>'
+        '<axis xyz="1 0 0"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>'
+    )
+    with pytest.raises(pdff.UrdfError, match="prismatic 'slider'"):
+        pdff.Morphology.from_urdf(slider)
+    opt = pdff.PiBB(np.zeros(3))
+    opt.ask()
+    with pytest.raises(pdff.OptimizerError, match="NaN or infinite"):
+        opt.tell(np.full(20, np.nan))
+    with pytest.raises(pdff.OptimizerError, match="20 samples"):
+        opt.tell(np.zeros(3))
+    with pytest.raises(pdff.ParameterError, match="samples"):
+        pdff.PiBB(np.zeros(3), samples=1)
+    with pytest.raises(pdff.ParameterError, match="blocks"):
+        pdff.PiBB(np.zeros(5), blocks=[2, 3])
+    with pytest.raises(pdff.ParameterError, match="unknown session option 'updatez'"):
+        pdff.Session(pdff.Morphology.paper("human"), (0, 0.85), updatez=3)
+    with pytest.raises(pdff.ParameterError, match="mode='dynamic' only"):
+        pdff.Session(pdff.Morphology.paper("human"), (0, 0.85), gravity="world")
+    with pytest.raises(pdff.ParameterError):
+        pdff.Session(pdff.Morphology.paper("human"), (float("nan"), 0.85))
+    with pytest.raises(pdff.ParameterError, match="'human', 'equidistant' or 'inverted_human'"):
+        pdff.Morphology.paper("octopus")
+
+
+def test_a_sub_chain_of_a_published_robot_loads_with_its_notes():
+    ur = pdff.Morphology.from_urdf(
+        ROOT / "urdf/robots/ur_like.urdf",
+        joints=["shoulder_lift_joint", "elbow_joint", "wrist_1_joint"],
+    )
+    assert ur.dofs == 3 and abs(ur.reach - 0.9119) < 1e-4
+    assert ur.joint_names == ["shoulder_lift_joint", "elbow_joint", "wrist_1_joint"]
+    assert any("tool0" in n for n in ur.notes)
+    panda = pdff.Morphology.from_urdf(
+        ROOT / "urdf/robots/panda_like.urdf",
+        joints=["panda_joint2", "panda_joint6"],
+        lock={"panda_joint4": -1.5},
+    )
+    assert panda.dofs == 2
+
+
+def test_the_gil_is_released_while_a_session_runs():
+    ticks = []
+    stop = threading.Event()
+
+    def count():
+        while not stop.is_set():
+            ticks.append(time.perf_counter())
+            time.sleep(0.001)
+
+    thread = threading.Thread(target=count)
+    thread.start()
+    time.sleep(0.01)
+    before = len(ticks)
+    started = time.perf_counter()
+    pdff.Session(pdff.Morphology.paper("human"), (0, 0.85), mode="dynamic", updates=40).run()
+    took = time.perf_counter() - started
+    during = [t for t in ticks[before:] if started <= t <= started + took]
+    stop.set()
+    thread.join()
+    # The counter ran during the session: about one tick per millisecond.
+    assert took > 0.05, took
+    assert len(during) > 0.3 * took / 0.001, (len(during), took)
+
+
+def tree(folder):
+    return {
+        str(p.relative_to(folder)): p.read_bytes()
+        for p in sorted(pathlib.Path(folder).rglob("*"))
+        if p.is_file()
+    }
+
+
+def test_an_interrupted_reproduce_resumes_to_the_bytes_of_an_uninterrupted_one(tmp_path):
+    small = dict(preset="matlab2013", targets=4, sessions=3, threads=2)
+    whole = pdff.reproduce(out=tmp_path / "whole", **small)
+    assert set(whole["runs"]) == {"matlab2013"}
+    human = whole["runs"]["matlab2013"]["human"]
+    assert human["relative"].shape == (100, 6)
+    assert len(whole["peaks"]) == 18 and set(whole["peaks"][0]) == {"run", "arm", "joint", "update", "value"}
+    assert pathlib.Path(whole["report"]).name == "REPORT.md"
+
+    # Ctrl-C a moment after the study starts: KeyboardInterrupt, the
+    # sessions stored so far kept.
+    bigger = dict(preset="matlab2013", targets=20, sessions=10, threads=2)
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        pdff.reproduce(out=tmp_path / "cut", **bigger)
+    timer.join()
+    stored = list((tmp_path / "cut").rglob("*.bin"))
+    assert 0 < len(stored) < 600, len(stored)
+    resumed = pdff.reproduce(out=tmp_path / "cut", resume=True, **bigger)
+    assert resumed["resumed"] == len(stored)
+    uninterrupted = pdff.reproduce(out=tmp_path / "straight", **bigger)
+    assert uninterrupted["resumed"] == 0
+    assert tree(tmp_path / "cut") == tree(tmp_path / "straight")
+
+
+def test_reproduce_without_a_folder_returns_the_numbers_and_leaves_nothing():
+    result = pdff.reproduce(preset="paper", targets=2, sessions=1, arms=[pdff.Morphology.paper("human")])
+    assert result["report"] is None
+    assert "human" in result["runs"]["paper"]
+    assert "# " in result["report_text"]
+
+
+def test_live_viewing_is_refused_with_what_to_use_instead():
+    # Not in the bindings yet: the error says so and names the command line.
+    with pytest.raises(pdff.RerunUnavailable, match="pdff learn --rerun save=x.rrd"):
+        pdff.Session(pdff.Morphology.paper("human"), (0, 0.85)).run(rerun="save=x.rrd")
+    with pytest.raises(pdff.RerunUnavailable):
+        pdff.reproduce(rerun="spawn")
