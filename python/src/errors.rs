@@ -54,14 +54,3 @@ pub fn optimizer(e: OptimizerError) -> PyErr {
 pub fn bad(name: &'static str, value: impl std::fmt::Display, why: &'static str) -> PyErr {
     parameter(ParameterError::new(name, value, why))
 }
-
-/// `rerun=` was given: live viewing is not in the Python bindings yet.
-pub fn no_rerun(sink: &str) -> PyErr {
-    raise(
-        "RerunUnavailable",
-        format!(
-            "rerun='{sink}': live viewing is not available from Python in this version of pdff; \
-             stream with the command line instead (pdff learn --rerun {sink}), or plot the returned arrays"
-        ),
-    )
-}

@@ -9,6 +9,7 @@ use pyo3::prelude::*;
 
 mod arms;
 mod errors;
+mod live;
 mod optimizer;
 mod session;
 mod study;
@@ -24,7 +25,7 @@ fn _pdff(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<session::PySession>()?;
     m.add_class::<session::SessionResult>()?;
     m.add_function(wrap_pyfunction!(study::reproduce, m)?)?;
-    m.add("HAS_RERUN", false)?;
+    m.add("HAS_RERUN", cfg!(feature = "rerun"))?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -7,7 +7,7 @@ use pyo3::prelude::*;
 
 use pdff::optim::{
     Bounds, CovarianceForm, DEFAULT_ELITES, DEFAULT_FLOOR, DEFAULT_H, DEFAULT_LAMBDA_INIT, DEFAULT_SAMPLES,
-    PiBB, PiBBConfig, Weighting,
+    PiBB, PiBBConfig, Samples, Weighting,
 };
 use pdff::study::{SessionRng, rng_from_seed};
 
@@ -61,7 +61,10 @@ pub fn weighting(weighting: &str, h: f64, elites: Option<usize>) -> PyResult<Wei
 pub struct PyPiBB {
     inner: PiBB,
     rng: SessionRng,
-    asked: Option<Vec<Vec<f64>>>,
+    /// The samples of the last `ask()`, in one buffer (allocated once).
+    samples: Samples,
+    /// Whether `samples` waits for its costs.
+    asked: bool,
 }
 
 impl PyPiBB {
@@ -124,7 +127,8 @@ impl PyPiBB {
         Ok(Self {
             inner,
             rng: rng_from_seed(seed),
-            asked: None,
+            samples: Samples::default(),
+            asked: false,
         })
     }
 
@@ -145,36 +149,36 @@ impl PyPiBB {
         rows
     }
 
-    /// Asks for K samples.
-    pub fn ask_rows(&mut self) -> Vec<Vec<f64>> {
-        let samples = self.inner.ask(&mut self.rng);
-        self.asked = Some(samples.clone());
-        samples
+    /// Asks for K samples, into the buffer.
+    pub fn ask_into_buffer(&mut self) -> &Samples {
+        self.inner.ask_into(&mut self.rng, &mut self.samples);
+        self.asked = true;
+        &self.samples
     }
 
     /// Tells the costs of the samples last asked.
     pub fn tell_costs(&mut self, costs: &[f64]) -> PyResult<()> {
-        let Some(samples) = self.asked.take() else {
+        if !self.asked {
             return Err(errors::raise(
                 "OptimizerError",
                 "tell() needs the samples of an ask() first".into(),
             ));
-        };
-        if costs.len() != samples.len() {
-            let n = samples.len();
-            self.asked = Some(samples);
+        }
+        if costs.len() != self.samples.len() {
             return Err(errors::raise(
                 "OptimizerError",
-                format!("tell() got {} costs for the {n} samples asked", costs.len()),
+                format!(
+                    "tell() got {} costs for the {} samples asked",
+                    costs.len(),
+                    self.samples.len()
+                ),
             ));
         }
-        match self.inner.tell(&samples, costs) {
-            Ok(_) => Ok(()),
-            Err(e) => {
-                self.asked = Some(samples);
-                Err(errors::optimizer(e))
-            }
-        }
+        self.inner
+            .tell_samples(&self.samples, costs)
+            .map_err(errors::optimizer)?;
+        self.asked = false;
+        Ok(())
     }
 }
 
@@ -217,9 +221,12 @@ impl PyPiBB {
     }
 
     /// K samples to evaluate, shape (K, n).
-    fn ask<'py>(&mut self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        let rows = self.ask_rows();
-        matrix(py, &rows, self.inner.dim())
+    fn ask<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let n = self.inner.dim();
+        let samples = self.ask_into_buffer();
+        let array = Array2::from_shape_vec((samples.len(), n), samples.as_slice().to_vec())
+            .map_err(|e| errors::raise("PdffError", format!("samples: {e}")))?;
+        Ok(PyArray2::from_owned_array(py, array))
     }
 
     /// Updates the Gaussians from the costs (shape (K,)) of the samples the
@@ -361,7 +368,7 @@ pub fn minimize(
         means.push(opt.inner.mean().to_vec());
         costs.push(cost_of(opt.inner.mean())?);
         lambdas.push(opt.inner.lambdas().to_vec());
-        let rows = opt.ask_rows();
+        let rows: Vec<Vec<f64>> = opt.ask_into_buffer().to_rows();
         let sample_costs = rows.iter().map(|r| cost_of(r)).collect::<PyResult<Vec<f64>>>()?;
         opt.tell_costs(&sample_costs)?;
     }

@@ -198,18 +198,26 @@ impl PySession {
     /// `callback(info)`, if given, sees each update (a dict: `update`,
     /// `lambdas`, `cost` and its parts, `sample_costs`) and may return
     /// `False` to stop after it. Ctrl-C stops within one update
-    /// (`KeyboardInterrupt`). `rerun=` (live viewing) raises
-    /// `RerunUnavailable` in this version: use the command line's `--rerun`.
-    #[pyo3(signature = (callback=None, rerun=None))]
+    /// (`KeyboardInterrupt`). `rerun="spawn"|"connect"|"connect=URL"|"save=FILE.rrd"`
+    /// streams the session to the rerun viewer as `pdff learn --rerun` does
+    /// (a viewer gets `rerun_timeout` seconds at the end to take it, else it
+    /// is saved to `learn_ARM.rrd` with a warning); a build without live
+    /// viewing raises `RerunUnavailable`, which says how to get it.
+    #[pyo3(signature = (callback=None, rerun=None, rerun_timeout=5.0))]
     fn run(
         &self,
         py: Python<'_>,
         callback: Option<Py<PyAny>>,
         rerun: Option<&str>,
+        rerun_timeout: f64,
     ) -> PyResult<SessionResult> {
-        if let Some(sink) = rerun {
-            return Err(errors::no_rerun(sink));
-        }
+        let name = self.morphology.inner.name().to_string();
+        let title = format!(
+            "learn {name} ({}, {}) seed {}",
+            self.target[0], self.target[1], self.seed
+        );
+        let fallback = std::path::PathBuf::from(format!("learn_{name}.rrd"));
+        let live = crate::live::open(rerun, &title, &fallback, rerun_timeout)?;
         let mut observer = PyObserver {
             callback,
             means: Vec::new(),
@@ -222,15 +230,27 @@ impl PySession {
                 self.config.clone(),
                 self.seed,
             )?;
-            session.run(&mut [&mut observer])
+            match &live {
+                Some(live) => {
+                    live.show_session(&session, "", &title)
+                        .map_err(|e| Error::Observer(ObserverError::new(e)))?;
+                    let mut viewer = live.session_observer(&session, "")?;
+                    session.run(&mut [&mut observer, viewer.as_mut()])
+                }
+                None => session.run(&mut [&mut observer]),
+            }
         });
+        // The results first: a viewer problem never costs them.
+        let delivered = crate::live::finish(py, live);
         if let Some(e) = observer.error.take() {
             return Err(e);
         }
         let record = outcome.map_err(errors::to_py)?;
         let mut means = observer.means;
         means.push(record.final_mean.clone());
-        SessionResult::new(py, &self.morphology, self.target, &self.config, record, means)
+        let mut result = SessionResult::new(py, &self.morphology, self.target, &self.config, record, means)?;
+        result.rerun = delivered?;
+        Ok(result)
     }
 
     /// The session's seed.
@@ -296,6 +316,9 @@ pub struct SessionResult {
     /// The target.
     #[pyo3(get)]
     pub target: (f64, f64),
+    /// Where the rerun stream went (`None` without `rerun=`).
+    #[pyo3(get)]
+    pub rerun: Option<String>,
     means: Vec<Vec<f64>>,
     lambda_rows: Vec<Vec<f64>>,
     morphology: PyMorphology,
@@ -339,6 +362,7 @@ impl SessionResult {
             non_finite: record.non_finite,
             updates: record.lambdas.len(),
             target: (target[0], target[1]),
+            rerun: None,
             means,
             lambda_rows: record.lambdas.clone(),
             morphology: morphology.clone(),

@@ -120,7 +120,7 @@ fn shard_dict<'py>(py: Python<'py>, report: &ShardReport) -> PyResult<Bound<'py,
 /// `None`) and `report_text`. Ctrl-C stops within one session; the
 /// sessions already stored in `out` are kept, so `resume=True` continues.
 #[pyfunction]
-#[pyo3(signature = (out=None, preset=None, seeds=None, targets=None, sessions=DEFAULT_SESSIONS_PER_TARGET, threads=None, shard=None, resume=false, force=false, arms=None, rerun=None))]
+#[pyo3(signature = (out=None, preset=None, seeds=None, targets=None, sessions=DEFAULT_SESSIONS_PER_TARGET, threads=None, shard=None, resume=false, force=false, arms=None, rerun=None, rerun_session=(1, 1), rerun_timeout=5.0))]
 #[allow(clippy::too_many_arguments)]
 pub fn reproduce<'py>(
     py: Python<'py>,
@@ -135,10 +135,9 @@ pub fn reproduce<'py>(
     force: bool,
     arms: Option<Vec<Bound<'py, PyMorphology>>>,
     rerun: Option<&str>,
+    rerun_session: (usize, usize),
+    rerun_timeout: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
-    if let Some(sink) = rerun {
-        return Err(errors::no_rerun(sink));
-    }
     let presets = match preset {
         None => pdff::study::Preset::ALL.to_vec(),
         Some(p) => vec![crate::session::preset(p)?],
@@ -207,6 +206,22 @@ pub fn reproduce<'py>(
         Some(text) => Some(text.parse::<Shard>().map_err(errors::parameter)?),
     };
     r.validate().map_err(errors::to_py)?;
+    if r.shard.is_some() && rerun.is_some() {
+        return Err(errors::bad(
+            "rerun",
+            rerun.unwrap_or_default(),
+            "rerun streams the assembled study: give it to the final resume=True run, not to a shard",
+        ));
+    }
+    let (t, s) = rerun_session;
+    if rerun.is_some() && (!(1..=targets).contains(&t) || !(1..=sessions).contains(&s)) {
+        return Err(errors::bad(
+            "rerun_session",
+            format!("({t}, {s})"),
+            "give (TARGET, SESSION) with TARGET at most targets and SESSION at most sessions, from 1",
+        ));
+    }
+    let live = crate::live::open(rerun, "study", &folder.join("study.rrd"), rerun_timeout)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads.unwrap_or(0))
         .build()
@@ -249,7 +264,17 @@ pub fn reproduce<'py>(
         }
     })?;
     match outcome.map_err(errors::to_py)? {
-        Outcome::Complete(done) => reproduced_dict(py, &done, temporary.is_none()),
+        Outcome::Complete(done) => {
+            let streamed = match &live {
+                Some(l) => py.detach(|| l.stream_study(&done.runs, &r.arms, [t, s])),
+                None => Ok(()),
+            };
+            let result = reproduced_dict(py, &done, temporary.is_none())?;
+            let delivered = crate::live::finish(py, live)?;
+            streamed.map_err(errors::to_py)?;
+            result.set_item("rerun", delivered)?;
+            Ok(result)
+        }
         Outcome::Shard(report) => shard_dict(py, &report),
     }
 }

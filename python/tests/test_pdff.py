@@ -235,21 +235,31 @@ def test_an_interrupted_reproduce_resumes_to_the_bytes_of_an_uninterrupted_one(t
     assert len(whole["peaks"]) == 18 and set(whole["peaks"][0]) == {"run", "arm", "joint", "update", "value"}
     assert pathlib.Path(whole["report"]).name == "REPORT.md"
 
-    # Ctrl-C a moment after the study starts: KeyboardInterrupt, the
-    # sessions stored so far kept.
-    bigger = dict(preset="matlab2013", targets=20, sessions=10, threads=2)
-    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
-    timer.start()
+    # Ctrl-C once the first sessions are stored: KeyboardInterrupt, the
+    # sessions stored so far kept. Three seeds make the study long enough
+    # to be interrupted on a fast machine too.
+    bigger = dict(preset="matlab2013", targets=20, sessions=10, threads=2, seeds=[1, 2, 3])
+    cut = tmp_path / "cut"
+
+    def interrupt_when_sessions_are_stored():
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and not any(cut.rglob("*.bin")):
+            time.sleep(0.002)
+        os.kill(os.getpid(), signal.SIGINT)
+
+    watcher = threading.Thread(target=interrupt_when_sessions_are_stored)
+    watcher.start()
     with pytest.raises(KeyboardInterrupt):
-        pdff.reproduce(out=tmp_path / "cut", **bigger)
-    timer.join()
-    stored = list((tmp_path / "cut").rglob("*.bin"))
-    assert 0 < len(stored) < 600, len(stored)
-    resumed = pdff.reproduce(out=tmp_path / "cut", resume=True, **bigger)
-    assert resumed["resumed"] == len(stored)
+        pdff.reproduce(out=cut, **bigger)
+    watcher.join()
+    stored = list(cut.rglob("*.bin"))
+    assert 0 < len(stored) < 1800, len(stored)
+    resumed = pdff.reproduce(out=cut, resume=True, **bigger)
+    # The first seed's stored sessions are read back, not computed again.
+    assert 0 < resumed["resumed"] <= len(stored)
     uninterrupted = pdff.reproduce(out=tmp_path / "straight", **bigger)
     assert uninterrupted["resumed"] == 0
-    assert tree(tmp_path / "cut") == tree(tmp_path / "straight")
+    assert tree(cut) == tree(tmp_path / "straight")
 
 
 def test_reproduce_without_a_folder_returns_the_numbers_and_leaves_nothing():
@@ -259,9 +269,23 @@ def test_reproduce_without_a_folder_returns_the_numbers_and_leaves_nothing():
     assert "# " in result["report_text"]
 
 
-def test_live_viewing_is_refused_with_what_to_use_instead():
-    # Not in the bindings yet: the error says so and names the command line.
-    with pytest.raises(pdff.RerunUnavailable, match="pdff learn --rerun save=x.rrd"):
-        pdff.Session(pdff.Morphology.paper("human"), (0, 0.85)).run(rerun="save=x.rrd")
-    with pytest.raises(pdff.RerunUnavailable):
-        pdff.reproduce(rerun="spawn")
+def test_live_viewing_saves_a_recording_or_says_how_to_get_it(tmp_path):
+    human = pdff.Morphology.paper("human")
+    rrd = tmp_path / "learn.rrd"
+    if not pdff.HAS_RERUN:
+        # The default wheel leaves rerun out: the error says how to get it.
+        with pytest.raises(pdff.RerunUnavailable, match='--features rerun'):
+            pdff.Session(human, (0, 0.85)).run(rerun=f"save={rrd}")
+        with pytest.raises(pdff.RerunUnavailable):
+            pdff.reproduce(targets=1, sessions=1, rerun="spawn")
+        return
+    record = pdff.Session(human, (0, 0.85), updates=5).run(rerun=f"save={rrd}")
+    assert record.updates == 5 and record.rerun.startswith("wrote ")
+    data = rrd.read_bytes()
+    assert len(data) > 10_000 and data[:4] == b"RRF2", data[:8]
+    study = pdff.reproduce(
+        out=tmp_path / "study", preset="paper", targets=1, sessions=1, rerun=f"save={tmp_path / 's.rrd'}"
+    )
+    assert study["rerun"].startswith("wrote ") and (tmp_path / "s.rrd").stat().st_size > 10_000
+    with pytest.raises(pdff.ParameterError, match="save=PATH.rrd"):
+        pdff.Session(human, (0, 0.85)).run(rerun="save=")

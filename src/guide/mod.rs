@@ -16,6 +16,7 @@
 //! | [`science`] | what the study shows, and which published claims hold |
 //! | [`dynamic`] | the physics-simulated arm: controllers, gravity, obstacles |
 //! | [`cluster`] | sharded studies, on one machine or a Slurm cluster |
+//! | [`python`] | pdff from Python: install, the API, numpy, speed |
 //! | [`speed`] | how fast, where the time goes, building |
 //! | [`architecture`] | the layers, the public API and what semver covers |
 //! | [`choices`] | where the sources are silent, what pdff chose |
@@ -46,6 +47,9 @@ pub mod dynamic {}
 
 #[doc = include_str!("cluster.md")]
 pub mod cluster {}
+
+#[doc = include_str!("python.md")]
+pub mod python {}
 
 #[doc = include_str!("speed.md")]
 pub mod speed {}

@@ -113,6 +113,7 @@ fn the_package_ships_the_source_the_guide_the_arms_and_the_licenses_only() {
         "examples/human_urdf.rs",
         "docs/rerun_session_peak.png",
         "docs/rerun_ur_like_upright.png",
+        "docs/python_tour_relative.png",
     ] {
         assert!(files.contains(&needed), "{needed} is not packaged: {files:?}");
     }
