@@ -131,6 +131,7 @@ class SessionResult:
     non_finite: int
     updates: int
     target: Tuple[float, float]
+    rerun: Optional[str]
     def movement(self, u: int) -> Dict[str, Array]:
         """Update u's mean movement: time (T,), angles (T, D), tip (T, 2)."""
     def lambda_of(self, joint: int) -> Array: ...
@@ -153,7 +154,9 @@ class Session:
         self,
         callback: Optional[Callable[[Dict[str, Any]], Optional[bool]]] = None,
         rerun: Optional[str] = None,
-    ) -> SessionResult: ...
+        rerun_timeout: float = 5.0,
+    ) -> SessionResult:
+        """Runs every update; rerun="spawn"|"connect"|"save=FILE.rrd" streams it."""
 
 def reproduce(
     out: Optional[Union[str, "PathLike[str]"]] = None,
@@ -167,5 +170,7 @@ def reproduce(
     force: bool = False,
     arms: Optional[Sequence[Morphology]] = None,
     rerun: Optional[str] = None,
+    rerun_session: Tuple[int, int] = (1, 1),
+    rerun_timeout: float = 5.0,
 ) -> Dict[str, Any]:
     """The optimisation study (E1); see pdff.reproduce's docstring."""

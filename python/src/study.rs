@@ -90,8 +90,46 @@ fn reproduced_dict<'py>(py: Python<'py>, done: &Reproduced, kept: bool) -> PyRes
     out.set_item("runs", runs)?;
     out.set_item("peaks", peaks)?;
     out.set_item("resumed", done.resumed)?;
+    out.set_item("replication", replication_dict(py, &done.replication)?)?;
     out.set_item("report", kept.then(|| done.report.clone()))?;
     out.set_item("report_text", &done.report_text)?;
+    Ok(out)
+}
+
+/// The replication over the seeds: every peak's mean and range, and how
+/// often each published claim holds (lists of dicts, for pandas).
+fn replication_dict<'py>(py: Python<'py>, r: &pdff::analysis::Replication) -> PyResult<Bound<'py, PyDict>> {
+    let out = PyDict::new(py);
+    out.set_item("seeds", r.seeds.clone())?;
+    let peaks = PyList::empty(py);
+    for arm in &r.arms {
+        for (j, (value, update)) in arm.peak_values.iter().zip(&arm.peak_updates).enumerate() {
+            let row = PyDict::new(py);
+            row.set_item("run", &arm.preset)?;
+            row.set_item("arm", &arm.arm)?;
+            row.set_item("joint", j + 1)?;
+            row.set_item("value_mean", value.mean)?;
+            row.set_item("value_min", value.min)?;
+            row.set_item("value_max", value.max)?;
+            row.set_item("update_mean", update.mean)?;
+            row.set_item("update_min", update.min)?;
+            row.set_item("update_max", update.max)?;
+            peaks.append(row)?;
+        }
+    }
+    out.set_item("peaks", peaks)?;
+    let claims = PyList::empty(py);
+    for c in &r.claims {
+        let row = PyDict::new(py);
+        row.set_item("claim", c.claim.describe())?;
+        row.set_item("run", c.preset.clone())?;
+        row.set_item("holds", c.holds)?;
+        row.set_item("seeds", c.seeds)?;
+        row.set_item("fraction", c.fraction())?;
+        row.set_item("verdict", c.verdict())?;
+        claims.append(row)?;
+    }
+    out.set_item("claims", claims)?;
     Ok(out)
 }
 
@@ -116,7 +154,9 @@ fn shard_dict<'py>(py: Python<'py>, report: &ShardReport) -> PyResult<Bound<'py,
 /// temporary folder that is removed. Returns a dict: `runs` (per preset
 /// label and arm: `relative` (U, D), `mean_lambda`, `std_lambda`, `total`,
 /// `peaks`, `order`, the final errors), `peaks` (one dict per run, arm and
-/// joint: `pandas.DataFrame(result["peaks"])`), `report` (the path, or
+/// joint: `pandas.DataFrame(result["peaks"])`), `replication` (over the
+/// seeds: `peaks` with each peak's mean and range, `claims` with how often
+/// each published claim holds and its verdict), `report` (the path, or
 /// `None`) and `report_text`. Ctrl-C stops within one session; the
 /// sessions already stored in `out` are kept, so `resume=True` continues.
 #[pyfunction]

@@ -267,6 +267,15 @@ def test_reproduce_without_a_folder_returns_the_numbers_and_leaves_nothing():
     assert result["report"] is None
     assert "human" in result["runs"]["paper"]
     assert "# " in result["report_text"]
+    # Over two seeds: every peak's mean and range, and the claims' verdicts.
+    two = pdff.reproduce(preset="matlab2013", targets=2, sessions=1, seeds=[1, 2])
+    replication = two["replication"]
+    assert replication["seeds"] == [1, 2]
+    assert len(replication["peaks"]) == 18
+    first = replication["peaks"][0]
+    assert first["value_min"] <= first["value_mean"] <= first["value_max"]
+    assert replication["claims"] and all(c["seeds"] == 2 for c in replication["claims"])
+    assert {c["verdict"] for c in replication["claims"]} <= {"robust", "seed-dependent", "fails"}
 
 
 def test_live_viewing_saves_a_recording_or_says_how_to_get_it(tmp_path):
