@@ -14,6 +14,8 @@
 //! * [`replicate`] (`replication.rs`): a study over several seeds.
 //! * `ablation.rs`: the factorial ablation of SPEC §7's switches.
 //! * `sweep.rs`: the morphology family and the proximodistal index.
+//! * `freeing.rs`: when each joint is freed, a measure of the freeing order
+//!   that small bumps above the uniform share cannot fool.
 //!
 //! Imports the study layer and below.
 
@@ -22,6 +24,7 @@ mod analyses;
 mod claims;
 mod compare;
 mod dtw;
+pub mod freeing;
 mod illustration;
 mod interactions;
 mod movements;

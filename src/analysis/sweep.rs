@@ -82,33 +82,13 @@ pub fn proximodistal_index(stats: &CurveStats) -> ProximodistalIndex {
         f64::NAN
     } else {
         let (x, y): (Vec<f64>, Vec<f64>) = freed.iter().copied().unzip();
-        crate::analysis::compare::pearson(&ranks(&x), &ranks(&y))
+        crate::analysis::compare::spearman(&x, &y)
     };
     ProximodistalIndex {
         rank_correlation,
         freed: freed.len(),
         shoulder_peak: stats.peaks.first().map_or(f64::NAN, |p| p.value),
     }
-}
-
-/// Ranks from 1, ties sharing their mean rank.
-fn ranks(values: &[f64]) -> Vec<f64> {
-    let mut order: Vec<usize> = (0..values.len()).collect();
-    order.sort_by(|&a, &b| values[a].total_cmp(&values[b]));
-    let mut out = vec![0.0; values.len()];
-    let mut i = 0;
-    while i < order.len() {
-        let mut j = i;
-        while j + 1 < order.len() && values[order[j + 1]] == values[order[i]] {
-            j += 1;
-        }
-        let rank = (i + j) as f64 / 2.0 + 1.0;
-        for &k in &order[i..=j] {
-            out[k] = rank;
-        }
-        i = j + 1;
-    }
-    out
 }
 
 #[cfg(test)]
