@@ -15,12 +15,11 @@
 //! (+1: strictly shoulder first), and [`bootstrap_freeing`] gives 90 %
 //! intervals over sessions for all of them.
 
-use rand::RngExt;
 use serde::Serialize;
 
 use crate::analysis::compare::spearman;
 use crate::error::ParameterError;
-use crate::study::{SessionResult, rng_from_seed};
+use crate::study::{SessionResult, bootstrap_curves, percentile_interval, same_shape};
 
 /// When a joint counts as freed.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -203,42 +202,17 @@ pub fn bootstrap_freeing(
             "needs at least one update of one joint",
         ));
     }
-    if resamples == 0 {
-        return Err(ParameterError::new(
-            "bootstrap resamples",
-            0,
-            "needs at least one",
-        ));
-    }
-    if sessions
-        .iter()
-        .any(|s| s.lambdas.len() != updates || s.lambdas.iter().any(|l| l.len() != dofs))
-    {
-        return Err(ParameterError::new(
-            "sessions",
-            format!("{} sessions", sessions.len()),
-            "must all have the same updates and joints",
-        ));
-    }
-    let mut rng = rng_from_seed(seed);
-    let n = sessions.len();
+    same_shape(sessions, updates, dofs)?;
+    // Per resample, each joint's freeing and the index.
+    let resampled = bootstrap_curves(sessions, resamples, seed, |curves| {
+        let joints = freeing(curves, rule);
+        let index = freeing_index(&joints).rank_correlation;
+        (joints, index)
+    })?;
     let mut per_joint: Vec<(usize, Vec<f64>, Vec<f64>)> = vec![(0, Vec::new(), Vec::new()); dofs];
     let mut indices = Vec::with_capacity(resamples);
-    let mut mean = vec![vec![0.0; dofs]; updates];
-    for _ in 0..resamples {
-        for row in &mut mean {
-            row.iter_mut().for_each(|x| *x = 0.0);
-        }
-        for _ in 0..n {
-            let s = &sessions[rng.random_range(0..n)];
-            for (to, from) in mean.iter_mut().zip(&s.lambdas) {
-                for (t, x) in to.iter_mut().zip(from) {
-                    *t += x;
-                }
-            }
-        }
-        let joints = freeing(&mean, rule);
-        for j in &joints {
+    for (joints, index) in &resampled {
+        for j in joints {
             let entry = &mut per_joint[j.joint - 1];
             if let Some(u) = j.freed_at {
                 entry.0 += 1;
@@ -248,33 +222,24 @@ pub fn bootstrap_freeing(
                 entry.2.push(c);
             }
         }
-        let index = freeing_index(&joints).rank_correlation;
         if index.is_finite() {
-            indices.push(index);
+            indices.push(*index);
         }
     }
-    let interval = |v: &mut Vec<f64>| -> Option<[f64; 2]> {
-        if v.is_empty() {
-            return None;
-        }
-        v.sort_by(f64::total_cmp);
-        let pick = |q: f64| v[((v.len() - 1) as f64 * q).round() as usize];
-        Some([pick(0.05), pick(0.95)])
-    };
     let joints = per_joint
         .iter_mut()
         .enumerate()
         .map(|(m, (freed, at, centroid))| FreeingInterval {
             joint: m + 1,
             freed_fraction: *freed as f64 / resamples as f64,
-            freed_at: interval(at).map(|[a, b]| [a as usize, b as usize]),
-            excess_centroid: interval(centroid),
+            freed_at: percentile_interval(at).map(|[a, b]| [a as usize, b as usize]),
+            excess_centroid: percentile_interval(centroid),
         })
         .collect();
     let index_defined = indices.len() as f64 / resamples as f64;
     Ok(FreeingBootstrap {
         joints,
-        index: interval(&mut indices),
+        index: percentile_interval(&mut indices),
         index_defined,
     })
 }

@@ -43,7 +43,9 @@ pub use seeds::{SessionRng, rng_from_seed, session_seed};
 pub(crate) use seeds::{fnv1a, interactions_seed, pair_seed, task_figure_seed};
 pub use session::{DEFAULT_UPDATES, Mode, Session, SessionConfig, SessionRecord};
 pub use shard::{Shard, ShardWork};
-pub(crate) use statistics::{BOOTSTRAP_RESAMPLES, argmax, median};
+pub(crate) use statistics::{
+    BOOTSTRAP_RESAMPLES, argmax, bootstrap_curves, median, percentile_interval, same_shape,
+};
 pub use statistics::{CurveStats, Peak, PeakInterval};
 pub use store::SessionFiles;
 pub(crate) use store::canonical_json;

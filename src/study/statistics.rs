@@ -161,28 +161,64 @@ impl CurveStats {
     }
 }
 
-/// Bootstrap intervals of every joint's peak, from `resamples` resamples of
-/// the sessions drawn with a generator seeded by `seed`; refuses no
-/// sessions, no resamples, or sessions with no update.
-pub fn bootstrap_peaks(
+/// Refuses sessions whose curves differ in their number of updates or
+/// joints from `updates` x `dofs`.
+pub(crate) fn same_shape(
+    sessions: &[SessionResult],
+    updates: usize,
+    dofs: usize,
+) -> Result<(), ParameterError> {
+    if sessions
+        .iter()
+        .any(|s| s.lambdas.len() != updates || s.lambdas.iter().any(|l| l.len() != dofs))
+    {
+        return Err(ParameterError::new(
+            "sessions",
+            format!("{} sessions", sessions.len()),
+            "all sessions must have the same number of updates and joints",
+        ));
+    }
+    Ok(())
+}
+
+/// The 5th and 95th percentile of `values` (sorted in place; the nearest
+/// rank, rounded); `None` for no values.
+pub(crate) fn percentile_interval(values: &mut [f64]) -> Option<[f64; 2]> {
+    if values.is_empty() {
+        return None;
+    }
+    values.sort_by(f64::total_cmp);
+    let pick = |q: f64| values[((values.len() - 1) as f64 * q).round() as usize];
+    Some([pick(0.05), pick(0.95)])
+}
+
+/// The bootstrap of sessions' `lambda` curves: `resamples` resamples of the
+/// sessions drawn with replacement by a generator seeded by `seed`, each
+/// summed into one set of curves (rows of `dofs` numbers, one per update;
+/// the sum, not the mean: every statistic of relative exploration is the
+/// same for both) and given to `statistic`, in parallel, in resample order.
+/// Refuses no sessions, no resamples, or sessions with no update; entries a
+/// shorter session lacks count as 0.
+pub(crate) fn bootstrap_curves<T: Send>(
     sessions: &[SessionResult],
     resamples: usize,
     seed: u64,
-) -> Result<Vec<PeakInterval>, ParameterError> {
+    statistic: impl Fn(&[&[f64]]) -> T + Sync,
+) -> Result<Vec<T>, ParameterError> {
     let first = sessions.first().ok_or_else(|| empty("sessions"))?;
     let dofs = first.lambdas.first().ok_or_else(|| empty("updates"))?.len();
     if resamples == 0 {
         return Err(empty("bootstrap resamples"));
     }
-    if dofs == 0 {
-        return Ok(Vec::new());
-    }
     let mut rng = rng_from_seed(seed);
     let (n, updates) = (sessions.len(), first.lambdas.len());
     // The draws in one sequence, as one loop over resamples would make
-    // them; then each resample's mean and peaks on its own, in parallel
-    // (the same additions in the same order as serially, so the same bits).
+    // them; then each resample's sum on its own, in parallel (the same
+    // additions in the same order as serially, so the same bits).
     let draws: Vec<usize> = (0..resamples * n).map(|_| rng.random_range(0..n)).collect();
+    if dofs == 0 {
+        return Ok(draws.chunks(n).map(|_| statistic(&[])).collect());
+    }
     // Every session's curves in one row of `updates x dofs` numbers, so
     // that a resample's sum is one long addition of rows (which the
     // compiler vectorises: each entry still sums its sessions in the order
@@ -197,30 +233,42 @@ pub fn bootstrap_peaks(
             }
         }
     }
-    let peaks: Vec<Vec<Peak>> = draws
+    Ok(draws
         .par_chunks(n)
         .map(|picks| {
-            let mut mean = vec![0.0; width];
+            let mut sum = vec![0.0; width];
             for &k in picks {
-                for (a, x) in mean.iter_mut().zip(&flat[k * width..(k + 1) * width]) {
+                for (a, x) in sum.iter_mut().zip(&flat[k * width..(k + 1) * width]) {
                     *a += x;
                 }
             }
-            let rows: Vec<&[f64]> = mean.chunks_exact(dofs).collect();
-            relative_peaks(&rows)
+            let rows: Vec<&[f64]> = sum.chunks_exact(dofs).collect();
+            statistic(&rows)
         })
-        .collect();
+        .collect())
+}
+
+/// Bootstrap intervals of every joint's peak, from `resamples` resamples of
+/// the sessions drawn with a generator seeded by `seed`; refuses no
+/// sessions, no resamples, or sessions with no update.
+pub fn bootstrap_peaks(
+    sessions: &[SessionResult],
+    resamples: usize,
+    seed: u64,
+) -> Result<Vec<PeakInterval>, ParameterError> {
+    let peaks = bootstrap_curves(sessions, resamples, seed, |rows| relative_peaks(rows))?;
+    let dofs = sessions
+        .first()
+        .and_then(|s| s.lambdas.first())
+        .map_or(0, Vec::len);
     let mut values = vec![Vec::with_capacity(resamples); dofs];
     let mut at = vec![Vec::with_capacity(resamples); dofs];
     for p in peaks.iter().flatten() {
         values[p.joint - 1].push(p.value);
         at[p.joint - 1].push(p.update as f64);
     }
-    let interval = |v: &mut Vec<f64>| {
-        v.sort_by(f64::total_cmp);
-        let pick = |q: f64| v[((v.len() - 1) as f64 * q).round() as usize];
-        [pick(0.05), pick(0.95)]
-    };
+    // Every joint has one peak per resample, so neither list is empty.
+    let interval = |v: &mut Vec<f64>| percentile_interval(v).unwrap_or([f64::NAN; 2]);
     Ok((0..dofs)
         .map(|m| {
             let u = interval(&mut at[m]);

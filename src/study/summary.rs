@@ -6,6 +6,7 @@ use crate::error::ParameterError;
 use crate::study::job::SessionResult;
 use crate::study::statistics::{
     BOOTSTRAP_RESAMPLES, Peak, PeakInterval, argmax, bootstrap_peaks, peak_order, quartiles, relative_peaks,
+    same_shape,
 };
 
 /// The fraction of an arm's reach within which a session counts as having
@@ -64,16 +65,7 @@ impl ArmSummary {
         let n = sessions.len() as f64;
         let updates = sessions[0].lambdas.len();
         let dofs = sessions[0].lambdas[0].len();
-        if sessions
-            .iter()
-            .any(|s| s.lambdas.len() != updates || s.lambdas.iter().any(|l| l.len() != dofs))
-        {
-            return Err(ParameterError::new(
-                "sessions",
-                format!("{} sessions", sessions.len()),
-                "all sessions must have the same number of updates and joints",
-            ));
-        }
+        same_shape(sessions, updates, dofs)?;
         let mut mean_lambda = vec![vec![0.0; dofs]; updates];
         let mut std_lambda = vec![vec![0.0; dofs]; updates];
         let mut quart = vec![vec![[0.0; 3]; dofs]; updates];
