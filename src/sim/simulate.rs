@@ -76,11 +76,17 @@ impl Motion {
     /// (for a pendulum released at rest, the energy it swings with). `None`
     /// when nothing moves.
     pub fn energy_drift(&self) -> Option<f64> {
-        let energy = self.energy();
-        let first = *energy.first()?;
-        let largest = energy.iter().map(|e| (e - first).abs()).fold(0.0, f64::max);
+        let largest = self.largest_energy_change()?;
         let swing = self.kinetic.iter().copied().fold(0.0, f64::max);
         (swing > 0.0).then(|| largest / swing)
+    }
+
+    /// The largest change of the total energy from the release (J); `None`
+    /// for an empty motion.
+    pub fn largest_energy_change(&self) -> Option<f64> {
+        let energy = self.energy();
+        let first = *energy.first()?;
+        Some(energy.iter().map(|e| (e - first).abs()).fold(0.0, f64::max))
     }
 
     /// One joint's angle over the motion, about its mean, with the mean.

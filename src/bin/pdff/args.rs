@@ -558,6 +558,18 @@ pub fn load_paper(arm: PaperArm, urdf: &UrdfOptions) -> Result<Morphology> {
     })
 }
 
+/// Loads `--urdf`'s arm, or without one the paper's human arm built into
+/// pdff; with where it came from, for the commands' first line.
+pub fn load_or_human(urdf: Option<&Path>, options: &UrdfOptions) -> Result<(Morphology, String)> {
+    match urdf {
+        Some(path) => Ok((load(path, options)?, path.display().to_string())),
+        None => Ok((
+            load_paper(PaperArm::Human, options)?,
+            "the built-in paper arm".to_string(),
+        )),
+    }
+}
+
 fn arm_name(path: &Path) -> String {
     path.file_stem()
         .map_or_else(|| "arm".into(), |s| s.to_string_lossy().into_owned())

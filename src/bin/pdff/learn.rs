@@ -8,13 +8,12 @@ use clap::Args;
 use pdff::error::ObserverError;
 use pdff::learn::Cost;
 use pdff::model::Note;
-use pdff::model::PaperArm;
 use pdff::optim::{Flow, Observer, UpdateState};
 use pdff::output::{session_csv, write_result};
 use pdff::sim::Kinematics;
 use pdff::study::{Mode, Preset, REACHED_FRACTION, Session};
 
-use crate::args::{LearningOptions, RerunArgs, UrdfOptions, load, load_paper, parse_point};
+use crate::args::{LearningOptions, RerunArgs, UrdfOptions, load_or_human, parse_point};
 use crate::live::{finish_live, open_live};
 
 /// `pdff learn`.
@@ -71,13 +70,7 @@ impl Observer<Cost> for Progress {
 
 /// Runs `pdff learn`.
 pub fn learn(args: &LearnArgs) -> Result<()> {
-    let (morphology, source) = match &args.urdf {
-        Some(path) => (load(path, &args.urdf_options)?, path.display().to_string()),
-        None => (
-            load_paper(PaperArm::Human, &args.urdf_options)?,
-            "the built-in paper arm".to_string(),
-        ),
-    };
+    let (morphology, source) = load_or_human(args.urdf.as_deref(), &args.urdf_options)?;
     let target = args.target;
     let mode = args.learning.dynamics.mode()?;
     let config = args.learning.config(

@@ -7,11 +7,10 @@ use anyhow::Result;
 use clap::Args;
 
 use pdff::learn::DEFAULT_DT;
-use pdff::model::PaperArm;
 use pdff::output::{motion_csv, write_result};
 use pdff::sim::{DEFAULT_SOLVER_ITERATIONS, DEFAULT_SUBSTEPS, DynamicsConfig, Release, simulate};
 
-use crate::args::{GravityArg, RerunArgs, UrdfOptions, load, load_paper};
+use crate::args::{GravityArg, RerunArgs, UrdfOptions, load_or_human};
 use crate::live::{finish_live, open_live};
 
 /// `pdff simulate`.
@@ -58,13 +57,7 @@ pub struct SimulateArgs {
 
 /// Runs `pdff simulate`.
 pub fn run(args: &SimulateArgs) -> Result<()> {
-    let (morphology, source) = match &args.urdf {
-        Some(path) => (load(path, &args.urdf_options)?, path.display().to_string()),
-        None => (
-            load_paper(PaperArm::Human, &args.urdf_options)?,
-            "the built-in paper arm".to_string(),
-        ),
-    };
+    let (morphology, source) = load_or_human(args.urdf.as_deref(), &args.urdf_options)?;
     let n = morphology.dofs();
     let angles = if args.angles.is_empty() {
         vec![0.0; n]
@@ -84,7 +77,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     let wall = started.elapsed().as_secs_f64();
     let energy = motion.energy();
     let (first, last) = (energy[0], energy[energy.len() - 1]);
-    let largest = energy.iter().map(|e| (e - first).abs()).fold(0.0, f64::max);
+    let largest = motion.largest_energy_change().unwrap_or(0.0);
     let names: Vec<&str> = morphology.joints().iter().map(|j| j.name.as_str()).collect();
     let fmt = |v: &[f64]| v.iter().map(|x| format!("{x:.4}")).collect::<Vec<_>>().join(", ");
     println!(
