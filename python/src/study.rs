@@ -29,6 +29,15 @@ impl StudyObserver for Stop {
     }
 }
 
+/// One joint's relative-exploration peak: `joint`, `update`, `value`.
+fn peak_row<'py>(py: Python<'py>, p: &pdff::study::Peak) -> PyResult<Bound<'py, PyDict>> {
+    let row = PyDict::new(py);
+    row.set_item("joint", p.joint)?;
+    row.set_item("update", p.update)?;
+    row.set_item("value", p.value)?;
+    Ok(row)
+}
+
 /// One arm's aggregate as a dict of arrays and lists.
 fn summary_dict<'py>(
     py: Python<'py>,
@@ -45,11 +54,7 @@ fn summary_dict<'py>(
     d.set_item("total", PyArray1::from_slice(py, &s.total))?;
     let peaks = PyList::empty(py);
     for p in &s.peaks {
-        let row = PyDict::new(py);
-        row.set_item("joint", p.joint)?;
-        row.set_item("update", p.update)?;
-        row.set_item("value", p.value)?;
-        peaks.append(row)?;
+        peaks.append(peak_row(py, p)?)?;
     }
     d.set_item("peaks", peaks)?;
     d.set_item("order", s.order.clone())?;
@@ -76,12 +81,9 @@ fn reproduced_dict<'py>(py: Python<'py>, done: &Reproduced, kept: bool) -> PyRes
                 summary_dict(py, &study.name, study.dofs, &study.summary)?,
             )?;
             for p in &study.summary.peaks {
-                let row = PyDict::new(py);
+                let row = peak_row(py, p)?;
                 row.set_item("run", &run.label)?;
                 row.set_item("arm", &study.name)?;
-                row.set_item("joint", p.joint)?;
-                row.set_item("update", p.update)?;
-                row.set_item("value", p.value)?;
                 peaks.append(row)?;
             }
         }
