@@ -108,20 +108,24 @@ fn optimizer(c: &mut Criterion) {
             },
         );
     }
-    // The floor of an update: its 600 standard normal draws.
+    // The random numbers of an update: its 600 standard normal draws, by
+    // pdff's batch ziggurat and, for comparison, by rand_distr's.
     let mut rng = pdff::study::rng_from_seed(3);
     let mut z = [0.0; 600];
-    c.bench_function(
-        "600 standard normal draws (the random numbers of one update)",
-        |b| {
-            b.iter(|| {
-                for x in z.iter_mut() {
-                    *x = rand_distr::Distribution::<f64>::sample(&rand_distr::StandardNormal, &mut rng);
-                }
-                black_box(&z);
-            })
-        },
-    );
+    c.bench_function("600 standard normal draws (pdff, one batch)", |b| {
+        b.iter(|| {
+            pdff::optim::fill_standard_normal(&mut rng, &mut z);
+            black_box(&z);
+        })
+    });
+    c.bench_function("600 standard normal draws (rand_distr StandardNormal)", |b| {
+        b.iter(|| {
+            for x in z.iter_mut() {
+                *x = rand_distr::Distribution::<f64>::sample(&rand_distr::StandardNormal, &mut rng);
+            }
+            black_box(&z);
+        })
+    });
     let mut es = PiBB::new(PiBBConfig::default(), 6, 5).unwrap();
     let mut rng = pdff::study::rng_from_seed(3);
     c.bench_function("PI^BB ask + tell, one Vec per sample (6 joints x 5, K=20)", |b| {
@@ -132,12 +136,12 @@ fn optimizer(c: &mut Criterion) {
     });
 }
 
-/// The eigen-decomposition of one 5 x 5 covariance: pdff's Jacobi against
+/// The eigen-decomposition of one 5 x 5 covariance: pdff's solver against
 /// nalgebra's `SymmetricEigen` (dynamically and statically sized), on the
 /// covariances of a real session (the paper preset's human arm).
 fn eigen(c: &mut Criterion) {
     use nalgebra::{DMatrix, Matrix5, SymmetricEigen};
-    use pdff::__bench::Jacobi;
+    use pdff::__bench::EigenSolver;
     use pdff::optim::{Flow, Observer, UpdateState};
     /// The weighted covariances each update decomposes, before the bounds.
     struct Covariances(Vec<DMatrix<f64>>);
@@ -167,12 +171,12 @@ fn eigen(c: &mut Criterion) {
     let per = dynamic.len() as u64;
     let mut group = c.benchmark_group("eigen-decomposition of 5x5 covariances");
     group.throughput(criterion::Throughput::Elements(per));
-    let mut jacobi = Jacobi::new(5);
-    group.bench_function("pdff Jacobi (buffers reused)", |b| {
+    let mut solver = EigenSolver::new(5);
+    group.bench_function("pdff EigenSolver (buffers reused)", |b| {
         b.iter(|| {
             for m in &dynamic {
-                jacobi.decompose(black_box(m.as_slice())).unwrap();
-                black_box(jacobi.eigenvectors());
+                solver.decompose(black_box(m.as_slice())).unwrap();
+                black_box(solver.eigenvectors());
             }
         })
     });

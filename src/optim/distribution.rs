@@ -2,7 +2,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use crate::optim::eigen::Jacobi;
+use crate::optim::eigen::EigenSolver;
 
 /// The exploration floor `lambda_min` in the paper.
 pub const DEFAULT_FLOOR: f64 = 0.05;
@@ -109,29 +109,24 @@ impl JointDistribution {
             }
             return;
         }
-        for (j, root) in roots.enumerate() {
-            for i in 0..n {
-                let v = match vectors {
-                    Some(v) => v[i + j * n],
-                    None => f64::from(u8::from(i == j)),
-                };
-                f[i + j * n] = v * root;
+        match vectors {
+            Some(v) => f.copy_from_slice(v),
+            None => {
+                f.fill(0.0);
+                for i in 0..n {
+                    f[i + i * n] = 1.0;
+                }
             }
         }
-        // covariance = F F': each entry summed over k in order from the
-        // first product (as nalgebra's product of matrices up to 5 x 5 does,
-        // which made these numbers before), so that entries (i, j) and
-        // (j, i) are equal; then made symmetric as before.
-        for j in 0..n {
-            for i in 0..=j {
-                let mut s = f[i] * f[j];
-                for k in 1..n {
-                    s += f[i + k * n] * f[j + k * n];
-                }
-                let s = if i == j { s } else { 0.5 * (s + s) };
-                cov[i + j * n] = s;
-                cov[j + i * n] = s;
-            }
+        match n {
+            2 => rebuild::<2>(f, cov, self.eigenvalues.as_slice()),
+            3 => rebuild::<3>(f, cov, self.eigenvalues.as_slice()),
+            4 => rebuild::<4>(f, cov, self.eigenvalues.as_slice()),
+            5 => rebuild::<5>(f, cov, self.eigenvalues.as_slice()),
+            6 => rebuild::<6>(f, cov, self.eigenvalues.as_slice()),
+            7 => rebuild::<7>(f, cov, self.eigenvalues.as_slice()),
+            8 => rebuild::<8>(f, cov, self.eigenvalues.as_slice()),
+            _ => rebuild_any(n, f, cov, self.eigenvalues.as_slice()),
         }
     }
 
@@ -176,15 +171,60 @@ impl JointDistribution {
     }
 }
 
+/// Scales the eigenvectors in the columns of `f` (column-major `N x N`) by
+/// the square roots of their eigenvalues, `F = V diag(sqrt(values))`, and
+/// writes `F F' = V diag(values) V'` into `cov` (exactly symmetric: each
+/// entry is computed once), with `N` known at compile time.
+fn rebuild<const N: usize>(f: &mut [f64], cov: &mut [f64], values: &[f64]) {
+    let (columns, _) = f.as_chunks_mut::<N>();
+    for (column, &value) in columns.iter_mut().zip(values) {
+        let root = value.max(0.0).sqrt();
+        for x in column.iter_mut() {
+            *x *= root;
+        }
+    }
+    let mut out = [[0.0f64; N]; N];
+    for column in columns.iter() {
+        for (j, out_j) in out.iter_mut().enumerate() {
+            for (o, &fi) in out_j.iter_mut().zip(column.iter()) {
+                *o += fi * column[j];
+            }
+        }
+    }
+    for (j, out_j) in out.iter().enumerate() {
+        for i in 0..=j {
+            cov[i + j * N] = out_j[i];
+            cov[j + i * N] = out_j[i];
+        }
+    }
+}
+
+/// [`rebuild`] for any size `n`.
+fn rebuild_any(n: usize, f: &mut [f64], cov: &mut [f64], values: &[f64]) {
+    for (column, &value) in f.chunks_exact_mut(n).zip(values) {
+        let root = value.max(0.0).sqrt();
+        for x in column.iter_mut() {
+            *x *= root;
+        }
+    }
+    for j in 0..n {
+        for i in 0..=j {
+            let s: f64 = (0..n).map(|k| f[i + k * n] * f[j + k * n]).sum();
+            cov[i + j * n] = s;
+            cov[j + i * n] = s;
+        }
+    }
+}
+
 /// Clamps every joint's eigenvalues into `bounds` and rebuilds its
 /// covariance: a `diagonal` covariance's eigenvalues are its diagonal (no
-/// decomposition); full ones are decomposed by `jacobi` (a solver of their
+/// decomposition); full ones are decomposed by `eigen` (a solver of their
 /// size).
 pub(crate) fn bound_all(
     joints: &mut [JointDistribution],
     bounds: &Bounds,
     diagonal: bool,
-    jacobi: &mut Jacobi,
+    eigen: &mut EigenSolver,
 ) {
     if diagonal {
         for j in joints {
@@ -193,7 +233,7 @@ pub(crate) fn bound_all(
         return;
     }
     for j in joints {
-        jacobi.decompose_sized(j.covariance.as_slice());
-        j.bound_decomposed(bounds, jacobi.eigenvalues(), jacobi.eigenvectors());
+        eigen.decompose_sized(j.covariance.as_slice());
+        j.bound_decomposed(bounds, eigen.eigenvalues().iter().copied(), eigen.eigenvectors());
     }
 }

@@ -1,58 +1,53 @@
 //! The symmetric eigen-decomposition the covariance bounds need, without
-//! allocating: cyclic Jacobi rotations ([`Jacobi`]).
+//! allocating: Householder reduction to tridiagonal form, then implicit QR
+//! steps with Wilkinson shifts ([`EigenSolver`]).
 //!
 //! The covariances here are tiny (`B x B`, `B = 5` in the paper), and one
-//! update decomposes one per joint. A general Jacobi solver on small
-//! buffers spends most of its instructions on index arithmetic, bounds
-//! checks and the branch that skips the rotated pair; so sizes 2 to 8 have
-//! their own solvers, generated with the rotation schedule as constants
-//! (every pair's indices known at compile time, every loop unrolled, the
-//! matrix in registers), which perform exactly the general solver's
-//! operations in the same order and so give the same numbers to the last
-//! bit (tested), about twice as fast. nalgebra's `SymmetricEigen`
-//! (Householder tridiagonalisation, then implicit QL) is slower on these
-//! matrices, dynamically or statically sized: `cargo bench -p pdff-benches
-//! --bench rollout -- eigen` compares them (the guide, chapter *Speed and memory*).
-//! Jacobi's zeros are exact and its eigenvalues accurate to a few ulps of
-//! the matrix's norm.
+//! update decomposes one per joint, every update: 600 per session. The
+//! reduction takes `B - 2` reflections; the QR steps then converge
+//! cubically, about two per eigenvalue, each a chain of `B` plane
+//! rotations. That is about a third of the work of cyclic Jacobi, which
+//! needs five to six sweeps of ten rotations on these matrices (measured
+//! on a paper session's covariances; the guide's *Speed and memory*
+//! chapter has the numbers). One algorithm serves every size: sizes 2 to
+//! 8 run it on stack arrays of their size, so that the compiler sees the
+//! size as a constant, and other sizes on the solver's own buffers.
+//! Eigenvalues are accurate to a few ulps of the matrix's norm and the
+//! eigenvectors orthonormal to about `1e-15` (tested).
 
 use crate::error::ParameterError;
 
-/// Eigen-decomposition of symmetric `n x n` matrices by cyclic Jacobi
-/// rotations, in buffers allocated once by [`Jacobi::new`]
-/// (`decompose` of the column-major `[2, 1, 1, 2]` gives the eigenvalues 1
-/// and 3: a unit test).
+
+/// Eigen-decomposition of symmetric `n x n` matrices, in buffers allocated
+/// once by [`EigenSolver::new`] (`decompose` of the column-major `[2, 1, 1,
+/// 2]` gives the eigenvalues 1 and 3: a unit test).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Jacobi {
+pub struct EigenSolver {
     n: usize,
-    /// The working copy, column-major; its diagonal ends as the eigenvalues.
-    m: Vec<f64>,
+    /// The eigenvalues of the last matrix (in the order of the columns of `q`).
+    d: Vec<f64>,
     /// The eigenvectors, in the columns of a column-major matrix.
+    q: Vec<f64>,
+    /// Scratch of sizes above 8: the working matrix, the off-diagonal and
+    /// two vectors of the reduction.
+    a: Vec<f64>,
+    e: Vec<f64>,
     v: Vec<f64>,
-    /// The round-robin schedule: every pair `(p, q)`, round after round.
-    pairs: Vec<(usize, usize)>,
-    /// Where each round of `pairs` ends.
-    round_ends: Vec<usize>,
-    /// The rotations of the current round: `(p, q, t, c, s)`.
-    rotations: Vec<(usize, usize, f64, f64, f64)>,
+    p: Vec<f64>,
 }
 
-impl Jacobi {
+impl EigenSolver {
     /// A solver for `n x n` matrices.
     pub fn new(n: usize) -> Self {
-        let mut pairs = Vec::with_capacity(n * n.saturating_sub(1) / 2);
-        let mut round_ends = Vec::new();
-        for round in round_robin(n) {
-            pairs.extend(round);
-            round_ends.push(pairs.len());
-        }
+        let large = if n > 8 { n } else { 0 };
         Self {
             n,
-            m: vec![0.0; n * n],
-            v: vec![0.0; n * n],
-            pairs,
-            round_ends,
-            rotations: Vec::with_capacity(n / 2 + 1),
+            d: vec![0.0; n],
+            q: vec![0.0; n * n],
+            a: vec![0.0; large * large],
+            e: vec![0.0; large],
+            v: vec![0.0; large],
+            p: vec![0.0; large],
         }
     }
 
@@ -62,15 +57,15 @@ impl Jacobi {
     }
 
     /// The eigenvalues of the last decomposed matrix, in the order of
-    /// the columns of [`Jacobi::eigenvectors`] (not sorted).
-    pub fn eigenvalues(&self) -> impl ExactSizeIterator<Item = f64> + '_ {
-        (0..self.n).map(|i| self.m[i + i * self.n])
+    /// the columns of [`EigenSolver::eigenvectors`] (not sorted).
+    pub fn eigenvalues(&self) -> &[f64] {
+        &self.d
     }
 
     /// The eigenvectors of the last decomposed matrix: the columns of a
     /// column-major `n x n` matrix `V`, with `a = V diag(values) V'`.
     pub fn eigenvectors(&self) -> &[f64] {
-        &self.v
+        &self.q
     }
 
     /// Decomposes the symmetric part of `a` (column-major `n x n`; rounding
@@ -89,391 +84,275 @@ impl Jacobi {
         Ok(())
     }
 
-    /// [`Jacobi::decompose`] without checking the size: the optimizer's
-    /// inner loop.
+    /// [`EigenSolver::decompose`] without checking the size: the
+    /// optimizer's inner loop.
     ///
     /// # Panics
     /// If `a` does not have `n x n` entries.
     pub(crate) fn decompose_sized(&mut self, a: &[f64]) {
-        let (m, v) = (&mut self.m[..], &mut self.v[..]);
+        let (d, q) = (&mut self.d[..], &mut self.q[..]);
         match self.n {
-            2 => jacobi_2(a, m, v),
-            3 => jacobi_3(a, m, v),
-            4 => jacobi_4(a, m, v),
-            5 => jacobi_5(a, m, v),
-            6 => jacobi_6(a, m, v),
-            7 => jacobi_7(a, m, v),
-            8 => jacobi_8(a, m, v),
-            _ => self.decompose_general(a),
-        }
-    }
-
-    /// Decomposes `a` on the solver's buffers, for any size: the reference
-    /// the unrolled solvers are tested against.
-    fn decompose_general(&mut self, a: &[f64]) {
-        let n = self.n;
-        let m = &mut self.m;
-        m.copy_from_slice(a);
-        for j in 0..n {
-            for i in 0..j {
-                let s = 0.5 * (m[i + j * n] + m[j + i * n]);
-                m[i + j * n] = s;
-                m[j + i * n] = s;
+            0 => {}
+            1 => {
+                d[0] = a[0];
+                q[0] = 1.0;
             }
-        }
-        let v = &mut self.v;
-        v.fill(0.0);
-        for i in 0..n {
-            v[i + i * n] = 1.0;
-        }
-        let scale = m.iter().fold(0.0f64, |s, x| s.max(x.abs()));
-        if scale == 0.0 || !scale.is_finite() {
-            return;
-        }
-        // Round-robin (Brent-Luk) ordering: each round rotates disjoint index
-        // pairs, whose angles depend only on their own 2x2 blocks, so all angles
-        // of a round are computed first and their square roots overlap.
-        for _sweep in 0..64 {
-            let mut rotated = false;
-            let mut start = 0;
-            for &end in &self.round_ends {
-                let rotations = &mut self.rotations;
-                rotations.clear();
-                for &(p, q) in &self.pairs[start..end] {
-                    let apq = m[p + q * n];
-                    let (app, aqq) = (m[p + p * n], m[q + q * n]);
-                    // Negligible next to both diagonal entries (Numerical
-                    // Recipes' test) or to the matrix: set it to zero instead of
-                    // rotating, so that the sweeps end with exact zeros.
-                    let g = 100.0 * apq.abs();
-                    if (app.abs() + g == app.abs() && aqq.abs() + g == aqq.abs())
-                        || apq.abs() <= 1e-300 * scale
-                    {
-                        m[p + q * n] = 0.0;
-                        m[q + p * n] = 0.0;
-                        continue;
-                    }
-                    // The rotation that zeroes m[p, q] (Golub & Van Loan, 8.5).
-                    let theta = (aqq - app) / (2.0 * apq);
-                    let t = if theta == 0.0 {
-                        1.0
-                    } else {
-                        theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt())
-                    };
-                    let c = 1.0 / (t * t + 1.0).sqrt();
-                    rotations.push((p, q, t, c, t * c));
-                }
-                start = end;
-                for &(p, q, t, c, s) in rotations.iter() {
-                    rotated = true;
-                    let (app, aqq, apq) = (m[p + p * n], m[q + q * n], m[p + q * n]);
-                    // Columns p and q of M (and by symmetry rows p and q).
-                    for k in 0..n {
-                        if k == p || k == q {
-                            continue;
-                        }
-                        let (mkp, mkq) = (m[k + p * n], m[k + q * n]);
-                        let (np, nq) = (c * mkp - s * mkq, s * mkp + c * mkq);
-                        m[k + p * n] = np;
-                        m[p + k * n] = np;
-                        m[k + q * n] = nq;
-                        m[q + k * n] = nq;
-                    }
-                    m[p + p * n] = app - t * apq;
-                    m[q + q * n] = aqq + t * apq;
-                    m[p + q * n] = 0.0;
-                    m[q + p * n] = 0.0;
-                    let (left, right) = v.split_at_mut(q * n);
-                    let vp = &mut left[p * n..(p + 1) * n];
-                    let vq = &mut right[..n];
-                    for (x, y) in vp.iter_mut().zip(vq.iter_mut()) {
-                        let (a, b) = (*x, *y);
-                        *x = c * a - s * b;
-                        *y = s * a + c * b;
-                    }
-                }
-            }
-            if !rotated {
-                break;
+            2 => on_stack::<2, 4>(a, d, q),
+            3 => on_stack::<3, 9>(a, d, q),
+            4 => on_stack::<4, 16>(a, d, q),
+            5 => on_stack::<5, 25>(a, d, q),
+            6 => on_stack::<6, 36>(a, d, q),
+            7 => on_stack::<7, 49>(a, d, q),
+            8 => on_stack::<8, 64>(a, d, q),
+            n => {
+                let work = Work {
+                    a: &mut self.a,
+                    e: &mut self.e,
+                    v: &mut self.v,
+                    p: &mut self.p,
+                };
+                decompose_into(n, a, work, d, q);
             }
         }
     }
 }
 
-/// The rotation of pair `(P, Q)` in one round of a sweep, as
-/// [`Jacobi::decompose_general`] computes it: `Some((t, c, s))`, or `None`
-/// with the entry set to zero when it is negligible. `m[j][i]` is row `i`
-/// of column `j`.
-#[inline(always)]
-fn angle<const N: usize, const P: usize, const Q: usize>(
-    m: &mut [[f64; N]; N],
-    scale: f64,
-) -> Option<(f64, f64, f64)> {
-    let apq = m[Q][P];
-    let (app, aqq) = (m[P][P], m[Q][Q]);
-    let g = 100.0 * apq.abs();
-    if (app.abs() + g == app.abs() && aqq.abs() + g == aqq.abs()) || apq.abs() <= 1e-300 * scale {
-        m[Q][P] = 0.0;
-        m[P][Q] = 0.0;
-        return None;
-    }
-    let theta = (aqq - app) / (2.0 * apq);
-    let t = if theta == 0.0 {
-        1.0
-    } else {
-        theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt())
+/// The scratch of one decomposition: the working matrix (column-major),
+/// the off-diagonal and the reduction's two vectors.
+struct Work<'w> {
+    a: &'w mut [f64],
+    e: &'w mut [f64],
+    v: &'w mut [f64],
+    p: &'w mut [f64],
+}
+
+/// [`decompose_into`] for a size `N` (`NN = N * N`) known at compile time,
+/// on stack arrays.
+fn on_stack<const N: usize, const NN: usize>(a: &[f64], d: &mut [f64], q: &mut [f64]) {
+    let (mut m, mut e, mut v, mut p) = ([0.0; NN], [0.0; N], [0.0; N], [0.0; N]);
+    let work = Work {
+        a: &mut m,
+        e: &mut e,
+        v: &mut v,
+        p: &mut p,
     };
-    let c = 1.0 / (t * t + 1.0).sqrt();
-    Some((t, c, t * c))
+    decompose_into(N, a, work, d, q);
 }
 
-/// Applies the rotation `(t, c, s)` of pair `(P, Q)` to the matrix and the
-/// eigenvectors, as [`Jacobi::decompose_general`] does.
+/// The decomposition of the symmetric part of `a` (`n x n`, column-major)
+/// into the eigenvalues `d` and the eigenvectors `q` (column-major).
 #[inline(always)]
-#[allow(clippy::needless_range_loop)] // rows and columns of `m` are both indexed by `k`
-fn rotate<const N: usize, const P: usize, const Q: usize>(
-    m: &mut [[f64; N]; N],
-    v: &mut [[f64; N]; N],
-    (t, c, s): (f64, f64, f64),
-) {
-    let (app, aqq, apq) = (m[P][P], m[Q][Q], m[Q][P]);
-    for k in 0..N {
-        if k == P || k == Q {
+fn decompose_into(n: usize, a: &[f64], w: Work<'_>, d: &mut [f64], q: &mut [f64]) {
+    let Work { a: m, e, v, p } = w;
+    let (m, e, v, p) = (&mut m[..n * n], &mut e[..n], &mut v[..n], &mut p[..n]);
+    let (a, d, q) = (&a[..n * n], &mut d[..n], &mut q[..n * n]);
+    for j in 0..n {
+        for i in 0..n {
+            m[i + j * n] = if i == j {
+                a[i + j * n]
+            } else {
+                0.5 * (a[i + j * n] + a[j + i * n])
+            };
+        }
+    }
+    q.fill(0.0);
+    for i in 0..n {
+        q[i + i * n] = 1.0;
+    }
+    let scale = m.iter().fold(0.0f64, |s, x| s.max(x.abs()));
+    if scale == 0.0 || !scale.is_finite() {
+        for i in 0..n {
+            d[i] = m[i + i * n];
+        }
+        return;
+    }
+    // Work on the matrix divided by its largest entry, so that no square
+    // overflows or underflows, and scale the eigenvalues back.
+    let inverse = 1.0 / scale;
+    for x in m.iter_mut() {
+        *x *= inverse;
+    }
+    tridiagonalise(n, m, q, e, v, p);
+    for i in 0..n {
+        d[i] = m[i + i * n];
+    }
+    diagonalise(n, d, e, q);
+    for x in d.iter_mut() {
+        *x *= scale;
+    }
+}
+
+/// Householder reduction of the symmetric `m` (`n x n`, column-major) to
+/// tridiagonal form `Q' m Q`: leaves the diagonal in `m`'s diagonal, the
+/// off-diagonal in `e` (`e[k]` between `k` and `k + 1`; `e[n - 1] = 0`)
+/// and multiplies `q` by `Q` from the right. For each column `k`, the
+/// reflection `H = I - beta v v'` maps the part below the subdiagonal to
+/// zero; `v` and `p` are scratch.
+#[inline(always)]
+fn tridiagonalise(n: usize, m: &mut [f64], q: &mut [f64], e: &mut [f64], v: &mut [f64], p: &mut [f64]) {
+    e.fill(0.0);
+    for k in 0..n.saturating_sub(2) {
+        let x0 = m[(k + 1) + k * n];
+        let mut below = 0.0;
+        for i in k + 2..n {
+            below += m[i + k * n] * m[i + k * n];
+        }
+        if below == 0.0 {
+            e[k] = x0;
             continue;
         }
-        let (mkp, mkq) = (m[P][k], m[Q][k]);
-        let (np, nq) = (c * mkp - s * mkq, s * mkp + c * mkq);
-        m[P][k] = np;
-        m[k][P] = np;
-        m[Q][k] = nq;
-        m[k][Q] = nq;
-    }
-    m[P][P] = app - t * apq;
-    m[Q][Q] = aqq + t * apq;
-    m[Q][P] = 0.0;
-    m[P][Q] = 0.0;
-    for i in 0..N {
-        let (a, b) = (v[P][i], v[Q][i]);
-        v[P][i] = c * a - s * b;
-        v[Q][i] = s * a + c * b;
-    }
-}
-
-/// A solver for one size `n`, with the round-robin schedule of that size
-/// (`[(p, q), ...]` per round, the rounds in order) written out, so that
-/// every pair's indices are constants: [`Jacobi::decompose_general`]'s
-/// operations, unrolled. Also defines the schedule as a constant, which
-/// a test compares with [`round_robin`].
-macro_rules! unrolled {
-    ($name:ident, $schedule:ident, $n:literal, $([$(($p:literal, $q:literal)),*]),*) => {
-        #[cfg(test)]
-        const $schedule: &[&[(usize, usize)]] = &[$(&[$(($p, $q)),*]),*];
-
-        /// [`Jacobi::decompose_general`] for this size, unrolled; writes the
-        /// working matrix and the eigenvectors, column-major.
-        fn $name(a: &[f64], m_out: &mut [f64], v_out: &mut [f64]) {
-            const N: usize = $n;
-            let mut m = [[0.0f64; N]; N];
-            for (j, column) in m.iter_mut().enumerate() {
-                column.copy_from_slice(&a[j * N..(j + 1) * N]);
+        let norm = (x0 * x0 + below).sqrt();
+        let alpha = if x0 > 0.0 { -norm } else { norm };
+        v[k + 1] = x0 - alpha;
+        for i in k + 2..n {
+            v[i] = m[i + k * n];
+        }
+        let beta = 2.0 / (v[k + 1] * v[k + 1] + below);
+        e[k] = alpha;
+        // p = beta M22 v, then q = p - (beta v'p / 2) v (into p), then
+        // M22 -= v q' + q v'.
+        let mut vp = 0.0;
+        for i in k + 1..n {
+            let mut s = 0.0;
+            for j in k + 1..n {
+                s += m[i + j * n] * v[j];
             }
-            for j in 0..N {
-                for i in 0..j {
-                    let s = 0.5 * (m[j][i] + m[i][j]);
-                    m[j][i] = s;
-                    m[i][j] = s;
-                }
-            }
-            let mut v = [[0.0f64; N]; N];
-            for (i, column) in v.iter_mut().enumerate() {
-                column[i] = 1.0;
-            }
-            let scale = m.iter().flatten().fold(0.0f64, |s, x| s.max(x.abs()));
-            if scale != 0.0 && scale.is_finite() {
-                for _sweep in 0..64 {
-                    let mut rotated = false;
-                    $(
-                        // One round: every angle first, then every rotation.
-                        let angles = [$(angle::<N, $p, $q>(&mut m, scale)),*];
-                        let mut next = angles.into_iter();
-                        $(
-                            if let Some(r) = next.next().flatten() {
-                                rotate::<N, $p, $q>(&mut m, &mut v, r);
-                                rotated = true;
-                            }
-                        )*
-                    )*
-                    if !rotated {
-                        break;
-                    }
-                }
-            }
-            for j in 0..N {
-                m_out[j * N..(j + 1) * N].copy_from_slice(&m[j]);
-                v_out[j * N..(j + 1) * N].copy_from_slice(&v[j]);
+            p[i] = beta * s;
+            vp += v[i] * p[i];
+        }
+        let half = 0.5 * beta * vp;
+        for i in k + 1..n {
+            p[i] -= half * v[i];
+        }
+        for j in k + 1..n {
+            for i in k + 1..n {
+                m[i + j * n] -= v[i] * p[j] + p[i] * v[j];
             }
         }
-    };
+        // Q <- Q H, row by row.
+        for r in 0..n {
+            let mut s = 0.0;
+            for j in k + 1..n {
+                s += q[r + j * n] * v[j];
+            }
+            let s = beta * s;
+            for j in k + 1..n {
+                q[r + j * n] -= s * v[j];
+            }
+        }
+    }
+    if n >= 2 {
+        e[n - 2] = m[(n - 1) + (n - 2) * n];
+    }
+    e[n - 1] = 0.0;
 }
 
-unrolled!(jacobi_2, SCHEDULE_2, 2, [(0, 1)]);
-unrolled!(jacobi_3, SCHEDULE_3, 3, [(1, 2)], [(0, 2)], [(0, 1)]);
-unrolled!(
-    jacobi_4,
-    SCHEDULE_4,
-    4,
-    [(0, 3), (1, 2)],
-    [(0, 2), (1, 3)],
-    [(0, 1), (2, 3)]
-);
-unrolled!(
-    jacobi_5,
-    SCHEDULE_5,
-    5,
-    [(1, 4), (2, 3)],
-    [(0, 4), (1, 2)],
-    [(0, 3), (2, 4)],
-    [(0, 2), (1, 3)],
-    [(0, 1), (3, 4)]
-);
-unrolled!(
-    jacobi_6,
-    SCHEDULE_6,
-    6,
-    [(0, 5), (1, 4), (2, 3)],
-    [(0, 4), (3, 5), (1, 2)],
-    [(0, 3), (2, 4), (1, 5)],
-    [(0, 2), (1, 3), (4, 5)],
-    [(0, 1), (2, 5), (3, 4)]
-);
-unrolled!(
-    jacobi_7,
-    SCHEDULE_7,
-    7,
-    [(1, 6), (2, 5), (3, 4)],
-    [(0, 6), (1, 4), (2, 3)],
-    [(0, 5), (4, 6), (1, 2)],
-    [(0, 4), (3, 5), (2, 6)],
-    [(0, 3), (2, 4), (1, 5)],
-    [(0, 2), (1, 3), (5, 6)],
-    [(0, 1), (3, 6), (4, 5)]
-);
-unrolled!(
-    jacobi_8,
-    SCHEDULE_8,
-    8,
-    [(0, 7), (1, 6), (2, 5), (3, 4)],
-    [(0, 6), (5, 7), (1, 4), (2, 3)],
-    [(0, 5), (4, 6), (3, 7), (1, 2)],
-    [(0, 4), (3, 5), (2, 6), (1, 7)],
-    [(0, 3), (2, 4), (1, 5), (6, 7)],
-    [(0, 2), (1, 3), (4, 7), (5, 6)],
-    [(0, 1), (2, 7), (3, 6), (4, 5)]
-);
-
-/// The rounds of a round-robin tournament over `0..n`: every pair `(p, q)`,
-/// `p < q`, appears in exactly one round, and the pairs of a round are disjoint.
-fn round_robin(n: usize) -> Vec<Vec<(usize, usize)>> {
-    let players = n + n % 2; // an odd count gets a bye, index n
-    let mut ring: Vec<usize> = (0..players).collect();
-    let mut rounds = Vec::with_capacity(players.saturating_sub(1));
-    for _ in 1..players {
-        let round = (0..players / 2)
-            .map(|i| (ring[i], ring[players - 1 - i]))
-            .filter(|&(a, b)| a < n && b < n)
-            .map(|(a, b)| (a.min(b), a.max(b)))
-            .collect();
-        rounds.push(round);
-        // Keep the first player fixed and rotate the others.
-        ring[1..].rotate_right(1);
+/// The eigenvalues of the symmetric tridiagonal matrix with diagonal `d`
+/// and off-diagonal `e`, into `d`, by implicit QR steps with Wilkinson's
+/// shift (Golub and Van Loan, algorithm 8.3.2) on the trailing unreduced
+/// block, deflating an off-diagonal entry once it is negligible next to its
+/// two diagonal neighbours; every rotation is applied to the columns of
+/// `q`. At most `30 n` steps (the bound is never reached on finite input:
+/// each eigenvalue takes two or three).
+#[inline(always)]
+fn diagonalise(n: usize, d: &mut [f64], e: &mut [f64], q: &mut [f64]) {
+    let mut hi = n.saturating_sub(1);
+    let mut steps = 0;
+    while hi > 0 && steps < 30 * n {
+        // The unreduced block [lo, hi] at the bottom.
+        if negligible(e[hi - 1], d[hi - 1], d[hi]) {
+            e[hi - 1] = 0.0;
+            hi -= 1;
+            continue;
+        }
+        let mut lo = hi - 1;
+        while lo > 0 && !negligible(e[lo - 1], d[lo - 1], d[lo]) {
+            lo -= 1;
+        }
+        if lo > 0 {
+            e[lo - 1] = 0.0;
+        }
+        steps += 1;
+        // Wilkinson's shift: the eigenvalue of the trailing 2 x 2 block
+        // nearer its last diagonal entry.
+        let delta = 0.5 * (d[hi - 1] - d[hi]);
+        let b = e[hi - 1];
+        let sign = if delta < 0.0 { -1.0 } else { 1.0 };
+        let mu = d[hi] - b * b / (delta + sign * (delta * delta + b * b).sqrt());
+        // Chase the bulge from lo down to hi.
+        let (mut x, mut z) = (d[lo] - mu, e[lo]);
+        for k in lo..hi {
+            let r = (x * x + z * z).sqrt();
+            let (c, s) = if r == 0.0 {
+                (1.0, 0.0)
+            } else {
+                let inverse = 1.0 / r;
+                (x * inverse, -z * inverse)
+            };
+            if k > lo {
+                e[k - 1] = r;
+            }
+            // T <- G' T G on rows and columns k, k + 1, G = [c s; -s c].
+            let (a, bb, cc) = (d[k], e[k], d[k + 1]);
+            let cs = c * s;
+            d[k] = c * c * a - 2.0 * cs * bb + s * s * cc;
+            d[k + 1] = s * s * a + 2.0 * cs * bb + c * c * cc;
+            e[k] = cs * (a - cc) + (c * c - s * s) * bb;
+            if k + 1 < hi {
+                z = -s * e[k + 1];
+                e[k + 1] *= c;
+                x = e[k];
+            }
+            let (left, right) = q.split_at_mut((k + 1) * n);
+            let (qk, qk1) = (&mut left[k * n..(k + 1) * n], &mut right[..n]);
+            for (u, w) in qk.iter_mut().zip(qk1.iter_mut()) {
+                let (a, b) = (*u, *w);
+                *u = c * a - s * b;
+                *w = s * a + c * b;
+            }
+        }
     }
-    rounds
+}
+
+/// Whether the off-diagonal entry `e` is negligible next to its diagonal
+/// neighbours `a` and `b` (or is exactly zero).
+#[inline(always)]
+fn negligible(e: f64, a: f64, b: f64) -> bool {
+    e.abs() <= f64::EPSILON * 0.5 * (a.abs() + b.abs()) || e == 0.0
 }
 
 #[cfg(test)]
 mod tests {
-    #[test]
-    fn a_two_by_two_matrix_has_its_eigenvalues() {
-        let mut jacobi = super::Jacobi::new(2);
-        jacobi.decompose(&[2.0, 1.0, 1.0, 2.0]).unwrap(); // column-major [[2, 1], [1, 2]]
-        let mut values: Vec<f64> = jacobi.eigenvalues().collect();
-        values.sort_by(f64::total_cmp);
-        assert!((values[0] - 1.0).abs() < 1e-15 && (values[1] - 3.0).abs() < 1e-15);
-    }
-
-    #[test]
-    fn round_robin_covers_every_pair_once_with_disjoint_rounds() {
-        for n in 1..9 {
-            let rounds = super::round_robin(n);
-            let mut seen = std::collections::HashSet::new();
-            for r in &rounds {
-                let mut used = std::collections::HashSet::new();
-                for &(p, q) in r {
-                    assert!(p < q && q < n);
-                    assert!(used.insert(p) && used.insert(q), "round {r:?} not disjoint");
-                    assert!(seen.insert((p, q)), "pair {p},{q} twice");
-                }
-            }
-            assert_eq!(seen.len(), n * (n - 1) / 2, "n = {n}");
-        }
-    }
-
-    use super::*;
     use nalgebra::{DMatrix, DVector};
 
-    fn symmetric_eigen(a: &DMatrix<f64>) -> (DVector<f64>, DMatrix<f64>) {
-        let mut j = Jacobi::new(a.nrows());
-        j.decompose(a.as_slice()).unwrap();
+    use super::*;
+
+    fn decomposed(a: &DMatrix<f64>) -> (DVector<f64>, DMatrix<f64>) {
+        let n = a.nrows();
+        let mut s = EigenSolver::new(n);
+        s.decompose(a.as_slice()).unwrap();
         (
-            DVector::from_iterator(a.nrows(), j.eigenvalues()),
-            DMatrix::from_column_slice(a.nrows(), a.nrows(), j.eigenvectors()),
+            DVector::from_column_slice(s.eigenvalues()),
+            DMatrix::from_column_slice(n, n, s.eigenvectors()),
         )
     }
 
     #[test]
-    fn jacobi_reconstructs_and_matches_nalgebra() {
-        // A fixed, non-trivial symmetric matrix with distinct eigenvalues.
-        let b = DMatrix::from_fn(5, 5, |i, j| ((i * 5 + j) as f64 * 0.37).sin());
-        let a = &b * b.transpose() + DMatrix::identity(5, 5) * 0.1;
-        let (values, vectors) = symmetric_eigen(&a);
-        let rebuilt = &vectors * DMatrix::from_diagonal(&values) * vectors.transpose();
-        assert!((rebuilt - &a).abs().max() < 1e-12);
-        assert!(
-            (vectors.transpose() * &vectors - DMatrix::identity(5, 5))
-                .abs()
-                .max()
-                < 1e-12
-        );
-        let mut ours: Vec<f64> = values.iter().copied().collect();
-        let mut theirs: Vec<f64> = nalgebra::SymmetricEigen::new(a)
-            .eigenvalues
-            .iter()
-            .copied()
-            .collect();
-        ours.sort_by(f64::total_cmp);
-        theirs.sort_by(f64::total_cmp);
-        for (x, y) in ours.iter().zip(&theirs) {
-            assert!((x - y).abs() < 1e-12, "{x} vs {y}");
-        }
-    }
-
-    #[test]
-    fn the_unrolled_schedules_are_the_round_robin_ones() {
-        let schedules = [
-            SCHEDULE_2, SCHEDULE_3, SCHEDULE_4, SCHEDULE_5, SCHEDULE_6, SCHEDULE_7, SCHEDULE_8,
-        ];
-        for (n, s) in (2..).zip(schedules) {
-            let s: Vec<Vec<(usize, usize)>> = s.iter().map(|r| r.to_vec()).collect();
-            assert_eq!(s, round_robin(n), "n = {n}");
-        }
+    fn a_two_by_two_matrix_has_its_eigenvalues() {
+        let mut s = EigenSolver::new(2);
+        s.decompose(&[2.0, 1.0, 1.0, 2.0]).unwrap(); // column-major [[2, 1], [1, 2]]
+        let mut values = s.eigenvalues().to_vec();
+        values.sort_by(f64::total_cmp);
+        assert!((values[0] - 1.0).abs() < 1e-15 && (values[1] - 3.0).abs() < 1e-15);
     }
 
     /// Symmetric matrices of size `n`: covariance-like (full rank and rank
     /// deficient), indefinite, with a repeated eigenvalue and tiny entries,
-    /// a few ulps asymmetric, zero, diagonal, with an infinity and with a NaN.
+    /// a few ulps asymmetric, diagonal, already tridiagonal, and with
+    /// entries of very different sizes.
     fn cases(n: usize, next: &mut impl FnMut() -> f64) -> Vec<DMatrix<f64>> {
         let mut out = Vec::new();
-        for case in 0..40 {
+        for case in 0..48 {
             let b = DMatrix::from_fn(n, n, |_, _| next());
             out.push(match case % 8 {
                 0 => &b * b.transpose(),
@@ -488,12 +367,11 @@ mod tests {
                     a[(0, n - 1)] *= 1.0 + f64::EPSILON;
                     a
                 }
-                5 => DMatrix::zeros(n, n),
-                6 => DMatrix::from_diagonal(&b.column(0).into_owned()),
+                5 => DMatrix::from_diagonal(&b.column(0).into_owned()),
+                6 => DMatrix::from_fn(n, n, |i, j| if i.abs_diff(j) <= 1 { b[(i.min(j), i.max(j))] } else { 0.0 }),
                 _ => {
-                    let mut a = &b * b.transpose();
-                    a[(n - 1, 0)] = if case % 16 == 7 { f64::INFINITY } else { f64::NAN };
-                    a
+                    let s = DMatrix::from_diagonal(&DVector::from_fn(n, |i, _| 10f64.powi(i as i32 - 3)));
+                    &s * (&b * b.transpose()) * &s
                 }
             });
         }
@@ -501,7 +379,7 @@ mod tests {
     }
 
     #[test]
-    fn the_unrolled_solvers_give_the_general_solvers_numbers_bit_for_bit() {
+    fn every_size_reconstructs_its_matrix_with_orthonormal_vectors_and_nalgebras_eigenvalues() {
         let mut state = 0x9e37_79b9_7f4a_7c15u64;
         let mut next = || {
             state ^= state << 13;
@@ -509,30 +387,66 @@ mod tests {
             state ^= state << 17;
             (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
         };
-        let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
-        for n in 1..=10 {
+        for n in 1..=11 {
             for (case, a) in cases(n, &mut next).iter().enumerate() {
-                let mut general = Jacobi::new(n);
-                general.decompose_general(a.as_slice());
-                let mut jacobi = Jacobi::new(n);
-                jacobi.decompose(a.as_slice()).unwrap();
-                assert_eq!(bits(&jacobi.m), bits(&general.m), "n = {n}, case {case}: values");
-                assert_eq!(bits(&jacobi.v), bits(&general.v), "n = {n}, case {case}: vectors");
+                let sym = (a + a.transpose()) * 0.5;
+                let (values, vectors) = decomposed(a);
+                let norm = sym.abs().max().max(f64::MIN_POSITIVE);
+                let rebuilt = &vectors * DMatrix::from_diagonal(&values) * vectors.transpose();
+                let err = (rebuilt - &sym).abs().max() / norm;
+                assert!(err < 1e-14, "n = {n}, case {case}: reconstruction {err:e}");
+                let ortho = (vectors.transpose() * &vectors - DMatrix::identity(n, n)).abs().max();
+                assert!(ortho < 1e-14, "n = {n}, case {case}: orthogonality {ortho:e}");
+                let mut ours = values.as_slice().to_vec();
+                let mut theirs = nalgebra::SymmetricEigen::new(sym.clone()).eigenvalues.as_slice().to_vec();
+                ours.sort_by(f64::total_cmp);
+                theirs.sort_by(f64::total_cmp);
+                for (x, y) in ours.iter().zip(&theirs) {
+                    assert!((x - y).abs() <= 1e-14 * norm, "n = {n}, case {case}: {x} vs {y}");
+                }
             }
         }
     }
 
     #[test]
+    fn huge_and_tiny_matrices_are_decomposed_without_overflow() {
+        for scale in [1e300, 1e-300] {
+            let a = [2.0 * scale, scale, scale, 2.0 * scale];
+            let mut s = EigenSolver::new(2);
+            s.decompose(&a).unwrap();
+            let mut values = s.eigenvalues().to_vec();
+            values.sort_by(f64::total_cmp);
+            assert!((values[0] / scale - 1.0).abs() < 1e-14, "{values:?}");
+            assert!((values[1] / scale - 3.0).abs() < 1e-14, "{values:?}");
+        }
+    }
+
+    #[test]
+    fn zero_and_non_finite_matrices_are_left_as_they_are() {
+        let mut s = EigenSolver::new(3);
+        s.decompose(&[0.0; 9]).unwrap();
+        assert_eq!(s.eigenvalues(), &[0.0; 3]);
+        let mut a = [1.0, 0.0, 0.0, 0.0, 2.0, 0.0, 0.0, 0.0, f64::NAN];
+        s.decompose(&a).unwrap();
+        assert_eq!(&s.eigenvalues()[..2], &[1.0, 2.0]);
+        assert!(s.eigenvalues()[2].is_nan());
+        assert_eq!(s.eigenvectors(), &[1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]);
+        a[8] = f64::INFINITY;
+        s.decompose(&a).unwrap();
+        assert_eq!(s.eigenvalues()[2], f64::INFINITY);
+    }
+
+    #[test]
     fn a_matrix_of_another_size_is_refused() {
-        let mut jacobi = Jacobi::new(3);
-        let e = jacobi.decompose(&[1.0; 4]).unwrap_err();
+        let mut s = EigenSolver::new(3);
+        let e = s.decompose(&[1.0; 4]).unwrap_err();
         assert!(e.to_string().contains("4 entries for a solver of 3 x 3"), "{e}");
     }
 
     #[test]
-    fn jacobi_of_a_diagonal_matrix_is_the_diagonal() {
+    fn a_diagonal_matrix_is_its_own_decomposition() {
         let a = DMatrix::from_diagonal(&DVector::from_vec(vec![3.0, 0.5, 2.0]));
-        let (values, vectors) = symmetric_eigen(&a);
+        let (values, vectors) = decomposed(&a);
         assert_eq!(values.as_slice(), &[3.0, 0.5, 2.0]);
         assert_eq!(vectors, DMatrix::identity(3, 3));
     }

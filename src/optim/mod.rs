@@ -6,13 +6,14 @@
 //! * [`Weighting`] and [`weights`] (`weighting.rs`): costs into weights.
 //! * [`run`], [`Problem`], [`Observer`] (`run.rs`): the loop and its hooks.
 //! * [`Samples`] (`samples.rs`): the `K` samples of an update in one buffer.
-//! * `eigen.rs`: the symmetric eigen-decomposition (cyclic Jacobi) the
+//! * `eigen.rs`: the symmetric eigen-decomposition (Householder and QR) the
 //!   bounds of full covariances need, in buffers allocated once.
 //!
 //! Knows nothing of arms: it imports only the foundation.
 
 mod distribution;
 pub(crate) mod eigen;
+mod normal;
 mod pibb;
 mod run;
 mod samples;
@@ -24,5 +25,6 @@ pub use pibb::{
     UpdateInfo,
 };
 pub use run::{Evaluation, Flow, Observer, Problem, UpdateState, run};
+pub use normal::fill_standard_normal;
 pub use samples::Samples;
 pub use weighting::{DEFAULT_ELITES, Weighting, weights};

@@ -36,14 +36,15 @@
 //! buffer that the caller reuses) and [`PiBB::tell_samples`]: after the
 //! first update neither allocates. A diagonal covariance is bounded without
 //! any eigen-decomposition (its eigenvalues are its diagonal); a full one is
-//! decomposed by a cyclic Jacobi method in buffers the optimizer owns.
+//! decomposed (Householder reduction and implicit QR steps) in buffers the
+//! optimizer owns.
 
 use rand::Rng;
-use rand_distr::{Distribution, StandardNormal};
 
 use crate::error::{OptimizerError, ParameterError, positive};
 use crate::optim::distribution::{Bounds, JointDistribution, bound_all};
-use crate::optim::eigen::Jacobi;
+use crate::optim::eigen::EigenSolver;
+use crate::optim::normal::fill_standard_normal;
 use crate::optim::samples::Samples;
 use crate::optim::weighting::{Weighting, weights_into};
 
@@ -171,7 +172,7 @@ pub struct PiBB {
 /// The scratch space of [`PiBB`]'s updates.
 #[derive(Debug, Clone)]
 struct Workspace {
-    /// One standard normal vector of a joint.
+    /// The standard normal draws of one update, sample after sample.
     z: Vec<f64>,
     /// One sample's deviation from a joint's old mean.
     d: Vec<f64>,
@@ -180,7 +181,7 @@ struct Workspace {
     /// A joint's new mean while it is accumulated.
     mean: Vec<f64>,
     /// The eigen-decomposition of full covariances.
-    jacobi: Jacobi,
+    eigen: EigenSolver,
     /// The samples in cost order (rank-based weightings).
     order: Vec<usize>,
     /// The weights of [`PiBB::tell_samples`].
@@ -199,18 +200,18 @@ impl PiBB {
             ));
         }
         let mut work = Workspace {
-            z: vec![0.0; n_basis],
+            z: Vec::with_capacity(config.samples * n_joints * n_basis),
             d: vec![0.0; n_basis],
             wd: vec![0.0; n_basis],
             mean: vec![0.0; n_basis],
-            jacobi: Jacobi::new(n_basis),
+            eigen: EigenSolver::new(n_basis),
             order: Vec::with_capacity(config.samples),
             weights: Vec::with_capacity(config.samples),
         };
         let diagonal = config.covariance == CovarianceForm::Diagonal;
         let mut joints = vec![JointDistribution::isotropic(n_basis, config.lambda_init); n_joints];
         // The initial covariance obeys the same bounds as every later one.
-        bound_all(&mut joints, &config.bounds, diagonal, &mut work.jacobi);
+        bound_all(&mut joints, &config.bounds, diagonal, &mut work.eigen);
         Ok(Self {
             config,
             n_basis,
@@ -278,21 +279,27 @@ impl PiBB {
 
     /// Draws `K` samples from the current distributions into `samples`
     /// (resized to `K x dim`; it allocates only when it grows). The same
-    /// random numbers, in the same order, as [`PiBB::ask`]: per sample, per
-    /// joint, `B` standard normal draws.
+    /// random numbers, in the same order, as [`PiBB::ask`]: the standard
+    /// normal draws of all samples at once ([`fill_standard_normal`]),
+    /// then, per sample and joint, the mean plus the joint's factor times
+    /// its `B` draws.
     pub fn ask_into<R: Rng + ?Sized>(&mut self, rng: &mut R, samples: &mut Samples) {
-        samples.resize(self.config.samples, self.dim());
+        let (k, dim) = (self.config.samples, self.dim());
+        samples.resize(k, dim);
         let first = self.config.mean_as_first_sample;
-        let (joints, mean) = (&self.joints[..], &self.mean[..]);
+        let z = &mut self.work.z;
+        z.resize((k - usize::from(first)) * dim, 0.0);
+        fill_standard_normal(rng, z);
+        let (joints, mean, z) = (&self.joints[..], &self.mean[..], &z[..]);
         match self.n_basis {
-            2 => draw::<2, R>(joints, mean, first, rng, samples),
-            3 => draw::<3, R>(joints, mean, first, rng, samples),
-            4 => draw::<4, R>(joints, mean, first, rng, samples),
-            5 => draw::<5, R>(joints, mean, first, rng, samples),
-            6 => draw::<6, R>(joints, mean, first, rng, samples),
-            7 => draw::<7, R>(joints, mean, first, rng, samples),
-            8 => draw::<8, R>(joints, mean, first, rng, samples),
-            _ => draw_dynamic(joints, mean, first, rng, samples, &mut self.work.z),
+            2 => draw::<2>(joints, mean, first, z, samples),
+            3 => draw::<3>(joints, mean, first, z, samples),
+            4 => draw::<4>(joints, mean, first, z, samples),
+            5 => draw::<5>(joints, mean, first, z, samples),
+            6 => draw::<6>(joints, mean, first, z, samples),
+            7 => draw::<7>(joints, mean, first, z, samples),
+            8 => draw::<8>(joints, mean, first, z, samples),
+            _ => draw_dynamic(joints, mean, first, z, samples),
         }
     }
 
@@ -387,8 +394,8 @@ impl PiBB {
             8 => accumulate::<8, _>(joints, means, samples, weights, diagonal),
             _ => accumulate_dynamic(joints, means, samples, weights, diagonal, &mut self.work),
         }
-        let jacobi = &mut self.work.jacobi;
-        bound_all(&mut self.joints, &self.config.bounds, diagonal, jacobi);
+        let eigen = &mut self.work.eigen;
+        bound_all(&mut self.joints, &self.config.bounds, diagonal, eigen);
         for (l, joint) in self.lambdas.iter_mut().zip(&self.joints) {
             *l = joint.lambda();
         }
@@ -396,39 +403,34 @@ impl PiBB {
     }
 }
 
-/// Fills `samples` with the mean plus, per sample and joint, `F z` for
-/// `B` standard normal draws `z` and the joint's factor `F` (the first
-/// sample is the mean itself when `first_is_mean`), for `B` basis
-/// functions with every loop unrolled. Each entry of `F z` is the sum
-/// `Σ_j F(i, j) z_j` in the order of `j` from `-0.0` (as `Iterator::sum`),
-/// then added to the mean, as [`draw_dynamic`] does; a diagonal factor
-/// adds `F(i, i) z_i`, the same number.
-fn draw<const B: usize, R: Rng + ?Sized>(
+/// Fills `samples` with the mean plus, per sample and joint, `F z` for the
+/// joint's `B` standard normal draws `z` (the next `B` of `normals`) and
+/// its factor `F` (the first sample is the mean itself when
+/// `first_is_mean`, and takes no draws), for `B` basis functions with
+/// every loop unrolled; a diagonal factor adds `F(i, i) z_i`.
+fn draw<const B: usize>(
     joints: &[JointDistribution],
     mean: &[f64],
     first_is_mean: bool,
-    rng: &mut R,
+    normals: &[f64],
     samples: &mut Samples,
 ) {
+    let mut normals = normals.as_chunks::<B>().0.iter();
     for (k, sample) in samples.rows_mut().enumerate() {
         if k == 0 && first_is_mean {
             sample.copy_from_slice(mean);
             continue;
         }
         let blocks = sample.chunks_exact_mut(B).zip(mean.chunks_exact(B));
-        for (joint, (block, centre)) in joints.iter().zip(blocks) {
-            let mut z = [0.0f64; B];
-            for zi in z.iter_mut() {
-                *zi = StandardNormal.sample(rng);
-            }
+        for ((joint, (block, centre)), z) in joints.iter().zip(blocks).zip(normals.by_ref()) {
             let (columns, _) = joint.factor.as_chunks::<B>();
             if joint.diagonal_factor {
                 for (i, ((s, &c), column)) in block.iter_mut().zip(centre).zip(columns).enumerate() {
                     *s = c + column[i] * z[i];
                 }
             } else {
-                let mut acc = [-0.0f64; B];
-                for (column, &zj) in columns.iter().zip(&z) {
+                let mut acc = [0.0f64; B];
+                for (column, &zj) in columns.iter().zip(z) {
                     for (a, &f) in acc.iter_mut().zip(column) {
                         *a += f * zj;
                     }
@@ -441,25 +443,22 @@ fn draw<const B: usize, R: Rng + ?Sized>(
     }
 }
 
-/// [`draw`] for any number of basis functions, with `z` as scratch.
-fn draw_dynamic<R: Rng + ?Sized>(
+/// [`draw`] for any number of basis functions.
+fn draw_dynamic(
     joints: &[JointDistribution],
     mean: &[f64],
     first_is_mean: bool,
-    rng: &mut R,
+    normals: &[f64],
     samples: &mut Samples,
-    z: &mut [f64],
 ) {
-    let b = z.len();
+    let b = joints.first().map_or(1, |j| j.mean.len());
+    let mut normals = normals.chunks_exact(b);
     for (k, sample) in samples.rows_mut().enumerate() {
         sample.copy_from_slice(mean);
         if k == 0 && first_is_mean {
             continue;
         }
-        for (joint, block) in joints.iter().zip(sample.chunks_exact_mut(b)) {
-            for zi in z.iter_mut() {
-                *zi = StandardNormal.sample(rng);
-            }
+        for ((joint, block), z) in joints.iter().zip(sample.chunks_exact_mut(b)).zip(normals.by_ref()) {
             let f = &joint.factor;
             for (i, s) in block.iter_mut().enumerate() {
                 *s += if joint.diagonal_factor {
@@ -477,7 +476,8 @@ fn draw_dynamic<R: Rng + ?Sized>(
 /// for a diagonal covariance), samples of weight 0 left out, written into
 /// the joints (and the means into `means`): for `B` basis functions, with
 /// every loop unrolled. Each entry is accumulated over the samples in order
-/// as `+= (w_k d_i) d_j`, `d = x_k - old`, as [`accumulate_dynamic`] does.
+/// as `+= (w_k d_i) d_j`, `d = x_k - old`, the upper triangle only (then
+/// mirrored), as [`accumulate_dynamic`] does.
 fn accumulate<'s, const B: usize, I: Iterator<Item = &'s [f64]> + Clone>(
     joints: &mut [JointDistribution],
     means: &mut [f64],
@@ -512,10 +512,18 @@ fn accumulate<'s, const B: usize, I: Iterator<Item = &'s [f64]> + Clone>(
                     cov[j][j] += wd[j] * d[j];
                 }
             } else {
-                for (column, &dj) in cov.iter_mut().zip(&d) {
-                    for (c, &w) in column.iter_mut().zip(&wd) {
+                // The upper triangle (rows 0..=j of column j); mirrored below.
+                for (j, (column, &dj)) in cov.iter_mut().zip(&d).enumerate() {
+                    for (c, &w) in column[..=j].iter_mut().zip(&wd[..=j]) {
                         *c += w * dj;
                     }
+                }
+            }
+        }
+        if !diagonal {
+            for j in 0..B {
+                for i in 0..j {
+                    cov[i][j] = cov[j][i];
                 }
             }
         }
@@ -558,10 +566,17 @@ fn accumulate_dynamic<'s>(
                     cov[j + j * b] += wd[j] * d[j];
                 }
             } else {
-                for (column, &dj) in cov.chunks_exact_mut(b).zip(d.iter()) {
-                    for (c, &w) in column.iter_mut().zip(wd.iter()) {
+                for (j, (column, &dj)) in cov.chunks_exact_mut(b).zip(d.iter()).enumerate() {
+                    for (c, &w) in column[..=j].iter_mut().zip(wd[..=j].iter()) {
                         *c += w * dj;
                     }
+                }
+            }
+        }
+        if !diagonal {
+            for j in 0..b {
+                for i in 0..j {
+                    cov[j + i * b] = cov[i + j * b];
                 }
             }
         }

@@ -61,7 +61,9 @@ impl PresetRecord {
 
 /// The format of `study.json` this pdff writes and reads; folders of
 /// another format are refused (their sessions' fingerprints differ).
-pub const STUDY_FORMAT: u32 = 2;
+/// Format 3: the sessions of the second sampler (issue #25), whose numbers
+/// differ from format 2's in every bit.
+pub const STUDY_FORMAT: u32 = 3;
 
 /// What a study folder was made with: its `study.json`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -13,7 +13,7 @@
 //! A session file holds exactly what the aggregation needs, little-endian:
 //!
 //! ```text
-//! "PDFFSES3"                      8 bytes, the format
+//! "PDFFSES5"                      8 bytes, the format
 //! fingerprint                     u64, see study_fingerprint
 //! target_index, session, seed     u64 each
 //! updates, dofs                   u32 each
@@ -21,15 +21,17 @@
 //! final_error                     f64
 //! final cost reach, comfort, acceleration, collision   f64 each
 //! non_finite                      u64
-//! saturated                       u64, format 4 only (see below)
+//! saturated                       u64, format 6 only (see below)
 //! lambdas[u][m]                   updates x dofs f64, update-major
 //! checksum                        u64, FNV-1a of every byte before it
 //! ```
 //!
 //! A session whose final movement has no torque saturation (every
-//! kinematic session) is written in format 3, `"PDFFSES3"`, without the
-//! `saturated` field; one with saturation in format 4, `"PDFFSES4"`, with it.
-//! Both are read.
+//! kinematic session) is written in format 5, `"PDFFSES5"`, without the
+//! `saturated` field; one with saturation in format 6, `"PDFFSES6"`, with it.
+//! Both are read. Formats 5 and 6 are formats 3 and 4 of the sessions of
+//! pdff's second sampler (its own ziggurat and eigen-solver, issue #25):
+//! files of formats 1 to 4 hold sessions of other numbers and are refused.
 //!
 //! A file that is truncated, fails its checksum, or carries another
 //! fingerprint (another configuration, arm or crate version) is not used:
@@ -49,13 +51,16 @@ use crate::study::config::StudyConfig;
 use crate::study::job::{Job, SessionResult};
 use crate::study::seeds::fnv1a;
 
-/// The first 8 bytes of every session file: format 3 (fingerprints from
-/// serde, not `Debug` strings).
-const MAGIC: &[u8; 8] = b"PDFFSES3";
-/// Format 4: format 3 with the final movement's torque saturation.
-const MAGIC_SATURATED: &[u8; 8] = b"PDFFSES4";
-/// The magic of files written before format 3, recognised to say so.
-const OLDER_MAGICS: [&[u8; 8]; 2] = [b"PDFFSES1", b"PDFFSES2"];
+/// The first 8 bytes of every session file: format 5 (the sessions of the
+/// batch ziggurat and the Householder-QR eigen-solver; fingerprints from
+/// serde).
+const MAGIC: &[u8; 8] = b"PDFFSES5";
+/// Format 6: format 5 with the final movement's torque saturation.
+const MAGIC_SATURATED: &[u8; 8] = b"PDFFSES6";
+/// The magics of files written by earlier pdffs, recognised to say so:
+/// formats 1 and 2 (configurations as `Debug` strings), 3 and 4 (the first
+/// sampler, whose sessions have other numbers).
+const OLDER_MAGICS: [&[u8; 8]; 4] = [b"PDFFSES1", b"PDFFSES2", b"PDFFSES3", b"PDFFSES4"];
 /// Bytes before the lambdas: magic, 4 x u64, 2 x u32, 6 x f64, u64.
 const HEADER: usize = 8 + 4 * 8 + 2 * 4 + 7 * 8 + 8;
 
@@ -81,7 +86,7 @@ pub(crate) fn study_fingerprint(
 ) -> Result<u64, StoreError> {
     let input = FingerprintInput {
         pdff: env!("CARGO_PKG_VERSION"),
-        format: "PDFFSES3",
+        format: "PDFFSES5",
         config,
         arm: name,
         morphology,
@@ -142,7 +147,7 @@ pub(crate) fn decode_session(bytes: &[u8]) -> Result<(u64, SessionResult), Strin
         return Err(format!("{} bytes is too short for a session file", bytes.len()));
     }
     if OLDER_MAGICS.iter().any(|m| &bytes[..8] == *m) {
-        return Err("it was written by an older pdff (session format 1 or 2)".into());
+        return Err("it was written by an older pdff (session format 1 to 4)".into());
     }
     let with_saturation = &bytes[..8] == MAGIC_SATURATED;
     if &bytes[..8] != MAGIC && !with_saturation {

@@ -107,7 +107,7 @@ fn session_files_keep_every_bit_and_refuse_damage() {
     };
     let bytes = encode_session(42, &r);
     assert_eq!(bytes.len(), 112 + 6 * 8 + 8);
-    assert_eq!(&bytes[..8], b"PDFFSES3");
+    assert_eq!(&bytes[..8], b"PDFFSES5");
     let (fingerprint, back) = decode_session(&bytes).unwrap();
     assert_eq!(fingerprint, 42);
     let bits = |r: &SessionResult| {
@@ -178,10 +178,13 @@ fn a_session_file_of_an_older_format_says_so() {
         final_cost: Cost::default(),
         non_finite: 0,
     };
-    let mut bytes = encode_session(7, &r);
-    bytes[..8].copy_from_slice(b"PDFFSES2");
-    let e = decode_session(&bytes).unwrap_err();
-    assert!(e.contains("older pdff"), "{e}");
+    // Formats 1 and 2, and 3 and 4: the first sampler's sessions.
+    for old in [b"PDFFSES2", b"PDFFSES3", b"PDFFSES4"] {
+        let mut bytes = encode_session(7, &r);
+        bytes[..8].copy_from_slice(old);
+        let e = decode_session(&bytes).unwrap_err();
+        assert!(e.contains("older pdff (session format 1 to 4)"), "{e}");
+    }
 }
 
 /// The bootstrap as one serial loop: each resample draws its sessions from
@@ -258,10 +261,10 @@ fn saturated_sessions_keep_their_count_in_session_files() {
         non_finite: 0,
     };
     let plain = encode_session(9, &r);
-    assert_eq!(&plain[..8], b"PDFFSES3");
+    assert_eq!(&plain[..8], b"PDFFSES5");
     r.final_cost.saturated = 17;
     let bytes = encode_session(9, &r);
-    assert_eq!(&bytes[..8], b"PDFFSES4");
+    assert_eq!(&bytes[..8], b"PDFFSES6");
     assert_eq!(bytes.len(), plain.len() + 8);
     let (_, back) = decode_session(&bytes).unwrap();
     assert_eq!(back.final_cost.saturated, 17);

@@ -294,7 +294,7 @@ fn row_some_costs_nan_or_infinite_are_counted_everywhere() {
     assert!(
         text(&o)
             .0
-            .contains("36 rollouts had a NaN or infinite cost and got weight 0"),
+            .contains("38 rollouts had a NaN or infinite cost and got weight 0"),
         "{:?}",
         text(&o)
     );

@@ -134,7 +134,7 @@ fn a_folder_of_another_configuration_is_refused_unless_forced() {
     assert_eq!(record["arms"][1]["name"], "three_link");
     assert_eq!(record["presets"][0]["label"], "paper");
     assert_eq!(record["options"]["sessions"], "3");
-    assert_eq!(record["format"], 2, "study.json format 2");
+    assert_eq!(record["format"], 3, "study.json format 3");
     assert_eq!(
         record["presets"][0]["config"]["session"]["optimizer"]["samples"], 20,
         "the configuration is structured JSON from serde, not a Debug string"
@@ -207,4 +207,22 @@ fn a_folder_made_by_an_older_pdff_is_refused_with_a_clear_message() {
     assert!(tree(&out) == before, "the old folder is left alone");
     let o = small_study(&out, &["--force"]);
     assert!(o.status.success(), "{:?}", text(&o));
+    // A folder of study format 2: the first sampler's sessions (session
+    // files PDFFSES3), whose numbers this pdff's differ from in every bit.
+    let out = dir.path().join("format2");
+    std::fs::create_dir_all(out.join("paper/sessions/human")).unwrap();
+    std::fs::write(
+        out.join("study.json"),
+        r#"{"format": 2, "pdff": "0.1.0", "command": "reproduce", "seed": 1, "options": {},
+            "presets": [], "arms": []}"#,
+    )
+    .unwrap();
+    std::fs::write(out.join("paper/sessions/human/t00_s000.bin"), b"PDFFSES3").unwrap();
+    let before = tree(&out);
+    fails_with(
+        &small_study(&out, &["--resume"]),
+        2,
+        &["older pdff", "study format 2; this pdff reads format 3", "--force"],
+    );
+    assert!(tree(&out) == before, "the format-2 folder is left alone");
 }
