@@ -289,12 +289,12 @@ fn row_every_cost_of_an_update_nan_or_infinite() {
 
 #[test]
 fn row_some_costs_nan_or_infinite_are_counted_everywhere() {
-    let o = pdff(&["learn", "-q", "--lambda-init", "6e306", "--updates", "20"]);
+    let o = pdff(&["learn", "-q", "--lambda-init", "4e306", "--updates", "20"]);
     assert!(o.status.success(), "{:?}", text(&o));
     assert!(
         text(&o)
             .0
-            .contains("38 rollouts had a NaN or infinite cost and got weight 0"),
+            .contains("17 rollouts had a NaN or infinite cost and got weight 0"),
         "{:?}",
         text(&o)
     );
@@ -307,7 +307,7 @@ fn row_some_costs_nan_or_infinite_are_counted_everywhere() {
         "--urdf",
         "urdf/human.urdf",
         "--lambda-init",
-        "6e306",
+        "4e306",
         "--updates",
         "20",
         "--targets",

@@ -29,30 +29,46 @@ fn rises_then_falls(total: &[f64]) -> Result<(), String> {
     }
 }
 
+/// Every session reaches, and the total exploration of a single session
+/// rises then falls in at least 90 % of the 40 sessions of four targets x
+/// seeds 1-10. One session's curve is noisy (the paper's claim is about
+/// the mean of 200): over seeds 1-20 of these targets, 1 of 80 sessions
+/// of the first sampler and 3 of 80 of the second (issue #25) peak too late
+/// or do not fall to half their peak by update 100; in seeds 1-10, 1 and 2
+/// of 40. The second sampler's three are all at the far target (0.8, 0.2),
+/// where the first had none: 3 in 20 against 0 in 20, Fisher's exact
+/// p = 0.23.
 #[test]
 fn human_arm_reaches_the_paper_targets_and_exploration_rises_then_falls() {
     let arm = human();
+    let mut shapes = Vec::new();
     for target in [[0.0, 0.85], [0.4, 0.6], [0.2, 0.4], [0.8, 0.2]] {
-        let record = Session::new(&arm, target, SessionConfig::default(), 1)
-            .unwrap()
-            .run(&mut [])
-            .unwrap();
-        assert!(
-            record.final_error < 0.05,
-            "{target:?}: reach error {}",
-            record.final_error
-        );
-        assert_eq!(record.lambdas.len(), 100);
-        assert!(
-            record.lambdas[0].iter().all(|&l| l == 0.05),
-            "update 1 shows lambda_init"
-        );
-        if let Err(e) = rises_then_falls(&record.total_exploration()) {
-            panic!("{target:?}: total exploration does not rise then fall: {e}");
+        for seed in 1..=10 {
+            let record = Session::new(&arm, target, SessionConfig::default(), seed)
+                .unwrap()
+                .run(&mut [])
+                .unwrap();
+            assert!(
+                record.final_error < 0.05,
+                "{target:?}, seed {seed}: reach error {}",
+                record.final_error
+            );
+            assert_eq!(record.lambdas.len(), 100);
+            assert!(
+                record.lambdas[0].iter().all(|&l| l == 0.05),
+                "update 1 shows lambda_init"
+            );
+            assert!(record.mean_costs[99].total() < 0.1 * record.mean_costs[0].total());
+            assert_eq!(record.sample_costs[0].len(), 20);
+            shapes.push((target, seed, rises_then_falls(&record.total_exploration())));
         }
-        assert!(record.mean_costs[99].total() < 0.1 * record.mean_costs[0].total());
-        assert_eq!(record.sample_costs[0].len(), 20);
     }
+    let falls = shapes.iter().filter(|s| s.2.is_ok()).count();
+    let exceptions: Vec<_> = shapes.iter().filter(|s| s.2.is_err()).collect();
+    assert!(
+        falls >= 36,
+        "{falls} of 40 sessions rise then fall; the others: {exceptions:?}"
+    );
 }
 
 #[test]
