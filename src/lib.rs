@@ -80,7 +80,7 @@ pub use urdf_rs;
 /// [architecture](crate::guide::architecture) chapter).
 #[doc(hidden)]
 pub mod __bench {
-    pub use crate::optim::eigen::EigenSolver;
+    pub use crate::optim::eigen::{EigenSolver, LANES};
 }
 
 /// The names most programs need: `use pdff::prelude::*;`.

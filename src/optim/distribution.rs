@@ -237,7 +237,7 @@ pub(crate) fn bound_all(
         for (m, j) in matrices.iter_mut().zip(group.iter()) {
             *m = j.covariance.as_slice();
         }
-        eigen.decompose_batch(&matrices[..group.len()]);
+        eigen.decompose_batch_sized(&matrices[..group.len()]);
         for (l, j) in group.iter_mut().enumerate() {
             j.bound_decomposed(bounds, eigen.values_of(l).iter().copied(), eigen.vectors_of(l));
         }

@@ -12,8 +12,10 @@
 //! compiler turns into vector instructions and the processor overlaps. A
 //! lane whose pair is already negligible rotates by the identity (an exact
 //! no-op); the sweeps go on until no lane has a pair left to rotate (five
-//! to seven sweeps on a paper session's covariances). Padding lanes hold
-//! the identity, which needs no rotation.
+//! to seven sweeps on a paper session's covariances), each sweep in the
+//! rounds of a round-robin tournament, whose disjoint pairs' angles are
+//! computed together. Padding lanes hold the identity, which needs no
+//! rotation.
 //!
 //! Before this, pdff decomposed one matrix at a time, first by cyclic
 //! Jacobi and then by Householder reduction and implicit QR steps (a third
@@ -94,29 +96,55 @@ impl EigenSolver {
                 "must have n x n entries (column-major)",
             ));
         }
-        self.decompose_batch(&[a]);
+        self.decompose_batch_sized(&[a]);
         Ok(())
     }
 
-    /// The eigenvalues of lane `lane`'s matrix in the last batch.
-    pub(crate) fn values_of(&self, lane: usize) -> &[f64] {
-        &self.values[lane * self.n..(lane + 1) * self.n]
+    /// The eigenvalues of matrix `lane` of the last
+    /// [`EigenSolver::decompose_batch`] (empty for a lane beyond [`LANES`]).
+    pub fn values_of(&self, lane: usize) -> &[f64] {
+        self.values.get(lane * self.n..(lane + 1) * self.n).unwrap_or(&[])
     }
 
-    /// The eigenvectors of lane `lane`'s matrix in the last batch.
-    pub(crate) fn vectors_of(&self, lane: usize) -> &[f64] {
+    /// The eigenvectors of matrix `lane` of the last
+    /// [`EigenSolver::decompose_batch`], column-major (empty for a lane
+    /// beyond [`LANES`]).
+    pub fn vectors_of(&self, lane: usize) -> &[f64] {
         let nn = self.n * self.n;
-        &self.vectors[lane * nn..(lane + 1) * nn]
+        self.vectors.get(lane * nn..(lane + 1) * nn).unwrap_or(&[])
     }
 
-    /// Decomposes up to [`LANES`] matrices together, lane `l` for
-    /// `matrices[l]` ([`EigenSolver::values_of`], `vectors_of`).
+    /// Decomposes up to [`LANES`] matrices together (each as in
+    /// [`EigenSolver::decompose`]): matrix `l`'s eigenvalues and
+    /// eigenvectors are then [`EigenSolver::values_of`]`(l)` and
+    /// [`EigenSolver::vectors_of`]`(l)`. Refuses more than [`LANES`]
+    /// matrices or one of another size.
+    pub fn decompose_batch(&mut self, matrices: &[&[f64]]) -> Result<(), ParameterError> {
+        if matrices.len() > LANES {
+            return Err(ParameterError::new(
+                "matrices",
+                matrices.len(),
+                "at most 4 (LANES) matrices at once",
+            ));
+        }
+        if let Some(a) = matrices.iter().find(|a| a.len() != self.n * self.n) {
+            return Err(ParameterError::new(
+                "matrix",
+                format!("{} entries for a solver of {} x {}", a.len(), self.n, self.n),
+                "must have n x n entries (column-major)",
+            ));
+        }
+        self.decompose_batch_sized(matrices);
+        Ok(())
+    }
+
+    /// [`EigenSolver::decompose_batch`] without the checks: the optimizer's
+    /// inner loop.
     ///
     /// # Panics
     /// If there are more than [`LANES`] matrices or one does not have
     /// `n x n` entries.
-    pub(crate) fn decompose_batch(&mut self, matrices: &[&[f64]]) {
-        assert!(matrices.len() <= LANES, "at most {LANES} matrices at once");
+    pub(crate) fn decompose_batch_sized(&mut self, matrices: &[&[f64]]) {
         let out = Out {
             values: &mut self.values,
             vectors: &mut self.vectors,
@@ -196,11 +224,42 @@ fn lockstep(n: usize, matrices: &[&[f64]], m: &mut [[f64; LANES]], v: &mut [[f64
             x[l] *= inverse[l];
         }
     }
+    // Each sweep visits every pair once, in the rounds of a round-robin
+    // tournament (Brent and Luk): the pairs of a round are disjoint, so
+    // their rotations commute and their angles, computed from the same
+    // matrix, do not wait for one another.
+    let players = n + n % 2;
     for _sweep in 0..64 {
         let mut rotated = false;
-        for p in 0..n {
-            for q in p + 1..n {
-                rotated |= rotate(n, m, v, p, q, &live);
+        for round in 0..players - 1 {
+            let seat = |i: usize| {
+                if i == 0 {
+                    0
+                } else {
+                    (i - 1 + (players - 1) - round) % (players - 1) + 1
+                }
+            };
+            let mut group = [(0, 0, Rotation::IDENTITY); GROUP];
+            let mut len = 0;
+            for i in 0..players / 2 {
+                let (a, b) = (seat(i), seat(players - 1 - i));
+                if a >= n || b >= n {
+                    continue; // the bye of an odd size
+                }
+                let (p, q) = (a.min(b), a.max(b));
+                let r = angle(n, m, p, q, &live);
+                rotated |= r.any;
+                group[len] = (p, q, r);
+                len += 1;
+                if len == GROUP {
+                    for &(p, q, r) in &group {
+                        apply(n, m, v, p, q, &r);
+                    }
+                    len = 0;
+                }
+            }
+            for &(p, q, r) in &group[..len] {
+                apply(n, m, v, p, q, &r);
             }
         }
         if !rotated {
@@ -218,15 +277,34 @@ fn lockstep(n: usize, matrices: &[&[f64]], m: &mut [[f64; LANES]], v: &mut [[f64
     }
 }
 
+/// How many rotations of a round have their angles computed together.
+const GROUP: usize = 4;
+
+/// One rotation per lane: `t = tan`, `c = cos`, `s = sin` of its angle;
+/// `any`: whether some lane rotates by more than the identity.
+#[derive(Clone, Copy)]
+struct Rotation {
+    t: [f64; LANES],
+    c: [f64; LANES],
+    s: [f64; LANES],
+    any: bool,
+}
+
+impl Rotation {
+    const IDENTITY: Rotation = Rotation {
+        t: [0.0; LANES],
+        c: [1.0; LANES],
+        s: [0.0; LANES],
+        any: false,
+    };
+}
+
 /// The rotation of pair `(p, q)` in every lane that zeroes entry `(p, q)`
-/// (Golub and Van Loan, section 8.5), applied to the matrices and the
-/// eigenvectors; a lane whose entry is negligible (or that is not live)
-/// rotates by the identity, which only sets the entry to zero. Returns
-/// whether any lane rotated.
+/// (Golub and Van Loan, section 8.5); a lane whose entry is negligible (or
+/// that is not live) gets the identity, which only sets the entry to zero.
 #[inline(always)]
-fn rotate(n: usize, m: &mut [[f64; LANES]], v: &mut [[f64; LANES]], p: usize, q: usize, live: &[bool; LANES]) -> bool {
-    let (mut t, mut c, mut s) = ([0.0f64; LANES], [1.0f64; LANES], [0.0f64; LANES]);
-    let mut any = false;
+fn angle(n: usize, m: &[[f64; LANES]], p: usize, q: usize, live: &[bool; LANES]) -> Rotation {
+    let mut r = Rotation::IDENTITY;
     let (app, aqq, apq) = (m[p + p * n], m[q + q * n], m[p + q * n]);
     for l in 0..LANES {
         // Branch-free, so that the lanes become vector instructions.
@@ -238,14 +316,23 @@ fn rotate(n: usize, m: &mut [[f64; LANES]], v: &mut [[f64; LANES]], p: usize, q:
         // t = sign(theta) / (|theta| + sqrt(theta^2 + 1)), which is 1 for
         // theta = 0; theta^2 may overflow, which gives t = 0 (the entry is
         // negligible then).
-        let tl = 1f64.copysign(theta) / (theta.abs() + (theta * theta + 1.0).sqrt());
-        t[l] = if small { 0.0 } else { tl };
-        any |= !small;
+        let t = 1f64.copysign(theta) / (theta.abs() + (theta * theta + 1.0).sqrt());
+        r.t[l] = if small { 0.0 } else { t };
+        r.any |= !small;
     }
     for l in 0..LANES {
-        c[l] = 1.0 / (t[l] * t[l] + 1.0).sqrt();
-        s[l] = t[l] * c[l];
+        r.c[l] = 1.0 / (r.t[l] * r.t[l] + 1.0).sqrt();
+        r.s[l] = r.t[l] * r.c[l];
     }
+    r
+}
+
+/// Applies the rotation `r` of pair `(p, q)` to the matrices (both
+/// triangles) and the eigenvectors, in every lane.
+#[inline(always)]
+fn apply(n: usize, m: &mut [[f64; LANES]], v: &mut [[f64; LANES]], p: usize, q: usize, r: &Rotation) {
+    let Rotation { t, c, s, .. } = r;
+    let (app, aqq, apq) = (m[p + p * n], m[q + q * n], m[p + q * n]);
     for k in 0..n {
         if k == p || k == q {
             continue;
@@ -280,7 +367,6 @@ fn rotate(n: usize, m: &mut [[f64; LANES]], v: &mut [[f64; LANES]], p: usize, q:
         v[i + p * n] = x;
         v[i + q * n] = y;
     }
-    any
 }
 
 #[cfg(test)]
@@ -331,7 +417,11 @@ mod tests {
                 }
                 5 => DMatrix::from_diagonal(&b.column(0).into_owned()),
                 6 => DMatrix::from_fn(n, n, |i, j| {
-                    if i.abs_diff(j) <= 1 { b[(i.min(j), i.max(j))] } else { 0.0 }
+                    if i.abs_diff(j) <= 1 {
+                        b[(i.min(j), i.max(j))]
+                    } else {
+                        0.0
+                    }
                 }),
                 _ => {
                     let s = DMatrix::from_diagonal(&DVector::from_fn(n, |i, _| 10f64.powi(i as i32 - 3)));
@@ -355,10 +445,15 @@ mod tests {
         let rebuilt = &vectors * DMatrix::from_diagonal(&values) * vectors.transpose();
         let err = (rebuilt - &sym).abs().max() / norm;
         assert!(err < 1e-14, "{what}: reconstruction {err:e}");
-        let ortho = (vectors.transpose() * &vectors - DMatrix::identity(n, n)).abs().max();
+        let ortho = (vectors.transpose() * &vectors - DMatrix::identity(n, n))
+            .abs()
+            .max();
         assert!(ortho < 1e-14, "{what}: orthogonality {ortho:e}");
         let mut ours = values.as_slice().to_vec();
-        let mut theirs = nalgebra::SymmetricEigen::new(sym.clone()).eigenvalues.as_slice().to_vec();
+        let mut theirs = nalgebra::SymmetricEigen::new(sym.clone())
+            .eigenvalues
+            .as_slice()
+            .to_vec();
         ours.sort_by(f64::total_cmp);
         theirs.sort_by(f64::total_cmp);
         for (x, y) in ours.iter().zip(&theirs) {
@@ -380,12 +475,17 @@ mod tests {
             // One at a time, and in batches of every size up to LANES.
             for (case, a) in all.iter().enumerate() {
                 let (values, vectors) = decomposed(a);
-                check(a, values.as_slice(), vectors.as_slice(), &format!("n = {n}, case {case}"));
+                check(
+                    a,
+                    values.as_slice(),
+                    vectors.as_slice(),
+                    &format!("n = {n}, case {case}"),
+                );
             }
             let mut solver = EigenSolver::new(n);
             for (b, batch) in all.chunks(3).chain(all.chunks(LANES)).enumerate() {
                 let slices: Vec<&[f64]> = batch.iter().map(|a| a.as_slice()).collect();
-                solver.decompose_batch(&slices);
+                solver.decompose_batch(&slices).unwrap();
                 for (l, a) in batch.iter().enumerate() {
                     let what = format!("n = {n}, batch {b}, lane {l}");
                     check(a, solver.values_of(l), solver.vectors_of(l), &what);
@@ -402,7 +502,9 @@ mod tests {
         let mut alone = EigenSolver::new(5);
         alone.decompose(a.as_slice()).unwrap();
         let mut together = EigenSolver::new(5);
-        together.decompose_batch(&[other.as_slice(), a.as_slice(), other.as_slice()]);
+        together
+            .decompose_batch(&[other.as_slice(), a.as_slice(), other.as_slice()])
+            .unwrap();
         // More sweeps for the neighbours' sake only rotate by the identity.
         assert_eq!(alone.eigenvalues(), together.values_of(1));
         assert_eq!(alone.eigenvectors(), together.vectors_of(1));
@@ -437,10 +539,16 @@ mod tests {
     }
 
     #[test]
-    fn a_matrix_of_another_size_is_refused() {
+    fn a_matrix_of_another_size_or_too_many_matrices_are_refused() {
         let mut s = EigenSolver::new(3);
         let e = s.decompose(&[1.0; 4]).unwrap_err();
         assert!(e.to_string().contains("4 entries for a solver of 3 x 3"), "{e}");
+        let (nine, four): (&[f64], &[f64]) = (&[1.0; 9], &[1.0; 4]);
+        let e = s.decompose_batch(&[nine, four]).unwrap_err();
+        assert!(e.to_string().contains("4 entries for a solver of 3 x 3"), "{e}");
+        let e = s.decompose_batch(&[nine; LANES + 1]).unwrap_err();
+        assert!(e.to_string().contains("at most 4"), "{e}");
+        assert!(s.values_of(LANES).is_empty() && s.vectors_of(LANES).is_empty());
     }
 
     #[test]

@@ -20,11 +20,11 @@ mod samples;
 mod weighting;
 
 pub use distribution::{Bounds, DEFAULT_FLOOR, JointDistribution};
+pub use normal::fill_standard_normal;
 pub use pibb::{
     CovarianceForm, DEFAULT_H, DEFAULT_LAMBDA_INIT, DEFAULT_SAMPLES, MAX_SAMPLES, PiBB, PiBBConfig,
     UpdateInfo,
 };
 pub use run::{Evaluation, Flow, Observer, Problem, UpdateState, run};
-pub use normal::fill_standard_normal;
 pub use samples::Samples;
 pub use weighting::{DEFAULT_ELITES, Weighting, weights};

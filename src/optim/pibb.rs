@@ -458,7 +458,11 @@ fn draw_dynamic(
         if k == 0 && first_is_mean {
             continue;
         }
-        for ((joint, block), z) in joints.iter().zip(sample.chunks_exact_mut(b)).zip(normals.by_ref()) {
+        for ((joint, block), z) in joints
+            .iter()
+            .zip(sample.chunks_exact_mut(b))
+            .zip(normals.by_ref())
+        {
             let f = &joint.factor;
             for (i, s) in block.iter_mut().enumerate() {
                 *s += if joint.diagonal_factor {
@@ -521,6 +525,7 @@ fn accumulate<'s, const B: usize, I: Iterator<Item = &'s [f64]> + Clone>(
             }
         }
         if !diagonal {
+            #[allow(clippy::needless_range_loop)] // rows and columns of `cov` swap
             for j in 0..B {
                 for i in 0..j {
                     cov[i][j] = cov[j][i];

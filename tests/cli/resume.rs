@@ -222,7 +222,11 @@ fn a_folder_made_by_an_older_pdff_is_refused_with_a_clear_message() {
     fails_with(
         &small_study(&out, &["--resume"]),
         2,
-        &["older pdff", "study format 2; this pdff reads format 3", "--force"],
+        &[
+            "older pdff",
+            "study format 2; this pdff reads format 3",
+            "--force",
+        ],
     );
     assert!(tree(&out) == before, "the format-2 folder is left alone");
 }
