@@ -172,17 +172,7 @@ fn eigen(c: &mut Criterion) {
     let mut group = c.benchmark_group("eigen-decomposition of 5x5 covariances");
     group.throughput(criterion::Throughput::Elements(per));
     let mut solver = EigenSolver::new(5);
-    // As the optimizer decomposes them: four joints' matrices at a time.
-    let slices: Vec<&[f64]> = dynamic.iter().map(|m| m.as_slice()).collect();
-    group.bench_function("pdff EigenSolver, four at a time (as PI^BB)", |b| {
-        b.iter(|| {
-            for batch in slices.chunks(pdff::__bench::LANES) {
-                solver.decompose_batch(black_box(batch)).unwrap();
-                black_box(solver.vectors_of(0));
-            }
-        })
-    });
-    group.bench_function("pdff EigenSolver, one at a time", |b| {
+    group.bench_function("pdff EigenSolver (buffers reused)", |b| {
         b.iter(|| {
             for m in &dynamic {
                 solver.decompose(black_box(m.as_slice())).unwrap();

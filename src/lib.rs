@@ -80,7 +80,7 @@ pub use urdf_rs;
 /// [architecture](crate::guide::architecture) chapter).
 #[doc(hidden)]
 pub mod __bench {
-    pub use crate::optim::eigen::{EigenSolver, LANES};
+    pub use crate::optim::eigen::EigenSolver;
 }
 
 /// The names most programs need: `use pdff::prelude::*;`.

@@ -2,7 +2,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use crate::optim::eigen::{EigenSolver, LANES};
+use crate::optim::eigen::EigenSolver;
 
 /// The exploration floor `lambda_min` in the paper.
 pub const DEFAULT_FLOOR: f64 = 0.05;
@@ -218,7 +218,7 @@ fn rebuild_any(n: usize, f: &mut [f64], cov: &mut [f64], values: &[f64]) {
 
 /// Clamps every joint's eigenvalues into `bounds` and rebuilds its
 /// covariance: a `diagonal` covariance's eigenvalues are its diagonal (no
-/// decomposition); full ones are decomposed [`LANES`] at a time by `eigen` (a solver of their
+/// decomposition); full ones are decomposed by `eigen` (a solver of their
 /// size).
 pub(crate) fn bound_all(
     joints: &mut [JointDistribution],
@@ -232,14 +232,8 @@ pub(crate) fn bound_all(
         }
         return;
     }
-    for group in joints.chunks_mut(LANES) {
-        let mut matrices: [&[f64]; LANES] = [&[]; LANES];
-        for (m, j) in matrices.iter_mut().zip(group.iter()) {
-            *m = j.covariance.as_slice();
-        }
-        eigen.decompose_batch_sized(&matrices[..group.len()]);
-        for (l, j) in group.iter_mut().enumerate() {
-            j.bound_decomposed(bounds, eigen.values_of(l).iter().copied(), eigen.vectors_of(l));
-        }
+    for j in joints {
+        eigen.decompose_sized(j.covariance.as_slice());
+        j.bound_decomposed(bounds, eigen.eigenvalues().iter().copied(), eigen.eigenvectors());
     }
 }

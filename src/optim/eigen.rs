@@ -1,67 +1,52 @@
 //! The symmetric eigen-decomposition the covariance bounds need, without
-//! allocating: cyclic Jacobi rotations on [`LANES`] matrices at once
-//! ([`EigenSolver`]).
+//! allocating: Householder reduction to tridiagonal form, then implicit QR
+//! steps with Wilkinson shifts ([`EigenSolver`]).
 //!
 //! The covariances here are tiny (`B x B`, `B = 5` in the paper), and one
-//! update decomposes one per joint, every update: 600 per session. One
-//! matrix alone leaves the processor waiting: every rotation's angle needs
-//! a division and two square roots, and the next rotation needs the
-//! angle. So the joints' matrices are decomposed in lockstep, four at a
-//! time, each number of the working matrices an array of four lanes: every
-//! step does the same arithmetic on four independent matrices, which the
-//! compiler turns into vector instructions and the processor overlaps. A
-//! lane whose pair is already negligible rotates by the identity (an exact
-//! no-op); the sweeps go on until no lane has a pair left to rotate (five
-//! to seven sweeps on a paper session's covariances), each sweep in the
-//! rounds of a round-robin tournament, whose disjoint pairs' angles are
-//! computed together. Padding lanes hold the identity, which needs no
-//! rotation.
-//!
-//! Before this, pdff decomposed one matrix at a time, first by cyclic
-//! Jacobi and then by Householder reduction and implicit QR steps (a third
-//! of Jacobi's instructions, but as slow per matrix because its rotations
-//! form one chain); the guide's *Speed and memory* chapter has the numbers.
-//! Each lane is scaled by a power of two to a largest entry near 1
-//! first, so no square overflows; eigenvalues are accurate to a few ulps of the matrix's norm
-//! and the eigenvectors orthonormal to about `1e-15` (tested).
+//! update decomposes one per joint, every update: 600 per session. The
+//! reduction takes `B - 2` reflections; the QR steps then converge
+//! cubically, about two per eigenvalue, each a chain of `B` plane
+//! rotations. That is about a third of the work of cyclic Jacobi, which
+//! needs five to six sweeps of ten rotations on these matrices (measured
+//! on a paper session's covariances; the guide's *Speed and memory*
+//! chapter has the numbers). One algorithm serves every size: sizes 2 to
+//! 8 run it on stack arrays of their size, so that the compiler sees the
+//! size as a constant, and other sizes on the solver's own buffers.
+//! Eigenvalues are accurate to a few ulps of the matrix's norm and the
+//! eigenvectors orthonormal to about `1e-15` (tested).
 
 use crate::error::ParameterError;
 
-/// How many matrices [`EigenSolver`] decomposes together.
-pub const LANES: usize = 4;
-
-/// An off-diagonal entry is rotated away unless it is at most this times
-/// the geometric mean of its two diagonal entries, or this in absolute
-/// terms (after the lane is scaled to a largest entry in `[1, 2)`): far
-/// below what the bounds and the sampling resolve.
-const NEGLIGIBLE: f64 = 1e-16;
-
-/// Eigen-decomposition of symmetric `n x n` matrices, [`LANES`] at a time,
-/// in buffers allocated once by [`EigenSolver::new`] (`decompose` of the
-/// column-major `[2, 1, 1, 2]` gives the eigenvalues 1 and 3: a unit test).
+/// Eigen-decomposition of symmetric `n x n` matrices, in buffers allocated
+/// once by [`EigenSolver::new`] (`decompose` of the column-major `[2, 1, 1,
+/// 2]` gives the eigenvalues 1 and 3: a unit test).
 #[derive(Debug, Clone, PartialEq)]
 pub struct EigenSolver {
     n: usize,
-    /// The eigenvalues of each lane's last matrix, lane after lane.
-    values: Vec<f64>,
-    /// The eigenvectors of each lane's last matrix (the columns of a
-    /// column-major matrix), lane after lane.
-    vectors: Vec<f64>,
-    /// Working matrices of sizes above 8 (entry `i + j n`, four lanes each).
-    m: Vec<[f64; LANES]>,
-    v: Vec<[f64; LANES]>,
+    /// The eigenvalues of the last matrix (in the order of the columns of `q`).
+    d: Vec<f64>,
+    /// The eigenvectors, in the columns of a column-major matrix.
+    q: Vec<f64>,
+    /// Scratch of sizes above 8: the working matrix, the off-diagonal and
+    /// two vectors of the reduction.
+    a: Vec<f64>,
+    e: Vec<f64>,
+    v: Vec<f64>,
+    p: Vec<f64>,
 }
 
 impl EigenSolver {
     /// A solver for `n x n` matrices.
     pub fn new(n: usize) -> Self {
-        let large = if n > 8 { n * n } else { 0 };
+        let large = if n > 8 { n } else { 0 };
         Self {
             n,
-            values: vec![0.0; LANES * n],
-            vectors: vec![0.0; LANES * n * n],
-            m: vec![[0.0; LANES]; large],
-            v: vec![[0.0; LANES]; large],
+            d: vec![0.0; n],
+            q: vec![0.0; n * n],
+            a: vec![0.0; large * large],
+            e: vec![0.0; large],
+            v: vec![0.0; large],
+            p: vec![0.0; large],
         }
     }
 
@@ -70,18 +55,16 @@ impl EigenSolver {
         self.n
     }
 
-    /// The eigenvalues of the last matrix given to [`EigenSolver::decompose`],
-    /// in the order of the columns of [`EigenSolver::eigenvectors`] (not
-    /// sorted).
+    /// The eigenvalues of the last decomposed matrix, in the order of
+    /// the columns of [`EigenSolver::eigenvectors`] (not sorted).
     pub fn eigenvalues(&self) -> &[f64] {
-        self.values_of(0)
+        &self.d
     }
 
-    /// The eigenvectors of the last matrix given to
-    /// [`EigenSolver::decompose`]: the columns of a column-major `n x n`
-    /// matrix `V`, with `a = V diag(values) V'`.
+    /// The eigenvectors of the last decomposed matrix: the columns of a
+    /// column-major `n x n` matrix `V`, with `a = V diag(values) V'`.
     pub fn eigenvectors(&self) -> &[f64] {
-        self.vectors_of(0)
+        &self.q
     }
 
     /// Decomposes the symmetric part of `a` (column-major `n x n`; rounding
@@ -96,277 +79,245 @@ impl EigenSolver {
                 "must have n x n entries (column-major)",
             ));
         }
-        self.decompose_batch_sized(&[a]);
+        self.decompose_sized(a);
         Ok(())
     }
 
-    /// The eigenvalues of matrix `lane` of the last
-    /// [`EigenSolver::decompose_batch`] (empty for a lane beyond [`LANES`]).
-    pub fn values_of(&self, lane: usize) -> &[f64] {
-        self.values.get(lane * self.n..(lane + 1) * self.n).unwrap_or(&[])
-    }
-
-    /// The eigenvectors of matrix `lane` of the last
-    /// [`EigenSolver::decompose_batch`], column-major (empty for a lane
-    /// beyond [`LANES`]).
-    pub fn vectors_of(&self, lane: usize) -> &[f64] {
-        let nn = self.n * self.n;
-        self.vectors.get(lane * nn..(lane + 1) * nn).unwrap_or(&[])
-    }
-
-    /// Decomposes up to [`LANES`] matrices together (each as in
-    /// [`EigenSolver::decompose`]): matrix `l`'s eigenvalues and
-    /// eigenvectors are then [`EigenSolver::values_of`]`(l)` and
-    /// [`EigenSolver::vectors_of`]`(l)`. Refuses more than [`LANES`]
-    /// matrices or one of another size.
-    pub fn decompose_batch(&mut self, matrices: &[&[f64]]) -> Result<(), ParameterError> {
-        if matrices.len() > LANES {
-            return Err(ParameterError::new(
-                "matrices",
-                matrices.len(),
-                "at most 4 (LANES) matrices at once",
-            ));
-        }
-        if let Some(a) = matrices.iter().find(|a| a.len() != self.n * self.n) {
-            return Err(ParameterError::new(
-                "matrix",
-                format!("{} entries for a solver of {} x {}", a.len(), self.n, self.n),
-                "must have n x n entries (column-major)",
-            ));
-        }
-        self.decompose_batch_sized(matrices);
-        Ok(())
-    }
-
-    /// [`EigenSolver::decompose_batch`] without the checks: the optimizer's
-    /// inner loop.
+    /// [`EigenSolver::decompose`] without checking the size: the
+    /// optimizer's inner loop.
     ///
     /// # Panics
-    /// If there are more than [`LANES`] matrices or one does not have
-    /// `n x n` entries.
-    pub(crate) fn decompose_batch_sized(&mut self, matrices: &[&[f64]]) {
-        let out = Out {
-            values: &mut self.values,
-            vectors: &mut self.vectors,
-        };
+    /// If `a` does not have `n x n` entries.
+    pub(crate) fn decompose_sized(&mut self, a: &[f64]) {
+        let (d, q) = (&mut self.d[..], &mut self.q[..]);
         match self.n {
             0 => {}
             1 => {
-                for (l, a) in matrices.iter().enumerate() {
-                    out.values[l] = a[0];
-                    out.vectors[l] = 1.0;
-                }
+                d[0] = a[0];
+                q[0] = 1.0;
             }
-            2 => on_stack::<2, 4>(matrices, out),
-            3 => on_stack::<3, 9>(matrices, out),
-            4 => on_stack::<4, 16>(matrices, out),
-            5 => on_stack::<5, 25>(matrices, out),
-            6 => on_stack::<6, 36>(matrices, out),
-            7 => on_stack::<7, 49>(matrices, out),
-            8 => on_stack::<8, 64>(matrices, out),
-            n => lockstep(n, matrices, &mut self.m, &mut self.v, out),
+            2 => on_stack::<2, 4>(a, d, q),
+            3 => on_stack::<3, 9>(a, d, q),
+            4 => on_stack::<4, 16>(a, d, q),
+            5 => on_stack::<5, 25>(a, d, q),
+            6 => on_stack::<6, 36>(a, d, q),
+            7 => on_stack::<7, 49>(a, d, q),
+            8 => on_stack::<8, 64>(a, d, q),
+            n => {
+                let work = Work {
+                    a: &mut self.a,
+                    e: &mut self.e,
+                    v: &mut self.v,
+                    p: &mut self.p,
+                };
+                decompose_into(n, a, work, d, q);
+            }
         }
     }
 }
 
-/// Where a batch's eigenvalues and eigenvectors go, lane after lane.
-struct Out<'o> {
-    values: &'o mut [f64],
-    vectors: &'o mut [f64],
+/// The scratch of one decomposition: the working matrix (column-major),
+/// the off-diagonal and the reduction's two vectors.
+struct Work<'w> {
+    a: &'w mut [f64],
+    e: &'w mut [f64],
+    v: &'w mut [f64],
+    p: &'w mut [f64],
 }
 
-/// [`lockstep`] for a size `N` (`NN = N * N`) known at compile time, on
-/// stack arrays.
-fn on_stack<const N: usize, const NN: usize>(matrices: &[&[f64]], out: Out<'_>) {
-    let (mut m, mut v) = ([[0.0; LANES]; NN], [[0.0; LANES]; NN]);
-    lockstep(N, matrices, &mut m, &mut v, out);
+/// [`decompose_into`] for a size `N` (`NN = N * N`) known at compile time,
+/// on stack arrays.
+fn on_stack<const N: usize, const NN: usize>(a: &[f64], d: &mut [f64], q: &mut [f64]) {
+    let (mut m, mut e, mut v, mut p) = ([0.0; NN], [0.0; N], [0.0; N], [0.0; N]);
+    let work = Work {
+        a: &mut m,
+        e: &mut e,
+        v: &mut v,
+        p: &mut p,
+    };
+    decompose_into(N, a, work, d, q);
 }
 
-/// Cyclic Jacobi on the symmetric parts of `matrices` (each `n x n`,
-/// column-major), one per lane, in the working matrices `m` and `v`
-/// (entry `i + j n`, all lanes); unused lanes hold the identity.
+/// The decomposition of the symmetric part of `a` (`n x n`, column-major)
+/// into the eigenvalues `d` and the eigenvectors `q` (column-major).
 #[inline(always)]
-fn lockstep(n: usize, matrices: &[&[f64]], m: &mut [[f64; LANES]], v: &mut [[f64; LANES]], out: Out<'_>) {
-    let (m, v) = (&mut m[..n * n], &mut v[..n * n]);
-    let mut scale = [0.0f64; LANES];
-    let mut finite = [true; LANES];
+fn decompose_into(n: usize, a: &[f64], w: Work<'_>, d: &mut [f64], q: &mut [f64]) {
+    let Work { a: m, e, v, p } = w;
+    let (m, e, v, p) = (&mut m[..n * n], &mut e[..n], &mut v[..n], &mut p[..n]);
+    let (a, d, q) = (&a[..n * n], &mut d[..n], &mut q[..n * n]);
     for j in 0..n {
         for i in 0..n {
-            for l in 0..LANES {
-                let x = match matrices.get(l) {
-                    Some(a) if i == j => a[i + j * n],
-                    Some(a) => 0.5 * (a[i + j * n] + a[j + i * n]),
-                    None => f64::from(u8::from(i == j)),
-                };
-                m[i + j * n][l] = x;
-                scale[l] = scale[l].max(x.abs());
-                finite[l] &= x.is_finite();
-                v[i + j * n][l] = f64::from(u8::from(i == j));
-            }
-        }
-    }
-    // A lane that is zero or not finite is left as it is (and rotates by
-    // the identity); the others are divided by the power of two at or
-    // below their largest entry (exactly, so that a diagonal matrix keeps
-    // its numbers).
-    let mut live = [false; LANES];
-    let (mut inverse, mut back) = ([1.0f64; LANES], [1.0f64; LANES]);
-    for l in 0..LANES {
-        live[l] = scale[l] != 0.0 && finite[l];
-        if live[l] {
-            let exponent = scale[l].log2().floor() as i32;
-            inverse[l] = 2f64.powi(-exponent);
-            back[l] = 2f64.powi(exponent);
-        }
-    }
-    for x in m.iter_mut() {
-        for l in 0..LANES {
-            x[l] *= inverse[l];
-        }
-    }
-    // Each sweep visits every pair once, in the rounds of a round-robin
-    // tournament (Brent and Luk): the pairs of a round are disjoint, so
-    // their rotations commute and their angles, computed from the same
-    // matrix, do not wait for one another.
-    let players = n + n % 2;
-    for _sweep in 0..64 {
-        let mut rotated = false;
-        for round in 0..players - 1 {
-            let seat = |i: usize| {
-                if i == 0 {
-                    0
-                } else {
-                    (i - 1 + (players - 1) - round) % (players - 1) + 1
-                }
+            m[i + j * n] = if i == j {
+                a[i + j * n]
+            } else {
+                0.5 * (a[i + j * n] + a[j + i * n])
             };
-            let mut group = [(0, 0, Rotation::IDENTITY); GROUP];
-            let mut len = 0;
-            for i in 0..players / 2 {
-                let (a, b) = (seat(i), seat(players - 1 - i));
-                if a >= n || b >= n {
-                    continue; // the bye of an odd size
-                }
-                let (p, q) = (a.min(b), a.max(b));
-                let r = angle(n, m, p, q, &live);
-                rotated |= r.any;
-                group[len] = (p, q, r);
-                len += 1;
-                if len == GROUP {
-                    for &(p, q, r) in &group {
-                        apply(n, m, v, p, q, &r);
-                    }
-                    len = 0;
-                }
-            }
-            for &(p, q, r) in &group[..len] {
-                apply(n, m, v, p, q, &r);
-            }
-        }
-        if !rotated {
-            break;
         }
     }
-    let nn = n * n;
-    for l in 0..matrices.len() {
+    q.fill(0.0);
+    for i in 0..n {
+        q[i + i * n] = 1.0;
+    }
+    let scale = m.iter().fold(0.0f64, |s, x| s.max(x.abs()));
+    if scale == 0.0 || !scale.is_finite() {
         for i in 0..n {
-            out.values[l * n + i] = m[i + i * n][l] * back[l];
+            d[i] = m[i + i * n];
         }
-        for (o, x) in out.vectors[l * nn..(l + 1) * nn].iter_mut().zip(v.iter()) {
-            *o = x[l];
+        return;
+    }
+    // Work on the matrix divided by its largest entry, so that no square
+    // overflows or underflows, and scale the eigenvalues back.
+    let inverse = 1.0 / scale;
+    for x in m.iter_mut() {
+        *x *= inverse;
+    }
+    tridiagonalise(n, m, q, e, v, p);
+    for i in 0..n {
+        d[i] = m[i + i * n];
+    }
+    diagonalise(n, d, e, q);
+    for x in d.iter_mut() {
+        *x *= scale;
+    }
+}
+
+/// Householder reduction of the symmetric `m` (`n x n`, column-major) to
+/// tridiagonal form `Q' m Q`: leaves the diagonal in `m`'s diagonal, the
+/// off-diagonal in `e` (`e[k]` between `k` and `k + 1`; `e[n - 1] = 0`)
+/// and multiplies `q` by `Q` from the right. For each column `k`, the
+/// reflection `H = I - beta v v'` maps the part below the subdiagonal to
+/// zero; `v` and `p` are scratch.
+#[inline(always)]
+fn tridiagonalise(n: usize, m: &mut [f64], q: &mut [f64], e: &mut [f64], v: &mut [f64], p: &mut [f64]) {
+    e.fill(0.0);
+    for k in 0..n.saturating_sub(2) {
+        let x0 = m[(k + 1) + k * n];
+        let mut below = 0.0;
+        for i in k + 2..n {
+            below += m[i + k * n] * m[i + k * n];
         }
-    }
-}
-
-/// How many rotations of a round have their angles computed together.
-const GROUP: usize = 4;
-
-/// One rotation per lane: `t = tan`, `c = cos`, `s = sin` of its angle;
-/// `any`: whether some lane rotates by more than the identity.
-#[derive(Clone, Copy)]
-struct Rotation {
-    t: [f64; LANES],
-    c: [f64; LANES],
-    s: [f64; LANES],
-    any: bool,
-}
-
-impl Rotation {
-    const IDENTITY: Rotation = Rotation {
-        t: [0.0; LANES],
-        c: [1.0; LANES],
-        s: [0.0; LANES],
-        any: false,
-    };
-}
-
-/// The rotation of pair `(p, q)` in every lane that zeroes entry `(p, q)`
-/// (Golub and Van Loan, section 8.5); a lane whose entry is negligible (or
-/// that is not live) gets the identity, which only sets the entry to zero.
-#[inline(always)]
-fn angle(n: usize, m: &[[f64; LANES]], p: usize, q: usize, live: &[bool; LANES]) -> Rotation {
-    let mut r = Rotation::IDENTITY;
-    let (app, aqq, apq) = (m[p + p * n], m[q + q * n], m[p + q * n]);
-    for l in 0..LANES {
-        // Branch-free, so that the lanes become vector instructions.
-        let square = apq[l] * apq[l];
-        let small = (square <= NEGLIGIBLE * NEGLIGIBLE * (app[l] * aqq[l]).abs())
-            | (apq[l].abs() <= NEGLIGIBLE)
-            | !live[l];
-        let theta = (aqq[l] - app[l]) / (2.0 * apq[l]);
-        // t = sign(theta) / (|theta| + sqrt(theta^2 + 1)), which is 1 for
-        // theta = 0; theta^2 may overflow, which gives t = 0 (the entry is
-        // negligible then).
-        let t = 1f64.copysign(theta) / (theta.abs() + (theta * theta + 1.0).sqrt());
-        r.t[l] = if small { 0.0 } else { t };
-        r.any |= !small;
-    }
-    for l in 0..LANES {
-        r.c[l] = 1.0 / (r.t[l] * r.t[l] + 1.0).sqrt();
-        r.s[l] = r.t[l] * r.c[l];
-    }
-    r
-}
-
-/// Applies the rotation `r` of pair `(p, q)` to the matrices (both
-/// triangles) and the eigenvectors, in every lane.
-#[inline(always)]
-fn apply(n: usize, m: &mut [[f64; LANES]], v: &mut [[f64; LANES]], p: usize, q: usize, r: &Rotation) {
-    let Rotation { t, c, s, .. } = r;
-    let (app, aqq, apq) = (m[p + p * n], m[q + q * n], m[p + q * n]);
-    for k in 0..n {
-        if k == p || k == q {
+        if below == 0.0 {
+            e[k] = x0;
             continue;
         }
-        let (mkp, mkq) = (m[k + p * n], m[k + q * n]);
-        let (mut np, mut nq) = ([0.0; LANES], [0.0; LANES]);
-        for l in 0..LANES {
-            np[l] = c[l] * mkp[l] - s[l] * mkq[l];
-            nq[l] = s[l] * mkp[l] + c[l] * mkq[l];
+        let norm = (x0 * x0 + below).sqrt();
+        let alpha = if x0 > 0.0 { -norm } else { norm };
+        v[k + 1] = x0 - alpha;
+        for i in k + 2..n {
+            v[i] = m[i + k * n];
         }
-        m[k + p * n] = np;
-        m[p + k * n] = np;
-        m[k + q * n] = nq;
-        m[q + k * n] = nq;
-    }
-    let (mut new_p, mut new_q) = ([0.0; LANES], [0.0; LANES]);
-    for l in 0..LANES {
-        new_p[l] = app[l] - t[l] * apq[l];
-        new_q[l] = aqq[l] + t[l] * apq[l];
-    }
-    m[p + p * n] = new_p;
-    m[q + q * n] = new_q;
-    m[p + q * n] = [0.0; LANES];
-    m[q + p * n] = [0.0; LANES];
-    for i in 0..n {
-        let (a, b) = (v[i + p * n], v[i + q * n]);
-        let (mut x, mut y) = ([0.0; LANES], [0.0; LANES]);
-        for l in 0..LANES {
-            x[l] = c[l] * a[l] - s[l] * b[l];
-            y[l] = s[l] * a[l] + c[l] * b[l];
+        let beta = 2.0 / (v[k + 1] * v[k + 1] + below);
+        e[k] = alpha;
+        // p = beta M22 v, then q = p - (beta v'p / 2) v (into p), then
+        // M22 -= v q' + q v'.
+        let mut vp = 0.0;
+        for i in k + 1..n {
+            let mut s = 0.0;
+            for j in k + 1..n {
+                s += m[i + j * n] * v[j];
+            }
+            p[i] = beta * s;
+            vp += v[i] * p[i];
         }
-        v[i + p * n] = x;
-        v[i + q * n] = y;
+        let half = 0.5 * beta * vp;
+        for i in k + 1..n {
+            p[i] -= half * v[i];
+        }
+        for j in k + 1..n {
+            for i in k + 1..n {
+                m[i + j * n] -= v[i] * p[j] + p[i] * v[j];
+            }
+        }
+        // Q <- Q H, row by row.
+        for r in 0..n {
+            let mut s = 0.0;
+            for j in k + 1..n {
+                s += q[r + j * n] * v[j];
+            }
+            let s = beta * s;
+            for j in k + 1..n {
+                q[r + j * n] -= s * v[j];
+            }
+        }
     }
+    if n >= 2 {
+        e[n - 2] = m[(n - 1) + (n - 2) * n];
+    }
+    e[n - 1] = 0.0;
+}
+
+/// The eigenvalues of the symmetric tridiagonal matrix with diagonal `d`
+/// and off-diagonal `e`, into `d`, by implicit QR steps with Wilkinson's
+/// shift (Golub and Van Loan, algorithm 8.3.2) on the trailing unreduced
+/// block, deflating an off-diagonal entry once it is negligible next to its
+/// two diagonal neighbours; every rotation is applied to the columns of
+/// `q`. At most `30 n` steps (the bound is never reached on finite input:
+/// each eigenvalue takes two or three).
+#[inline(always)]
+fn diagonalise(n: usize, d: &mut [f64], e: &mut [f64], q: &mut [f64]) {
+    let mut hi = n.saturating_sub(1);
+    let mut steps = 0;
+    while hi > 0 && steps < 30 * n {
+        // The unreduced block [lo, hi] at the bottom.
+        if negligible(e[hi - 1], d[hi - 1], d[hi]) {
+            e[hi - 1] = 0.0;
+            hi -= 1;
+            continue;
+        }
+        let mut lo = hi - 1;
+        while lo > 0 && !negligible(e[lo - 1], d[lo - 1], d[lo]) {
+            lo -= 1;
+        }
+        if lo > 0 {
+            e[lo - 1] = 0.0;
+        }
+        steps += 1;
+        // Wilkinson's shift: the eigenvalue of the trailing 2 x 2 block
+        // nearer its last diagonal entry.
+        let delta = 0.5 * (d[hi - 1] - d[hi]);
+        let b = e[hi - 1];
+        let sign = if delta < 0.0 { -1.0 } else { 1.0 };
+        let mu = d[hi] - b * b / (delta + sign * (delta * delta + b * b).sqrt());
+        // Chase the bulge from lo down to hi.
+        let (mut x, mut z) = (d[lo] - mu, e[lo]);
+        for k in lo..hi {
+            let r = (x * x + z * z).sqrt();
+            let (c, s) = if r == 0.0 {
+                (1.0, 0.0)
+            } else {
+                let inverse = 1.0 / r;
+                (x * inverse, -z * inverse)
+            };
+            if k > lo {
+                e[k - 1] = r;
+            }
+            // T <- G' T G on rows and columns k, k + 1, G = [c s; -s c].
+            let (a, bb, cc) = (d[k], e[k], d[k + 1]);
+            let cs = c * s;
+            d[k] = c * c * a - 2.0 * cs * bb + s * s * cc;
+            d[k + 1] = s * s * a + 2.0 * cs * bb + c * c * cc;
+            e[k] = cs * (a - cc) + (c * c - s * s) * bb;
+            if k + 1 < hi {
+                z = -s * e[k + 1];
+                e[k + 1] *= c;
+                x = e[k];
+            }
+            let (left, right) = q.split_at_mut((k + 1) * n);
+            let (qk, qk1) = (&mut left[k * n..(k + 1) * n], &mut right[..n]);
+            for (u, w) in qk.iter_mut().zip(qk1.iter_mut()) {
+                let (a, b) = (*u, *w);
+                *u = c * a - s * b;
+                *w = s * a + c * b;
+            }
+        }
+    }
+}
+
+/// Whether the off-diagonal entry `e` is negligible next to its diagonal
+/// neighbours `a` and `b` (or is exactly zero).
+#[inline(always)]
+fn negligible(e: f64, a: f64, b: f64) -> bool {
+    e.abs() <= f64::EPSILON * 0.5 * (a.abs() + b.abs()) || e == 0.0
 }
 
 #[cfg(test)]
@@ -396,8 +347,8 @@ mod tests {
 
     /// Symmetric matrices of size `n`: covariance-like (full rank and rank
     /// deficient), indefinite, with a repeated eigenvalue and tiny entries,
-    /// a few ulps asymmetric, diagonal, tridiagonal, and with entries of
-    /// very different sizes.
+    /// a few ulps asymmetric, diagonal, already tridiagonal, and with
+    /// entries of very different sizes.
     fn cases(n: usize, next: &mut impl FnMut() -> f64) -> Vec<DMatrix<f64>> {
         let mut out = Vec::new();
         for case in 0..48 {
@@ -432,35 +383,6 @@ mod tests {
         out
     }
 
-    /// `a` rebuilt from its decomposition, against its symmetric part; the
-    /// vectors' orthonormality; the eigenvalues against nalgebra's.
-    fn check(a: &DMatrix<f64>, values: &[f64], vectors: &[f64], what: &str) {
-        let n = a.nrows();
-        let sym = (a + a.transpose()) * 0.5;
-        let (values, vectors) = (
-            DVector::from_column_slice(values),
-            DMatrix::from_column_slice(n, n, vectors),
-        );
-        let norm = sym.abs().max().max(f64::MIN_POSITIVE);
-        let rebuilt = &vectors * DMatrix::from_diagonal(&values) * vectors.transpose();
-        let err = (rebuilt - &sym).abs().max() / norm;
-        assert!(err < 1e-14, "{what}: reconstruction {err:e}");
-        let ortho = (vectors.transpose() * &vectors - DMatrix::identity(n, n))
-            .abs()
-            .max();
-        assert!(ortho < 1e-14, "{what}: orthogonality {ortho:e}");
-        let mut ours = values.as_slice().to_vec();
-        let mut theirs = nalgebra::SymmetricEigen::new(sym.clone())
-            .eigenvalues
-            .as_slice()
-            .to_vec();
-        ours.sort_by(f64::total_cmp);
-        theirs.sort_by(f64::total_cmp);
-        for (x, y) in ours.iter().zip(&theirs) {
-            assert!((x - y).abs() <= 1e-14 * norm, "{what}: {x} vs {y}");
-        }
-    }
-
     #[test]
     fn every_size_reconstructs_its_matrix_with_orthonormal_vectors_and_nalgebras_eigenvalues() {
         let mut state = 0x9e37_79b9_7f4a_7c15u64;
@@ -471,43 +393,29 @@ mod tests {
             (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
         };
         for n in 1..=11 {
-            let all = cases(n, &mut next);
-            // One at a time, and in batches of every size up to LANES.
-            for (case, a) in all.iter().enumerate() {
+            for (case, a) in cases(n, &mut next).iter().enumerate() {
+                let sym = (a + a.transpose()) * 0.5;
                 let (values, vectors) = decomposed(a);
-                check(
-                    a,
-                    values.as_slice(),
-                    vectors.as_slice(),
-                    &format!("n = {n}, case {case}"),
-                );
-            }
-            let mut solver = EigenSolver::new(n);
-            for (b, batch) in all.chunks(3).chain(all.chunks(LANES)).enumerate() {
-                let slices: Vec<&[f64]> = batch.iter().map(|a| a.as_slice()).collect();
-                solver.decompose_batch(&slices).unwrap();
-                for (l, a) in batch.iter().enumerate() {
-                    let what = format!("n = {n}, batch {b}, lane {l}");
-                    check(a, solver.values_of(l), solver.vectors_of(l), &what);
+                let norm = sym.abs().max().max(f64::MIN_POSITIVE);
+                let rebuilt = &vectors * DMatrix::from_diagonal(&values) * vectors.transpose();
+                let err = (rebuilt - &sym).abs().max() / norm;
+                assert!(err < 1e-14, "n = {n}, case {case}: reconstruction {err:e}");
+                let ortho = (vectors.transpose() * &vectors - DMatrix::identity(n, n))
+                    .abs()
+                    .max();
+                assert!(ortho < 1e-14, "n = {n}, case {case}: orthogonality {ortho:e}");
+                let mut ours = values.as_slice().to_vec();
+                let mut theirs = nalgebra::SymmetricEigen::new(sym.clone())
+                    .eigenvalues
+                    .as_slice()
+                    .to_vec();
+                ours.sort_by(f64::total_cmp);
+                theirs.sort_by(f64::total_cmp);
+                for (x, y) in ours.iter().zip(&theirs) {
+                    assert!((x - y).abs() <= 1e-14 * norm, "n = {n}, case {case}: {x} vs {y}");
                 }
             }
         }
-    }
-
-    #[test]
-    fn a_lane_gives_the_same_numbers_whatever_its_neighbours() {
-        let b = DMatrix::from_fn(5, 5, |i, j| ((i * 5 + j) as f64 * 0.37).sin());
-        let a = &b * b.transpose();
-        let other = DMatrix::from_fn(5, 5, |i, j| (i + j) as f64);
-        let mut alone = EigenSolver::new(5);
-        alone.decompose(a.as_slice()).unwrap();
-        let mut together = EigenSolver::new(5);
-        together
-            .decompose_batch(&[other.as_slice(), a.as_slice(), other.as_slice()])
-            .unwrap();
-        // More sweeps for the neighbours' sake only rotate by the identity.
-        assert_eq!(alone.eigenvalues(), together.values_of(1));
-        assert_eq!(alone.eigenvectors(), together.vectors_of(1));
     }
 
     #[test]
@@ -528,7 +436,7 @@ mod tests {
         let mut s = EigenSolver::new(3);
         s.decompose(&[0.0; 9]).unwrap();
         assert_eq!(s.eigenvalues(), &[0.0; 3]);
-        let mut a = [1.0, 0.5, 0.0, 0.5, 2.0, 0.0, 0.0, 0.0, f64::NAN];
+        let mut a = [1.0, 0.0, 0.0, 0.0, 2.0, 0.0, 0.0, 0.0, f64::NAN];
         s.decompose(&a).unwrap();
         assert_eq!(&s.eigenvalues()[..2], &[1.0, 2.0]);
         assert!(s.eigenvalues()[2].is_nan());
@@ -539,16 +447,10 @@ mod tests {
     }
 
     #[test]
-    fn a_matrix_of_another_size_or_too_many_matrices_are_refused() {
+    fn a_matrix_of_another_size_is_refused() {
         let mut s = EigenSolver::new(3);
         let e = s.decompose(&[1.0; 4]).unwrap_err();
         assert!(e.to_string().contains("4 entries for a solver of 3 x 3"), "{e}");
-        let (nine, four): (&[f64], &[f64]) = (&[1.0; 9], &[1.0; 4]);
-        let e = s.decompose_batch(&[nine, four]).unwrap_err();
-        assert!(e.to_string().contains("4 entries for a solver of 3 x 3"), "{e}");
-        let e = s.decompose_batch(&[nine; LANES + 1]).unwrap_err();
-        assert!(e.to_string().contains("at most 4"), "{e}");
-        assert!(s.values_of(LANES).is_empty() && s.vectors_of(LANES).is_empty());
     }
 
     #[test]

@@ -6,6 +6,7 @@
 //! * [`Weighting`] and [`weights`] (`weighting.rs`): costs into weights.
 //! * [`run`], [`Problem`], [`Observer`] (`run.rs`): the loop and its hooks.
 //! * [`Samples`] (`samples.rs`): the `K` samples of an update in one buffer.
+//! * `normal.rs`: the batch ziggurat of the standard normal draws.
 //! * `eigen.rs`: the symmetric eigen-decomposition (Householder and QR) the
 //!   bounds of full covariances need, in buffers allocated once.
 //!
