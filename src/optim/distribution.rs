@@ -118,15 +118,20 @@ impl JointDistribution {
                 }
             }
         }
+        for (column, root) in f.chunks_exact_mut(n).zip(roots) {
+            for x in column.iter_mut() {
+                *x *= root;
+            }
+        }
         match n {
-            2 => rebuild::<2>(f, cov, self.eigenvalues.as_slice()),
-            3 => rebuild::<3>(f, cov, self.eigenvalues.as_slice()),
-            4 => rebuild::<4>(f, cov, self.eigenvalues.as_slice()),
-            5 => rebuild::<5>(f, cov, self.eigenvalues.as_slice()),
-            6 => rebuild::<6>(f, cov, self.eigenvalues.as_slice()),
-            7 => rebuild::<7>(f, cov, self.eigenvalues.as_slice()),
-            8 => rebuild::<8>(f, cov, self.eigenvalues.as_slice()),
-            _ => rebuild_any(n, f, cov, self.eigenvalues.as_slice()),
+            2 => covariance_of::<2>(f, cov),
+            3 => covariance_of::<3>(f, cov),
+            4 => covariance_of::<4>(f, cov),
+            5 => covariance_of::<5>(f, cov),
+            6 => covariance_of::<6>(f, cov),
+            7 => covariance_of::<7>(f, cov),
+            8 => covariance_of::<8>(f, cov),
+            _ => covariance_of_any(n, f, cov),
         }
     }
 
@@ -171,20 +176,13 @@ impl JointDistribution {
     }
 }
 
-/// Scales the eigenvectors in the columns of `f` (column-major `N x N`) by
-/// the square roots of their eigenvalues, `F = V diag(sqrt(values))`, and
-/// writes `F F' = V diag(values) V'` into `cov` (exactly symmetric: each
-/// entry is computed once), with `N` known at compile time.
-fn rebuild<const N: usize>(f: &mut [f64], cov: &mut [f64], values: &[f64]) {
-    let (columns, _) = f.as_chunks_mut::<N>();
-    for (column, &value) in columns.iter_mut().zip(values) {
-        let root = value.max(0.0).sqrt();
-        for x in column.iter_mut() {
-            *x *= root;
-        }
-    }
+/// Writes `F F'` of the factor `f` (column-major `N x N`) into `cov`
+/// (exactly symmetric: each entry is computed once), with `N` known at
+/// compile time.
+fn covariance_of<const N: usize>(f: &[f64], cov: &mut [f64]) {
+    let (columns, _) = f.as_chunks::<N>();
     let mut out = [[0.0f64; N]; N];
-    for column in columns.iter() {
+    for column in columns {
         for (j, out_j) in out.iter_mut().enumerate() {
             for (o, &fi) in out_j.iter_mut().zip(column.iter()) {
                 *o += fi * column[j];
@@ -199,14 +197,8 @@ fn rebuild<const N: usize>(f: &mut [f64], cov: &mut [f64], values: &[f64]) {
     }
 }
 
-/// [`rebuild`] for any size `n`.
-fn rebuild_any(n: usize, f: &mut [f64], cov: &mut [f64], values: &[f64]) {
-    for (column, &value) in f.chunks_exact_mut(n).zip(values) {
-        let root = value.max(0.0).sqrt();
-        for x in column.iter_mut() {
-            *x *= root;
-        }
-    }
+/// [`covariance_of`] for any size `n`.
+fn covariance_of_any(n: usize, f: &[f64], cov: &mut [f64]) {
     for j in 0..n {
         for i in 0..=j {
             let s: f64 = (0..n).map(|k| f[i + k * n] * f[j + k * n]).sum();

@@ -6,10 +6,12 @@
 //! update decomposes one per joint, every update: 600 per session. The
 //! reduction takes `B - 2` reflections; the QR steps then converge
 //! cubically, about two per eigenvalue, each a chain of `B` plane
-//! rotations. That is about a third of the work of cyclic Jacobi, which
-//! needs five to six sweeps of ten rotations on these matrices (measured
-//! on a paper session's covariances; the guide's *Speed and memory*
-//! chapter has the numbers). One algorithm serves every size: sizes 2 to
+//! rotations: about 5.8 k instructions per matrix against the 7.6 k of
+//! the cyclic Jacobi it replaced, which needs five to six sweeps of ten
+//! rotations on these matrices (callgrind, on a paper session's
+//! covariances; in time per matrix the two are about equal, since every
+//! rotation of a QR step waits for the one before; the guide's *Speed and
+//! memory* chapter has the numbers). One algorithm serves every size: sizes 2 to
 //! 8 run it on stack arrays of their size, so that the compiler sees the
 //! size as a constant, and other sizes on the solver's own buffers.
 //! Eigenvalues are accurate to a few ulps of the matrix's norm and the

@@ -44,6 +44,17 @@ struct Tables {
     f: [f64; LAYERS + 1],
 }
 
+impl Tables {
+    /// The layer and the point of one word: the low 8 bits choose the
+    /// layer `i`, the top 53 a uniform `u` in `[-1, 1)`; the point is
+    /// `u x[i]`.
+    #[inline(always)]
+    fn point(&self, bits: u64) -> (usize, f64) {
+        let i = (bits & 0xff) as usize;
+        (i, (((bits >> 11) as f64) * TWO_TO_MINUS_52 - 1.0) * self.x[i])
+    }
+}
+
 /// `exp(-x^2 / 2)`, the unnormalised density.
 fn density(x: f64) -> f64 {
     (-0.5 * x * x).exp()
@@ -99,8 +110,7 @@ pub fn fill_standard_normal<R: Rng + ?Sized>(rng: &mut R, out: &mut [f64]) {
             *w = rng.next_u64();
         }
         for (z, &bits) in chunk.iter_mut().zip(words.iter()) {
-            let i = (bits & 0xff) as usize;
-            let x = (((bits >> 11) as f64) * TWO_TO_MINUS_52 - 1.0) * t.x[i];
+            let (i, x) = t.point(bits);
             *z = if x.abs() < t.x[i + 1] {
                 x
             } else {
@@ -130,9 +140,7 @@ fn beyond_the_rectangle<R: Rng + ?Sized>(rng: &mut R, t: &Tables, mut i: usize, 
         if height < density(x) {
             return x;
         }
-        let bits = rng.next_u64();
-        i = (bits & 0xff) as usize;
-        x = (((bits >> 11) as f64) * TWO_TO_MINUS_52 - 1.0) * t.x[i];
+        (i, x) = t.point(rng.next_u64());
         if x.abs() < t.x[i + 1] {
             return x;
         }
