@@ -4,7 +4,10 @@
 //! * [`PiBB`] and its configuration (`pibb.rs`): ask, tell, update, bounds.
 //! * [`JointDistribution`] (`distribution.rs`): one joint's Gaussian.
 //! * [`Weighting`] and [`weights`] (`weighting.rs`): costs into weights.
-//! * [`run`], [`Problem`], [`Observer`] (`run.rs`): the loop and its hooks.
+//! * [`CmaEs`] (`cmaes.rs`): CMA-ES proper, one covariance over all joints
+//!   with evolution paths, the strategy PI^BB is compared with.
+//! * [`run`], [`Optimizer`], [`Problem`], [`Observer`] (`run.rs`): the loop,
+//!   what it drives, and its hooks.
 //! * [`Samples`] (`samples.rs`): the `K` samples of an update in one buffer.
 //! * `normal.rs`: the batch ziggurat of the standard normal draws.
 //! * `eigen.rs`: the symmetric eigen-decomposition (Householder and QR) the
@@ -12,6 +15,7 @@
 //!
 //! Knows nothing of arms: it imports only the foundation.
 
+mod cmaes;
 mod distribution;
 pub(crate) mod eigen;
 mod normal;
@@ -20,12 +24,13 @@ mod run;
 mod samples;
 mod weighting;
 
+pub use cmaes::CmaEs;
 pub use distribution::{Bounds, DEFAULT_FLOOR, JointDistribution};
 pub use normal::fill_standard_normal;
 pub use pibb::{
-    CovarianceForm, DEFAULT_H, DEFAULT_LAMBDA_INIT, DEFAULT_SAMPLES, MAX_SAMPLES, PiBB, PiBBConfig,
-    UpdateInfo,
+    CovarianceForm, CovarianceUpdate, DEFAULT_H, DEFAULT_LAMBDA_INIT, DEFAULT_SAMPLES, MAX_SAMPLES, PiBB,
+    PiBBConfig, UpdateInfo,
 };
-pub use run::{Evaluation, Flow, Observer, Problem, UpdateState, run};
+pub use run::{Evaluation, Flow, Observer, Optimizer, Problem, UpdateState, run};
 pub use samples::Samples;
 pub use weighting::{DEFAULT_ELITES, Weighting, weights};

@@ -66,6 +66,30 @@ pub enum CovarianceForm {
     Diagonal,
 }
 
+/// How an update sets each joint's covariance.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+pub enum CovarianceUpdate {
+    /// The weighted covariance of the samples around the *old* mean
+    /// (PI^BB, SPEC §5; the default).
+    #[default]
+    AboutOldMean,
+    /// The weighted covariance around the *new* mean: the cross-entropy
+    /// method's fit of a Gaussian to its elites.
+    AboutNewMean,
+    /// No adaptation: every covariance stays `lambda_init I` (within the
+    /// bounds) and only the means move: a control without covariance
+    /// adaptation.
+    Fixed,
+}
+
+impl CovarianceUpdate {
+    /// `true` for the default, so that configurations that keep it
+    /// serialise as before this option existed.
+    pub fn is_default(&self) -> bool {
+        *self == Self::default()
+    }
+}
+
 /// Configuration of [`PiBB`].
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 #[non_exhaustive]
@@ -82,6 +106,11 @@ pub struct PiBBConfig {
     pub bounds: Bounds,
     /// The first of the `K` samples is the mean itself (2013 code).
     pub mean_as_first_sample: bool,
+    /// Around which mean the covariance is re-estimated, or not at all.
+    /// Left out of the serialised form when it is the default, so that the
+    /// fingerprints of PI^BB studies do not change.
+    #[serde(default, skip_serializing_if = "CovarianceUpdate::is_default")]
+    pub covariance_update: CovarianceUpdate,
 }
 
 impl Default for PiBBConfig {
@@ -93,6 +122,7 @@ impl Default for PiBBConfig {
             covariance: CovarianceForm::Full,
             bounds: Bounds::default(),
             mean_as_first_sample: false,
+            covariance_update: CovarianceUpdate::AboutOldMean,
         }
     }
 }
@@ -186,6 +216,8 @@ struct Workspace {
     order: Vec<usize>,
     /// The weights of [`PiBB::tell_samples`].
     weights: Vec<f64>,
+    /// The means before an update that re-centres the covariance.
+    old_mean: Vec<f64>,
 }
 
 impl PiBB {
@@ -207,6 +239,7 @@ impl PiBB {
             eigen: EigenSolver::new(n_basis),
             order: Vec::with_capacity(config.samples),
             weights: Vec::with_capacity(config.samples),
+            old_mean: Vec::new(),
         };
         let diagonal = config.covariance == CovarianceForm::Diagonal;
         let mut joints = vec![JointDistribution::isotropic(n_basis, config.lambda_init); n_joints];
@@ -383,6 +416,10 @@ impl PiBB {
     /// The update of checked samples (see [`PiBB::update`]).
     fn apply<'s>(&mut self, samples: impl Iterator<Item = &'s [f64]> + Clone, weights: &[f64]) {
         let diagonal = self.config.covariance == CovarianceForm::Diagonal;
+        let recentre = self.config.covariance_update == CovarianceUpdate::AboutNewMean;
+        if recentre {
+            self.work.old_mean.clone_from(&self.mean);
+        }
         let (joints, means) = (&mut self.joints[..], &mut self.mean[..]);
         match self.n_basis {
             2 => accumulate::<2, _>(joints, means, samples, weights, diagonal),
@@ -393,6 +430,18 @@ impl PiBB {
             7 => accumulate::<7, _>(joints, means, samples, weights, diagonal),
             8 => accumulate::<8, _>(joints, means, samples, weights, diagonal),
             _ => accumulate_dynamic(joints, means, samples, weights, diagonal, &mut self.work),
+        }
+        match self.config.covariance_update {
+            CovarianceUpdate::AboutOldMean => {}
+            CovarianceUpdate::AboutNewMean => {
+                recentre_covariances(&mut self.joints, &self.work.old_mean, weights, diagonal);
+            }
+            CovarianceUpdate::Fixed => {
+                for joint in &mut self.joints {
+                    joint.covariance.fill_with_identity();
+                    joint.covariance *= self.config.lambda_init;
+                }
+            }
         }
         let eigen = &mut self.work.eigen;
         bound_all(&mut self.joints, &self.config.bounds, diagonal, eigen);
@@ -537,6 +586,26 @@ fn accumulate<'s, const B: usize, I: Iterator<Item = &'s [f64]> + Clone>(
         }
         joint.mean.copy_from_slice(&mean);
         new_mean.copy_from_slice(&mean);
+    }
+}
+
+/// Moves every joint's covariance, accumulated around its old mean (the
+/// joints' means are already the new ones), to the new mean: with weights
+/// summing to `s`, `Σ P_k (x_k - new)(x_k - new)' = Σ P_k (x_k - old)(x_k - old)' - s d d'`
+/// for `d = new - old` (only the diagonal when `diagonal`).
+fn recentre_covariances(joints: &mut [JointDistribution], old_mean: &[f64], weights: &[f64], diagonal: bool) {
+    let s: f64 = weights.iter().sum();
+    let b = joints.first().map_or(0, |j| j.mean.len());
+    for (joint, old) in joints.iter_mut().zip(old_mean.chunks_exact(b.max(1))) {
+        let d: Vec<f64> = joint.mean.iter().zip(old).map(|(n, o)| n - o).collect();
+        for j in 0..b {
+            for i in 0..b {
+                if diagonal && i != j {
+                    continue;
+                }
+                joint.covariance[(i, j)] -= s * d[i] * d[j];
+            }
+        }
     }
 }
 

@@ -5,10 +5,65 @@
 
 use rand::Rng;
 
-use crate::error::{Error, ObserverError};
+use crate::error::{Error, ObserverError, OptimizerError};
 use crate::optim::distribution::JointDistribution;
 use crate::optim::pibb::PiBB;
 use crate::optim::samples::Samples;
+
+/// An ask/tell optimizer with one exploration magnitude per joint, as
+/// [`run`] drives it: [`PiBB`] (and its variants) and [`CmaEs`](crate::optim::CmaEs).
+pub trait Optimizer {
+    /// Samples per update, `K`.
+    fn samples(&self) -> usize;
+    /// Total dimension, joints x basis functions.
+    fn dim(&self) -> usize;
+    /// The current mean, all joints concatenated.
+    fn mean(&self) -> &[f64];
+    /// The exploration magnitude of each joint.
+    fn lambdas(&self) -> &[f64];
+    /// Each joint's (marginal) search distribution.
+    fn distributions(&self) -> &[JointDistribution];
+    /// Whether [`Optimizer::ask_into`] makes the first sample the mean
+    /// itself (so that a deterministic problem need not evaluate it again).
+    fn first_sample_is_mean(&self) -> bool;
+    /// Draws the `K` samples of an update into `samples`.
+    fn ask_into<R: Rng + ?Sized>(&mut self, rng: &mut R, samples: &mut Samples);
+    /// Turns the samples' costs into weights (summing to 1; non-finite
+    /// costs get 0); fails when no cost is finite.
+    fn weigh(&mut self, costs: &[f64], weights: &mut Vec<f64>) -> Result<(), OptimizerError>;
+    /// Updates the search distribution from weighted samples.
+    fn update_samples(&mut self, samples: &Samples, weights: &[f64]) -> Result<(), OptimizerError>;
+}
+
+impl Optimizer for PiBB {
+    fn samples(&self) -> usize {
+        self.config().samples
+    }
+    fn dim(&self) -> usize {
+        PiBB::dim(self)
+    }
+    fn mean(&self) -> &[f64] {
+        PiBB::mean(self)
+    }
+    fn lambdas(&self) -> &[f64] {
+        PiBB::lambdas(self)
+    }
+    fn distributions(&self) -> &[JointDistribution] {
+        PiBB::distributions(self)
+    }
+    fn first_sample_is_mean(&self) -> bool {
+        self.config().mean_as_first_sample
+    }
+    fn ask_into<R: Rng + ?Sized>(&mut self, rng: &mut R, samples: &mut Samples) {
+        PiBB::ask_into(self, rng, samples);
+    }
+    fn weigh(&mut self, costs: &[f64], weights: &mut Vec<f64>) -> Result<(), OptimizerError> {
+        PiBB::weigh(self, costs, weights)
+    }
+    fn update_samples(&mut self, samples: &Samples, weights: &[f64]) -> Result<(), OptimizerError> {
+        PiBB::update_samples(self, samples, weights)
+    }
+}
 
 /// What [`run`] optimises: evaluates a parameter vector.
 pub trait Problem {
@@ -120,11 +175,11 @@ fn poll<E>(
 /// `problem`, telling every observer (an observer's [`Flow::Stop`] makes
 /// the current update the last). Returns the evaluation of the final mean.
 ///
-/// The loop reuses its buffers ([`PiBB::ask_into`], [`PiBB::update_samples`]):
-/// after the first update it allocates only what the observers and the
-/// problem do.
-pub fn run<P: Problem, R: Rng + ?Sized>(
-    optimizer: &mut PiBB,
+/// The loop reuses its buffers ([`Optimizer::ask_into`],
+/// [`Optimizer::update_samples`]): after the first update it allocates only
+/// what the optimizer, the observers and the problem do.
+pub fn run<O: Optimizer, P: Problem, R: Rng + ?Sized>(
+    optimizer: &mut O,
     problem: &mut P,
     updates: usize,
     rng: &mut R,
@@ -146,8 +201,8 @@ pub fn run<P: Problem, R: Rng + ?Sized>(
         non_finite: 0,
     };
     let mut flow = poll(observers, |o| o.observe_init(&state))?;
-    let k = optimizer.config().samples;
-    let reuse_mean = optimizer.config().mean_as_first_sample && problem.is_deterministic();
+    let k = optimizer.samples();
+    let reuse_mean = optimizer.first_sample_is_mean() && problem.is_deterministic();
     let mut samples = Samples::zeros(k, optimizer.dim());
     let mut evals: Vec<P::Evaluation> = Vec::with_capacity(k);
     let mut costs = Vec::with_capacity(k);

@@ -40,8 +40,8 @@ pub use job::{Job, SessionResult};
 pub use preset::{Difference, Preset};
 pub use record::{ArmRecord, PresetRecord, STUDY_FORMAT, StudyRecord};
 pub use seeds::{SessionRng, rng_from_seed, session_seed};
-pub(crate) use seeds::{fnv1a, interactions_seed, pair_seed, task_figure_seed};
-pub use session::{DEFAULT_UPDATES, Mode, Session, SessionConfig, SessionRecord};
+pub(crate) use seeds::{bootstrap_seed, fnv1a, interactions_seed, pair_seed, task_figure_seed};
+pub use session::{Algorithm, DEFAULT_UPDATES, Mode, Session, SessionConfig, SessionRecord};
 pub use shard::{Shard, ShardWork};
 pub(crate) use statistics::{
     BOOTSTRAP_RESAMPLES, argmax, bootstrap_curves, median, percentile_interval, same_shape,

@@ -14,7 +14,9 @@ use crate::error::{Error, ObserverError, ParameterError};
 use crate::learn::distance;
 use crate::learn::{Cost, CostConfig, DynamicRollout, Policy, PolicyConfig, Rollout, Task};
 use crate::model::Morphology;
-use crate::optim::{Evaluation, Flow, Observer, PiBB, PiBBConfig, Problem, UpdateState, run};
+use crate::optim::{
+    CmaEs, Evaluation, Flow, Observer, Optimizer, PiBB, PiBBConfig, Problem, UpdateState, run,
+};
 use crate::sim::{Arm, DynamicArm, DynamicsConfig, Kinematics, check_inertia};
 use crate::study::seeds::rng_from_seed;
 
@@ -45,6 +47,30 @@ impl Mode {
     }
 }
 
+/// Which optimizer a session runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+pub enum Algorithm {
+    /// PI^BB, configured by [`SessionConfig::optimizer`] (the paper's; the
+    /// cross-entropy method and the fixed-σ control are PI^BB
+    /// configurations: [`Weighting::CrossEntropy`](crate::optim::Weighting)
+    /// and [`CovarianceUpdate`](crate::optim::CovarianceUpdate)).
+    #[default]
+    PiBB,
+    /// [`CmaEs`]: one covariance over all weights, with evolution paths.
+    /// Of [`SessionConfig::optimizer`] it uses `samples` and `lambda_init`
+    /// (`σ² C = lambda_init I` at the start) only: no floor, no bounds, no
+    /// mean as first sample.
+    CmaEs,
+}
+
+impl Algorithm {
+    /// `true` for PI^BB, the default (left out of serialised configurations,
+    /// so that their fingerprints stay those of before this choice existed).
+    pub fn is_default(&self) -> bool {
+        *self == Self::default()
+    }
+}
+
 /// Everything a session needs besides the arm, the target and the seed.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[non_exhaustive]
@@ -61,6 +87,9 @@ pub struct SessionConfig {
     pub kinematics: Kinematics,
     /// Kinematic (default) or dynamic rollouts.
     pub mode: Mode,
+    /// PI^BB (default) or CMA-ES.
+    #[serde(default, skip_serializing_if = "Algorithm::is_default")]
+    pub algorithm: Algorithm,
 }
 
 impl Default for SessionConfig {
@@ -72,6 +101,7 @@ impl Default for SessionConfig {
             updates: DEFAULT_UPDATES,
             kinematics: Kinematics::Rapier,
             mode: Mode::Kinematic,
+            algorithm: Algorithm::PiBB,
         }
     }
 }
@@ -312,15 +342,31 @@ impl<'a> Session<'a> {
 
     fn run_with<P: Problem<Evaluation = Cost>>(
         &self,
+        rollout: P,
+        observers: &mut [&mut dyn Observer<Cost>],
+        terminal_tip: impl Fn(&mut P, &[f64]) -> Result<[f64; 2], ParameterError>,
+    ) -> Result<SessionRecord, Error> {
+        let (joints, basis) = (self.morphology.dofs(), self.policy.n_basis());
+        let o = &self.config.optimizer;
+        match self.config.algorithm {
+            Algorithm::PiBB => {
+                let optimizer = PiBB::new(*o, joints, basis)?;
+                self.run_optimizer(optimizer, rollout, observers, terminal_tip)
+            }
+            Algorithm::CmaEs => {
+                let optimizer = CmaEs::new(o.samples, o.lambda_init, joints, basis)?;
+                self.run_optimizer(optimizer, rollout, observers, terminal_tip)
+            }
+        }
+    }
+
+    fn run_optimizer<O: Optimizer, P: Problem<Evaluation = Cost>>(
+        &self,
+        mut optimizer: O,
         mut rollout: P,
         observers: &mut [&mut dyn Observer<Cost>],
         terminal_tip: impl Fn(&mut P, &[f64]) -> Result<[f64; 2], ParameterError>,
     ) -> Result<SessionRecord, Error> {
-        let mut optimizer = PiBB::new(
-            self.config.optimizer,
-            self.morphology.dofs(),
-            self.policy.n_basis(),
-        )?;
         let mut rng = rng_from_seed(self.seed);
         let mut recorder = Recorder::default();
         let mut all: Vec<&mut dyn Observer<Cost>> = Vec::with_capacity(observers.len() + 1);

@@ -3,7 +3,7 @@
 
 use nalgebra::{DMatrix, SymmetricEigen};
 use pdff::error::OptimizerError;
-use pdff::optim::{Bounds, CovarianceForm, PiBB, PiBBConfig, Problem, Weighting, weights};
+use pdff::optim::{Bounds, CovarianceForm, CovarianceUpdate, PiBB, PiBBConfig, Problem, Weighting, weights};
 use rand::SeedableRng;
 
 fn close(a: f64, b: f64, tol: f64) -> bool {
@@ -456,4 +456,97 @@ fn a_deterministic_problem_is_not_evaluated_again_at_the_mean_as_first_sample() 
             "first sample is the mean: {first_is_mean}"
         );
     }
+}
+
+/// The cross-entropy variant re-centres the covariance on the new mean:
+/// the hand example's samples around its new mean (0.32015667, 0.80071549),
+/// Σ P_k (θ_k - θ')(θ_k - θ')' = Σ P_k θ_k θ_k' - θ' θ'', for 5 basis sizes
+/// (the unrolled kernels and the general one), full and diagonal.
+#[test]
+fn the_cross_entropy_variant_takes_the_covariance_around_the_new_mean() {
+    let samples = vec![vec![1.0, 0.0], vec![0.0, 2.0], vec![-1.0, 1.0]];
+    let mut c = config(1.0, 1e-9);
+    c.covariance_update = CovarianceUpdate::AboutNewMean;
+    let mut es = PiBB::new(c, 1, 2).unwrap();
+    es.tell(&samples, &[1.0, 2.0, 3.0]).unwrap();
+    let (m0, m1) = (0.32015667, 0.80071549);
+    let want = [
+        [0.69280411 - m0 * m0, -0.18632372 - m0 * m1],
+        [-0.18632372 - m0 * m1, 1.41510727 - m1 * m1],
+    ];
+    let cov = es.distributions()[0].covariance();
+    for (i, row) in want.iter().enumerate() {
+        for (j, w) in row.iter().enumerate() {
+            assert!(close(cov[(i, j)], *w, 1e-7), "{cov}");
+        }
+    }
+    // Any basis size, two joints, both forms: against the direct formula.
+    for b in [1, 3, 5, 9] {
+        for form in [CovarianceForm::Full, CovarianceForm::Diagonal] {
+            let mut c = config(2.0, 1e-12);
+            c.samples = 6;
+            c.covariance = form;
+            c.covariance_update = CovarianceUpdate::AboutNewMean;
+            let mut es = PiBB::new(c, 2, b).unwrap();
+            let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(b as u64);
+            let samples = es.ask(&mut rng);
+            let costs: Vec<f64> = (0..6).map(|k| k as f64).collect();
+            let w = weights(Weighting::PiBB { h: 2.0 }, &costs).unwrap();
+            es.tell(&samples, &costs).unwrap();
+            for m in 0..2 {
+                let mean = &es.mean()[m * b..(m + 1) * b];
+                let cov = es.distributions()[m].covariance();
+                for i in 0..b {
+                    for j in 0..b {
+                        if form == CovarianceForm::Diagonal && i != j {
+                            continue;
+                        }
+                        let direct: f64 = samples
+                            .iter()
+                            .zip(&w)
+                            .map(|(s, wk)| wk * (s[m * b + i] - mean[i]) * (s[m * b + j] - mean[j]))
+                            .sum();
+                        assert!(
+                            close(
+                                cov[(i, j)],
+                                direct.max(if i == j { 1e-12 } else { f64::MIN }),
+                                1e-12
+                            ),
+                            "b {b} {form:?} ({i}, {j}): {} vs {direct}",
+                            cov[(i, j)]
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The fixed-σ control moves the means as PI^BB does and keeps every
+/// covariance at `lambda_init I`.
+#[test]
+fn the_fixed_control_moves_the_mean_and_keeps_the_covariance() {
+    let samples = vec![vec![1.0, 0.0], vec![0.0, 2.0], vec![-1.0, 1.0]];
+    let mut c = config(1.0, 0.05);
+    c.lambda_init = 0.3;
+    c.covariance_update = CovarianceUpdate::Fixed;
+    let mut es = PiBB::new(c, 1, 2).unwrap();
+    let mut adaptive = PiBB::new(config(1.0, 0.05), 1, 2).unwrap();
+    for _ in 0..3 {
+        es.tell(&samples, &[1.0, 2.0, 3.0]).unwrap();
+        adaptive.tell(&samples, &[1.0, 2.0, 3.0]).unwrap();
+    }
+    assert_eq!(es.mean(), adaptive.mean());
+    assert!(close(es.lambdas()[0], 0.3, 1e-15), "{:?}", es.lambdas());
+    let cov = es.distributions()[0].covariance();
+    for (got, want) in cov.iter().zip([0.3, 0.0, 0.0, 0.3]) {
+        assert!(close(*got, want, 1e-15), "{cov}");
+    }
+    // Serialised, the default leaves no trace (fingerprints stay).
+    let json = serde_json::to_string(&PiBBConfig::default()).unwrap();
+    assert!(!json.contains("covariance_update"), "{json}");
+    let json = serde_json::to_string(&c).unwrap();
+    assert!(json.contains("\"covariance_update\":\"Fixed\""), "{json}");
+    let back: PiBBConfig = serde_json::from_str(&json).unwrap();
+    assert_eq!(back, c);
 }
