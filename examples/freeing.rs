@@ -10,9 +10,10 @@
 //! cargo run --example freeing -- paper 200    # the paper preset, 200 updates
 //! ```
 //!
-//! It ends with how the verdict depends on the rule: the freeing index
-//! (Spearman's rank correlation of joint number and freeing update; +1 is
-//! shoulder first) for margins 1.25, 1.5 and 2 and holds 3, 5 and 10.
+//! It ends with how the verdict depends on the rule and the run length:
+//! the freeing index (Spearman's rank correlation of joint number and
+//! freeing update; +1 is shoulder first) for margins 1.25, 1.5 and 2 and
+//! holds 3, 5 and 10, then for the first 25, 50, 100 and 200 updates.
 
 use pdff::analysis::freeing::{FreeingRule, bootstrap_freeing, freeing, freeing_index};
 use pdff::prelude::*;
@@ -101,6 +102,29 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 cells[2]
             );
         }
+    }
+
+    // 4. How it depends on the run length: the first 50, 100, ... updates
+    // of the same sessions (a session's first N updates do not depend on
+    // how many follow), with the default rule.
+    let lengths: Vec<usize> = [25, 50, 100, 200].into_iter().filter(|&n| n <= updates).collect();
+    println!(
+        "
+freeing index (freed joints) by run length, default rule:"
+    );
+    print!("{:20}", "arm");
+    for n in &lengths {
+        print!(" {:>14}", format!("{n} updates"));
+    }
+    println!();
+    for (name, study) in &studies {
+        print!("{name:20}");
+        for &n in &lengths {
+            let first = &study.summary.mean_lambda[..n];
+            let i = freeing_index(&freeing(first, rule));
+            print!(" {:>14}", format!("{:+.2} ({})", i.rank_correlation, i.freed));
+        }
+        println!();
     }
     Ok(())
 }

@@ -13,6 +13,14 @@ use crate::analysis::sensitivity::sensitivity;
 /// The perturbation of both analyses, π/10.
 pub(crate) const PERTURBATION: f64 = std::f64::consts::PI / 10.0;
 
+/// E2 of one arm: per joint, the sensitivity of the reach cost at the
+/// straight start posture to a turn of π/10, over the paper's 20 targets
+/// scaled to the arm's reach.
+pub fn arm_sensitivity(arm: &Arm) -> Result<Vec<f64>, ParameterError> {
+    let reach = arm.morphology().total_length();
+    sensitivity(arm, &scaled_targets(reach), PERTURBATION)
+}
+
 /// The most E3 draws per target [`check_draws`] accepts.
 pub(crate) const MAX_DRAWS: usize = 1_000_000;
 
@@ -48,8 +56,8 @@ impl Analyses {
                     p
                 })
                 .collect();
-            let values = sensitivity(&arm, &scaled_targets(reach), PERTURBATION)?;
-            self.sensitivity.push((name.clone(), positions, values));
+            self.sensitivity
+                .push((name.clone(), positions, arm_sensitivity(&arm)?));
         }
         Ok(self)
     }

@@ -16,6 +16,10 @@
 //! * `sweep.rs`: the morphology family and the proximodistal index.
 //! * `freeing.rs`: when each joint is freed, a measure of the freeing order
 //!   that small bumps above the uniform share cannot fool.
+//! * `mechanism.rs`: sensitivity as the explanation, the rank correlation
+//!   of E2's sensitivity and the freeing order, per arm and pooled.
+//! * `optimizers.rs`: the optimizer as a variable, PI^BB beside CMA-ES, the
+//!   cross-entropy method and a fixed-σ control.
 //!
 //! Imports the study layer and below.
 
@@ -27,14 +31,16 @@ mod dtw;
 pub mod freeing;
 mod illustration;
 mod interactions;
+pub mod mechanism;
 mod movements;
+pub mod optimizers;
 mod replication;
 mod sensitivity;
 pub mod sweep;
 mod variance;
 
-pub use analyses::Analyses;
 pub(crate) use analyses::check_draws;
+pub use analyses::{Analyses, arm_sensitivity};
 pub use claims::{Claim, claims};
 pub(crate) use claims::{order_string, peaks_string, yes};
 pub(crate) use compare::{AuthorsArm, against_authors};

@@ -58,6 +58,43 @@ pub(crate) fn ratios(from: f64, to: f64, n: usize) -> Result<Vec<f64>, Parameter
         .collect())
 }
 
+/// Where a link ratio sits in the family: proximal links longer, all
+/// equal, or distal links longer (`r` within 1e-9 of 1 counts as equal).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RatioClass {
+    /// `r < 1`: the proximal links are longer.
+    ProximalLong,
+    /// `r = 1`: equal links.
+    Equal,
+    /// `r > 1`: the distal links are longer.
+    DistalLong,
+}
+
+impl RatioClass {
+    /// The three, proximal links long first.
+    pub const ALL: [RatioClass; 3] = [Self::ProximalLong, Self::Equal, Self::DistalLong];
+
+    /// The class of ratio `r`.
+    pub fn of(r: f64) -> Self {
+        if (r - 1.0).abs() <= 1e-9 {
+            Self::Equal
+        } else if r < 1.0 {
+            Self::ProximalLong
+        } else {
+            Self::DistalLong
+        }
+    }
+
+    /// `r < 1 (proximal links long)` and so on.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::ProximalLong => "r < 1 (proximal links long)",
+            Self::Equal => "r = 1 (equal links)",
+            Self::DistalLong => "r > 1 (distal links long)",
+        }
+    }
+}
+
 /// How proximodistal one arm's freeing is.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ProximodistalIndex {

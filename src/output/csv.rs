@@ -5,8 +5,10 @@ use rayon::prelude::*;
 
 use crate::analysis::Analyses;
 use crate::analysis::ablation::{AblationAnalysis, STATISTICS, switches};
+use crate::analysis::optimizers::ContenderRun;
 use crate::error::OutputError;
 use crate::model::Morphology;
+use crate::output::emergence::MapRow;
 use crate::output::robustness::SweepRow;
 use crate::sim::Motion;
 use crate::study::{ArmStudy, ArmSummary, Difference, SessionRecord};
@@ -307,10 +309,25 @@ pub fn sweep_csv(rows: &[SweepRow]) -> Result<String, OutputError> {
         "freed",
         "shoulder_peak",
         "order",
+        "freed_at",
+        "freeing_index",
+        "freeing_freed",
+        "freeing_index_lo",
+        "freeing_index_hi",
+        "sensitivity_correlation",
     ])?;
     for r in rows {
         let lengths: Vec<String> = r.lengths.iter().map(f64::to_string).collect();
         let order: Vec<String> = r.order.iter().map(usize::to_string).collect();
+        let f = &r.freeing;
+        let freed_at: Vec<String> = f
+            .freed_at
+            .iter()
+            .map(|u| u.map_or("never".to_string(), |u| u.to_string()))
+            .collect();
+        let (lo, hi) = f.interval.map_or((String::new(), String::new()), |[a, b]| {
+            (a.to_string(), b.to_string())
+        });
         t.row([
             r.arm.clone(),
             r.paper_arm.to_string(),
@@ -320,6 +337,109 @@ pub fn sweep_csv(rows: &[SweepRow]) -> Result<String, OutputError> {
             r.freed.to_string(),
             r.shoulder_peak.to_string(),
             order.join(" "),
+            freed_at.join(" "),
+            f.index.to_string(),
+            f.freed.to_string(),
+            lo,
+            hi,
+            r.sensitivity_correlation.to_string(),
+        ])?;
+    }
+    t.finish()
+}
+
+/// `map.csv`: one row per cell.
+pub fn map_csv(rows: &[MapRow]) -> Result<String, OutputError> {
+    let mut t = Table::new([
+        "arm",
+        "ratio",
+        "joints",
+        "freeing_index",
+        "freeing_index_lo",
+        "freeing_index_hi",
+        "index_defined",
+        "freed",
+        "freed_at",
+        "verdict",
+        "shoulder_peak",
+        "peak_order",
+        "sensitivity_correlation",
+    ])?;
+    for r in rows {
+        let f = &r.freeing;
+        let (lo, hi) = f.interval.map_or((String::new(), String::new()), |[a, b]| {
+            (a.to_string(), b.to_string())
+        });
+        let freed_at: Vec<String> = f
+            .freed_at
+            .iter()
+            .map(|u| u.map_or("never".to_string(), |u| u.to_string()))
+            .collect();
+        let order: Vec<String> = r.order.iter().map(usize::to_string).collect();
+        t.row([
+            r.arm.clone(),
+            r.ratio.to_string(),
+            r.joints.to_string(),
+            f.index.to_string(),
+            lo,
+            hi,
+            r.index_defined.to_string(),
+            f.freed.to_string(),
+            freed_at.join(" "),
+            crate::output::emergence::verdict(f).to_string(),
+            r.shoulder_peak.to_string(),
+            order.join(" "),
+            r.sensitivity_correlation.to_string(),
+        ])?;
+    }
+    t.finish()
+}
+
+/// `optimizers.csv`: one row per arm and optimizer.
+pub fn optimizers_csv(runs: &[ContenderRun]) -> Result<String, OutputError> {
+    let mut t = Table::new([
+        "arm",
+        "optimizer",
+        "peak_order",
+        "freed_at",
+        "freeing_index",
+        "freeing_index_lo",
+        "freeing_index_hi",
+        "freed",
+        "shoulder_peak",
+        "total_peak_update",
+        "total_peak",
+        "reached",
+        "median_error",
+    ])?;
+    for r in runs {
+        let f = &r.freeing;
+        let (lo, hi) = f
+            .bootstrap
+            .index
+            .map_or((String::new(), String::new()), |[a, b]| {
+                (a.to_string(), b.to_string())
+            });
+        let freed_at: Vec<String> = f
+            .joints
+            .iter()
+            .map(|j| j.freed_at.map_or("never".to_string(), |u| u.to_string()))
+            .collect();
+        let order: Vec<String> = f.peak_order.iter().map(usize::to_string).collect();
+        t.row([
+            r.arm.clone(),
+            r.contender.key().to_string(),
+            order.join(" "),
+            freed_at.join(" "),
+            f.index.rank_correlation.to_string(),
+            lo,
+            hi,
+            f.index.freed.to_string(),
+            f.shoulder_peak.to_string(),
+            r.total_peak.0.to_string(),
+            r.total_peak.1.to_string(),
+            r.reached.to_string(),
+            r.median_error.to_string(),
         ])?;
     }
     t.finish()

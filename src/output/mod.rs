@@ -5,6 +5,8 @@
 //! * `json.rs`: [`summary_json`].
 //! * `markdown.rs`: `REPORT.md` and its sections; `robustness.rs`: the
 //!   sections beyond the paper (the authors' code, seeds, ablation, sweep).
+//! * `emergence.rs`: "Where PDFF emerges", the morphology map's table and
+//!   the optimizer comparison's.
 //! * `figures.rs`: SVG figures of plain data; `palette.rs`: the colours the
 //!   figures and the rerun viewer share.
 //! * `numbers.rs`: [`rounded`], numbers as shown in figures and text.
@@ -15,6 +17,7 @@
 //! layers (the figures import neither).
 
 mod csv;
+pub(crate) mod emergence;
 pub(crate) mod figures;
 mod json;
 pub(crate) mod markdown;
@@ -23,11 +26,12 @@ pub mod palette;
 pub(crate) mod robustness;
 mod write;
 
-pub(crate) use csv::{ablation_effects_csv, ablation_variants_csv, sweep_csv};
+pub(crate) use csv::{ablation_effects_csv, ablation_variants_csv, map_csv, optimizers_csv, sweep_csv};
 pub use csv::{curves_csv, interactions_csv, motion_csv, sensitivity_csv, session_csv, sessions_csv};
+pub use emergence::MapRow;
 pub use json::summary_json;
 pub(crate) use markdown::{dynamic_comparison_markdown, report_markdown};
 pub use numbers::rounded;
-pub use robustness::SweepRow;
+pub use robustness::{FreeingColumns, SweepRow};
 pub use write::{write_analyses, write_result};
 pub(crate) use write::{write_pibb, write_run, write_task, write_variance};

@@ -5,6 +5,7 @@
 use std::fmt::Write as _;
 
 use crate::analysis::ablation::{AblationAnalysis, STATISTICS, SWITCHES};
+use crate::analysis::freeing::{FreeingRule, JointFreeing, freeing_index};
 use crate::analysis::{AuthorsArm, Claim, ClaimFraction, Replication, Spread, order_string};
 use crate::study::reference::PROVENANCE;
 use crate::study::{CurveStats, Difference, published};
@@ -394,11 +395,81 @@ pub struct SweepRow {
     pub order: Vec<usize>,
     /// Whether it is one of the paper's arms.
     pub paper_arm: bool,
+    /// The freeing measure beside the peak order.
+    pub freeing: FreeingColumns,
+    /// Spearman's rank correlation of E2's sensitivity and how early each
+    /// joint is freed (NaN: undefined).
+    pub sensitivity_correlation: f64,
+}
+
+/// The freeing measure of one arm, as its table rows show it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FreeingColumns {
+    /// Per joint, the update at which it is freed (`None`: never).
+    pub freed_at: Vec<Option<usize>>,
+    /// The freeing index (NaN: undefined).
+    pub index: f64,
+    /// How many joints are freed.
+    pub freed: usize,
+    /// The index's 90 % bootstrap interval.
+    pub interval: Option<[f64; 2]>,
+}
+
+impl FreeingColumns {
+    /// The columns of per-joint freeings and the index's interval.
+    pub fn of(joints: &[JointFreeing], interval: Option<[f64; 2]>) -> Self {
+        let index = freeing_index(joints);
+        Self {
+            freed_at: joints.iter().map(|j| j.freed_at).collect(),
+            index: index.rank_correlation,
+            freed: index.freed,
+            interval,
+        }
+    }
+
+    /// `+0.90 [+0.70, +1.00] (4 freed)`, or `undefined (1 freed)`.
+    pub fn index_text(&self) -> String {
+        let interval = self
+            .interval
+            .map_or(String::new(), |[a, b]| format!(" [{a:+.2}, {b:+.2}]"));
+        if self.index.is_finite() {
+            format!("{:+.2}{interval} ({} freed)", self.index, self.freed)
+        } else {
+            format!("undefined{interval} ({} freed)", self.freed)
+        }
+    }
+
+    /// `3, 14, 27, never, never, never`.
+    pub fn freed_text(&self) -> String {
+        let at: Vec<String> = self
+            .freed_at
+            .iter()
+            .map(|u| u.map_or("never".to_string(), |u| u.to_string()))
+            .collect();
+        at.join(", ")
+    }
+}
+
+/// `share above 1.5 x 1/n for 5 updates in a row`: a freeing rule in words.
+pub fn rule_text(rule: FreeingRule) -> String {
+    format!(
+        "share above {} x 1/n for {} updates in a row",
+        rule.margin, rule.hold
+    )
+}
+
+/// `+0.83`, or `undefined` for NaN.
+pub fn signed_or_undefined(v: f64) -> String {
+    if v.is_finite() {
+        format!("{v:+.2}")
+    } else {
+        "undefined".to_string()
+    }
 }
 
 /// "Morphology sweep": the family's arms and the paper's, their index,
 /// and the figure.
-pub fn sweep_markdown(rows: &[SweepRow], about: &str, figure: &str) -> String {
+pub fn sweep_markdown(rows: &[SweepRow], about: &str, rule: &str, figure: &str) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "## Morphology sweep: where does PDFF emerge?\n");
     let _ = writeln!(
@@ -412,14 +483,22 @@ pub fn sweep_markdown(rows: &[SweepRow], about: &str, figure: &str) -> String {
     );
     let _ = writeln!(
         s,
-        "| arm | r | link lengths | index | freed joints | shoulder peak | order |"
+        "Beside it, the freeing measure ({rule}): the update at which each joint is freed, and the freeing \
+         index, the same rank correlation over the joints it frees, with its 90 % bootstrap interval over \
+         sessions; a bump of the share that stays under the threshold does not count. The last column is \
+         Spearman's rank correlation of E2's sensitivity at the start posture and how early each joint is \
+         freed (never-freed joints tie last): +1 when the joints that move the hand most are freed first.\n"
     );
-    let _ = writeln!(s, "|---|---|---|---|---|---|---|");
+    let _ = writeln!(
+        s,
+        "| arm | r | link lengths | peak index | freed by peak | shoulder peak | peak order | freed at (j1 ... j6) | freeing index | sensitivity vs freeing |"
+    );
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|");
     for r in rows {
         let lengths: Vec<String> = r.lengths.iter().map(|l| format!("{l:.3}")).collect();
         let _ = writeln!(
             s,
-            "| {}{} | {:.2} | {} | {:+.2} | {} | {:.2} | {} |",
+            "| {}{} | {:.2} | {} | {:+.2} | {} | {:.2} | {} | {} | {} | {} |",
             r.arm,
             if r.paper_arm { " (paper)" } else { "" },
             r.ratio,
@@ -427,7 +506,10 @@ pub fn sweep_markdown(rows: &[SweepRow], about: &str, figure: &str) -> String {
             r.rank_correlation,
             r.freed,
             r.shoulder_peak,
-            order_string(&r.order)
+            order_string(&r.order),
+            r.freeing.freed_text(),
+            r.freeing.index_text(),
+            signed_or_undefined(r.sensitivity_correlation),
         );
     }
     let _ = writeln!(s, "\n![sweep]({figure})\n");

@@ -11,13 +11,20 @@
 //!   already, alone or as one of several shards sharing the folder.
 //! * `replicate.rs`: the study over several seeds.
 //! * `ablate.rs`: [`Ablation`], the factorial ablation of SPEC §7's switches.
-//! * `sweep.rs`: [`Sweep`], the morphology sweep.
+//! * `sweep.rs`: [`Sweep`], the morphology sweep; `map.rs`: [`Map`], the
+//!   morphology map over link ratio and number of joints; `family.rs`: how
+//!   both study and store their generated arms; `emergence.rs`:
+//!   [`Emergence`], "Where PDFF emerges" (the map, the sensitivity
+//!   correlation, the optimizer comparison) in `pdff paper`.
 //!
 //! Imports every layer below it (study, analysis, output); nothing below
 //! imports it.
 
 mod ablate;
+mod emergence;
+mod family;
 mod folder;
+mod map;
 mod outcome;
 mod paper;
 mod replicate;
@@ -25,6 +32,8 @@ mod run;
 mod sweep;
 
 pub use ablate::{Ablated, Ablation, ablate};
+pub use emergence::{Emerged, Emergence};
+pub use map::{MAX_JOINTS, Map, Mapped, map};
 pub use outcome::{Outcome, ShardReport};
 pub use paper::reproduce;
 pub use run::{Extent, MAX_SEEDS, PAPER_DRAWS, PAPER_SEEDS, PlannedRun, Reproduced, Reproduction};

@@ -41,6 +41,8 @@ pub struct ShardReport {
     pub variants: Option<ShardWork>,
     /// Arms of the morphology sweep, when it ran.
     pub arms: Option<ShardWork>,
+    /// Arms of the morphology map, when it ran.
+    pub map_arms: Option<ShardWork>,
 }
 
 impl ShardReport {
@@ -51,6 +53,7 @@ impl ShardReport {
             sessions: ShardWork::default(),
             variants: None,
             arms: None,
+            map_arms: None,
         }
     }
 }

@@ -2,7 +2,7 @@
 //! every seed's study, then the ablation and the sweep, each with its
 //! section in `REPORT.md`, or one shard's share of all of it; and what
 //! `pdff paper` runs beside the study ([`Reproduction::paper`],
-//! [`Ablation::beside`], [`Sweep::beside`]).
+//! [`Ablation::beside`], [`Sweep::beside`], [`Emergence::beside`]).
 
 use std::path::PathBuf;
 
@@ -11,6 +11,7 @@ use crate::learn::paper_targets;
 use crate::model::Morphology;
 use crate::output::write_result;
 use crate::reproduce::ablate::{Ablation, PAPER_ARMS, ablate_all, ablate_shard};
+use crate::reproduce::emergence::{Emergence, emergence_all, emergence_shard};
 use crate::reproduce::outcome::{Outcome, ShardReport};
 use crate::reproduce::replicate::{seeds_all, seeds_shard};
 use crate::reproduce::run::{Extent, PAPER_SEEDS, Reproduced, Reproduction};
@@ -33,17 +34,27 @@ impl Reproduction {
             c
         };
         r.ablation = Ablation::beside(&r, analytic(Preset::Paper), 1).ok();
-        r.sweep = Some(Sweep::beside(
-            &r,
-            StudyConfig::new(
-                analytic(Preset::Matlab2013),
-                paper_targets(),
-                DEFAULT_SESSIONS_PER_TARGET,
-                1,
-            ),
-        ));
+        let family = StudyConfig::new(
+            analytic(Preset::Matlab2013),
+            paper_targets(),
+            DEFAULT_SESSIONS_PER_TARGET,
+            1,
+        );
+        r.sweep = Some(Sweep::beside(&r, family.clone()));
+        r.emergence = Emergence::beside(&r, family).ok();
         r
     }
+}
+
+/// `r`'s arms that are the paper's (by name), if it has all three.
+fn paper_arms(r: &Reproduction) -> Option<Vec<(String, Morphology)>> {
+    let arms: Vec<_> = r
+        .arms
+        .iter()
+        .filter(|(n, _)| PAPER_ARMS.contains(&n.as_str()))
+        .cloned()
+        .collect();
+    (arms.len() == PAPER_ARMS.len()).then_some(arms)
 }
 
 impl Ablation {
@@ -54,15 +65,8 @@ impl Ablation {
     /// says why there is none: `r` lacks one of the paper's arms, or its
     /// study is dynamic (the ablation is kinematic).
     pub fn beside(r: &Reproduction, session: SessionConfig, seed: u64) -> Result<Self, &'static str> {
-        let arms: Vec<_> = r
-            .arms
-            .iter()
-            .filter(|(n, _)| PAPER_ARMS.contains(&n.as_str()))
-            .cloned()
-            .collect();
-        if arms.len() != PAPER_ARMS.len() {
-            return Err("the ablation needs the paper's three arms (human, equidistant, inverted_human)");
-        }
+        let arms = paper_arms(r)
+            .ok_or("the ablation needs the paper's three arms (human, equidistant, inverted_human)")?;
         if r.runs
             .iter()
             .any(|run| matches!(run.config.session.mode, Mode::Dynamic(_)))
@@ -98,6 +102,21 @@ impl Sweep {
     }
 }
 
+impl Emergence {
+    /// The section `pdff paper` runs beside the reproduction `r`: the
+    /// default map and the five optimizers on `r`'s paper arms, every arm
+    /// studied with `config`, in `r`'s folder and resumed as `r` is. `Err`
+    /// says why there is none: `r` lacks one of the paper's arms.
+    pub fn beside(r: &Reproduction, config: StudyConfig) -> Result<Self, &'static str> {
+        let arms = paper_arms(r).ok_or(
+            "\"Where PDFF emerges\" compares optimizers on the paper's three arms (human, equidistant, inverted_human)",
+        )?;
+        let mut e = Self::new(arms, config, &r.out);
+        e.map.resume = r.resume;
+        Ok(e)
+    }
+}
+
 /// Runs `r` on the current rayon pool.
 ///
 /// The whole study ([`Reproduction::shard`] `None`), seed by seed: records
@@ -128,6 +147,9 @@ pub fn reproduce(r: &Reproduction, observer: &dyn StudyObserver) -> Result<Outco
         if let Some(s) = &r.sweep {
             report.arms = Some(sweep_shard(s, shard, observer)?);
         }
+        if let Some(e) = &r.emergence {
+            report.map_arms = Some(emergence_shard(e, shard, observer)?);
+        }
         return Ok(Outcome::Shard(report));
     }
     let mut done = seeds_all(r, observer)?;
@@ -143,6 +165,12 @@ pub fn reproduce(r: &Reproduction, observer: &dyn StudyObserver) -> Result<Outco
         extra.push('\n');
         extra.push_str(&swept.markdown);
         done.sweep = Some(swept);
+    }
+    if let Some(e) = &r.emergence {
+        let emerged = emergence_all(e, done.sweep.as_ref(), observer)?;
+        extra.push('\n');
+        extra.push_str(&emerged.markdown);
+        done.emergence = Some(emerged);
     }
     if !extra.is_empty() {
         done.report_text.push_str(&extra);

@@ -22,6 +22,7 @@ use crate::output::{
     write_run, write_task, write_variance,
 };
 use crate::reproduce::ablate::{Ablated, Ablation};
+use crate::reproduce::emergence::{Emerged, Emergence};
 use crate::reproduce::folder::{prepare_folder, prepare_shard_folder};
 use crate::reproduce::sweep::{Sweep, Swept};
 use crate::sim::Kinematics;
@@ -135,6 +136,9 @@ pub struct Reproduction {
     /// The morphology sweep to run after the study, its section added to
     /// `REPORT.md` (`pdff paper`).
     pub sweep: Option<Sweep>,
+    /// "Where PDFF emerges" to run after the sweep, its section added to
+    /// `REPORT.md` (`pdff paper`; `--no-map` leaves it out).
+    pub emergence: Option<Emergence>,
 }
 
 /// A preset's run label: the preset, each switch as `name-preset`, and `dynamic`.
@@ -176,6 +180,7 @@ impl Reproduction {
             shard: None,
             ablation: None,
             sweep: None,
+            emergence: None,
         }
     }
 
@@ -328,6 +333,7 @@ impl Reproduction {
         self.seeds.len() * study
             + self.ablation.as_ref().map_or(0, |a| a.sessions(shard))
             + self.sweep.as_ref().map_or(0, |s| s.sessions(shard))
+            + self.emergence.as_ref().map_or(0, |e| e.sessions(shard))
     }
 }
 
@@ -357,6 +363,8 @@ pub struct Reproduced {
     pub ablation: Option<Ablated>,
     /// The sweep, when [`Reproduction::sweep`] asked for one.
     pub sweep: Option<Swept>,
+    /// "Where PDFF emerges", when [`Reproduction::emergence`] asked for it.
+    pub emergence: Option<Emerged>,
 }
 
 /// Counts resumed and discarded sessions for the report, passing every
@@ -480,6 +488,7 @@ pub(crate) fn study_into(r: &Reproduction, observer: &dyn StudyObserver) -> Resu
         replication: Replication::default(),
         ablation: None,
         sweep: None,
+        emergence: None,
     })
 }
 

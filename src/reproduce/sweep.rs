@@ -7,18 +7,20 @@
 
 use std::path::{Path, PathBuf};
 
-use serde::{Deserialize, Serialize};
-
+use crate::analysis::arm_sensitivity;
+use crate::analysis::freeing::{FreeingRule, freeing};
+use crate::analysis::mechanism::sensitivity_freeing_correlation;
 use crate::analysis::sweep::{effective_ratio, geometric_lengths, proximodistal_index, ratios};
 use crate::error::{Error, ParameterError, StoreError};
 use crate::model::{Morphology, planar_arm_urdf};
 use crate::output::figures::sweep_figure;
-use crate::output::robustness::{SweepRow, sweep_markdown};
+use crate::output::robustness::{FreeingColumns, SweepRow, rule_text, sweep_markdown};
 use crate::output::{sweep_csv, write_result};
-use crate::reproduce::folder::{pieces_record, prepare_shard_folder, record_pieces, stored_piece};
+use crate::reproduce::family::FamilyStudy;
+use crate::reproduce::folder::{pieces_record, prepare_shard_folder, record_pieces};
 use crate::reproduce::outcome::{Outcome, ShardReport};
-use crate::study::fnv1a;
-use crate::study::{CurveStats, Experiment, Shard, ShardWork, StudyConfig, StudyObserver, canonical_json};
+use crate::sim::Arm;
+use crate::study::{CurveStats, Shard, ShardWork, StudyConfig, StudyObserver};
 
 /// Links of every arm of the family (the paper's six).
 pub(crate) const LINKS: usize = 6;
@@ -46,6 +48,9 @@ pub struct Sweep {
     /// Study only this shard's arms (by index: the family, then the
     /// marks) and write no table; `None`: the whole sweep.
     pub shard: Option<Shard>,
+    /// When a joint counts as freed (the freeing measure beside the
+    /// paper's peak order).
+    pub rule: FreeingRule,
 }
 
 impl Sweep {
@@ -67,6 +72,7 @@ impl Sweep {
             out: out.into(),
             resume: false,
             shard: None,
+            rule: FreeingRule::default(),
         }
     }
 
@@ -82,19 +88,22 @@ impl Sweep {
         self.ratios.len() + self.marks.len()
     }
 
+    /// How every arm is studied and stored, in `dir`.
+    fn family_study<'a>(&'a self, dir: &'a Path) -> FamilyStudy<'a> {
+        FamilyStudy {
+            label: "sweep",
+            config: &self.config,
+            rule: self.rule,
+            resume: self.resume,
+            dir,
+        }
+    }
+
     /// How many sessions `shard`'s share of the sweep runs (all of them
     /// for [`Shard::whole`]), for progress bars.
     pub fn sessions(&self, shard: Shard) -> usize {
         shard.share(self.arms()) * self.config.targets.len() * self.config.sessions_per_target
     }
-}
-
-/// A stored arm: its mean curves as bits (`f64::to_bits`), so that a
-/// resumed sweep is bit for bit the uninterrupted one.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-struct Stored {
-    fingerprint: String,
-    mean_lambda: Vec<Vec<u64>>,
 }
 
 /// What [`sweep`] did.
@@ -137,12 +146,15 @@ pub(crate) fn sweep_all(s: &Sweep, observer: &dyn StudyObserver) -> Result<Swept
     let arms = family(s, &dir)?;
     let mut rows = Vec::with_capacity(arms.len());
     let mut resumed = 0;
+    let study = s.family_study(&dir);
     for (name, morphology, paper) in &arms {
-        let (mean_lambda, was_stored) = arm_curves(s, name, morphology, &dir, observer)?;
+        let (arm, was_stored) = study.arm(name, morphology, observer)?;
         resumed += usize::from(was_stored);
-        let stats = CurveStats::of(&mean_lambda)?;
+        let stats = CurveStats::of(&arm.mean_lambda)?;
         let index = proximodistal_index(&stats);
         let lengths = morphology.lengths();
+        let joints = freeing(&arm.mean_lambda, s.rule);
+        let sensitivity = arm_sensitivity(&Arm::new(morphology)?)?;
         rows.push(SweepRow {
             arm: name.clone(),
             ratio: effective_ratio(&lengths),
@@ -152,6 +164,12 @@ pub(crate) fn sweep_all(s: &Sweep, observer: &dyn StudyObserver) -> Result<Swept
             shoulder_peak: index.shoulder_peak,
             order: stats.order,
             paper_arm: *paper,
+            freeing: FreeingColumns::of(&joints, arm.index_interval),
+            sensitivity_correlation: sensitivity_freeing_correlation(
+                &sensitivity,
+                &joints,
+                arm.mean_lambda.len(),
+            ),
         });
     }
     write_result(&dir.join("sweep.csv"), &sweep_csv(&rows)?)?;
@@ -170,7 +188,7 @@ pub(crate) fn sweep_all(s: &Sweep, observer: &dyn StudyObserver) -> Result<Swept
         c.session.updates,
         c.seed
     );
-    let markdown = sweep_markdown(&rows, &about, "sweep/sweep.svg");
+    let markdown = sweep_markdown(&rows, &about, &rule_text(s.rule), "sweep/sweep.svg");
     write_result(&dir.join("SWEEP.md"), &markdown)?;
     Ok(Swept {
         rows,
@@ -194,44 +212,6 @@ fn family(s: &Sweep, dir: &Path) -> Result<Vec<(String, Morphology, bool)>, Erro
     Ok(arms)
 }
 
-/// One arm's mean curves: read from `dir/arms/` when resuming and stored
-/// there under the same fingerprint (`true`), else studied and stored.
-fn arm_curves(
-    s: &Sweep,
-    name: &str,
-    morphology: &Morphology,
-    dir: &Path,
-    observer: &dyn StudyObserver,
-) -> Result<(Vec<Vec<f64>>, bool), Error> {
-    let fingerprint = fingerprint(&s.config, name, morphology)?;
-    let file = dir.join("arms").join(format!("{name}.json"));
-    let stored = stored_piece::<Stored>(s.resume, &file).filter(|st| st.fingerprint == fingerprint);
-    if let Some(st) = stored {
-        let curves = st
-            .mean_lambda
-            .iter()
-            .map(|l| l.iter().map(|&b| f64::from_bits(b)).collect())
-            .collect();
-        return Ok((curves, true));
-    }
-    observer.starting("sweep", name);
-    let study = Experiment::new(morphology, name, &s.config)
-        .observer(observer)
-        .run()?;
-    let stored = Stored {
-        fingerprint,
-        mean_lambda: study
-            .summary
-            .mean_lambda
-            .iter()
-            .map(|l| l.iter().map(|v| v.to_bits()).collect())
-            .collect(),
-    };
-    let json = serde_json::to_string(&stored).map_err(crate::error::OutputError::from)?;
-    write_result(&file, &(json + "\n"))?;
-    Ok((study.summary.mean_lambda, false))
-}
-
 /// Shard `shard` of the sweep: studies (or, resuming, reads) and stores
 /// the arms the shard owns (by their index: the family, then the marks);
 /// no table. Once every shard is done, [`sweep`] with `resume` reads them
@@ -243,9 +223,10 @@ pub(crate) fn sweep_shard(s: &Sweep, shard: Shard, observer: &dyn StudyObserver)
     // of another sweep is refused before it computes or writes anything.
     prepare_shard_folder(&dir, &record(s)?, shard, false)?;
     let mut work = ShardWork::default();
+    let study = s.family_study(&dir);
     for (k, (name, morphology, _)) in family(s, &dir)?.iter().enumerate() {
         if shard.owns(k) {
-            let (_, was_stored) = arm_curves(s, name, morphology, &dir, observer)?;
+            let (_, was_stored) = study.arm(name, morphology, observer)?;
             work.owned += 1;
             work.resumed += usize::from(was_stored);
         }
@@ -257,11 +238,10 @@ pub(crate) fn sweep_shard(s: &Sweep, shard: Shard, observer: &dyn StudyObserver)
 /// family's ratios and the marked arms.
 fn record(s: &Sweep) -> Result<crate::study::StudyRecord, StoreError> {
     let ratios: Vec<String> = s.ratios.iter().map(|r| format!("{r:?}")).collect();
-    let options = [("ratios".to_string(), ratios.join(", "))].into();
+    let options = [
+        ("ratios".to_string(), ratios.join(", ")),
+        ("freeing rule".to_string(), rule_text(s.rule)),
+    ]
+    .into();
     pieces_record("sweep", "arms", &s.config, options, &s.marks)
-}
-
-fn fingerprint(config: &StudyConfig, name: &str, m: &Morphology) -> Result<String, StoreError> {
-    let json = canonical_json(&(env!("CARGO_PKG_VERSION"), config, name, m))?;
-    Ok(format!("{:016x}", fnv1a(json.as_bytes())))
 }

@@ -41,6 +41,12 @@ fn paper_writes_every_study_and_figure_into_one_report() {
         "ablation/effects.svg",
         "sweep/sweep.svg",
         "sweep/urdf/r_1.00.urdf",
+        "map/map.svg",
+        "map/map.csv",
+        "map/MAP.md",
+        "map/urdf/r_0.50_j10.urdf",
+        "optimizers/optimizers.csv",
+        "optimizers/OPTIMIZERS.md",
     ] {
         assert!(out.join(f).exists(), "{f} missing");
     }
@@ -59,6 +65,12 @@ fn paper_writes_every_study_and_figure_into_one_report() {
         "![main effects](ablation/effects.svg)",
         "## Morphology sweep: where does PDFF emerge?",
         "![sweep](sweep/sweep.svg)",
+        "## Where PDFF emerges",
+        "### Morphology map: link ratio x number of joints",
+        "![map](map/map.svg)",
+        "### The optimizer as a variable",
+        "| human | CMA-ES |",
+        "| inverted_human | fixed sigma |",
     ] {
         assert!(report.contains(s), "REPORT.md lacks {s}");
     }
@@ -78,6 +90,7 @@ fn paper_writes_every_study_and_figure_into_one_report() {
         "1",
         "--no-ablation",
         "--no-sweep",
+        "--no-map",
         "-q",
         "--out",
         short.to_str().unwrap(),
@@ -85,7 +98,10 @@ fn paper_writes_every_study_and_figure_into_one_report() {
     assert!(o.status.success(), "{:?}", text(&o));
     let report = std::fs::read_to_string(short.join("REPORT.md")).unwrap();
     assert!(!report.contains("## Replication over seeds") && !report.contains("## Factorial ablation"));
-    assert!(!short.join("ablation").exists() && !short.join("sweep").exists());
+    assert!(!report.contains("## Where PDFF emerges"));
+    for left_out in ["ablation", "sweep", "map", "optimizers"] {
+        assert!(!short.join(left_out).exists(), "{left_out}");
+    }
     let e3 = std::fs::read_to_string(out.join("interactions.csv")).unwrap();
     assert_eq!(e3.lines().count(), 1 + 3 * 15, "15 pairs per 6-joint arm");
 }

@@ -197,3 +197,94 @@ fn sweep_generates_loadable_arms_and_a_figure() {
         &["sweep ratios"],
     );
 }
+
+/// A small map into `out` (3 ratios x 3-4 joints, 2 targets, 2 sessions,
+/// 20 updates).
+pub(crate) fn small_map(out: &std::path::Path, extra: &[&str]) -> std::process::Output {
+    let mut args = vec![
+        "map",
+        "--steps",
+        "3",
+        "--min-joints",
+        "3",
+        "--max-joints",
+        "4",
+        "--targets",
+        "2",
+        "--sessions",
+        "2",
+        "--updates",
+        "20",
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    args.extend(extra);
+    pdff(&args)
+}
+
+#[test]
+fn map_writes_a_heat_map_and_table_and_resumes_bit_for_bit() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("m");
+    let o = small_map(&out, &[]);
+    let (stdout, err) = text(&o);
+    assert!(o.status.success(), "{err}");
+    assert!(stdout.contains("6 arms (0 read from the folder)"), "{stdout}");
+    assert!(stdout.contains("sensitivity vs freeing, pooled over"), "{stdout}");
+    let urdfs: Vec<_> = std::fs::read_dir(out.join("map/urdf")).unwrap().collect();
+    assert_eq!(urdfs.len(), 6);
+    let o = pdff(&["inspect", out.join("map/urdf/r_2.00_j4.urdf").to_str().unwrap()]);
+    assert!(
+        o.status.success() && text(&o).0.contains("4 joints"),
+        "{:?}",
+        text(&o)
+    );
+    let csv = std::fs::read_to_string(out.join("map/map.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 6, "{csv}");
+    assert!(
+        csv.starts_with("arm,ratio,joints,freeing_index,freeing_index_lo,freeing_index_hi"),
+        "{csv}"
+    );
+    assert!(csv.contains("\nr_0.50_j3,0.5,3,"), "{csv}");
+    let md = std::fs::read_to_string(out.join("map/MAP.md")).unwrap();
+    for s in [
+        "### Morphology map: link ratio x number of joints",
+        "| r < 1 (proximal links long) |",
+        "| joints | 0.50 | 1.00 | 2.00 |",
+        "Sensitivity as the explanation",
+        "![map](map.svg)",
+    ] {
+        assert!(md.contains(s), "MAP.md lacks {s}:\n{md}");
+    }
+    let svg = std::fs::read_to_string(out.join("map/map.svg")).unwrap();
+    assert!(
+        svg.contains("freeing index [90 % interval]") && svg.contains("shoulder"),
+        "{svg}"
+    );
+    // Resumed: every arm read, the same bytes.
+    let o = small_map(&out, &["--resume"]);
+    assert!(
+        text(&o).0.contains("6 arms (6 read from the folder)"),
+        "{:?}",
+        text(&o)
+    );
+    assert_eq!(std::fs::read_to_string(out.join("map/map.csv")).unwrap(), csv);
+    assert_eq!(std::fs::read_to_string(out.join("map/MAP.md")).unwrap(), md);
+    // Another rule is another map: nothing reused.
+    let o = small_map(&out, &["--resume", "--margin", "1.25"]);
+    assert!(text(&o).0.contains("(0 read from the folder)"), "{:?}", text(&o));
+    // Impossible grids and rules are refused before anything runs.
+    let bad = dir.path().join("bad");
+    let map = |extra: &[&str]| pdff(&[&["map", "--out", bad.to_str().unwrap()], extra].concat());
+    fails_with(&map(&["--min-joints", "1"]), 2, &["map joints"]);
+    fails_with(
+        &map(&["--min-joints", "5", "--max-joints", "4"]),
+        2,
+        &["map joints"],
+    );
+    fails_with(&map(&["--max-joints", "21"]), 2, &["map joints"]);
+    fails_with(&map(&["--margin", "0.9"]), 2, &["freeing margin"]);
+    fails_with(&map(&["--hold", "0"]), 2, &["freeing hold"]);
+    fails_with(&map(&["--from", "-1"]), 2, &["sweep ratios"]);
+    assert!(!bad.exists(), "a refused map writes nothing");
+}

@@ -101,12 +101,13 @@ fn small_sweep(out: &Path, extra: &[&str]) -> std::process::Output {
 }
 
 #[test]
-fn sharded_ablations_and_sweeps_give_the_unsharded_bytes() {
+fn sharded_ablations_sweeps_and_maps_give_the_unsharded_bytes() {
     let dir = tempfile::tempdir().unwrap();
-    let (ablate, sweep) = (small_ablation, small_sweep);
+    let (ablate, sweep, map) = (small_ablation, small_sweep, crate::robustness::small_map);
     for (name, run) in [
         ("ablate", &ablate as &dyn Fn(&Path, &[&str]) -> _),
         ("sweep", &sweep),
+        ("map", &map),
     ] {
         let (whole, parts) = (dir.path().join(format!("{name}_whole")), dir.path().join(name));
         assert!(run(&whole, &[]).status.success(), "{name}");

@@ -256,16 +256,21 @@ fn the_paper_as_one_library_call_holds_pdff_papers_defaults() {
     let sweep = paper.sweep.as_ref().expect("a sweep");
     assert_eq!((sweep.ratios.len(), sweep.marks.len()), (9, 3));
     assert_eq!(sweep.config.session.policy, Preset::Matlab2013.config().policy);
+    let emergence = paper.emergence.as_ref().expect("where PDFF emerges");
+    assert_eq!((emergence.map.ratios.len(), emergence.map.joints.len()), (9, 8));
+    assert_eq!((emergence.arms.len(), emergence.contenders.len()), (3, 5));
+    assert_eq!(emergence.map.config, sweep.config);
     // Every session it will go through: ten seeds of both presets' 3 x 200,
-    // 128 variants of 3 x 200, and 12 sweep arms of 200.
+    // 128 variants of 3 x 200, 12 sweep arms of 200, 72 map arms of 200 and
+    // the 3 arms x 5 optimizers of 200.
     assert_eq!(
         paper.planned_sessions(),
-        10 * 2 * 3 * 200 + Ablation::VARIANTS * 3 * 200 + 12 * 200
+        10 * 2 * 3 * 200 + Ablation::VARIANTS * 3 * 200 + 12 * 200 + 72 * 200 + 3 * 5 * 200
     );
     paper.validate().unwrap();
     // Without the paper's three arms there is no ablation, and it says why.
     let two = Reproduction::paper(arms[..2].to_vec(), "out");
-    assert!(two.ablation.is_none());
+    assert!(two.ablation.is_none() && two.emergence.is_none());
     let why = Ablation::beside(&two, Preset::Paper.config(), 1).unwrap_err();
     assert!(why.contains("three arms"), "{why}");
     // A shard's share of the sessions.

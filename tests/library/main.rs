@@ -5,6 +5,7 @@ mod analysis;
 mod common;
 mod dynamic_exact;
 mod dynamics;
+mod emergence;
 mod experiment;
 mod kinematics;
 mod layers;

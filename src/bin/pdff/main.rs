@@ -8,6 +8,7 @@ mod args;
 mod inspect;
 mod learn;
 mod live;
+mod map;
 mod simulate;
 mod study;
 mod sweep;
@@ -74,6 +75,14 @@ enum Command {
     ///
     /// Writes OUT/sweep/: the generated URDFs, sweep.csv, sweep.svg, SWEEP.md.
     Sweep(sweep::SweepArgs),
+    /// Morphology map: planar arms over two parameters, the link ratio r (lengths proportional
+    /// to r^i, 0.5 to 2) and the number of joints (3 to 10), each an E1 study (the 2013 preset,
+    /// 200 sessions); per cell the freeing index with its 90 % interval, the shoulder's share,
+    /// and the rank correlation of sensitivity and freeing.
+    ///
+    /// Writes OUT/map/: the generated URDFs, map.csv, map.svg (a heat map), MAP.md; every
+    /// finished arm under arms/ (--resume continues an interrupted map, --shard splits it).
+    Map(map::MapArgs),
     /// A free motion of the simulated arm: released from --angles (and --velocities) under
     /// constant --torques and gravity, no controller, for --seconds; prints the energy at
     /// release and at the end, and writes the motion as a CSV with --out (and a recording with
@@ -171,6 +180,7 @@ fn main() -> ExitCode {
         Command::Interactions(args) => analyses::run(args, true),
         Command::Ablate(args) => ablate::run(args),
         Command::Sweep(args) => sweep::run(args),
+        Command::Map(args) => map::run(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Inspect(args) => inspect::run(args),
         Command::Urdf {

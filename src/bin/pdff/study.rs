@@ -10,7 +10,9 @@ use clap::Args;
 use pdff::error::{Error, OptimizerError, ParameterError};
 use pdff::model::Note;
 use pdff::observer::RerunSink;
-use pdff::reproduce::{Ablation, Extent, Outcome, PAPER_DRAWS, PAPER_SEEDS, Reproduction, Sweep, reproduce};
+use pdff::reproduce::{
+    Ablation, Emergence, Extent, Outcome, PAPER_DRAWS, PAPER_SEEDS, Reproduction, Sweep, reproduce,
+};
 use pdff::sim::Kinematics;
 use pdff::study::published;
 use pdff::study::{DEFAULT_SESSIONS_PER_TARGET, Mode, Preset, SessionResult, Shard, StudyObserver};
@@ -91,6 +93,10 @@ pub struct ReproduceArgs {
     /// pdff paper: leave out the morphology sweep.
     #[arg(long)]
     pub no_sweep: bool,
+    /// pdff paper: leave out "Where PDFF emerges" (the morphology map over link ratio and
+    /// number of joints, 72 studies, and the comparison of optimizers on the paper's arms).
+    #[arg(long)]
+    pub no_map: bool,
     /// Compute only shard I of N of the work (1-based: the sessions whose index is I-1
     /// modulo N, of every seed, and likewise the paper's ablation variants and sweep arms)
     /// into --out, which all shards share; no report. When every shard is done, the same
@@ -244,6 +250,13 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
         let study = options.study(&args.learning, args.seed)?;
         r.sweep = Some(Sweep::beside(&r, study));
     }
+    if paper && !args.no_map {
+        let study = crate::sweep::SweepOptions::default().study(&args.learning, args.seed)?;
+        match Emergence::beside(&r, study) {
+            Ok(e) => r.emergence = Some(e),
+            Err(why) => eprintln!("note: {why}; left out"),
+        }
+    }
     r.validate()?;
     let [t, s] = args.rerun_session;
     if t > targets.len() || s > args.sessions {
@@ -306,6 +319,14 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
                     "{} of {} sweep arms ({} read)",
                     a.owned,
                     s.arms(),
+                    a.resumed
+                ));
+            }
+            if let (Some(a), Some(e)) = (report.map_arms, &r.emergence) {
+                parts.push(format!(
+                    "{} of {} map arms ({} read)",
+                    a.owned,
+                    e.map.arms(),
                     a.resumed
                 ));
             }
