@@ -114,6 +114,7 @@ fn the_package_ships_the_source_the_guide_the_arms_and_the_licenses_only() {
         "docs/rerun_session_peak.png",
         "docs/rerun_ur_like_upright.png",
         "docs/python_tour_relative.png",
+        "docs/map.png",
     ] {
         assert!(files.contains(&needed), "{needed} is not packaged: {files:?}");
     }
