@@ -144,3 +144,60 @@ fn a_closed_output_pipe_ends_pdff_without_a_panic() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(!err.contains("panicked"), "{err}");
 }
+
+#[test]
+fn learn_takes_any_of_the_compared_optimizers() {
+    for (optimizer, name) in [
+        ("cmaes", "CMA-ES"),
+        ("cem", "CEM"),
+        ("fixed", "fixed sigma"),
+        ("pibb-new-mean", "PI^BB, new-mean covariance"),
+    ] {
+        let o = pdff(&[
+            "learn",
+            "--optimizer",
+            optimizer,
+            "--updates",
+            "20",
+            "--fk",
+            "analytic",
+        ]);
+        let (stdout, err) = text(&o);
+        assert!(o.status.success(), "{optimizer}: {err}");
+        assert!(err.contains(&format!(", optimizer {name}")), "{err}");
+        assert!(
+            stdout.contains("reach error") || err.contains("reach error"),
+            "{stdout}{err}"
+        );
+    }
+    // The fixed control's exploration never moves: the same sum at the start and the end.
+    let o = pdff(&[
+        "learn",
+        "--optimizer",
+        "fixed",
+        "--updates",
+        "20",
+        "--fk",
+        "analytic",
+    ]);
+    let all = format!("{}{}", text(&o).0, text(&o).1);
+    assert!(
+        all.contains("sum lambda 0.3000 at update 1, peak 0.3000 at update 1, 0.3000 at update 20"),
+        "{all}"
+    );
+    // PI^BB is the default and says nothing of it.
+    let o = pdff(&["learn", "--updates", "5", "--fk", "analytic"]);
+    assert!(!text(&o).1.contains("optimizer"), "{:?}", text(&o));
+    fails_with(&pdff(&["learn", "--optimizer", "sgd"]), 2, &["sgd"]);
+    // Where the optimizer is the experiment's own variable, it is refused.
+    fails_with(
+        &pdff(&["ablate", "--optimizer", "cmaes"]),
+        2,
+        &["leave out --optimizer"],
+    );
+    fails_with(
+        &pdff(&["paper", "--optimizer", "cem"]),
+        2,
+        &["leave out --optimizer, or add --no-map"],
+    );
+}

@@ -84,6 +84,11 @@ pub fn run(args: &AblateArgs) -> Result<()> {
                 .into()
         ));
     }
+    if args.learning.optimizer.is_some() {
+        bail!(crate::UsageError(
+            "the ablation's switches are PI^BB's (SPEC §7): leave out --optimizer".into()
+        ));
+    }
     if !matches!(args.learning.dynamics.mode()?, Mode::Kinematic) {
         bail!(crate::UsageError(
             "the ablation runs kinematic studies only: leave out --mode dynamic".into()

@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, bail};
 use clap::{Args, ValueEnum};
 
+use pdff::analysis::optimizers::Contender;
 use pdff::error::ParameterError;
 use pdff::learn::{
     DEFAULT_DT, DEFAULT_DURATION, DEFAULT_HORIZON, DEFAULT_N_BASIS, DEFAULT_WIDTH, paper_targets,
@@ -67,6 +68,14 @@ pub struct LearningOptions {
     /// (rank weights). Default: the preset's, pibb.
     #[arg(long, value_enum)]
     pub weighting: Option<WeightingArg>,
+    /// The optimizer (applied after the preset, --samples and the bounds; --weighting still
+    /// overrides its weighting): pibb (the paper's), cmaes (CMA-ES, one covariance over all
+    /// joints' weights with evolution paths; uses only K and lambda_init), cem (the
+    /// cross-entropy method: the K/2 best weighted equally, --elites to change, the covariance
+    /// around the new mean), fixed (the covariances never adapt: a control), pibb-new-mean
+    /// (PI^BB with its covariance around the new mean). Default: pibb.
+    #[arg(long, value_enum)]
+    pub optimizer: Option<OptimizerArg>,
     #[arg(long, allow_negative_numbers = true, help = format!("Eliteness h of the PI^BB weighting [default: {DEFAULT_H}]"))]
     pub h: Option<f64>,
     #[arg(long, help = format!("Number of elites of the cem weighting [default: {DEFAULT_ELITES}]"))]
@@ -300,6 +309,28 @@ pub enum WeightingArg {
     Cma,
 }
 
+/// `--optimizer`.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum OptimizerArg {
+    Pibb,
+    Cmaes,
+    Cem,
+    Fixed,
+    PibbNewMean,
+}
+
+impl From<OptimizerArg> for Contender {
+    fn from(o: OptimizerArg) -> Self {
+        match o {
+            OptimizerArg::Pibb => Contender::PiBB,
+            OptimizerArg::Cmaes => Contender::CmaEs,
+            OptimizerArg::Cem => Contender::CrossEntropy,
+            OptimizerArg::Fixed => Contender::FixedSigma,
+            OptimizerArg::PibbNewMean => Contender::PiBBNewMean,
+        }
+    }
+}
+
 /// `pdff urdf --paper`.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
 pub enum PaperArmArg {
@@ -368,6 +399,12 @@ impl LearningOptions {
         }
         if self.relative_floor.is_some() {
             c.optimizer.bounds.relative_floor = self.relative_floor;
+        }
+        if let Some(o) = self.optimizer {
+            c = Contender::from(o).session(&c);
+            if let (Weighting::CrossEntropy { elites }, Some(e)) = (&mut c.optimizer.weighting, self.elites) {
+                *elites = e;
+            }
         }
         let h = match c.optimizer.weighting {
             Weighting::PiBB { h } => h,

@@ -99,7 +99,7 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
     }
     if !args.quiet {
         eprintln!(
-            "learning: arm '{}' ({} joints, reach {:.3}) from {}, target ({}, {}), {} updates x {} rollouts, seed {}, {}",
+            "learning: arm '{}' ({} joints, reach {:.3}) from {}, target ({}, {}), {} updates x {} rollouts, seed {}, {}{}",
             morphology.name(),
             morphology.dofs(),
             morphology.total_length(),
@@ -119,6 +119,15 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
                     d.substeps,
                     d.obstacles.len()
                 ),
+            },
+            match args
+                .learning
+                .optimizer
+                .map(pdff::analysis::optimizers::Contender::from)
+            {
+                Some(o) if o != pdff::analysis::optimizers::Contender::PiBB =>
+                    format!(", optimizer {}", o.name()),
+                _ => String::new(),
             }
         );
     }

@@ -250,6 +250,11 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
         let study = options.study(&args.learning, args.seed)?;
         r.sweep = Some(Sweep::beside(&r, study));
     }
+    if paper && !args.no_map && args.learning.optimizer.is_some() {
+        bail!(crate::UsageError(
+            "pdff paper compares the optimizers itself in \"Where PDFF emerges\": leave out --optimizer, or add --no-map".into()
+        ));
+    }
     if paper && !args.no_map {
         let study = crate::sweep::SweepOptions::default().study(&args.learning, args.seed)?;
         match Emergence::beside(&r, study) {
