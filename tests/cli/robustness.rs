@@ -286,5 +286,6 @@ fn map_writes_a_heat_map_and_table_and_resumes_bit_for_bit() {
     fails_with(&map(&["--margin", "0.9"]), 2, &["freeing margin"]);
     fails_with(&map(&["--hold", "0"]), 2, &["freeing hold"]);
     fails_with(&map(&["--from", "-1"]), 2, &["sweep ratios"]);
+    fails_with(&map(&["--mode", "dynamic"]), 2, &["kinematic studies only"]);
     assert!(!bad.exists(), "a refused map writes nothing");
 }

@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use anyhow::Result;
+use anyhow::{Result, bail};
 use clap::Args;
 
 use pdff::learn::paper_targets;
@@ -69,6 +69,11 @@ pub struct MapArgs {
 /// Runs `pdff map`.
 pub fn run(args: &MapArgs) -> Result<()> {
     check_threads(args.threads)?;
+    if !matches!(args.learning.dynamics.mode()?, Mode::Kinematic) {
+        bail!(crate::UsageError(
+            "the map runs kinematic studies only: leave out --mode dynamic".into()
+        ));
+    }
     let all = paper_targets();
     let targets = if args.targets == all.len() {
         all
