@@ -13,13 +13,17 @@
 //! its share above uniform lies. The [`FreeingIndex`] is Spearman's rank
 //! correlation of joint number and freeing update over the freed joints
 //! (+1: strictly shoulder first), and [`bootstrap_freeing`] gives 90 %
-//! intervals over sessions for all of them.
+//! intervals over sessions for all of them; [`ArmFreeing`] holds both
+//! measures of one arm's study.
 
 use serde::Serialize;
 
 use crate::analysis::compare::spearman;
-use crate::error::ParameterError;
-use crate::study::{SessionResult, bootstrap_curves, percentile_interval, same_shape};
+use crate::error::{Error, ParameterError};
+use crate::study::{
+    ArmStudy, BOOTSTRAP_RESAMPLES, SessionResult, bootstrap_curves, bootstrap_seed, percentile_interval,
+    same_shape,
+};
 
 /// When a joint counts as freed.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -242,6 +246,52 @@ pub fn bootstrap_freeing(
         index: percentile_interval(&mut indices),
         index_defined,
     })
+}
+
+/// How one arm's study frees its joints, by both measures.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[non_exhaustive]
+pub struct ArmFreeing {
+    /// The paper's order of the relative peaks (joints peaking at update 1
+    /// left out).
+    pub peak_order: Vec<usize>,
+    /// The shoulder's relative exploration at its peak.
+    pub shoulder_peak: f64,
+    /// The joint (from 1) with the highest relative peak, and that peak.
+    pub largest_peak: (usize, f64),
+    /// Per joint, its freeing under the rule.
+    pub joints: Vec<JointFreeing>,
+    /// The freeing index of the mean curves.
+    pub index: FreeingIndex,
+    /// Its bootstrap over sessions.
+    pub bootstrap: FreeingBootstrap,
+}
+
+impl ArmFreeing {
+    /// Both measures of `study` (the bootstrap with the study's
+    /// bootstrap stream for the arm and 200 resamples).
+    pub fn of(study: &ArmStudy, rule: FreeingRule, seed: u64) -> Result<Self, Error> {
+        let s = &study.summary;
+        let joints = freeing(&s.mean_lambda, rule);
+        let bootstrap = bootstrap_freeing(
+            &study.sessions,
+            rule,
+            BOOTSTRAP_RESAMPLES,
+            bootstrap_seed(seed, &study.name),
+        )?;
+        Ok(Self {
+            peak_order: s.order.clone(),
+            shoulder_peak: s.peaks.first().map_or(f64::NAN, |p| p.value),
+            largest_peak: s
+                .peaks
+                .iter()
+                .max_by(|a, b| a.value.total_cmp(&b.value))
+                .map_or((0, f64::NAN), |p| (p.joint, p.value)),
+            index: freeing_index(&joints),
+            joints,
+            bootstrap,
+        })
+    }
 }
 
 #[cfg(test)]

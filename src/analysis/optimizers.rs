@@ -20,16 +20,11 @@
 //! Every contender runs the sessions of the same seeds: the arm's name,
 //! target and session index fix them ([`crate::study::session_seed`]).
 
-use crate::analysis::freeing::{
-    FreeingBootstrap, FreeingIndex, FreeingRule, JointFreeing, bootstrap_freeing, freeing, freeing_index,
-};
+use crate::analysis::freeing::{ArmFreeing, FreeingRule};
 use crate::error::Error;
 use crate::model::Morphology;
 use crate::optim::{CovarianceUpdate, Weighting};
-use crate::study::{
-    Algorithm, ArmStudy, BOOTSTRAP_RESAMPLES, Experiment, SessionConfig, StudyConfig, StudyObserver,
-    bootstrap_seed, median,
-};
+use crate::study::{Algorithm, Experiment, SessionConfig, StudyConfig, StudyObserver, median};
 
 /// One of the compared optimizers (see the module documentation).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -103,52 +98,6 @@ impl Contender {
             Self::PiBBNewMean => c.optimizer.covariance_update = CovarianceUpdate::AboutNewMean,
         }
         c
-    }
-}
-
-/// How one arm's study frees its joints, by both measures.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-#[non_exhaustive]
-pub struct ArmFreeing {
-    /// The paper's order of the relative peaks (joints peaking at update 1
-    /// left out).
-    pub peak_order: Vec<usize>,
-    /// The shoulder's relative exploration at its peak.
-    pub shoulder_peak: f64,
-    /// The joint (from 1) with the highest relative peak, and that peak.
-    pub largest_peak: (usize, f64),
-    /// Per joint, its freeing under the rule.
-    pub joints: Vec<JointFreeing>,
-    /// The freeing index of the mean curves.
-    pub index: FreeingIndex,
-    /// Its bootstrap over sessions.
-    pub bootstrap: FreeingBootstrap,
-}
-
-impl ArmFreeing {
-    /// Both measures of `study` (the bootstrap with the study's
-    /// bootstrap stream for the arm and 200 resamples).
-    pub fn of(study: &ArmStudy, rule: FreeingRule, seed: u64) -> Result<Self, Error> {
-        let s = &study.summary;
-        let joints = freeing(&s.mean_lambda, rule);
-        let bootstrap = bootstrap_freeing(
-            &study.sessions,
-            rule,
-            BOOTSTRAP_RESAMPLES,
-            bootstrap_seed(seed, &study.name),
-        )?;
-        Ok(Self {
-            peak_order: s.order.clone(),
-            shoulder_peak: s.peaks.first().map_or(f64::NAN, |p| p.value),
-            largest_peak: s
-                .peaks
-                .iter()
-                .max_by(|a, b| a.value.total_cmp(&b.value))
-                .map_or((0, f64::NAN), |p| (p.joint, p.value)),
-            index: freeing_index(&joints),
-            joints,
-            bootstrap,
-        })
     }
 }
 

@@ -35,7 +35,7 @@ use crate::error::{OptimizerError, ParameterError, positive};
 use crate::optim::distribution::{Bounds, JointDistribution};
 use crate::optim::eigen::EigenSolver;
 use crate::optim::normal::fill_standard_normal;
-use crate::optim::pibb::MAX_SAMPLES;
+use crate::optim::pibb::{check_dimensions, check_samples};
 use crate::optim::run::Optimizer;
 use crate::optim::samples::Samples;
 use crate::optim::weighting::{Weighting, weights_into};
@@ -120,21 +120,9 @@ impl CmaEs {
         n_joints: usize,
         n_basis: usize,
     ) -> Result<Self, ParameterError> {
-        if !(2..=MAX_SAMPLES).contains(&samples) {
-            return Err(ParameterError::new(
-                "samples (K)",
-                samples,
-                "CMA-ES needs 2 to 100000 samples per update",
-            ));
-        }
+        check_samples(samples)?;
         positive("lambda_init", lambda_init)?;
-        if n_joints == 0 || n_basis == 0 {
-            return Err(ParameterError::new(
-                "dimensions",
-                format!("{n_joints} joints x {n_basis} basis functions"),
-                "need at least one joint and one basis function",
-            ));
-        }
+        check_dimensions(n_joints, n_basis)?;
         let n = n_joints * n_basis;
         let mut es = Self {
             samples,

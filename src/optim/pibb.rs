@@ -21,7 +21,8 @@
 //! weighs them by cost (PI^BB's exponentiated normalised costs, or the
 //! cross-entropy method's elites, or CMA-ES's rank weights), and sets each
 //! joint's new mean to the weighted mean of the samples and its new
-//! covariance to the weighted covariance *around the old mean*. The
+//! covariance to the weighted covariance *around the old mean* (or, as
+//! [`CovarianceUpdate`] says, around the new one, or not at all). The
 //! covariance's eigenvalues are then bounded from below (`lambda_min`, the
 //! exploration floor), optionally relative to the largest and from above.
 //! A joint's exploration magnitude `lambda_m` is its covariance's largest
@@ -130,20 +131,7 @@ impl Default for PiBBConfig {
 impl PiBBConfig {
     /// Checks every parameter's range.
     pub fn validate(&self) -> Result<(), ParameterError> {
-        if self.samples < 2 {
-            return Err(ParameterError::new(
-                "samples (K)",
-                self.samples,
-                "needs at least 2 samples per update to compare costs",
-            ));
-        }
-        if self.samples > MAX_SAMPLES {
-            return Err(ParameterError::new(
-                "samples (K)",
-                self.samples,
-                "at most 100000 samples per update",
-            ));
-        }
+        check_samples(self.samples)?;
         positive("lambda_init", self.lambda_init)?;
         positive("lambda_min (floor)", self.bounds.floor)?;
         if let Some(r) = self.bounds.relative_floor
@@ -172,6 +160,38 @@ impl PiBBConfig {
         }
         Ok(())
     }
+}
+
+/// Checks a number of samples per update, `K`: 2 to [`MAX_SAMPLES`].
+pub(crate) fn check_samples(samples: usize) -> Result<(), ParameterError> {
+    if samples < 2 {
+        return Err(ParameterError::new(
+            "samples (K)",
+            samples,
+            "needs at least 2 samples per update to compare costs",
+        ));
+    }
+    if samples > MAX_SAMPLES {
+        return Err(ParameterError::new(
+            "samples (K)",
+            samples,
+            "at most 100000 samples per update",
+        ));
+    }
+    Ok(())
+}
+
+/// Checks an optimizer's dimensions: at least one joint and one basis
+/// function.
+pub(crate) fn check_dimensions(n_joints: usize, n_basis: usize) -> Result<(), ParameterError> {
+    if n_joints == 0 || n_basis == 0 {
+        return Err(ParameterError::new(
+            "dimensions",
+            format!("{n_joints} joints x {n_basis} basis functions"),
+            "need at least one joint and one basis function",
+        ));
+    }
+    Ok(())
 }
 
 /// What one call of [`PiBB::tell`] did.
@@ -224,13 +244,7 @@ impl PiBB {
     /// `n_joints` Gaussians of `n_basis` dimensions, `N(0, lambda_init I)`.
     pub fn new(config: PiBBConfig, n_joints: usize, n_basis: usize) -> Result<Self, ParameterError> {
         config.validate()?;
-        if n_joints == 0 || n_basis == 0 {
-            return Err(ParameterError::new(
-                "dimensions",
-                format!("{n_joints} joints x {n_basis} basis functions"),
-                "need at least one joint and one basis function",
-            ));
-        }
+        check_dimensions(n_joints, n_basis)?;
         let mut work = Workspace {
             z: Vec::with_capacity(config.samples * n_joints * n_basis),
             d: vec![0.0; n_basis],
@@ -398,8 +412,9 @@ impl PiBB {
 
     /// Updates the distributions from samples and their weights (summing
     /// to 1): new mean `Σ P_k theta_k`, new covariance
-    /// `Σ P_k (theta_k - theta)(theta_k - theta)'` around the old mean,
-    /// then the eigenvalue bounds.
+    /// `Σ P_k (theta_k - theta)(theta_k - theta)'` around the old mean
+    /// (unless [`PiBBConfig::covariance_update`] says otherwise), then the
+    /// eigenvalue bounds.
     pub fn update(&mut self, samples: &[Vec<f64>], weights: &[f64]) -> Result<(), OptimizerError> {
         self.check(samples.iter().map(Vec::as_slice), weights.len())?;
         self.apply(samples.iter().map(Vec::as_slice), weights);
@@ -434,7 +449,8 @@ impl PiBB {
         match self.config.covariance_update {
             CovarianceUpdate::AboutOldMean => {}
             CovarianceUpdate::AboutNewMean => {
-                recentre_covariances(&mut self.joints, &self.work.old_mean, weights, diagonal);
+                let work = &mut self.work;
+                recentre_covariances(&mut self.joints, &work.old_mean, weights, diagonal, &mut work.d);
             }
             CovarianceUpdate::Fixed => {
                 for joint in &mut self.joints {
@@ -593,11 +609,20 @@ fn accumulate<'s, const B: usize, I: Iterator<Item = &'s [f64]> + Clone>(
 /// joints' means are already the new ones), to the new mean: with weights
 /// summing to `s`, `Σ P_k (x_k - new)(x_k - new)' = Σ P_k (x_k - old)(x_k - old)' - s d d'`
 /// for `d = new - old` (only the diagonal when `diagonal`).
-fn recentre_covariances(joints: &mut [JointDistribution], old_mean: &[f64], weights: &[f64], diagonal: bool) {
+/// `d` (one joint's size) is scratch, so that the update allocates nothing.
+fn recentre_covariances(
+    joints: &mut [JointDistribution],
+    old_mean: &[f64],
+    weights: &[f64],
+    diagonal: bool,
+    d: &mut [f64],
+) {
     let s: f64 = weights.iter().sum();
-    let b = joints.first().map_or(0, |j| j.mean.len());
+    let b = d.len();
     for (joint, old) in joints.iter_mut().zip(old_mean.chunks_exact(b.max(1))) {
-        let d: Vec<f64> = joint.mean.iter().zip(old).map(|(n, o)| n - o).collect();
+        for ((di, n), o) in d.iter_mut().zip(joint.mean.iter()).zip(old) {
+            *di = n - o;
+        }
         for j in 0..b {
             for i in 0..b {
                 if diagonal && i != j {

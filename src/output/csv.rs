@@ -9,7 +9,7 @@ use crate::analysis::optimizers::ContenderRun;
 use crate::error::OutputError;
 use crate::model::Morphology;
 use crate::output::emergence::MapRow;
-use crate::output::robustness::SweepRow;
+use crate::output::robustness::{FreeingColumns, SweepRow};
 use crate::sim::Motion;
 use crate::study::{ArmStudy, ArmSummary, Difference, SessionRecord};
 
@@ -320,14 +320,7 @@ pub fn sweep_csv(rows: &[SweepRow]) -> Result<String, OutputError> {
         let lengths: Vec<String> = r.lengths.iter().map(f64::to_string).collect();
         let order: Vec<String> = r.order.iter().map(usize::to_string).collect();
         let f = &r.freeing;
-        let freed_at: Vec<String> = f
-            .freed_at
-            .iter()
-            .map(|u| u.map_or("never".to_string(), |u| u.to_string()))
-            .collect();
-        let (lo, hi) = f.interval.map_or((String::new(), String::new()), |[a, b]| {
-            (a.to_string(), b.to_string())
-        });
+        let [lo, hi] = f.interval_fields();
         t.row([
             r.arm.clone(),
             r.paper_arm.to_string(),
@@ -337,7 +330,7 @@ pub fn sweep_csv(rows: &[SweepRow]) -> Result<String, OutputError> {
             r.freed.to_string(),
             r.shoulder_peak.to_string(),
             order.join(" "),
-            freed_at.join(" "),
+            f.freed_joined(" "),
             f.index.to_string(),
             f.freed.to_string(),
             lo,
@@ -367,14 +360,7 @@ pub fn map_csv(rows: &[MapRow]) -> Result<String, OutputError> {
     ])?;
     for r in rows {
         let f = &r.freeing;
-        let (lo, hi) = f.interval.map_or((String::new(), String::new()), |[a, b]| {
-            (a.to_string(), b.to_string())
-        });
-        let freed_at: Vec<String> = f
-            .freed_at
-            .iter()
-            .map(|u| u.map_or("never".to_string(), |u| u.to_string()))
-            .collect();
+        let [lo, hi] = f.interval_fields();
         let order: Vec<String> = r.order.iter().map(usize::to_string).collect();
         t.row([
             r.arm.clone(),
@@ -385,7 +371,7 @@ pub fn map_csv(rows: &[MapRow]) -> Result<String, OutputError> {
             hi,
             r.index_defined.to_string(),
             f.freed.to_string(),
-            freed_at.join(" "),
+            f.freed_joined(" "),
             crate::output::emergence::verdict(f).to_string(),
             r.shoulder_peak.to_string(),
             order.join(" "),
@@ -413,29 +399,19 @@ pub fn optimizers_csv(runs: &[ContenderRun]) -> Result<String, OutputError> {
         "median_error",
     ])?;
     for r in runs {
-        let f = &r.freeing;
-        let (lo, hi) = f
-            .bootstrap
-            .index
-            .map_or((String::new(), String::new()), |[a, b]| {
-                (a.to_string(), b.to_string())
-            });
-        let freed_at: Vec<String> = f
-            .joints
-            .iter()
-            .map(|j| j.freed_at.map_or("never".to_string(), |u| u.to_string()))
-            .collect();
-        let order: Vec<String> = f.peak_order.iter().map(usize::to_string).collect();
+        let columns = FreeingColumns::of(&r.freeing.joints, r.freeing.bootstrap.index);
+        let [lo, hi] = columns.interval_fields();
+        let order: Vec<String> = r.freeing.peak_order.iter().map(usize::to_string).collect();
         t.row([
             r.arm.clone(),
             r.contender.key().to_string(),
             order.join(" "),
-            freed_at.join(" "),
-            f.index.rank_correlation.to_string(),
+            columns.freed_joined(" "),
+            columns.index.to_string(),
             lo,
             hi,
-            f.index.freed.to_string(),
-            f.shoulder_peak.to_string(),
+            columns.freed.to_string(),
+            r.freeing.shoulder_peak.to_string(),
             r.total_peak.0.to_string(),
             r.total_peak.1.to_string(),
             r.reached.to_string(),

@@ -441,12 +441,25 @@ impl FreeingColumns {
 
     /// `3, 14, 27, never, never, never`.
     pub fn freed_text(&self) -> String {
+        self.freed_joined(", ")
+    }
+
+    /// Each joint's freeing update, `never` when it is not freed, joined
+    /// by `separator`.
+    pub fn freed_joined(&self, separator: &str) -> String {
         let at: Vec<String> = self
             .freed_at
             .iter()
             .map(|u| u.map_or("never".to_string(), |u| u.to_string()))
             .collect();
-        at.join(", ")
+        at.join(separator)
+    }
+
+    /// The interval's ends as table fields (both empty without one).
+    pub fn interval_fields(&self) -> [String; 2] {
+        self.interval.map_or([String::new(), String::new()], |[a, b]| {
+            [a.to_string(), b.to_string()]
+        })
     }
 }
 

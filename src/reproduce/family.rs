@@ -7,14 +7,16 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use crate::analysis::freeing::{FreeingRule, bootstrap_freeing};
+use crate::analysis::arm_sensitivity;
+use crate::analysis::freeing::{ArmFreeing, FreeingRule, freeing};
+use crate::analysis::mechanism::sensitivity_freeing_correlation;
 use crate::error::{Error, StoreError};
 use crate::model::Morphology;
+use crate::output::FreeingColumns;
 use crate::output::write_result;
 use crate::reproduce::folder::stored_piece;
-use crate::study::{
-    BOOTSTRAP_RESAMPLES, Experiment, StudyConfig, StudyObserver, bootstrap_seed, canonical_json, fnv1a,
-};
+use crate::sim::Arm;
+use crate::study::{CurveStats, Experiment, StudyConfig, StudyObserver, canonical_json, fnv1a};
 
 /// What a family keeps of one arm's study.
 #[derive(Debug, Clone, PartialEq)]
@@ -26,6 +28,35 @@ pub(crate) struct StudiedArm {
     pub index_interval: Option<[f64; 2]>,
     /// The fraction of resamples where it is defined.
     pub index_defined: f64,
+}
+
+/// What the family's tables show of one studied arm.
+#[derive(Debug, Clone)]
+pub(crate) struct ArmMeasures {
+    /// The peaks and their order.
+    pub stats: CurveStats,
+    /// The freeing measure with the index's interval.
+    pub freeing: FreeingColumns,
+    /// E2's sensitivity against how early each joint is freed.
+    pub sensitivity_correlation: f64,
+}
+
+impl StudiedArm {
+    /// The peaks, the freeing under `rule` and the sensitivity correlation
+    /// of this arm, whose morphology is `morphology`.
+    pub fn measures(&self, morphology: &Morphology, rule: FreeingRule) -> Result<ArmMeasures, Error> {
+        let joints = freeing(&self.mean_lambda, rule);
+        let sensitivity = arm_sensitivity(&Arm::new(morphology)?)?;
+        Ok(ArmMeasures {
+            stats: CurveStats::of(&self.mean_lambda)?,
+            freeing: FreeingColumns::of(&joints, self.index_interval),
+            sensitivity_correlation: sensitivity_freeing_correlation(
+                &sensitivity,
+                &joints,
+                self.mean_lambda.len(),
+            ),
+        })
+    }
 }
 
 /// A stored arm, every number as `f64::to_bits`.
@@ -79,12 +110,7 @@ impl FamilyStudy<'_> {
         let study = Experiment::new(morphology, name, self.config)
             .observer(observer)
             .run()?;
-        let boot = bootstrap_freeing(
-            &study.sessions,
-            self.rule,
-            BOOTSTRAP_RESAMPLES,
-            bootstrap_seed(self.config.seed, name),
-        )?;
+        let boot = ArmFreeing::of(&study, self.rule, self.config.seed)?.bootstrap;
         let arm = StudiedArm {
             mean_lambda: study.summary.mean_lambda,
             index_interval: boot.index,

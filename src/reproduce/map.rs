@@ -9,22 +9,20 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::analysis::arm_sensitivity;
-use crate::analysis::freeing::{FreeingRule, freeing};
-use crate::analysis::mechanism::{PooledCorrelation, pooled_correlation, sensitivity_freeing_correlation};
+use crate::analysis::freeing::FreeingRule;
+use crate::analysis::mechanism::{PooledCorrelation, pooled_correlation};
 use crate::analysis::sweep::{RatioClass, geometric_lengths, ratios};
 use crate::error::{Error, ParameterError, StoreError};
 use crate::model::{Morphology, planar_arm_urdf};
 use crate::output::emergence::{MapRow, map_markdown, study_about};
 use crate::output::figures::{MapCell, map_figure};
 use crate::output::map_csv;
-use crate::output::robustness::{FreeingColumns, rule_text};
+use crate::output::robustness::rule_text;
 use crate::output::write_result;
 use crate::reproduce::family::FamilyStudy;
 use crate::reproduce::folder::{pieces_record, prepare_shard_folder, record_pieces};
 use crate::reproduce::outcome::{Outcome, ShardReport};
-use crate::sim::Arm;
-use crate::study::{CurveStats, Shard, ShardWork, StudyConfig, StudyObserver, session_seed};
+use crate::study::{Shard, ShardWork, StudyConfig, StudyObserver, session_seed};
 
 /// The most joints an arm of the map may have.
 pub const MAX_JOINTS: usize = 20;
@@ -170,22 +168,16 @@ pub(crate) fn map_all(m: &Map, observer: &dyn StudyObserver) -> Result<Mapped, E
         let morphology = Morphology::from_urdf_str(&text)?;
         let (arm, was_stored) = study.arm(&name, &morphology, observer)?;
         resumed += usize::from(was_stored);
-        let stats = CurveStats::of(&arm.mean_lambda)?;
-        let per_joint = freeing(&arm.mean_lambda, m.rule);
-        let sensitivity = arm_sensitivity(&Arm::new(&morphology)?)?;
+        let measures = arm.measures(&morphology, m.rule)?;
         rows.push(MapRow {
             arm: name,
             ratio,
             joints,
-            shoulder_peak: stats.peaks.first().map_or(f64::NAN, |p| p.value),
-            order: stats.order,
-            freeing: FreeingColumns::of(&per_joint, arm.index_interval),
+            shoulder_peak: measures.stats.peaks.first().map_or(f64::NAN, |p| p.value),
+            order: measures.stats.order,
+            freeing: measures.freeing,
             index_defined: arm.index_defined,
-            sensitivity_correlation: sensitivity_freeing_correlation(
-                &sensitivity,
-                &per_joint,
-                arm.mean_lambda.len(),
-            ),
+            sensitivity_correlation: measures.sensitivity_correlation,
         });
     }
     let pool = |label: &str, class: Option<RatioClass>| -> Result<PooledCorrelation, Error> {

@@ -7,20 +7,17 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::analysis::arm_sensitivity;
-use crate::analysis::freeing::{FreeingRule, freeing};
-use crate::analysis::mechanism::sensitivity_freeing_correlation;
+use crate::analysis::freeing::FreeingRule;
 use crate::analysis::sweep::{effective_ratio, geometric_lengths, proximodistal_index, ratios};
 use crate::error::{Error, ParameterError, StoreError};
 use crate::model::{Morphology, planar_arm_urdf};
 use crate::output::figures::sweep_figure;
-use crate::output::robustness::{FreeingColumns, SweepRow, rule_text, sweep_markdown};
+use crate::output::robustness::{SweepRow, rule_text, sweep_markdown};
 use crate::output::{sweep_csv, write_result};
 use crate::reproduce::family::FamilyStudy;
 use crate::reproduce::folder::{pieces_record, prepare_shard_folder, record_pieces};
 use crate::reproduce::outcome::{Outcome, ShardReport};
-use crate::sim::Arm;
-use crate::study::{CurveStats, Shard, ShardWork, StudyConfig, StudyObserver};
+use crate::study::{Shard, ShardWork, StudyConfig, StudyObserver};
 
 /// Links of every arm of the family (the paper's six).
 pub(crate) const LINKS: usize = 6;
@@ -150,11 +147,9 @@ pub(crate) fn sweep_all(s: &Sweep, observer: &dyn StudyObserver) -> Result<Swept
     for (name, morphology, paper) in &arms {
         let (arm, was_stored) = study.arm(name, morphology, observer)?;
         resumed += usize::from(was_stored);
-        let stats = CurveStats::of(&arm.mean_lambda)?;
-        let index = proximodistal_index(&stats);
+        let measures = arm.measures(morphology, s.rule)?;
+        let index = proximodistal_index(&measures.stats);
         let lengths = morphology.lengths();
-        let joints = freeing(&arm.mean_lambda, s.rule);
-        let sensitivity = arm_sensitivity(&Arm::new(morphology)?)?;
         rows.push(SweepRow {
             arm: name.clone(),
             ratio: effective_ratio(&lengths),
@@ -162,14 +157,10 @@ pub(crate) fn sweep_all(s: &Sweep, observer: &dyn StudyObserver) -> Result<Swept
             rank_correlation: index.rank_correlation,
             freed: index.freed,
             shoulder_peak: index.shoulder_peak,
-            order: stats.order,
+            order: measures.stats.order,
             paper_arm: *paper,
-            freeing: FreeingColumns::of(&joints, arm.index_interval),
-            sensitivity_correlation: sensitivity_freeing_correlation(
-                &sensitivity,
-                &joints,
-                arm.mean_lambda.len(),
-            ),
+            freeing: measures.freeing,
+            sensitivity_correlation: measures.sensitivity_correlation,
         });
     }
     write_result(&dir.join("sweep.csv"), &sweep_csv(&rows)?)?;
