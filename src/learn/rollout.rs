@@ -33,13 +33,11 @@ pub struct Rollout<'a> {
     trajectory: Trajectory,
     terminal_angles: Vec<f64>,
     /// `a_t` for t = 0..=terminal, basis by basis: `terminal + 1` values
-    /// per basis function, so that every step's angle is one vectorised
-    /// pass per weight.
+    /// per basis function, so that neighbouring steps' angles are computed
+    /// side by side in vector registers.
     gains_by_basis: Vec<f64>,
     /// `a_tN`, the terminal step's gains (`B` values).
     terminal_gain: Vec<f64>,
-    /// Every step's angle of one joint, from `gains_by_basis`.
-    step_angles: Vec<f64>,
     /// `G = Σ_{t <= terminal} g_t g_t'`, row-major `B x B`.
     gram: Vec<f64>,
     scratch: PoseScratch,
@@ -88,7 +86,6 @@ impl<'a> Rollout<'a> {
             terminal,
             gains_by_basis,
             terminal_gain: ang,
-            step_angles: vec![0.0; steps],
             gram,
             joint_weights: joint_weights(arm.dofs()),
             trajectory: Trajectory::zeros(policy.n_steps(), arm.dofs(), policy.config().timing.dt),
@@ -137,17 +134,18 @@ impl<'a> Rollout<'a> {
             _ => joint_terms_dynamic(terms, nb, theta, angles),
         };
         let last_joint_max = if self.task.cost.comfort == Comfort::LastJointOverMovement {
-            // Every step's angle `a_t · w`, summed over the basis functions
-            // in order from -0.0 (as `Iterator::sum`), all steps at once.
             let w = &theta[theta.len() - nb..];
-            let angles = &mut self.step_angles;
-            angles.fill(-0.0);
-            for (gains, &x) in self.gains_by_basis.chunks_exact(angles.len()).zip(w) {
-                for (q, g) in angles.iter_mut().zip(gains) {
-                    *q += g * x;
-                }
+            let gains = &self.gains_by_basis[..];
+            match nb {
+                2 => largest_step_angle::<2>(gains, w),
+                3 => largest_step_angle::<3>(gains, w),
+                4 => largest_step_angle::<4>(gains, w),
+                5 => largest_step_angle::<5>(gains, w),
+                6 => largest_step_angle::<6>(gains, w),
+                7 => largest_step_angle::<7>(gains, w),
+                8 => largest_step_angle::<8>(gains, w),
+                _ => largest_step_angle_dynamic(gains, w),
             }
-            angles.iter().map(|q| q.abs()).fold(0.0, f64::max)
         } else {
             0.0
         };
@@ -195,6 +193,52 @@ impl<'a> Rollout<'a> {
             .arm
             .end_effector_by(self.kinematics, &self.terminal_angles, &mut self.scratch))
     }
+}
+
+/// The largest `|a_t · w|` over the steps `t` of the gains `gains` (basis
+/// by basis, as `Rollout::gains_by_basis`) and the last joint's weights
+/// `w` (`B` of them), each `a_t · w` summed over the basis functions in
+/// order from -0.0 (as `Iterator::sum`); a NaN angle is skipped, as
+/// `f64::max` skips it, and no angle gives 0. Two steps at a time, each
+/// with its own running largest value, so that the compiler keeps both in
+/// one vector register.
+fn largest_step_angle<const B: usize>(gains: &[f64], w: &[f64]) -> f64 {
+    let Some(w) = w.first_chunk::<B>() else {
+        return largest_step_angle_dynamic(gains, w);
+    };
+    let steps = gains.len() / B;
+    let columns: [&[f64]; B] = std::array::from_fn(|b| &gains[b * steps..(b + 1) * steps]);
+    let angle = |t: usize| {
+        let mut q = -0.0;
+        for (column, x) in columns.iter().zip(w) {
+            q += column[t] * x;
+        }
+        q.abs()
+    };
+    let mut largest = [0.0f64; 2];
+    let pairs = steps / 2;
+    for t in 0..pairs {
+        for (lane, l) in largest.iter_mut().enumerate() {
+            let a = angle(2 * t + lane);
+            *l = if a > *l { a } else { *l };
+        }
+    }
+    if steps % 2 == 1 {
+        let a = angle(steps - 1);
+        largest[0] = if a > largest[0] { a } else { largest[0] };
+    }
+    largest[0].max(largest[1])
+}
+
+/// [`largest_step_angle`] for any number of basis functions.
+fn largest_step_angle_dynamic(gains: &[f64], w: &[f64]) -> f64 {
+    let steps = gains.len() / w.len().max(1);
+    (0..steps)
+        .map(|t| {
+            let q: f64 = w.iter().enumerate().map(|(b, x)| gains[b * steps + t] * x).sum();
+            q.abs()
+        })
+        .fold(0.0, f64::max)
 }
 
 /// The gram matrix `G` (row-major), the terminal step's gains `a_tN` and
@@ -295,6 +339,44 @@ mod tests {
         check::<5>(&mut next);
         check::<6>(&mut next);
         check::<7>(&mut next);
+        check::<8>(&mut next);
+    }
+    #[test]
+    fn the_largest_step_angle_is_the_old_passes_bit_for_bit() {
+        // The computation it replaced: all steps' angles at once, one pass
+        // per weight from -0.0, then the largest absolute value.
+        fn passes(gains: &[f64], w: &[f64]) -> f64 {
+            let steps = gains.len() / w.len();
+            let mut angles = vec![-0.0; steps];
+            for (column, &x) in gains.chunks_exact(steps).zip(w) {
+                for (q, g) in angles.iter_mut().zip(column) {
+                    *q += g * x;
+                }
+            }
+            angles.iter().map(|q| q.abs()).fold(0.0, f64::max)
+        }
+        let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(12);
+        let mut next = || match rng.random_range(0..13) {
+            0 => 0.0,
+            1 => -0.0,
+            2 => f64::NAN,
+            3 => rng.random_range(-1e9..1e9),
+            _ => rng.random_range(-0.5..0.5),
+        };
+        fn check<const B: usize>(next: &mut impl FnMut() -> f64) {
+            for steps in [1, 2, 3, 30, 31, 32] {
+                for _ in 0..50 {
+                    let gains: Vec<f64> = (0..B * steps).map(|_| next()).collect();
+                    let w: Vec<f64> = (0..B).map(|_| next()).collect();
+                    let want = passes(&gains, &w).to_bits();
+                    assert_eq!(largest_step_angle::<B>(&gains, &w).to_bits(), want, "B = {B}");
+                    assert_eq!(largest_step_angle_dynamic(&gains, &w).to_bits(), want, "B = {B}");
+                }
+            }
+        }
+        check::<2>(&mut next);
+        check::<3>(&mut next);
+        check::<5>(&mut next);
         check::<8>(&mut next);
     }
 }

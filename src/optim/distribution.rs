@@ -2,7 +2,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use crate::optim::eigen::EigenSolver;
+use crate::optim::eigen::{EigenSolver, INTERLEAVED};
 
 /// The exploration floor `lambda_min` in the paper.
 pub const DEFAULT_FLOOR: f64 = 0.05;
@@ -224,7 +224,19 @@ pub(crate) fn bound_all(
         }
         return;
     }
-    for j in joints {
+    // INTERLEAVED at a time, their decompositions interleaved (the same
+    // numbers as one by one, in less time: see
+    // `EigenSolver::decompose_many_sized`).
+    let mut groups = joints.chunks_exact_mut(INTERLEAVED);
+    for group in &mut groups {
+        let covariances: [&[f64]; INTERLEAVED] = std::array::from_fn(|i| group[i].covariance.as_slice());
+        eigen.decompose_many_sized(covariances);
+        for (i, j) in group.iter_mut().enumerate() {
+            let (values, vectors) = eigen.result(i);
+            j.bound_decomposed(bounds, values.iter().copied(), vectors);
+        }
+    }
+    for j in groups.into_remainder() {
         eigen.decompose_sized(j.covariance.as_slice());
         j.bound_decomposed(bounds, eigen.eigenvalues().iter().copied(), eigen.eigenvectors());
     }

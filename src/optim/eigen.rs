@@ -13,11 +13,19 @@
 //! rotation of a QR step waits for the one before; the guide's *Speed and
 //! memory* chapter has the numbers). One algorithm serves every size: sizes 2 to
 //! 8 run it on stack arrays of their size, so that the compiler sees the
-//! size as a constant, and other sizes on the solver's own buffers.
+//! size as a constant, and other sizes on the solver's own buffers. The
+//! optimizer hands the solver two joints' covariances at a time
+//! (`decompose_many_sized`), whose QR steps then alternate: the same
+//! numbers as one at a time, and about a tenth less time, because one
+//! matrix's rotations run while the other's wait.
 //! Eigenvalues are accurate to a few ulps of the matrix's norm and the
 //! eigenvectors orthonormal to about `1e-15` (tested).
 
 use crate::error::ParameterError;
+
+/// How many matrices [`EigenSolver::decompose_many_sized`] takes: the QR
+/// steps of that many run interleaved.
+pub(crate) const INTERLEAVED: usize = 2;
 
 /// Eigen-decomposition of symmetric `n x n` matrices, in buffers allocated
 /// once by [`EigenSolver::new`] (`decompose` of the column-major `[2, 1, 1,
@@ -25,9 +33,12 @@ use crate::error::ParameterError;
 #[derive(Debug, Clone, PartialEq)]
 pub struct EigenSolver {
     n: usize,
-    /// The eigenvalues of the last matrix (in the order of the columns of `q`).
+    /// The eigenvalues of the last matrix (in the order of the columns of
+    /// `q`); after [`EigenSolver::decompose_many_sized`], of each of its
+    /// [`INTERLEAVED`] matrices in turn.
     d: Vec<f64>,
-    /// The eigenvectors, in the columns of a column-major matrix.
+    /// The eigenvectors, in the columns of a column-major matrix (as `d`,
+    /// one matrix after another).
     q: Vec<f64>,
     /// Scratch of sizes above 8: the working matrix, the off-diagonal and
     /// two vectors of the reduction.
@@ -43,8 +54,8 @@ impl EigenSolver {
         let large = if n > 8 { n } else { 0 };
         Self {
             n,
-            d: vec![0.0; n],
-            q: vec![0.0; n * n],
+            d: vec![0.0; INTERLEAVED * n],
+            q: vec![0.0; INTERLEAVED * n * n],
             a: vec![0.0; large * large],
             e: vec![0.0; large],
             v: vec![0.0; large],
@@ -60,13 +71,24 @@ impl EigenSolver {
     /// The eigenvalues of the last decomposed matrix, in the order of
     /// the columns of [`EigenSolver::eigenvectors`] (not sorted).
     pub fn eigenvalues(&self) -> &[f64] {
-        &self.d
+        &self.d[..self.n]
     }
 
     /// The eigenvectors of the last decomposed matrix: the columns of a
     /// column-major `n x n` matrix `V`, with `a = V diag(values) V'`.
     pub fn eigenvectors(&self) -> &[f64] {
-        &self.q
+        &self.q[..self.n * self.n]
+    }
+
+    /// The eigenvalues and eigenvectors of matrix `i` of the last
+    /// [`EigenSolver::decompose_many_sized`] (`i = 0`: the same as
+    /// [`EigenSolver::eigenvalues`] and [`EigenSolver::eigenvectors`]).
+    ///
+    /// # Panics
+    /// If `i >= INTERLEAVED`.
+    pub(crate) fn result(&self, i: usize) -> (&[f64], &[f64]) {
+        let n = self.n;
+        (&self.d[i * n..(i + 1) * n], &self.q[i * n * n..(i + 1) * n * n])
     }
 
     /// Decomposes the symmetric part of `a` (column-major `n x n`; rounding
@@ -91,8 +113,9 @@ impl EigenSolver {
     /// # Panics
     /// If `a` does not have `n x n` entries.
     pub(crate) fn decompose_sized(&mut self, a: &[f64]) {
-        let (d, q) = (&mut self.d[..], &mut self.q[..]);
-        match self.n {
+        let n = self.n;
+        let (d, q) = (&mut self.d[..n], &mut self.q[..n * n]);
+        match n {
             0 => {}
             1 => {
                 d[0] = a[0];
@@ -113,6 +136,35 @@ impl EigenSolver {
                     p: &mut self.p,
                 };
                 decompose_into(n, a, work, d, q);
+            }
+        }
+    }
+
+    /// Decomposes [`INTERLEAVED`] matrices, each exactly as
+    /// [`EigenSolver::decompose_sized`] would, but with their QR steps
+    /// interleaved (sizes 2 to 8; other sizes one after the other): matrix
+    /// `i`'s results are then [`EigenSolver::result`]`(i)`.
+    ///
+    /// # Panics
+    /// If a matrix does not have `n x n` entries.
+    pub(crate) fn decompose_many_sized(&mut self, a: [&[f64]; INTERLEAVED]) {
+        let (d, q) = (&mut self.d[..], &mut self.q[..]);
+        match self.n {
+            2 => many_on_stack::<2, 4, INTERLEAVED>(a, d, q),
+            3 => many_on_stack::<3, 9, INTERLEAVED>(a, d, q),
+            4 => many_on_stack::<4, 16, INTERLEAVED>(a, d, q),
+            5 => many_on_stack::<5, 25, INTERLEAVED>(a, d, q),
+            6 => many_on_stack::<6, 36, INTERLEAVED>(a, d, q),
+            7 => many_on_stack::<7, 49, INTERLEAVED>(a, d, q),
+            8 => many_on_stack::<8, 64, INTERLEAVED>(a, d, q),
+            n => {
+                // One after the other, the last first, each moved into
+                // its slot.
+                for (i, m) in a.iter().enumerate().rev() {
+                    self.decompose_sized(m);
+                    self.d.copy_within(..n, i * n);
+                    self.q.copy_within(..n * n, i * n * n);
+                }
             }
         }
     }
@@ -140,10 +192,71 @@ fn on_stack<const N: usize, const NN: usize>(a: &[f64], d: &mut [f64], q: &mut [
     decompose_into(N, a, work, d, q);
 }
 
+/// [`on_stack`] for `M` matrices at once: all are reduced, then their QR
+/// steps alternate, one sweep of each per round, so that the processor
+/// works on one matrix's chain of rotations while another's waits for its
+/// divisions and square roots. Every number is the one [`on_stack`] gives
+/// for each matrix alone. `d` and `q` hold `M` matrices' results.
+fn many_on_stack<const N: usize, const NN: usize, const M: usize>(
+    a: [&[f64]; M],
+    d: &mut [f64],
+    q: &mut [f64],
+) {
+    let mut m = [[0.0; NN]; M];
+    let mut e = [[0.0; N]; M];
+    let (mut v, mut p) = ([0.0; N], [0.0; N]);
+    let (mut d, mut q) = (d.chunks_exact_mut(N), q.chunks_exact_mut(NN));
+    let (mut m, mut e) = (m.iter_mut(), e.iter_mut());
+    let mut sweeps: [Sweeps<'_>; M] = std::array::from_fn(|i| {
+        let (d, q) = (d.next().unwrap_or_default(), q.next().unwrap_or_default());
+        let (m, e) = (
+            m.next().map_or(&mut [][..], |m| &mut m[..]),
+            e.next().map_or(&mut [][..], |e| &mut e[..]),
+        );
+        let work = Work {
+            a: m,
+            e: &mut e[..],
+            v: &mut v,
+            p: &mut p,
+        };
+        let scale = reduce(N, a[i], work, d, q);
+        Sweeps::new(N, d, e, q, scale)
+    });
+    loop {
+        let mut more = false;
+        for s in &mut sweeps {
+            more |= s.sweep();
+        }
+        if !more {
+            break;
+        }
+    }
+    for s in sweeps {
+        s.finish();
+    }
+}
+
 /// The decomposition of the symmetric part of `a` (`n x n`, column-major)
 /// into the eigenvalues `d` and the eigenvectors `q` (column-major).
 #[inline(always)]
 fn decompose_into(n: usize, a: &[f64], w: Work<'_>, d: &mut [f64], q: &mut [f64]) {
+    let (d, q) = (&mut d[..n], &mut q[..n * n]);
+    let Work { a: m, e, v, p } = w;
+    let e = &mut e[..n];
+    let scale = reduce(n, a, Work { a: m, e, v, p }, d, q);
+    let mut sweeps = Sweeps::new(n, d, e, q, scale);
+    while sweeps.sweep() {}
+    sweeps.finish();
+}
+
+/// The first half of a decomposition: copies the symmetric part of `a`
+/// into the working matrix, divides it by its largest entry (so that no
+/// square overflows or underflows) and reduces it to tridiagonal form,
+/// leaving the diagonal in `d`, the off-diagonal in the work's `e` and the
+/// reflections in `q`. Returns the scale, or `None` for a matrix that is
+/// zero or not finite: then `d` is its diagonal and `q` the identity.
+#[inline(always)]
+fn reduce(n: usize, a: &[f64], w: Work<'_>, d: &mut [f64], q: &mut [f64]) -> Option<f64> {
     let Work { a: m, e, v, p } = w;
     let (m, e, v, p) = (&mut m[..n * n], &mut e[..n], &mut v[..n], &mut p[..n]);
     let (a, d, q) = (&a[..n * n], &mut d[..n], &mut q[..n * n]);
@@ -165,10 +278,8 @@ fn decompose_into(n: usize, a: &[f64], w: Work<'_>, d: &mut [f64], q: &mut [f64]
         for i in 0..n {
             d[i] = m[i + i * n];
         }
-        return;
+        return None;
     }
-    // Work on the matrix divided by its largest entry, so that no square
-    // overflows or underflows, and scale the eigenvalues back.
     let inverse = 1.0 / scale;
     for x in m.iter_mut() {
         *x *= inverse;
@@ -177,10 +288,7 @@ fn decompose_into(n: usize, a: &[f64], w: Work<'_>, d: &mut [f64], q: &mut [f64]
     for i in 0..n {
         d[i] = m[i + i * n];
     }
-    diagonalise(n, d, e, q);
-    for x in d.iter_mut() {
-        *x *= scale;
-    }
+    Some(scale)
 }
 
 /// Householder reduction of the symmetric `m` (`n x n`, column-major) to
@@ -248,24 +356,76 @@ fn tridiagonalise(n: usize, m: &mut [f64], q: &mut [f64], e: &mut [f64], v: &mut
     e[n - 1] = 0.0;
 }
 
-/// The eigenvalues of the symmetric tridiagonal matrix with diagonal `d`
-/// and off-diagonal `e`, into `d`, by implicit QR steps with Wilkinson's
-/// shift (Golub and Van Loan, algorithm 8.3.2) on the trailing unreduced
-/// block, deflating an off-diagonal entry once it is negligible next to its
-/// two diagonal neighbours; every rotation is applied to the columns of
-/// `q`. At most `30 n` steps (the bound is never reached on finite input:
-/// each eigenvalue takes two or three).
-#[inline(always)]
-fn diagonalise(n: usize, d: &mut [f64], e: &mut [f64], q: &mut [f64]) {
-    let mut hi = n.saturating_sub(1);
-    let mut steps = 0;
-    while hi > 0 && steps < 30 * n {
-        // The unreduced block [lo, hi] at the bottom.
-        if negligible(e[hi - 1], d[hi - 1], d[hi]) {
-            e[hi - 1] = 0.0;
-            hi -= 1;
-            continue;
+/// Implicit QR steps with Wilkinson's shift (Golub and Van Loan, algorithm
+/// 8.3.2) on the symmetric tridiagonal matrix with diagonal `d` and
+/// off-diagonal `e`, leaving its eigenvalues in `d`: each
+/// [`Sweeps::sweep`] deflates the off-diagonal entries that have become
+/// negligible next to their two diagonal neighbours at the bottom, then
+/// chases one bulge through the trailing unreduced block, applying every
+/// rotation to the columns of `q`. At most `30 n` steps (the bound is never
+/// reached on finite input: each eigenvalue takes two or three).
+struct Sweeps<'s> {
+    n: usize,
+    d: &'s mut [f64],
+    e: &'s mut [f64],
+    q: &'s mut [f64],
+    /// The last row of the block not yet diagonal (0: done).
+    hi: usize,
+    steps: usize,
+    /// What [`reduce`] divided the matrix by (`None`: left as it was).
+    scale: Option<f64>,
+}
+
+impl<'s> Sweeps<'s> {
+    /// The QR steps of one matrix that [`reduce`] divided by `scale`; a
+    /// matrix it left as it was (`None`) has none.
+    #[inline(always)]
+    fn new(n: usize, d: &'s mut [f64], e: &'s mut [f64], q: &'s mut [f64], scale: Option<f64>) -> Self {
+        let hi = if scale.is_some() { n.saturating_sub(1) } else { 0 };
+        Self {
+            n,
+            d,
+            e,
+            q,
+            hi,
+            steps: 0,
+            scale,
         }
+    }
+
+    /// Multiplies the eigenvalues by the scale [`reduce`] divided by.
+    #[inline(always)]
+    fn finish(self) {
+        if let Some(scale) = self.scale {
+            for x in self.d.iter_mut() {
+                *x *= scale;
+            }
+        }
+    }
+
+    /// Deflates what it can, then does one QR step; `false` once the
+    /// matrix is diagonal (and then does nothing).
+    #[inline(always)]
+    fn sweep(&mut self) -> bool {
+        let Self {
+            n,
+            d,
+            e,
+            q,
+            hi,
+            steps,
+            ..
+        } = self;
+        let n = *n;
+        while *hi > 0 && negligible(e[*hi - 1], d[*hi - 1], d[*hi]) {
+            e[*hi - 1] = 0.0;
+            *hi -= 1;
+        }
+        if *hi == 0 || *steps >= 30 * n {
+            return false;
+        }
+        let hi = *hi;
+        // The unreduced block [lo, hi] at the bottom.
         let mut lo = hi - 1;
         while lo > 0 && !negligible(e[lo - 1], d[lo - 1], d[lo]) {
             lo -= 1;
@@ -273,7 +433,7 @@ fn diagonalise(n: usize, d: &mut [f64], e: &mut [f64], q: &mut [f64]) {
         if lo > 0 {
             e[lo - 1] = 0.0;
         }
-        steps += 1;
+        *steps += 1;
         // Wilkinson's shift: the eigenvalue of the trailing 2 x 2 block
         // nearer its last diagonal entry.
         let delta = 0.5 * (d[hi - 1] - d[hi]);
@@ -312,6 +472,7 @@ fn diagonalise(n: usize, d: &mut [f64], e: &mut [f64], q: &mut [f64]) {
                 *w = s * a + c * b;
             }
         }
+        true
     }
 }
 
@@ -415,6 +576,48 @@ mod tests {
                 theirs.sort_by(f64::total_cmp);
                 for (x, y) in ours.iter().zip(&theirs) {
                     assert!((x - y).abs() <= 1e-14 * norm, "n = {n}, case {case}: {x} vs {y}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn interleaved_decompositions_give_each_matrixs_own_bits() {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for n in 1..=11 {
+            let mut matrices = cases(n, &mut next);
+            // Pairs that converge at different speeds: each case beside
+            // every other kind, and a zero and a non-finite matrix.
+            matrices.push(DMatrix::zeros(n, n));
+            matrices.push(DMatrix::from_element(n, n, f64::NAN));
+            let mut one = EigenSolver::new(n);
+            let mut two = EigenSolver::new(n);
+            let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+            for i in 0..matrices.len() {
+                let group: [&DMatrix<f64>; INTERLEAVED] =
+                    std::array::from_fn(|k| &matrices[(i + k * (i * 5 + 3)) % matrices.len()]);
+                two.decompose_many_sized(group.map(|m| m.as_slice()));
+                assert_eq!(bits(two.result(0).0), bits(two.eigenvalues()));
+                assert_eq!(bits(two.result(0).1), bits(two.eigenvectors()));
+                for (which, m) in group.into_iter().enumerate() {
+                    one.decompose_sized(m.as_slice());
+                    let (values, vectors) = two.result(which);
+                    assert_eq!(
+                        bits(values),
+                        bits(one.eigenvalues()),
+                        "n = {n}, group {i}, {which}"
+                    );
+                    assert_eq!(
+                        bits(vectors),
+                        bits(one.eigenvectors()),
+                        "n = {n}, group {i}, {which}"
+                    );
                 }
             }
         }
