@@ -24,7 +24,7 @@
 use crate::error::ParameterError;
 
 /// How many matrices [`EigenSolver::decompose_many_sized`] takes: the QR
-/// steps of that many run interleaved.
+/// steps of that many run interleaved (two: `two_on_stack`).
 pub(crate) const INTERLEAVED: usize = 2;
 
 /// Eigen-decomposition of symmetric `n x n` matrices, in buffers allocated
@@ -150,13 +150,13 @@ impl EigenSolver {
     pub(crate) fn decompose_many_sized(&mut self, a: [&[f64]; INTERLEAVED]) {
         let (d, q) = (&mut self.d[..], &mut self.q[..]);
         match self.n {
-            2 => many_on_stack::<2, 4, INTERLEAVED>(a, d, q),
-            3 => many_on_stack::<3, 9, INTERLEAVED>(a, d, q),
-            4 => many_on_stack::<4, 16, INTERLEAVED>(a, d, q),
-            5 => many_on_stack::<5, 25, INTERLEAVED>(a, d, q),
-            6 => many_on_stack::<6, 36, INTERLEAVED>(a, d, q),
-            7 => many_on_stack::<7, 49, INTERLEAVED>(a, d, q),
-            8 => many_on_stack::<8, 64, INTERLEAVED>(a, d, q),
+            2 => two_on_stack::<2, 4>(a, d, q),
+            3 => two_on_stack::<3, 9>(a, d, q),
+            4 => two_on_stack::<4, 16>(a, d, q),
+            5 => two_on_stack::<5, 25>(a, d, q),
+            6 => two_on_stack::<6, 36>(a, d, q),
+            7 => two_on_stack::<7, 49>(a, d, q),
+            8 => two_on_stack::<8, 64>(a, d, q),
             n => {
                 // One after the other, the last first, each moved into
                 // its slot.
@@ -192,48 +192,42 @@ fn on_stack<const N: usize, const NN: usize>(a: &[f64], d: &mut [f64], q: &mut [
     decompose_into(N, a, work, d, q);
 }
 
-/// [`on_stack`] for `M` matrices at once: all are reduced, then their QR
+/// [`on_stack`] for two matrices at once: both are reduced, then their QR
 /// steps alternate, one sweep of each per round, so that the processor
-/// works on one matrix's chain of rotations while another's waits for its
-/// divisions and square roots. Every number is the one [`on_stack`] gives
-/// for each matrix alone. `d` and `q` hold `M` matrices' results.
-fn many_on_stack<const N: usize, const NN: usize, const M: usize>(
-    a: [&[f64]; M],
-    d: &mut [f64],
-    q: &mut [f64],
-) {
-    let mut m = [[0.0; NN]; M];
-    let mut e = [[0.0; N]; M];
+/// works on one matrix's chain of rotations while the other's waits for
+/// its divisions and square roots. Every number is the one [`on_stack`]
+/// gives for each matrix alone. `d` and `q` hold the two results, one
+/// after the other. (Three at a time were no faster; the two are kept in
+/// locals rather than an array of `M`, which the compiler kept in memory:
+/// 14 % more instructions.)
+fn two_on_stack<const N: usize, const NN: usize>(a: [&[f64]; 2], d: &mut [f64], q: &mut [f64]) {
+    let (d0, d1) = d.split_at_mut(N);
+    let (q0, q1) = q.split_at_mut(NN);
+    let (d0, d1, q0, q1) = (&mut d0[..N], &mut d1[..N], &mut q0[..NN], &mut q1[..NN]);
+    let (mut m0, mut e0, mut m1, mut e1) = ([0.0; NN], [0.0; N], [0.0; NN], [0.0; N]);
     let (mut v, mut p) = ([0.0; N], [0.0; N]);
-    let (mut d, mut q) = (d.chunks_exact_mut(N), q.chunks_exact_mut(NN));
-    let (mut m, mut e) = (m.iter_mut(), e.iter_mut());
-    let mut sweeps: [Sweeps<'_>; M] = std::array::from_fn(|i| {
-        let (d, q) = (d.next().unwrap_or_default(), q.next().unwrap_or_default());
-        let (m, e) = (
-            m.next().map_or(&mut [][..], |m| &mut m[..]),
-            e.next().map_or(&mut [][..], |e| &mut e[..]),
-        );
+    let mut work = |m: &mut [f64], e: &mut [f64], a: &[f64], d: &mut [f64], q: &mut [f64]| {
         let work = Work {
             a: m,
-            e: &mut e[..],
+            e,
             v: &mut v,
             p: &mut p,
         };
-        let scale = reduce(N, a[i], work, d, q);
-        Sweeps::new(N, d, e, q, scale)
-    });
+        reduce(N, a, work, d, q)
+    };
+    let scale0 = work(&mut m0, &mut e0, a[0], d0, q0);
+    let scale1 = work(&mut m1, &mut e1, a[1], d1, q1);
+    let mut first = Sweeps::new(N, d0, &mut e0, q0, scale0);
+    let mut second = Sweeps::new(N, d1, &mut e1, q1, scale1);
     loop {
-        let mut more = false;
-        for s in &mut sweeps {
-            more |= s.sweep();
-        }
-        if !more {
+        let more0 = first.sweep();
+        let more1 = second.sweep();
+        if !(more0 || more1) {
             break;
         }
     }
-    for s in sweeps {
-        s.finish();
-    }
+    first.finish();
+    second.finish();
 }
 
 /// The decomposition of the symmetric part of `a` (`n x n`, column-major)
