@@ -540,15 +540,19 @@ mod tests {
         out
     }
 
-    #[test]
-    fn every_size_reconstructs_its_matrix_with_orthonormal_vectors_and_nalgebras_eigenvalues() {
-        let mut state = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = || {
+    /// Uniforms in `[-0.5, 0.5)` from a xorshift stream seeded by `state`.
+    fn uniforms(mut state: u64) -> impl FnMut() -> f64 {
+        move || {
             state ^= state << 13;
             state ^= state >> 7;
             state ^= state << 17;
             (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        }
+    }
+
+    #[test]
+    fn every_size_reconstructs_its_matrix_with_orthonormal_vectors_and_nalgebras_eigenvalues() {
+        let mut next = uniforms(0x9e37_79b9_7f4a_7c15u64);
         for n in 1..=11 {
             for (case, a) in cases(n, &mut next).iter().enumerate() {
                 let sym = (a + a.transpose()) * 0.5;
@@ -577,13 +581,7 @@ mod tests {
 
     #[test]
     fn interleaved_decompositions_give_each_matrixs_own_bits() {
-        let mut state = 0x2545_f491_4f6c_dd1du64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        let mut next = uniforms(0x2545_f491_4f6c_dd1du64);
         for n in 1..=11 {
             let mut matrices = cases(n, &mut next);
             // Pairs that converge at different speeds: each case beside
