@@ -341,6 +341,7 @@ mod tests {
         check::<7>(&mut next);
         check::<8>(&mut next);
     }
+
     #[test]
     fn the_largest_step_angle_is_the_old_passes_bit_for_bit() {
         // The computation it replaced: all steps' angles at once, one pass
