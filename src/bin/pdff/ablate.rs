@@ -13,7 +13,9 @@ use pdff::study::{
     DEFAULT_SESSIONS_PER_TARGET, Mode, Preset, SessionResult, Shard, StudyConfig, StudyObserver,
 };
 
-use crate::args::{LearningOptions, Notices, UrdfOptions, check_threads, load_arms, pick_targets};
+use crate::args::{
+    LearningOptions, Notices, UrdfOptions, check_threads, load_arms, pick_targets, print_shard_stored,
+};
 
 /// The variants, as the library counts them.
 const VARIANTS: usize = Ablation::VARIANTS;
@@ -119,15 +121,15 @@ pub fn run(args: &AblateArgs) -> Result<()> {
     let done = match pool.install(|| ablate(&a, &count))? {
         Outcome::Complete(done) => done,
         Outcome::Shard(report) => {
-            let work = report.variants.unwrap_or_default();
-            println!(
-                "shard {}: {} of {VARIANTS} variants ({} read from the folder) stored in '{}' in {:.1} s; when \
-                 every shard is done, run the same command with --resume instead of --shard to write the tables",
+            let folder = args.out.join("ablation/variants");
+            let total = (VARIANTS, "variants");
+            print_shard_stored(
                 report.shard,
-                work.owned,
-                work.resumed,
-                args.out.join("ablation/variants").display(),
-                started.elapsed().as_secs_f64()
+                report.variants,
+                total,
+                &folder,
+                started,
+                "the tables",
             );
             return Ok(());
         }

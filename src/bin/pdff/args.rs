@@ -658,6 +658,28 @@ pub fn check_threads(threads: usize) -> Result<()> {
     Ok(())
 }
 
+/// Prints what one shard of a resumable command stored: `work` of `total`
+/// `pieces` (arms, variants) into `folder`, since `started`, and that the
+/// same command with `--resume` instead of `--shard` then writes `result`.
+pub fn print_shard_stored(
+    shard: pdff::study::Shard,
+    work: Option<pdff::study::ShardWork>,
+    (total, pieces): (usize, &str),
+    folder: &Path,
+    started: std::time::Instant,
+    result: &str,
+) {
+    let work = work.unwrap_or_default();
+    println!(
+        "shard {shard}: {} of {total} {pieces} ({} read from the folder) stored in '{}' in {:.1} s; when \
+         every shard is done, run the same command with --resume instead of --shard to write {result}",
+        work.owned,
+        work.resumed,
+        folder.display(),
+        started.elapsed().as_secs_f64()
+    );
+}
+
 /// `n` of the paper's targets, spread evenly over its list.
 pub fn pick_targets(n: usize) -> Result<Vec<[f64; 2]>> {
     let all = paper_targets();

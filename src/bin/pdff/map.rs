@@ -11,7 +11,7 @@ use pdff::reproduce::{Map, Outcome, map};
 use pdff::sim::Kinematics;
 use pdff::study::{Mode, Preset, StudyConfig};
 
-use crate::args::{LearningOptions, Notices, check_threads, pick_targets};
+use crate::args::{LearningOptions, Notices, check_threads, pick_targets, print_shard_stored};
 
 /// `pdff map`.
 #[derive(Args, Debug)]
@@ -105,16 +105,14 @@ pub fn run(args: &MapArgs) -> Result<()> {
     let done = match pool.install(|| map(&m, &Notices))? {
         Outcome::Complete(done) => done,
         Outcome::Shard(report) => {
-            let work = report.arms.unwrap_or_default();
-            println!(
-                "shard {}: {} of {} arms ({} read from the folder) stored in '{}' in {:.1} s; when every \
-                 shard is done, run the same command with --resume instead of --shard to write the map",
+            let folder = args.out.join("map/arms");
+            print_shard_stored(
                 report.shard,
-                work.owned,
-                m.arms(),
-                work.resumed,
-                args.out.join("map/arms").display(),
-                started.elapsed().as_secs_f64()
+                report.arms,
+                (m.arms(), "arms"),
+                &folder,
+                started,
+                "the map",
             );
             return Ok(());
         }

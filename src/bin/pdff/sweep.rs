@@ -12,7 +12,10 @@ use pdff::reproduce::{Outcome, Sweep, sweep};
 use pdff::sim::Kinematics;
 use pdff::study::{Mode, StudyConfig};
 
-use crate::args::{LearningOptions, Notices, PresetArg, UrdfOptions, check_threads, load_arms, pick_targets};
+use crate::args::{
+    LearningOptions, Notices, PresetArg, UrdfOptions, check_threads, load_arms, pick_targets,
+    print_shard_stored,
+};
 
 /// The family and the study of each arm; the defaults are what `pdff paper` runs.
 #[derive(Args, Debug, Clone)]
@@ -121,16 +124,14 @@ pub fn run(args: &SweepArgs) -> Result<()> {
     let done = match pool.install(|| sweep(&s, &Notices))? {
         Outcome::Complete(done) => done,
         Outcome::Shard(report) => {
-            let work = report.arms.unwrap_or_default();
-            println!(
-                "shard {}: {} of {} arms ({} read from the folder) stored in '{}' in {:.1} s; when every \
-                 shard is done, run the same command with --resume instead of --shard to write the table",
+            let folder = args.out.join("sweep/arms");
+            print_shard_stored(
                 report.shard,
-                work.owned,
-                s.arms(),
-                work.resumed,
-                args.out.join("sweep/arms").display(),
-                started.elapsed().as_secs_f64()
+                report.arms,
+                (s.arms(), "arms"),
+                &folder,
+                started,
+                "the table",
             );
             return Ok(());
         }
