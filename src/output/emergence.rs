@@ -9,6 +9,7 @@ use crate::analysis::mechanism::PooledCorrelation;
 use crate::analysis::optimizers::ContenderRun;
 use crate::analysis::order_string;
 use crate::analysis::sweep::RatioClass;
+use crate::output::figures::map_axes;
 use crate::output::robustness::{FreeingColumns, rule_text, signed_or_undefined};
 use crate::study::StudyConfig;
 
@@ -92,12 +93,7 @@ pub fn map_markdown(
     figure: &str,
 ) -> String {
     let mut s = String::new();
-    let mut ratios: Vec<f64> = rows.iter().map(|r| r.ratio).collect();
-    ratios.sort_by(f64::total_cmp);
-    ratios.dedup();
-    let mut joints: Vec<usize> = rows.iter().map(|r| r.joints).collect();
-    joints.sort_unstable();
-    joints.dedup();
+    let (ratios, joints) = map_axes(rows.iter().map(|r| (r.ratio, r.joints)));
     let cell = |n: usize, r: f64| rows.iter().find(|c| c.joints == n && c.ratio == r);
     let _ = writeln!(s, "### Morphology map: link ratio x number of joints\n");
     let _ = writeln!(

@@ -672,6 +672,17 @@ pub struct MapCell {
     pub freed: usize,
 }
 
+/// The axes of a morphology map: its distinct link ratios and numbers of
+/// joints, each ascending, from every cell's `(ratio, joints)`.
+pub(crate) fn map_axes(cells: impl Iterator<Item = (f64, usize)>) -> (Vec<f64>, Vec<usize>) {
+    let (mut ratios, mut joints): (Vec<f64>, Vec<usize>) = cells.unzip();
+    ratios.sort_by(f64::total_cmp);
+    ratios.dedup();
+    joints.sort_unstable();
+    joints.dedup();
+    (ratios, joints)
+}
+
 /// The morphology map: a heat map of the freeing index over link ratio
 /// (columns) and number of joints (rows), diverging from blue (-1, hand
 /// first) through white (0) to red (+1, shoulder first), in full colour
@@ -681,12 +692,7 @@ pub struct MapCell {
 /// as text.
 pub fn map_figure(cells: &[MapCell]) -> Result<String, FigureError> {
     let err = fail("map");
-    let mut ratios: Vec<f64> = cells.iter().map(|c| c.ratio).collect();
-    ratios.sort_by(f64::total_cmp);
-    ratios.dedup();
-    let mut joints: Vec<usize> = cells.iter().map(|c| c.joints).collect();
-    joints.sort_unstable();
-    joints.dedup();
+    let (ratios, joints) = map_axes(cells.iter().map(|c| (c.ratio, c.joints)));
     let (nx, ny) = (ratios.len().max(1), joints.len().max(1));
     let mut svg = String::new();
     {
