@@ -32,7 +32,7 @@ use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use rand::Rng;
 
 use crate::error::{OptimizerError, ParameterError, positive};
-use crate::optim::distribution::{Bounds, JointDistribution};
+use crate::optim::distribution::{Bounds, JointDistribution, bound_all};
 use crate::optim::eigen::EigenSolver;
 use crate::optim::normal::fill_standard_normal;
 use crate::optim::pibb::{check_dimensions, check_samples};
@@ -173,19 +173,15 @@ impl CmaEs {
     /// The per-joint traces and marginal distributions of `σ² C`.
     fn refresh_joints(&mut self) {
         let (b, s2) = (self.n_basis, self.sigma * self.sigma);
-        let none = Bounds::new(0.0, None, None);
         for (m, joint) in self.joints.iter_mut().enumerate() {
-            let block = self.c.view((m * b, m * b), (b, b)) * s2;
-            self.lambdas[m] = block.trace();
+            joint.covariance.copy_from(&self.c.view((m * b, m * b), (b, b)));
+            joint.covariance *= s2;
+            self.lambdas[m] = joint.covariance.trace();
             joint.mean.copy_from_slice(&self.mean[m * b..(m + 1) * b]);
-            joint.covariance.copy_from(&block);
-            self.block_eigen.decompose_sized(joint.covariance.as_slice());
-            joint.bound_decomposed(
-                &none,
-                self.block_eigen.eigenvalues().iter().copied(),
-                self.block_eigen.eigenvectors(),
-            );
         }
+        // No bounds: the marginals' own eigenvalues, decomposed as PI^BB's.
+        let none = Bounds::new(0.0, None, None);
+        bound_all(&mut self.joints, &none, false, &mut self.block_eigen);
     }
 
     /// Decomposes `C` (made exactly symmetric) into `B` and `D`; negative

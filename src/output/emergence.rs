@@ -217,24 +217,21 @@ pub fn optimizers_markdown(runs: &[ContenderRun], about: &str) -> String {
     s
 }
 
-/// The report's "Where PDFF emerges" section: the map's text (if it ran),
-/// the sensitivity correlation pooled over the sweep's and the map's arms,
-/// and the optimizer table.
-pub fn emergence_markdown(map: Option<&str>, pooled: &PooledCorrelation, optimizers: &str) -> String {
+/// The report's "Where PDFF emerges" section: the map's text, the
+/// sensitivity correlation pooled over the sweep's and the map's arms, and
+/// the optimizer table.
+pub fn emergence_markdown(map: &str, pooled: &PooledCorrelation, optimizers: &str) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "## Where PDFF emerges\n");
     let _ = writeln!(
         s,
         "The paper's explanation is that the joints that move the hand most are freed first. Over every \
-         arm of the sweep{} the rank correlation of E2's sensitivity at the start posture and how early \
-         each joint is freed is {} (90 % bootstrap interval over arms; +1 would be the paper's mechanism \
-         exactly, 0 no relation).\n",
-        if map.is_some() { " and the map" } else { "" },
+         arm of the sweep and the map the rank correlation of E2's sensitivity at the start posture and \
+         how early each joint is freed is {} (90 % bootstrap interval over arms; +1 would be the \
+         paper's mechanism exactly, 0 no relation).\n",
         pooled_text(pooled)
     );
-    if let Some(m) = map {
-        s.push_str(m);
-    }
+    s.push_str(map);
     s.push_str(optimizers);
     s
 }

@@ -101,7 +101,7 @@ pub(crate) fn emergence_all(
         .chain(map.rows.iter().map(|r| r.sensitivity_correlation))
         .collect();
     let pooled = pooled_correlation(&correlations, 1000, session_seed(e.study.seed, "emergence", 0, 0))?;
-    let markdown = emergence_markdown(Some(&map.markdown), &pooled, &table);
+    let markdown = emergence_markdown(&map.markdown, &pooled, &table);
     Ok(Emerged {
         map,
         optimizers,

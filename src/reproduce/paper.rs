@@ -46,14 +46,18 @@ impl Reproduction {
     }
 }
 
-/// `r`'s arms that are the paper's (by name), if it has all three.
-fn paper_arms(r: &Reproduction) -> Option<Vec<(String, Morphology)>> {
-    let arms: Vec<_> = r
-        .arms
+/// `r`'s arms that are the paper's (by name), as many as it has.
+fn paper_marks(r: &Reproduction) -> Vec<(String, Morphology)> {
+    r.arms
         .iter()
         .filter(|(n, _)| PAPER_ARMS.contains(&n.as_str()))
         .cloned()
-        .collect();
+        .collect()
+}
+
+/// `r`'s arms that are the paper's (by name), if it has all three.
+fn paper_arms(r: &Reproduction) -> Option<Vec<(String, Morphology)>> {
+    let arms = paper_marks(r);
     (arms.len() == PAPER_ARMS.len()).then_some(arms)
 }
 
@@ -90,13 +94,7 @@ impl Sweep {
     /// `equidistant`, `inverted_human`), every arm studied with `config`,
     /// in `r`'s folder and resumed as `r` is.
     pub fn beside(r: &Reproduction, config: StudyConfig) -> Self {
-        let marks = r
-            .arms
-            .iter()
-            .filter(|(n, _)| PAPER_ARMS.contains(&n.as_str()))
-            .cloned()
-            .collect();
-        let mut s = Self::new(marks, config, &r.out);
+        let mut s = Self::new(paper_marks(r), config, &r.out);
         s.resume = r.resume;
         s
     }

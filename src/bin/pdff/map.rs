@@ -6,12 +6,11 @@ use std::path::PathBuf;
 use anyhow::{Result, bail};
 use clap::Args;
 
-use pdff::learn::paper_targets;
 use pdff::reproduce::{Map, Outcome, map};
-use pdff::sim::Kinematics;
-use pdff::study::{Mode, Preset, StudyConfig};
+use pdff::study::{Mode, Preset};
 
-use crate::args::{LearningOptions, Notices, check_threads, pick_targets, print_shard_stored};
+use crate::args::{LearningOptions, Notices, check_threads, print_shard_stored};
+use crate::sweep::family_study;
 
 /// `pdff map`.
 #[derive(Args, Debug)]
@@ -74,17 +73,8 @@ pub fn run(args: &MapArgs) -> Result<()> {
             "the map runs kinematic studies only: leave out --mode dynamic".into()
         ));
     }
-    let all = paper_targets();
-    let targets = if args.targets == all.len() {
-        all
-    } else {
-        pick_targets(args.targets)?
-    };
     let preset = args.learning.preset.map_or(Preset::Matlab2013, Into::into);
-    let session = args
-        .learning
-        .config(preset, Kinematics::Analytic, &Mode::Kinematic);
-    let study = StudyConfig::new(session, targets, args.sessions, args.seed);
+    let study = family_study(args.targets, args.sessions, preset, &args.learning, args.seed)?;
     let mut m = Map::new(study, &args.out)
         .with_ratios(args.from, args.to, args.steps)?
         .with_joints(args.min_joints, args.max_joints)?;

@@ -245,21 +245,22 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
             Err(why) => eprintln!("note: {why}; left out"),
         }
     }
-    if paper && !args.no_sweep {
-        let options = crate::sweep::SweepOptions::default();
-        let study = options.study(&args.learning, args.seed)?;
-        r.sweep = Some(Sweep::beside(&r, study));
-    }
     if paper && !args.no_map && args.learning.optimizer.is_some() {
         bail!(crate::UsageError(
             "pdff paper compares the optimizers itself in \"Where PDFF emerges\": leave out --optimizer, or add --no-map".into()
         ));
     }
-    if paper && !args.no_map {
-        let study = crate::sweep::SweepOptions::default().study(&args.learning, args.seed)?;
-        match Emergence::beside(&r, study) {
-            Ok(e) => r.emergence = Some(e),
-            Err(why) => eprintln!("note: {why}; left out"),
+    if paper && !(args.no_sweep && args.no_map) {
+        // The sweep's and the map's arms are studied alike.
+        let family = crate::sweep::SweepOptions::default().study(&args.learning, args.seed)?;
+        if !args.no_sweep {
+            r.sweep = Some(Sweep::beside(&r, family.clone()));
+        }
+        if !args.no_map {
+            match Emergence::beside(&r, family) {
+                Ok(e) => r.emergence = Some(e),
+                Err(why) => eprintln!("note: {why}; left out"),
+            }
         }
     }
     r.validate()?;

@@ -10,7 +10,7 @@ use pdff::learn::paper_targets;
 use pdff::model::Morphology;
 use pdff::reproduce::{Outcome, Sweep, sweep};
 use pdff::sim::Kinematics;
-use pdff::study::{Mode, StudyConfig};
+use pdff::study::{Mode, Preset, StudyConfig};
 
 use crate::args::{
     LearningOptions, Notices, PresetArg, UrdfOptions, check_threads, load_arms, pick_targets,
@@ -53,6 +53,27 @@ impl Default for SweepOptions {
     }
 }
 
+/// The study every arm of a family (the sweep's or the map's) gets:
+/// `targets` of the paper's targets, `sessions` sessions per target of
+/// `preset` as `learning` adjusts it (closed-form kinematics, kinematic
+/// mode), master seed `seed`.
+pub fn family_study(
+    targets: usize,
+    sessions: usize,
+    preset: Preset,
+    learning: &LearningOptions,
+    seed: u64,
+) -> Result<StudyConfig> {
+    let all = paper_targets();
+    let targets = if targets == all.len() {
+        all
+    } else {
+        pick_targets(targets)?
+    };
+    let session = learning.config(preset, Kinematics::Analytic, &Mode::Kinematic);
+    Ok(StudyConfig::new(session, targets, sessions, seed))
+}
+
 /// `pdff sweep`.
 #[derive(Args, Debug)]
 pub struct SweepArgs {
@@ -88,14 +109,7 @@ impl SweepOptions {
     /// sweep's preset (kinematic, closed-form kinematics unless `--fk`
     /// says otherwise), the sweep's targets and sessions, master seed `seed`.
     pub fn study(&self, learning: &LearningOptions, seed: u64) -> Result<StudyConfig> {
-        let all = paper_targets();
-        let targets = if self.targets == all.len() {
-            all
-        } else {
-            pick_targets(self.targets)?
-        };
-        let session = learning.config(self.preset.into(), Kinematics::Analytic, &Mode::Kinematic);
-        Ok(StudyConfig::new(session, targets, self.sessions, seed))
+        family_study(self.targets, self.sessions, self.preset.into(), learning, seed)
     }
 
     /// The sweep of this family beside `marks`, every arm studied with `study`.
