@@ -55,8 +55,8 @@ impl Default for SweepOptions {
 
 /// The study every arm of a family (the sweep's or the map's) gets:
 /// `targets` of the paper's targets, `sessions` sessions per target of
-/// `preset` as `learning` adjusts it (closed-form kinematics, kinematic
-/// mode), master seed `seed`.
+/// `preset` as `learning` adjusts it (kinematic, closed-form kinematics
+/// unless `--fk` says otherwise), master seed `seed`.
 pub fn family_study(
     targets: usize,
     sessions: usize,
