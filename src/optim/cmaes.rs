@@ -35,10 +35,10 @@ use crate::error::{OptimizerError, ParameterError, positive};
 use crate::optim::distribution::{Bounds, JointDistribution, bound_all};
 use crate::optim::eigen::EigenSolver;
 use crate::optim::normal::fill_standard_normal;
-use crate::optim::pibb::{check_dimensions, check_samples};
+use crate::optim::pibb::{check_dimensions, check_mean, check_samples, check_update};
 use crate::optim::run::Optimizer;
 use crate::optim::samples::Samples;
-use crate::optim::weighting::{Weighting, weights_into};
+use crate::optim::weighting::{Weighting, rank_weight, weigh_into};
 
 /// The strategy's constants, fixed by the dimension and `K`.
 #[derive(Debug, Clone, Copy)]
@@ -60,10 +60,7 @@ struct Constants {
 impl Constants {
     fn new(n: usize, k: usize) -> Self {
         let n = n as f64;
-        let mu = k / 2;
-        let raw: Vec<f64> = (1..=mu)
-            .map(|i| ((k as f64 + 1.0) / 2.0).ln() - (i as f64).ln())
-            .collect();
+        let raw: Vec<f64> = (1..=k / 2).map(|i| rank_weight(k, i)).collect();
         let total: f64 = raw.iter().sum();
         let mu_eff = 1.0 / raw.iter().map(|w| (w / total).powi(2)).sum::<f64>();
         let c_sigma = (mu_eff + 2.0) / (n + mu_eff + 5.0);
@@ -107,6 +104,39 @@ pub struct CmaEs {
     block_eigen: EigenSolver,
     z: Vec<f64>,
     order: Vec<usize>,
+    /// An update's scratch: allocation-free once made.
+    work: Work,
+}
+
+/// The buffers of one update, sized by the dimension `n`.
+#[derive(Debug, Clone)]
+struct Work {
+    /// The mean before the update.
+    old: DVector<f64>,
+    /// One sample's step `(x - old) / σ`, and their weighted sum.
+    y: DVector<f64>,
+    y_w: DVector<f64>,
+    /// `sum_k w_k y_k y_k'`.
+    rank_mu: DMatrix<f64>,
+    /// `B' y_w / D`, then `B` times it: `C^(-1/2) y_w`.
+    coordinates: DVector<f64>,
+    whitened: DVector<f64>,
+    /// The matrix the decomposition consumes (the previous `B`).
+    decomposed: DMatrix<f64>,
+}
+
+impl Work {
+    fn new(n: usize) -> Self {
+        Self {
+            old: DVector::zeros(n),
+            y: DVector::zeros(n),
+            y_w: DVector::zeros(n),
+            rank_mu: DMatrix::zeros(n, n),
+            coordinates: DVector::zeros(n),
+            whitened: DVector::zeros(n),
+            decomposed: DMatrix::zeros(n, n),
+        }
+    }
 }
 
 impl CmaEs {
@@ -141,6 +171,7 @@ impl CmaEs {
             block_eigen: EigenSolver::new(n_basis),
             z: Vec::new(),
             order: Vec::with_capacity(samples),
+            work: Work::new(n),
         };
         es.refresh_joints();
         Ok(es)
@@ -158,13 +189,7 @@ impl CmaEs {
 
     /// Replaces the mean (e.g. to start from a known policy).
     pub fn set_mean(&mut self, mean: &[f64]) -> Result<(), OptimizerError> {
-        if mean.len() != self.mean.len() {
-            return Err(OptimizerError::DimensionMismatch {
-                index: 0,
-                got: mean.len(),
-                expected: self.mean.len(),
-            });
-        }
+        check_mean(self.mean.len(), mean)?;
         self.mean.copy_from_slice(mean);
         self.refresh_joints();
         Ok(())
@@ -195,9 +220,13 @@ impl CmaEs {
                 self.c[(j, i)] = v;
             }
         }
-        let eigen = SymmetricEigen::new(self.c.clone());
-        self.b = eigen.eigenvectors;
-        self.d = eigen.eigenvalues.map(|v| v.max(0.0).sqrt());
+        let mut decomposed = std::mem::replace(&mut self.work.decomposed, DMatrix::zeros(0, 0));
+        decomposed.copy_from(&self.c);
+        let eigen = SymmetricEigen::new(decomposed);
+        for (d, v) in self.d.iter_mut().zip(eigen.eigenvalues.iter()) {
+            *d = v.max(0.0).sqrt();
+        }
+        self.work.decomposed = std::mem::replace(&mut self.b, eigen.eigenvectors);
     }
 }
 
@@ -249,30 +278,14 @@ impl Optimizer for CmaEs {
     /// Rank weights `ln((K + 1) / 2) - ln i` for the `K / 2` cheapest,
     /// normalised (non-finite costs get 0).
     fn weigh(&mut self, costs: &[f64], weights: &mut Vec<f64>) -> Result<(), OptimizerError> {
-        if weights_into(Weighting::CmaEs, costs, weights, &mut self.order) {
-            Ok(())
-        } else {
-            Err(OptimizerError::NoFiniteCost { samples: costs.len() })
-        }
+        weigh_into(Weighting::CmaEs, costs, weights, &mut self.order)
     }
 
     /// One generation: the mean, both paths, `C` (rank one and rank mu)
     /// and `σ` (cumulative step-size adaptation), then `C`'s decomposition.
     fn update_samples(&mut self, samples: &Samples, weights: &[f64]) -> Result<(), OptimizerError> {
         let n = self.mean.len();
-        if samples.len() != weights.len() {
-            return Err(OptimizerError::LengthMismatch {
-                samples: samples.len(),
-                costs: weights.len(),
-            });
-        }
-        if samples.dim() != n && !samples.is_empty() {
-            return Err(OptimizerError::DimensionMismatch {
-                index: 0,
-                got: samples.dim(),
-                expected: n,
-            });
-        }
+        check_update(n, samples.rows(), weights.len())?;
         let Constants {
             mu_eff,
             c_sigma,
@@ -282,41 +295,53 @@ impl Optimizer for CmaEs {
             c_mu,
             chi_n,
         } = self.constants;
-        let old = DVector::from_column_slice(&self.mean);
-        let mut y_w = DVector::zeros(n);
-        let mut rank_mu = DMatrix::zeros(n, n);
+        let Work {
+            old,
+            y,
+            y_w,
+            rank_mu,
+            coordinates,
+            whitened,
+            ..
+        } = &mut self.work;
+        old.copy_from_slice(&self.mean);
+        y_w.fill(0.0);
+        rank_mu.fill(0.0);
         for (x, &w) in samples.rows().zip(weights) {
             if w == 0.0 {
                 continue;
             }
-            let y = (DVector::from_column_slice(x) - &old) / self.sigma;
-            y_w.axpy(w, &y, 1.0);
-            rank_mu.ger(w, &y, &y, 1.0);
+            for ((yi, &xi), &oi) in y.iter_mut().zip(x).zip(old.iter()) {
+                *yi = (xi - oi) / self.sigma;
+            }
+            y_w.axpy(w, y, 1.0);
+            rank_mu.ger(w, y, y, 1.0);
         }
         for (m, dy) in self.mean.iter_mut().zip(y_w.iter()) {
             *m += self.sigma * dy;
         }
         // C^(-1/2) y_w = B D^-1 B' y_w (a zero D gives no step along it).
-        let mut coordinates = self.b.tr_mul(&y_w);
+        self.b.tr_mul_to(y_w, coordinates);
         for (c, d) in coordinates.iter_mut().zip(self.d.iter()) {
             *c = if *d > 0.0 { *c / d } else { 0.0 };
         }
-        let whitened = &self.b * coordinates;
+        self.b.mul_to(coordinates, whitened);
         self.p_sigma *= 1.0 - c_sigma;
         self.p_sigma
-            .axpy((c_sigma * (2.0 - c_sigma) * mu_eff).sqrt(), &whitened, 1.0);
+            .axpy((c_sigma * (2.0 - c_sigma) * mu_eff).sqrt(), whitened, 1.0);
         self.generation += 1;
         let norm = self.p_sigma.norm();
         let unbiased = (1.0 - (1.0 - c_sigma).powi(2 * self.generation as i32)).sqrt();
         let h_sigma = norm / unbiased < (1.4 + 2.0 / (n as f64 + 1.0)) * chi_n;
         self.p_c *= 1.0 - c_c;
         if h_sigma {
-            self.p_c.axpy((c_c * (2.0 - c_c) * mu_eff).sqrt(), &y_w, 1.0);
+            self.p_c.axpy((c_c * (2.0 - c_c) * mu_eff).sqrt(), y_w, 1.0);
         }
         let delta = if h_sigma { 0.0 } else { c_c * (2.0 - c_c) };
         self.c *= 1.0 - c_1 - c_mu + c_1 * delta;
         self.c.ger(c_1, &self.p_c, &self.p_c, 1.0);
-        self.c += rank_mu * c_mu;
+        *rank_mu *= c_mu;
+        self.c += &*rank_mu;
         self.sigma *= ((c_sigma / d_sigma) * (norm / chi_n - 1.0)).exp();
         self.decompose();
         self.refresh_joints();
@@ -403,6 +428,25 @@ mod tests {
         assert!((c.c_1 - 2.0 / (31.3f64.powi(2) + c.mu_eff)).abs() < 1e-15);
         assert!(c.c_1 + c.c_mu < 1.0 && c.c_sigma < 1.0 && c.c_c < 1.0);
         assert!((c.chi_n - 30f64.sqrt() * (1.0 - 1.0 / 120.0 + 1.0 / 18900.0)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn mu_eff_describes_the_weights_the_updates_use() {
+        // Odd and even K: the selection mass of the constants is that of
+        // the weights `weigh` gives distinct costs.
+        for k in 2..=41 {
+            let costs: Vec<f64> = (0..k).rev().map(|i| i as f64).collect();
+            let mut es = CmaEs::new(k, 0.05, 1, 3).unwrap();
+            let mut w = Vec::new();
+            es.weigh(&costs, &mut w).unwrap();
+            let mu_eff = 1.0 / w.iter().map(|x| x * x).sum::<f64>();
+            let expected = Constants::new(3, k).mu_eff;
+            assert!(
+                (mu_eff - expected).abs() < 1e-12 * expected,
+                "K = {k}: {mu_eff} {expected}"
+            );
+            assert_eq!(w.iter().filter(|&&x| x > 0.0).count(), k / 2, "K = {k}");
+        }
     }
 
     #[test]

@@ -47,7 +47,7 @@ use crate::optim::distribution::{Bounds, JointDistribution, bound_all};
 use crate::optim::eigen::EigenSolver;
 use crate::optim::normal::fill_standard_normal;
 use crate::optim::samples::Samples;
-use crate::optim::weighting::{Weighting, weights_into};
+use crate::optim::weighting::{Weighting, weigh_into};
 
 /// The most samples per update [`PiBBConfig::validate`] accepts.
 pub const MAX_SAMPLES: usize = 100_000;
@@ -194,6 +194,43 @@ pub(crate) fn check_dimensions(n_joints: usize, n_basis: usize) -> Result<(), Pa
     Ok(())
 }
 
+/// Checks that an update's samples and costs (or weights) fit an
+/// optimizer of `dim` weights: one cost per sample, `dim` weights each.
+pub(crate) fn check_update<'s>(
+    dim: usize,
+    samples: impl ExactSizeIterator<Item = &'s [f64]>,
+    costs: usize,
+) -> Result<(), OptimizerError> {
+    if samples.len() != costs {
+        return Err(OptimizerError::LengthMismatch {
+            samples: samples.len(),
+            costs,
+        });
+    }
+    for (index, s) in samples.enumerate() {
+        if s.len() != dim {
+            return Err(OptimizerError::DimensionMismatch {
+                index,
+                got: s.len(),
+                expected: dim,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Checks that a mean has the `dim` weights of its optimizer.
+pub(crate) fn check_mean(dim: usize, mean: &[f64]) -> Result<(), OptimizerError> {
+    if mean.len() != dim {
+        return Err(OptimizerError::DimensionMismatch {
+            index: 0,
+            got: mean.len(),
+            expected: dim,
+        });
+    }
+    Ok(())
+}
+
 /// What one call of [`PiBB::tell`] did.
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
@@ -302,13 +339,7 @@ impl PiBB {
 
     /// Replaces the mean (e.g. to start from a known policy).
     pub fn set_mean(&mut self, mean: &[f64]) -> Result<(), OptimizerError> {
-        if mean.len() != self.dim() {
-            return Err(OptimizerError::DimensionMismatch {
-                index: 0,
-                got: mean.len(),
-                expected: self.dim(),
-            });
-        }
+        check_mean(self.dim(), mean)?;
         for (j, chunk) in self.joints.iter_mut().zip(mean.chunks(self.n_basis)) {
             j.mean.copy_from_slice(chunk);
         }
@@ -350,45 +381,17 @@ impl PiBB {
         }
     }
 
-    /// Checks that samples and costs fit this optimizer.
-    fn check<'s>(
-        &self,
-        samples: impl ExactSizeIterator<Item = &'s [f64]>,
-        costs: usize,
-    ) -> Result<(), OptimizerError> {
-        if samples.len() != costs {
-            return Err(OptimizerError::LengthMismatch {
-                samples: samples.len(),
-                costs,
-            });
-        }
-        for (index, s) in samples.enumerate() {
-            if s.len() != self.dim() {
-                return Err(OptimizerError::DimensionMismatch {
-                    index,
-                    got: s.len(),
-                    expected: self.dim(),
-                });
-            }
-        }
-        Ok(())
-    }
-
     /// Weighs `costs` with the configured weighting into `weights`
     /// (allocation-free once `weights` has room for them): see
     /// [`weights`](crate::optim::weights).
     pub(crate) fn weigh(&mut self, costs: &[f64], weights: &mut Vec<f64>) -> Result<(), OptimizerError> {
-        if weights_into(self.config.weighting, costs, weights, &mut self.work.order) {
-            Ok(())
-        } else {
-            Err(OptimizerError::NoFiniteCost { samples: costs.len() })
-        }
+        weigh_into(self.config.weighting, costs, weights, &mut self.work.order)
     }
 
     /// Updates the distributions from samples and their costs: weighs the
     /// costs, then [`PiBB::update`].
     pub fn tell(&mut self, samples: &[Vec<f64>], costs: &[f64]) -> Result<UpdateInfo, OptimizerError> {
-        self.check(samples.iter().map(Vec::as_slice), costs.len())?;
+        check_update(self.dim(), samples.iter().map(Vec::as_slice), costs.len())?;
         let mut w = Vec::with_capacity(costs.len());
         self.weigh(costs, &mut w)?;
         self.update(samples, &w)?;
@@ -401,7 +404,7 @@ impl PiBB {
     /// [`PiBB::tell`] for samples in one buffer, without allocating:
     /// returns the weights it gave them.
     pub fn tell_samples(&mut self, samples: &Samples, costs: &[f64]) -> Result<&[f64], OptimizerError> {
-        self.check(samples.rows(), costs.len())?;
+        check_update(self.dim(), samples.rows(), costs.len())?;
         let mut w = std::mem::take(&mut self.work.weights);
         let result = self
             .weigh(costs, &mut w)
@@ -416,14 +419,14 @@ impl PiBB {
     /// (unless [`PiBBConfig::covariance_update`] says otherwise), then the
     /// eigenvalue bounds.
     pub fn update(&mut self, samples: &[Vec<f64>], weights: &[f64]) -> Result<(), OptimizerError> {
-        self.check(samples.iter().map(Vec::as_slice), weights.len())?;
+        check_update(self.dim(), samples.iter().map(Vec::as_slice), weights.len())?;
         self.apply(samples.iter().map(Vec::as_slice), weights);
         Ok(())
     }
 
     /// [`PiBB::update`] for samples in one buffer, without allocating.
     pub fn update_samples(&mut self, samples: &Samples, weights: &[f64]) -> Result<(), OptimizerError> {
-        self.check(samples.rows(), weights.len())?;
+        check_update(self.dim(), samples.rows(), weights.len())?;
         self.apply(samples.rows(), weights);
         Ok(())
     }

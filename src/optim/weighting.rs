@@ -1,6 +1,8 @@
 //! How sample costs become weights: PI^BB's exponentiated normalised costs,
 //! the cross-entropy method's elites, or CMA-ES's rank weights.
 
+use crate::error::OptimizerError;
+
 /// The number of elites of the cross-entropy weighting when none is
 /// given: half the paper's K.
 pub const DEFAULT_ELITES: usize = 10;
@@ -19,8 +21,32 @@ pub enum Weighting {
         /// How many samples are kept.
         elites: usize,
     },
-    /// CMA-ES rank weights: `w_i ∝ ln(μ + 1/2) - ln i` for the `μ = K/2` best.
+    /// CMA-ES rank weights: `w_i ∝ ln((K + 1) / 2) - ln i` for the
+    /// `μ = K/2` best (Hansen's defaults, [`rank_weight`]).
     CmaEs,
+}
+
+/// The unnormalised CMA-ES weight of the `rank`-th cheapest (from 1) of
+/// `samples` samples: `ln((K + 1) / 2) - ln rank` (Hansen's tutorial,
+/// positive for every rank up to `K / 2`). One formula for the weighting
+/// and for CMA-ES's variance-effective selection mass.
+pub(crate) fn rank_weight(samples: usize, rank: usize) -> f64 {
+    ((samples as f64 + 1.0) / 2.0).ln() - (rank as f64).ln()
+}
+
+/// [`weights_into`] as a `Result`: the error names the samples when no
+/// cost is finite. What every optimizer's `weigh` does.
+pub(crate) fn weigh_into(
+    weighting: Weighting,
+    costs: &[f64],
+    w: &mut Vec<f64>,
+    order: &mut Vec<usize>,
+) -> Result<(), OptimizerError> {
+    if weights_into(weighting, costs, w, order) {
+        Ok(())
+    } else {
+        Err(OptimizerError::NoFiniteCost { samples: costs.len() })
+    }
 }
 
 /// The weights of `costs` under `weighting`, summing to 1. Costs that are NaN
@@ -74,10 +100,11 @@ pub(crate) fn weights_into(
                         w[k] = 1.0;
                     }
                 }
+                _ if costs.len() == 1 => w[order[0]] = 1.0,
                 _ => {
-                    let mu = (costs.len() / 2).max(1).min(order.len());
+                    let mu = (costs.len() / 2).min(order.len());
                     for (rank, &k) in order.iter().take(mu).enumerate() {
-                        w[k] = (mu as f64 + 0.5).ln() - ((rank + 1) as f64).ln();
+                        w[k] = rank_weight(costs.len(), rank + 1);
                     }
                 }
             }

@@ -100,6 +100,16 @@ fn cross_entropy_and_cma_weights() {
     let (a, b) = (2.5f64.ln(), 2.5f64.ln() - 2f64.ln());
     assert!(close(p[1], a / (a + b), 1e-15) && close(p[2], b / (a + b), 1e-15));
     assert_eq!((p[0], p[3]), (0.0, 0.0));
+    // An odd K = 5: mu = 2 and Hansen's ln((K + 1) / 2) = ln 3, not ln 2.5.
+    let p = weights(Weighting::CmaEs, &[3.0, 1.0, 2.0, 5.0, 4.0]).unwrap();
+    let (a, b) = (3f64.ln(), 3f64.ln() - 2f64.ln());
+    assert!(
+        close(p[1], a / (a + b), 1e-15) && close(p[2], b / (a + b), 1e-15),
+        "{p:?}"
+    );
+    assert_eq!((p[0], p[3], p[4]), (0.0, 0.0, 0.0));
+    // A single sample takes all the weight.
+    assert_eq!(weights(Weighting::CmaEs, &[7.0]).unwrap(), vec![1.0]);
 }
 
 #[test]
