@@ -18,6 +18,14 @@ use crate::reproduce::folder::stored_piece;
 use crate::sim::Arm;
 use crate::study::{CurveStats, Experiment, StudyConfig, StudyObserver, canonical_json, fnv1a};
 
+/// A generated arm of a family: its URDF `text` written to
+/// `dir/urdf/NAME.urdf` (so that the folder shows what was studied), then
+/// loaded.
+pub(crate) fn generated_arm(dir: &Path, name: &str, text: &str) -> Result<Morphology, Error> {
+    write_result(&dir.join("urdf").join(format!("{name}.urdf")), text)?;
+    Ok(Morphology::from_urdf_str(text)?)
+}
+
 /// What a family keeps of one arm's study.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct StudiedArm {

@@ -13,13 +13,13 @@ use crate::analysis::freeing::FreeingRule;
 use crate::analysis::mechanism::{PooledCorrelation, pooled_correlation};
 use crate::analysis::sweep::{RatioClass, geometric_lengths, ratios};
 use crate::error::{Error, ParameterError, StoreError};
-use crate::model::{Morphology, planar_arm_urdf};
+use crate::model::planar_arm_urdf;
 use crate::output::emergence::{MapRow, map_markdown, study_about};
 use crate::output::figures::{MapCell, map_figure};
 use crate::output::map_csv;
 use crate::output::robustness::rule_text;
 use crate::output::write_result;
-use crate::reproduce::family::FamilyStudy;
+use crate::reproduce::family::{FamilyStudy, generated_arm};
 use crate::reproduce::folder::{pieces_record, prepare_shard_folder, record_pieces};
 use crate::reproduce::outcome::{Outcome, ShardReport};
 use crate::study::{Shard, ShardWork, StudyConfig, StudyObserver, session_seed};
@@ -164,8 +164,7 @@ pub(crate) fn map_all(m: &Map, observer: &dyn StudyObserver) -> Result<Mapped, E
     let mut rows = Vec::with_capacity(m.arms());
     let mut resumed = 0;
     for (name, ratio, joints, text) in grid(m)? {
-        write_result(&dir.join("urdf").join(format!("{name}.urdf")), &text)?;
-        let morphology = Morphology::from_urdf_str(&text)?;
+        let morphology = generated_arm(&dir, &name, &text)?;
         let (arm, was_stored) = study.arm(&name, &morphology, observer)?;
         resumed += usize::from(was_stored);
         let measures = arm.measures(&morphology, m.rule)?;
@@ -238,8 +237,7 @@ pub(crate) fn map_shard(m: &Map, shard: Shard, observer: &dyn StudyObserver) -> 
     let mut work = ShardWork::default();
     for (k, (name, _, _, text)) in grid(m)?.into_iter().enumerate() {
         if shard.owns(k) {
-            write_result(&dir.join("urdf").join(format!("{name}.urdf")), &text)?;
-            let morphology = Morphology::from_urdf_str(&text)?;
+            let morphology = generated_arm(&dir, &name, &text)?;
             let (_, was_stored) = study.arm(&name, &morphology, observer)?;
             work.owned += 1;
             work.resumed += usize::from(was_stored);

@@ -14,7 +14,7 @@ use crate::model::{Morphology, planar_arm_urdf};
 use crate::output::figures::sweep_figure;
 use crate::output::robustness::{SweepRow, rule_text, sweep_markdown};
 use crate::output::{sweep_csv, write_result};
-use crate::reproduce::family::FamilyStudy;
+use crate::reproduce::family::{FamilyStudy, generated_arm};
 use crate::reproduce::folder::{pieces_record, prepare_shard_folder, record_pieces};
 use crate::reproduce::outcome::{Outcome, ShardReport};
 use crate::study::{Shard, ShardWork, StudyConfig, StudyObserver};
@@ -194,8 +194,8 @@ fn family(s: &Sweep, dir: &Path) -> Result<Vec<(String, Morphology, bool)>, Erro
     let mut arms: Vec<(String, Morphology, bool)> = Vec::new();
     for &r in &s.ratios {
         let (name, text) = family_arm(r)?;
-        write_result(&dir.join("urdf").join(format!("{name}.urdf")), &text)?;
-        arms.push((name, Morphology::from_urdf_str(&text)?, false));
+        let morphology = generated_arm(dir, &name, &text)?;
+        arms.push((name, morphology, false));
     }
     for (name, m) in &s.marks {
         arms.push((name.clone(), m.clone(), true));
