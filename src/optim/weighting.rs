@@ -22,7 +22,7 @@ pub enum Weighting {
         elites: usize,
     },
     /// CMA-ES rank weights: `w_i ∝ ln((K + 1) / 2) - ln i` for the
-    /// `μ = K/2` best (Hansen's defaults, [`rank_weight`]).
+    /// `μ = K/2` best (the defaults of Hansen's tutorial).
     CmaEs,
 }
 
