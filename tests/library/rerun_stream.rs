@@ -72,13 +72,30 @@ fn assert_csv(dir: &Path) {
 
 /// A recording of the whole session.
 fn assert_whole(readback: &Readback) {
+    assert_whole_of(readback, "");
+}
+
+/// [`assert_whole`], with `context` (what pdff said, what a server
+/// received) in the failure messages.
+fn assert_whole_of(readback: &Readback, context: &str) {
     assert_eq!(
         readback.scalars("exploration/lambda/joint_1").len(),
         UPDATES + 1,
-        "every update and the learned movement"
+        "every update and the learned movement{context}"
     );
-    assert!(readback.entity_paths().contains(&"/arm/links".to_string()));
-    assert!(!readback.views().is_empty(), "and its layout");
+    assert!(
+        readback.entity_paths().contains(&"/arm/links".to_string()),
+        "the arm{context}"
+    );
+    assert!(!readback.views().is_empty(), "and its layout{context}");
+}
+
+/// What a server received and what pdff said, for a failure message.
+fn delivered(server: &Server, err: &str) -> String {
+    format!(
+        "\nthe server decoded {} messages; pdff said:\n{err}",
+        server.messages().len()
+    )
 }
 
 #[test]
@@ -117,9 +134,10 @@ fn connect_to_a_listening_viewer_delivers_everything() {
     assert!(err.contains("has the whole recording"), "{err}");
     assert_csv(dir.path());
     assert!(!dir.path().join("learn_human.rrd").exists(), "no fallback needed");
-    assert_whole(&server.wait_for(DECODE_TIME, |r| {
+    let readback = server.wait_for(DECODE_TIME, |r| {
         r.scalars("exploration/lambda/joint_1").len() == UPDATES + 1
-    }));
+    });
+    assert_whole_of(&readback, &delivered(&server, &err));
 }
 
 #[test]
@@ -144,9 +162,10 @@ fn a_viewer_that_starts_late_gets_the_whole_recording() {
     );
     assert_csv(dir.path());
     assert!(err.contains("has the whole recording"), "{err}");
-    assert_whole(&server.wait_for(DECODE_TIME, |r| {
+    let readback = server.wait_for(DECODE_TIME, |r| {
         r.scalars("exploration/lambda/joint_1").len() == UPDATES + 1
-    }));
+    });
+    assert_whole_of(&readback, &delivered(&server, &err));
 }
 
 /// A stand-in viewer executable: it reports the SDK's version, and when
