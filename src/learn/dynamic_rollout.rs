@@ -159,7 +159,7 @@ impl<'a> DynamicRollout<'a> {
                     target_qd[i] = v0[i] + f * (v1[i] - v0[i]);
                 }
                 if let Some((kp, kd)) = pd {
-                    self.arm.set_motor_targets(target_q, target_qd);
+                    self.arm.aim_motors(target_q, target_qd);
                     if sub == 0 {
                         for i in 0..n {
                             let e = self.arm.effort_limits()[i];
@@ -167,8 +167,9 @@ impl<'a> DynamicRollout<'a> {
                         }
                     }
                 } else {
-                    self.arm.computed_torques(q, qd, target_q, target_qd, acc, h, tau);
-                    self.arm.set_torques(tau);
+                    self.arm
+                        .computed_torques_into(q, qd, target_q, target_qd, acc, h, tau);
+                    self.arm.apply_torques(tau);
                 }
                 self.arm.step();
             }

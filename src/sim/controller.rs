@@ -27,6 +27,7 @@
 use crate::error::ParameterError;
 use crate::model::Morphology;
 use crate::sim::inverse_dynamics::{fill_mass_matrix, inverse_dynamics};
+use crate::sim::world::one_per_joint;
 
 /// How the dynamic arm's joints are driven.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -302,8 +303,41 @@ impl ComputedTorque {
     /// (`None` when a contact makes them useless), from which the observer
     /// updates `δ`. `gravity` is the world's (plane frame); it is
     /// compensated only on request, otherwise it is part of the prediction.
+    /// The controller (made for [`ComputedTorque::new`]'s `dofs`) and every
+    /// slice have one value per joint of `morphology`, or an error.
     #[allow(clippy::too_many_arguments)]
     pub fn torques(
+        &mut self,
+        morphology: &Morphology,
+        gravity: [f64; 2],
+        effort: &[f64],
+        realised: Option<&[f64]>,
+        (q, qd): (&[f64], &[f64]),
+        reference: &Reference<'_>,
+        h: f64,
+        out: &mut [f64],
+    ) -> Result<(), ParameterError> {
+        let n = morphology.dofs();
+        for (what, len) in [
+            ("controller joints", self.mismatch.len()),
+            ("effort limits", effort.len()),
+            ("realised velocities", realised.map_or(n, <[f64]>::len)),
+            ("angles", q.len()),
+            ("velocities", qd.len()),
+            ("reference angles", reference.q.len()),
+            ("reference velocities", reference.qd.len()),
+            ("reference accelerations", reference.acc.len()),
+            ("torques (out)", out.len()),
+        ] {
+            one_per_joint(what, len, n)?;
+        }
+        self.torques_unchecked(morphology, gravity, effort, realised, (q, qd), reference, h, out);
+        Ok(())
+    }
+
+    /// [`ComputedTorque::torques`] with every length checked by the caller.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn torques_unchecked(
         &mut self,
         morphology: &Morphology,
         gravity: [f64; 2],

@@ -237,7 +237,7 @@ pub fn simulate(
     let (mut q, mut qd) = (vec![0.0; n], vec![0.0; n]);
     for k in 0..=(steps as usize) {
         if k > 0 {
-            arm.set_torques(&torques);
+            arm.apply_torques(&torques);
             arm.step();
         }
         arm.angles_into(&mut q);

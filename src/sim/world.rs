@@ -330,13 +330,7 @@ impl DynamicArm {
     pub fn set_state(&mut self, angles: &[f64], velocities: &[f64]) -> Result<(), ParameterError> {
         let n = self.dofs();
         for (what, v) in [("angles", angles), ("velocities", velocities)] {
-            if v.len() != n {
-                return Err(ParameterError::new(
-                    what,
-                    format!("{} values", v.len()),
-                    "give one per joint of the arm",
-                ));
-            }
+            one_per_joint(what, v.len(), n)?;
             if let Some(x) = v.iter().find(|x| !x.is_finite()) {
                 return Err(ParameterError::new(what, x, "must be finite"));
             }
@@ -419,7 +413,15 @@ impl DynamicArm {
 
     /// Applies joint torques (URDF convention, N m) until the next call:
     /// each joint's torque acts on its link and, opposite, on its parent.
-    pub fn set_torques(&mut self, torques: &[f64]) {
+    /// One torque per joint, or an error.
+    pub fn set_torques(&mut self, torques: &[f64]) -> Result<(), ParameterError> {
+        one_per_joint("torques", torques.len(), self.dofs())?;
+        self.apply_torques(torques);
+        Ok(())
+    }
+
+    /// [`DynamicArm::set_torques`] of one torque per joint (checked by the caller).
+    pub(crate) fn apply_torques(&mut self, torques: &[f64]) {
         let n = self.dofs();
         for k in 0..n {
             let own = self.morphology.joints[k].sign * torques[k];
@@ -436,8 +438,18 @@ impl DynamicArm {
 
     /// Sets the PD motors' targets (URDF convention), clamped to the joint
     /// limits, with target velocity 0 there (rapier's solver would otherwise let a stiff motor beat the
-    /// limit); no effect with another controller.
-    pub fn set_motor_targets(&mut self, angles: &[f64], velocities: &[f64]) {
+    /// limit); no effect with another controller. One angle and one
+    /// velocity per joint, or an error.
+    pub fn set_motor_targets(&mut self, angles: &[f64], velocities: &[f64]) -> Result<(), ParameterError> {
+        one_per_joint("motor target angles", angles.len(), self.dofs())?;
+        one_per_joint("motor target velocities", velocities.len(), self.dofs())?;
+        self.aim_motors(angles, velocities);
+        Ok(())
+    }
+
+    /// [`DynamicArm::set_motor_targets`] of one angle and one velocity per
+    /// joint (checked by the caller).
+    pub(crate) fn aim_motors(&mut self, angles: &[f64], velocities: &[f64]) {
         let Controller::Pd { kp, kd } = self.config.controller else {
             return;
         };
@@ -455,9 +467,38 @@ impl DynamicArm {
     /// `q_ref`, `qd_ref` and desired acceleration `acc`: see
     /// [`ComputedTorque::torques`]; the observer sees the velocities rapier
     /// reached over the previous physics step unless a link touches an
-    /// obstacle. All zero with a PD controller.
+    /// obstacle. All zero with a PD controller. Every slice has one value
+    /// per joint, or an error.
     #[allow(clippy::too_many_arguments)]
     pub fn computed_torques(
+        &mut self,
+        q: &[f64],
+        qd: &[f64],
+        q_ref: &[f64],
+        qd_ref: &[f64],
+        acc: &[f64],
+        h: f64,
+        out: &mut [f64],
+    ) -> Result<(), ParameterError> {
+        let n = self.dofs();
+        for (what, len) in [
+            ("angles", q.len()),
+            ("velocities", qd.len()),
+            ("reference angles", q_ref.len()),
+            ("reference velocities", qd_ref.len()),
+            ("accelerations", acc.len()),
+            ("torques (out)", out.len()),
+        ] {
+            one_per_joint(what, len, n)?;
+        }
+        self.computed_torques_into(q, qd, q_ref, qd_ref, acc, h, out);
+        Ok(())
+    }
+
+    /// [`DynamicArm::computed_torques`] of slices with one value per joint
+    /// (checked by the caller).
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn computed_torques_into(
         &mut self,
         q: &[f64],
         qd: &[f64],
@@ -482,7 +523,7 @@ impl DynamicArm {
             qd: qd_ref,
             acc,
         };
-        ct.torques(
+        ct.torques_unchecked(
             &self.morphology,
             self.gravity,
             &self.effort,
@@ -626,5 +667,18 @@ impl DynamicArm {
             }
         }
         out
+    }
+}
+
+/// A slice of `got` values where the arm's `n` joints need one each.
+pub(crate) fn one_per_joint(what: &'static str, got: usize, n: usize) -> Result<(), ParameterError> {
+    if got == n {
+        Ok(())
+    } else {
+        Err(ParameterError::new(
+            what,
+            format!("{got} values for {n} joints"),
+            "give one per joint of the arm",
+        ))
     }
 }

@@ -160,7 +160,8 @@ fn the_allocation_free_controller_gives_the_torques_of_the_old_formula() {
                             };
                             let seen = (step > 0).then_some(&realised[..]);
                             let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
-                            new.torques(&m, gravity, &effort, seen, (&q, &qd), &reference, h, &mut a);
+                            new.torques(&m, gravity, &effort, seen, (&q, &qd), &reference, h, &mut a)
+                                .unwrap();
                             old.torques(&m, gravity, &effort, seen, (&q, &qd), &reference, h, &mut b);
                             for (x, y) in a.iter().zip(&b) {
                                 assert!(

@@ -5,7 +5,8 @@ use pdff::learn::DynamicRollout;
 use pdff::prelude::*;
 use pdff::sim::Obstacle;
 use pdff::sim::{
-    Controller, DynamicArm, DynamicsConfig, Gravity, STANDARD_GRAVITY, inverse_dynamics, mass_matrix,
+    ComputedTorque, Controller, DynamicArm, DynamicsConfig, Gravity, Reference, STANDARD_GRAVITY,
+    inverse_dynamics, mass_matrix,
 };
 
 fn human() -> Morphology {
@@ -69,7 +70,7 @@ fn the_controller_model_is_rapiers_mass_matrix() {
     let m = human();
     let mut arm = DynamicArm::new(&m, &DynamicsConfig::default()).unwrap();
     // Move the arm somewhere with a constant torque, then compare.
-    arm.set_torques(&[0.5, -0.2, 0.05, 0.01, -0.003, 0.001]);
+    arm.set_torques(&[0.5, -0.2, 0.05, 0.01, -0.003, 0.001]).unwrap();
     for _ in 0..10 {
         arm.step();
     }
@@ -485,7 +486,7 @@ fn pd_motors_pull_the_joints_to_their_targets() {
     arm.set_timestep(0.02).unwrap();
     let mut q = vec![0.0; 2];
     for _ in 0..50 {
-        arm.set_motor_targets(&[1.0, -0.5], &[0.0, 0.0]);
+        arm.set_motor_targets(&[1.0, -0.5], &[0.0, 0.0]).unwrap();
         arm.step();
     }
     arm.angles_into(&mut q);
@@ -528,4 +529,62 @@ fn mis_sized_inputs_of_the_model_and_the_tracking_are_errors_not_panics() {
     let (movement, _) = rollout.run(&vec![0.0; 30]).unwrap();
     // Past the movement's last step there is nothing more to compare.
     assert_eq!(movement.tracking_error(1_000_000), movement.tracking_error(30));
+}
+
+#[test]
+fn driving_an_arm_with_the_wrong_number_of_values_is_an_error_not_a_panic() {
+    let m = human();
+    let mut arm = DynamicArm::new(&m, &DynamicsConfig::default()).unwrap();
+    let six = [0.0; 6];
+    let err = arm.set_torques(&[]).unwrap_err().to_string();
+    assert!(
+        err.contains("torques") && err.contains("0 values for 6 joints"),
+        "{err}"
+    );
+    assert!(arm.set_torques(&[0.0; 7]).is_err());
+    assert!(arm.set_motor_targets(&six, &[0.0; 2]).is_err());
+    let mut out = [0.0; 6];
+    assert!(
+        arm.computed_torques(&[], &six, &six, &six, &six, 0.01, &mut out)
+            .is_err()
+    );
+    assert!(
+        arm.computed_torques(&six, &six, &six, &six, &six, 0.01, &mut [0.0; 3])
+            .is_err()
+    );
+    arm.computed_torques(&six, &six, &six, &six, &six, 0.01, &mut out)
+        .unwrap();
+    assert!(out.iter().all(|t| t.is_finite()));
+    // A controller made for another number of joints.
+    let reference = Reference {
+        q: &six,
+        qd: &six,
+        acc: &six,
+    };
+    let err = ComputedTorque::new(false, 0.5, 0)
+        .torques(
+            &m,
+            [0.0, -9.81],
+            &six,
+            None,
+            (&six, &six),
+            &reference,
+            0.01,
+            &mut out,
+        )
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("controller joints"), "{err}");
+    ComputedTorque::new(false, 0.5, 6)
+        .torques(
+            &m,
+            [0.0, -9.81],
+            &six,
+            None,
+            (&six, &six),
+            &reference,
+            0.01,
+            &mut out,
+        )
+        .unwrap();
 }
