@@ -7,7 +7,7 @@ use crate::model::Morphology;
 use crate::sim::{Arm, Kinematics};
 use crate::study::interactions_seed;
 
-use crate::analysis::interactions::{Interactions, interactions};
+use crate::analysis::interactions::{Interactions, check_draws, interactions};
 use crate::analysis::sensitivity::sensitivity;
 
 /// The perturbation of both analyses, π/10.
@@ -20,9 +20,6 @@ pub fn arm_sensitivity(arm: &Arm) -> Result<Vec<f64>, ParameterError> {
     let reach = arm.morphology().total_length();
     sensitivity(arm, &scaled_targets(reach), PERTURBATION)
 }
-
-/// The most E3 draws per target [`check_draws`] accepts.
-pub(crate) const MAX_DRAWS: usize = 1_000_000;
 
 /// The paper's analyses of the arms, E2 and E3; either may be left empty.
 #[derive(Debug, Clone, Default)]
@@ -89,16 +86,4 @@ impl Analyses {
         self.draws = draws;
         Ok(self)
     }
-}
-
-/// Checks the number of E3 draws per target: between 1 and [`MAX_DRAWS`].
-pub(crate) fn check_draws(draws: usize) -> Result<(), ParameterError> {
-    if draws == 0 || draws > MAX_DRAWS {
-        return Err(ParameterError::new(
-            "draws",
-            draws,
-            "need between 1 and 1000000 draws per target",
-        ));
-    }
-    Ok(())
 }

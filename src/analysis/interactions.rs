@@ -24,6 +24,21 @@ pub struct Interactions {
     pub median: f64,
 }
 
+/// The most E3 draws per target [`check_draws`] accepts.
+pub(crate) const MAX_DRAWS: usize = 1_000_000;
+
+/// Checks the number of E3 draws per target: between 1 and [`MAX_DRAWS`].
+pub(crate) fn check_draws(draws: usize) -> Result<(), ParameterError> {
+    if draws == 0 || draws > MAX_DRAWS {
+        return Err(ParameterError::new(
+            "draws",
+            draws,
+            "need between 1 and 1000000 draws per target",
+        ));
+    }
+    Ok(())
+}
+
 /// E3: for every pair (proximal `p` < distal `d`), all other joints at 0,
 /// draw `P1, P2 ~ N(0, sigma²)` for `p` and four independent `D_ij` for `d`;
 /// with `r_ij` the hand's distance to the target in posture `(P_i, D_ij)`,
@@ -43,11 +58,12 @@ pub fn interactions(
     seed: u64,
 ) -> Result<Interactions, ParameterError> {
     crate::error::positive("perturbation sigma", sigma)?;
-    if draws == 0 || targets.is_empty() {
+    check_draws(draws)?;
+    if targets.is_empty() {
         return Err(ParameterError::new(
-            "draws",
-            format!("{draws} draws x {} targets", targets.len()),
-            "needs at least one draw and one target",
+            "targets",
+            "none",
+            "needs at least one target",
         ));
     }
     let normal = Normal::new(0.0, sigma)

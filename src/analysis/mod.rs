@@ -39,7 +39,6 @@ mod sensitivity;
 pub mod sweep;
 mod variance;
 
-pub(crate) use analyses::check_draws;
 pub use analyses::{Analyses, arm_sensitivity};
 pub use claims::{Claim, claims};
 pub(crate) use claims::{order_string, peaks_string, yes};
@@ -47,6 +46,7 @@ pub(crate) use compare::{AuthorsArm, against_authors};
 pub use compare::{CurveDistance, curve_distance};
 pub use dtw::{aligned_mean_std, dtw};
 pub use illustration::{IllustratedUpdate, pibb_illustration};
+pub(crate) use interactions::check_draws;
 pub use interactions::{Interactions, interactions};
 pub use movements::{LearnedMovement, learned_movements};
 pub use replication::{

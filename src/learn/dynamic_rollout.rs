@@ -206,7 +206,7 @@ impl<'a> DynamicRollout<'a> {
         let m = &self.movement;
         let mut cost = self
             .task
-            .cost(&m.trajectory, self.terminal, m.terminal_tip, &self.joint_weights);
+            .cost_of(&m.trajectory, self.terminal, m.terminal_tip, &self.joint_weights);
         cost.collision =
             self.arm.config().collision_weight * m.contact_steps as f64 * self.policy.config().timing.dt;
         cost.saturated = m.saturated;

@@ -176,7 +176,7 @@ impl<'a> Rollout<'a> {
             &mut self.scratch,
         );
         self.task
-            .cost(&self.trajectory, self.terminal, tip, &self.joint_weights)
+            .cost_of(&self.trajectory, self.terminal, tip, &self.joint_weights)
     }
 
     /// Executes `theta` and returns the trajectory and the cost.

@@ -90,8 +90,35 @@ impl Task {
     /// The cost of a trajectory whose terminal end effector is at `tip`
     /// (the caller computes forward kinematics of the terminal angles), with
     /// the acceleration cost's per-joint weights `joint_weights`
-    /// ([`joint_weights`](crate::learn::joint_weights)).
+    /// ([`joint_weights`](crate::learn::joint_weights)). The terminal step
+    /// must be one of the trajectory's and the weights one per joint, or an
+    /// error.
     pub fn cost(
+        &self,
+        trajectory: &Trajectory,
+        terminal: usize,
+        tip: [f64; 2],
+        joint_weights: &[f64],
+    ) -> Result<Cost, ParameterError> {
+        if terminal >= trajectory.n_steps() {
+            return Err(ParameterError::new(
+                "terminal step",
+                terminal,
+                "must be a step of the trajectory (below its number of steps)",
+            ));
+        }
+        if joint_weights.len() != trajectory.dofs {
+            return Err(ParameterError::new(
+                "joint weights",
+                format!("{} weights for {} joints", joint_weights.len(), trajectory.dofs),
+                "give one per joint (see learn::joint_weights)",
+            ));
+        }
+        Ok(self.cost_of(trajectory, terminal, tip, joint_weights))
+    }
+
+    /// [`Task::cost`] of a terminal step and weights the caller has checked.
+    pub(crate) fn cost_of(
         &self,
         trajectory: &Trajectory,
         terminal: usize,

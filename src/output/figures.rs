@@ -19,6 +19,15 @@ fn fail(figure: &'static str) -> impl Fn(String) -> FigureError {
     move |message| FigureError { figure, message }
 }
 
+/// The top of an axis that shows `values`: the largest finite one (at
+/// least `floor`) times `margin`, and never infinite: plotters places no
+/// ticks on an infinite range (it loops), so infinities and values near
+/// `f64::MAX` are left above the axis instead.
+fn axis_top(values: impl Iterator<Item = f64>, floor: f64, margin: f64) -> f64 {
+    let top = values.filter(|v| v.is_finite()).fold(floor, f64::max);
+    (top * margin).min(f64::MAX / 4.0)
+}
+
 fn rgb(joint: usize) -> RGBColor {
     colour(joint_colour(joint))
 }
@@ -59,7 +68,7 @@ pub fn results_figure(title: &str, curves: &ExplorationCurves<'_>) -> Result<Str
     {
         let updates = curves.total.len();
         let dofs = curves.peaks.len();
-        let total_max = curves.total.iter().copied().fold(0.0, f64::max) * 1.05;
+        let total_max = axis_top(curves.total.iter().copied(), 0.0, 1.05);
         let root = SVGBackend::with_string(&mut svg, (900, 480)).into_drawing_area();
         root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
         let mut chart = ChartBuilder::on(&root)
@@ -144,12 +153,7 @@ pub fn sensitivity_figure(arms: &[(String, Vec<f64>, Vec<f64>)]) -> Result<Strin
         let root =
             SVGBackend::with_string(&mut svg, (800, 260 * arms.len().max(1) as u32)).into_drawing_area();
         root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
-        let max = arms
-            .iter()
-            .flat_map(|(_, _, s)| s.iter().copied())
-            .fold(0.0, f64::max)
-            .max(1e-9)
-            * 1.1;
+        let max = axis_top(arms.iter().flat_map(|(_, _, s)| s.iter().copied()), 1e-9, 1.1);
         for (area, (name, positions, values)) in root.split_evenly((arms.len().max(1), 1)).iter().zip(arms) {
             let mut chart = ChartBuilder::on(area)
                 .caption(
@@ -263,15 +267,16 @@ pub fn variance_figure(
     let mut svg = String::new();
     {
         let n = aligned.0.len();
-        let top = aligned
-            .0
-            .iter()
-            .zip(aligned.1)
-            .chain(plain.0.iter().zip(plain.1))
-            .map(|(m, s)| m + s)
-            .fold(0.0, f64::max)
-            .max(1e-9)
-            * 1.05;
+        let top = axis_top(
+            aligned
+                .0
+                .iter()
+                .zip(aligned.1)
+                .chain(plain.0.iter().zip(plain.1))
+                .map(|(m, s)| m + s),
+            1e-9,
+            1.05,
+        );
         let root = SVGBackend::with_string(&mut svg, (900, 420)).into_drawing_area();
         root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
         let mut chart = ChartBuilder::on(&root)
@@ -587,8 +592,13 @@ pub type SweepPoint = (String, f64, f64, f64);
 pub fn sweep_figure(family: &[SweepPoint], marks: &[SweepPoint]) -> Result<String, FigureError> {
     let err = fail("sweep");
     let all = || family.iter().chain(marks);
-    let lo = all().map(|p| p.1).fold(f64::INFINITY, f64::min).max(1e-3) * 0.9;
-    let hi = all().map(|p| p.1).fold(0.0f64, f64::max).max(lo * 1.5) * 1.1;
+    let lo = all()
+        .map(|p| p.1)
+        .filter(|v| v.is_finite())
+        .fold(f64::INFINITY, f64::min)
+        .clamp(1e-3, f64::MAX / 8.0)
+        * 0.9;
+    let hi = axis_top(all().map(|p| p.1), lo * 1.5, 1.1);
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (1000, 430)).into_drawing_area();
@@ -804,6 +814,34 @@ mod tests {
         let open = svg[..at].rfind("<text")?;
         let fill = svg[open..at].find("fill=\"")? + open + 6;
         Some(&svg[fill..fill + 7])
+    }
+
+    /// Runs `draw` on a thread of its own, failing the test if it has not
+    /// returned within 20 s (plotters loops on an infinite axis).
+    fn within_20_s(draw: impl FnOnce() -> Result<String, FigureError> + Send + 'static) -> String {
+        let (tx, rx) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            let _ = tx.send(draw());
+        });
+        let svg = rx
+            .recv_timeout(std::time::Duration::from_secs(20))
+            .expect("the figure was drawn within 20 s");
+        svg.expect("the figure was drawn")
+    }
+
+    #[test]
+    fn infinite_and_huge_values_leave_the_axes_finite() {
+        for bad in [f64::INFINITY, f64::MAX, f64::NAN] {
+            let svg =
+                within_20_s(move || sensitivity_figure(&[("x".into(), vec![0.0, 0.5], vec![1.0, bad])]));
+            assert!(svg.contains("cost decrease"));
+            let family = vec![("".to_string(), 0.5, 0.2, 0.3), ("".to_string(), bad, 0.4, 0.5)];
+            within_20_s(move || sweep_figure(&family, &[]));
+        }
+        within_20_s(|| sweep_figure(&[], &[]));
+        assert_eq!(axis_top([1.0, 3.0, f64::INFINITY].into_iter(), 0.0, 1.5), 4.5);
+        assert!(axis_top([f64::MAX].into_iter(), 0.0, 1.1).is_finite());
+        assert_eq!(axis_top(std::iter::empty(), 1e-9, 1.1), 1e-9 * 1.1);
     }
 
     #[test]

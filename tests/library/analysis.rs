@@ -58,6 +58,11 @@ fn impossible_analysis_parameters_are_errors_not_panics() {
     }
     assert!(interactions(&human, Kinematics::Rapier, &[], 10, 0.3, 1).is_err());
     assert!(interactions(&human, Kinematics::Rapier, &paper_targets(), 0, 0.3, 1).is_err());
+    // An absurd number of draws is refused at once, not run for ages.
+    let err = interactions(&human, Kinematics::Analytic, &paper_targets(), usize::MAX, 0.3, 1)
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("draws"), "{err}");
     assert!(sensitivity(&human, &[], 0.3).is_err());
     assert!(sensitivity(&human, &paper_targets(), f64::NAN).is_err());
 }

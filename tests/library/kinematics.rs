@@ -339,3 +339,20 @@ fn wrong_sizes_are_errors_not_panics() {
         "a policy for 3 joints on a 6-joint arm"
     );
 }
+
+#[test]
+fn a_cost_of_a_step_the_trajectory_lacks_is_an_error_not_a_hang() {
+    let task = Task::new([0.5, 0.5]);
+    let trajectory = pdff::learn::Trajectory::zeros(31, 2, 0.02);
+    let weights = pdff::learn::joint_weights(2);
+    for terminal in [31, usize::MAX] {
+        let err = task
+            .cost(&trajectory, terminal, [0.0, 0.0], &weights)
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("terminal step"), "{err}");
+    }
+    assert!(task.cost(&trajectory, 30, [0.0, 0.0], &[1.0]).is_err());
+    let cost = task.cost(&trajectory, 30, [0.5, 0.5], &weights).unwrap();
+    assert_eq!(cost.total(), 0.0);
+}
