@@ -67,7 +67,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         record.final_error
     );
     for (m, lambda) in record.final_lambdas.iter().enumerate() {
-        let peak = record.lambda_of(m).iter().copied().fold(0.0, f64::max);
+        let peak = record.lambda_of(m)?.iter().copied().fold(0.0, f64::max);
         println!("joint {}: peak lambda {peak:.3}, final {lambda:.3}", m + 1);
     }
     Ok(())

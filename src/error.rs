@@ -358,6 +358,19 @@ pub(crate) fn non_negative(name: &'static str, value: f64) -> Result<(), Paramet
     }
 }
 
+/// A slice of `got` values where the arm's `n` joints need one each.
+pub(crate) fn one_per_joint(what: &'static str, got: usize, n: usize) -> Result<(), ParameterError> {
+    if got == n {
+        Ok(())
+    } else {
+        Err(ParameterError::new(
+            what,
+            format!("{got} values for {n} joints"),
+            "give one per joint of the arm",
+        ))
+    }
+}
+
 /// Why an optimizer call was refused.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
@@ -558,6 +571,9 @@ pub enum OutputError {
     /// A CSV table could not be encoded.
     #[error("cannot encode CSV: {0}")]
     Csv(String),
+    /// The data do not fit together (a record or motion edited by hand).
+    #[error("cannot write these data: {0}")]
+    Data(#[from] ParameterError),
 }
 
 /// Any error the library can return.

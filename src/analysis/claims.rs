@@ -85,7 +85,7 @@ pub fn claims(study: &ArmStudy) -> Vec<String> {
             ));
         }
         "inverted_human" => {
-            let others = s.peaks[..s.peaks.len() - 1]
+            let others = s.peaks[..s.peaks.len().saturating_sub(1)]
                 .iter()
                 .map(|p| p.value)
                 .fold(0.0, f64::max);
@@ -102,13 +102,12 @@ pub fn claims(study: &ArmStudy) -> Vec<String> {
         _ => {}
     }
     let (lo, hi) = published::E1_TOTAL_PEAK_UPDATES;
-    out.push(format!(
-        "total exploration peaks at update {} (published: around {lo}-{hi}), {:.2} from {:.2} at update 1 to {:.2} at the end",
-        s.total_peak.0,
-        s.total_peak.1,
-        s.total[0],
-        s.total[s.total.len() - 1]
-    ));
+    if let (Some(first), Some(last)) = (s.total.first(), s.total.last()) {
+        out.push(format!(
+            "total exploration peaks at update {} (published: around {lo}-{hi}), {:.2} from {first:.2} at update 1 to {last:.2} at the end",
+            s.total_peak.0, s.total_peak.1,
+        ));
+    }
     out
 }
 

@@ -95,7 +95,9 @@ pub struct FreeingIndex {
     pub freed: usize,
 }
 
-/// Per joint, when the mean curves `mean_lambda[u][m]` free it under `rule`.
+/// Per joint, when the mean curves `mean_lambda[u][m]` free it under `rule`
+/// (as many joints as the first update has; an update lacking a joint does
+/// not free it).
 pub fn freeing<R: AsRef<[f64]>>(mean_lambda: &[R], rule: FreeingRule) -> Vec<JointFreeing> {
     let dofs = mean_lambda.first().map_or(0, |l| l.as_ref().len());
     if dofs == 0 {
@@ -113,7 +115,11 @@ pub fn freeing<R: AsRef<[f64]>>(mean_lambda: &[R], rule: FreeingRule) -> Vec<Joi
         .collect();
     (0..dofs)
         .map(|m| {
-            let share: Vec<f64> = relative.iter().map(|r| r[m]).collect();
+            // A row shorter than the first lacks the joint: NaN, never above the threshold.
+            let share: Vec<f64> = relative
+                .iter()
+                .map(|r| r.get(m).copied().unwrap_or(f64::NAN))
+                .collect();
             let hold = rule.hold.max(1);
             let freed_at = (0..share.len().saturating_sub(hold - 1))
                 .find(|&u| share[u..u + hold].iter().all(|&r| r > threshold))

@@ -1,6 +1,6 @@
 //! The data of the paper's illustration of PI^BB (its Fig. 2).
 
-use crate::error::Error;
+use crate::error::{Error, ParameterError};
 use crate::optim::{Bounds, PiBB, PiBBConfig, Weighting};
 use crate::study::rng_from_seed;
 
@@ -18,6 +18,9 @@ pub struct IllustratedUpdate {
     /// Mean and covariance after it.
     pub after: ([f64; 2], [[f64; 2]; 2]),
 }
+
+/// The most updates [`pibb_illustration`] draws.
+pub const MAX_ILLUSTRATED_UPDATES: usize = 100_000;
 
 /// The data of the paper's PI^BB illustration (its Fig. 2): PI^BB with
 /// K = 15 and h = 10 on `J(θ) = ‖θ‖` in 2-D from `θ = (10, 10)` and
@@ -37,6 +40,14 @@ pub fn pibb_illustration(
         },
         ..PiBBConfig::default()
     };
+    if updates > MAX_ILLUSTRATED_UPDATES {
+        return Err(ParameterError::new(
+            "updates",
+            updates,
+            "the illustration keeps every update: at most 100000",
+        )
+        .into());
+    }
     let mut es = PiBB::new(config, 1, 2)?;
     es.set_mean(&[10.0, 10.0])?;
     let mut rng = rng_from_seed(seed);

@@ -45,7 +45,7 @@ pub(crate) use claims::{order_string, peaks_string, yes};
 pub(crate) use compare::{AuthorsArm, against_authors};
 pub use compare::{CurveDistance, curve_distance};
 pub use dtw::{aligned_mean_std, dtw};
-pub use illustration::{IllustratedUpdate, pibb_illustration};
+pub use illustration::{IllustratedUpdate, MAX_ILLUSTRATED_UPDATES, pibb_illustration};
 pub(crate) use interactions::check_draws;
 pub use interactions::{Interactions, interactions};
 pub use movements::{LearnedMovement, learned_movements};

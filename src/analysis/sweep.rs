@@ -20,10 +20,20 @@ use serde::Serialize;
 use crate::error::ParameterError;
 use crate::study::CurveStats;
 
+/// The most links [`geometric_lengths`] generates.
+pub const MAX_LINKS: usize = 1000;
+
 /// Six link lengths proportional to `r^i`, summing to 1.
 pub fn geometric_lengths(r: f64, links: usize) -> Result<Vec<f64>, ParameterError> {
-    if !(r.is_finite() && r > 0.0) || links == 0 {
+    if !(r.is_finite() && r > 0.0) {
         return Err(ParameterError::new("ratio", r, "must be a finite number > 0"));
+    }
+    if links == 0 || links > MAX_LINKS {
+        return Err(ParameterError::new(
+            "links",
+            links,
+            "a generated arm has between 1 and 1000 links",
+        ));
     }
     let raw: Vec<f64> = (0..links).map(|i| r.powi(i as i32)).collect();
     let total: f64 = raw.iter().sum();

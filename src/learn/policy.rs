@@ -47,7 +47,7 @@ impl Default for Timing {
 impl Timing {
     /// Number of time steps, `t = 0, dt, ..., horizon`: 31 for the paper.
     pub fn n_steps(&self) -> usize {
-        (self.horizon / self.dt).round() as usize + 1
+        ((self.horizon / self.dt).round() as usize).saturating_add(1)
     }
 
     /// Index of the time step closest to `t`.
@@ -167,6 +167,13 @@ impl Policy {
                 "dofs",
                 dofs,
                 "the arm needs at least one joint",
+            ));
+        }
+        if config.timing.n_steps().max(1).saturating_mul(dofs) > 10_000_000 {
+            return Err(ParameterError::new(
+                "dofs",
+                format!("{dofs} (x {} time steps)", config.timing.n_steps()),
+                "time steps x joints must be at most 10 million: a trajectory keeps every step of every joint",
             ));
         }
         positive("basis width", b.width)?;

@@ -40,6 +40,10 @@ use crate::optim::run::Optimizer;
 use crate::optim::samples::Samples;
 use crate::optim::weighting::{Weighting, rank_weight, weigh_into};
 
+/// The most weights (joints x basis functions) [`CmaEs::new`] accepts: its
+/// covariance and eigenvectors are dense `n x n` matrices.
+pub const MAX_DIMENSION: usize = 2_000;
+
 /// The strategy's constants, fixed by the dimension and `K`.
 #[derive(Debug, Clone, Copy)]
 struct Constants {
@@ -152,7 +156,7 @@ impl CmaEs {
     ) -> Result<Self, ParameterError> {
         check_samples(samples)?;
         positive("lambda_init", lambda_init)?;
-        check_dimensions(n_joints, n_basis)?;
+        check_dimensions(n_joints, n_basis, samples, MAX_DIMENSION)?;
         let n = n_joints * n_basis;
         let mut es = Self {
             samples,

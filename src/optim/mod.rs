@@ -24,12 +24,12 @@ mod run;
 mod samples;
 mod weighting;
 
-pub use cmaes::CmaEs;
+pub use cmaes::{CmaEs, MAX_DIMENSION};
 pub use distribution::{Bounds, DEFAULT_FLOOR, JointDistribution};
 pub use normal::fill_standard_normal;
 pub use pibb::{
-    CovarianceForm, CovarianceUpdate, DEFAULT_H, DEFAULT_LAMBDA_INIT, DEFAULT_SAMPLES, MAX_SAMPLES, PiBB,
-    PiBBConfig, UpdateInfo,
+    CovarianceForm, CovarianceUpdate, DEFAULT_H, DEFAULT_LAMBDA_INIT, DEFAULT_SAMPLES, MAX_SAMPLES,
+    MAX_WEIGHTS, PiBB, PiBBConfig, UpdateInfo,
 };
 pub use run::{Evaluation, Flow, Observer, Optimizer, Problem, UpdateState, run};
 pub use samples::Samples;

@@ -181,14 +181,40 @@ pub(crate) fn check_samples(samples: usize) -> Result<(), ParameterError> {
     Ok(())
 }
 
+/// The most weights (joints x basis functions) [`PiBB::new`] accepts.
+pub const MAX_WEIGHTS: usize = 1_000_000;
+
+/// The most numbers one update's samples may hold (`K` x weights: 400 MB).
+const MAX_SAMPLE_VALUES: usize = 50_000_000;
+
 /// Checks an optimizer's dimensions: at least one joint and one basis
-/// function.
-pub(crate) fn check_dimensions(n_joints: usize, n_basis: usize) -> Result<(), ParameterError> {
+/// function, at most `max_weights` weights in all, and `samples` samples
+/// of them that fit in memory.
+pub(crate) fn check_dimensions(
+    n_joints: usize,
+    n_basis: usize,
+    samples: usize,
+    max_weights: usize,
+) -> Result<(), ParameterError> {
     if n_joints == 0 || n_basis == 0 {
         return Err(ParameterError::new(
             "dimensions",
             format!("{n_joints} joints x {n_basis} basis functions"),
             "need at least one joint and one basis function",
+        ));
+    }
+    if n_joints.checked_mul(n_basis).is_none_or(|n| n > max_weights) {
+        return Err(ParameterError::new(
+            "dimensions",
+            format!("{n_joints} joints x {n_basis} basis functions (at most {max_weights} weights)"),
+            "too many weights for one optimizer: use fewer joints or basis functions",
+        ));
+    }
+    if samples.saturating_mul(n_joints * n_basis) > MAX_SAMPLE_VALUES {
+        return Err(ParameterError::new(
+            "samples (K)",
+            format!("{samples} samples of {} weights", n_joints * n_basis),
+            "an update's samples may hold at most 50 million numbers: use fewer samples",
         ));
     }
     Ok(())
@@ -281,7 +307,7 @@ impl PiBB {
     /// `n_joints` Gaussians of `n_basis` dimensions, `N(0, lambda_init I)`.
     pub fn new(config: PiBBConfig, n_joints: usize, n_basis: usize) -> Result<Self, ParameterError> {
         config.validate()?;
-        check_dimensions(n_joints, n_basis)?;
+        check_dimensions(n_joints, n_basis, config.samples, MAX_WEIGHTS)?;
         let mut work = Workspace {
             z: Vec::with_capacity(config.samples * n_joints * n_basis),
             d: vec![0.0; n_basis],

@@ -6,7 +6,7 @@ use rayon::prelude::*;
 use crate::analysis::Analyses;
 use crate::analysis::ablation::{AblationAnalysis, STATISTICS, switches};
 use crate::analysis::optimizers::ContenderRun;
-use crate::error::OutputError;
+use crate::error::{OutputError, ParameterError};
 use crate::model::Morphology;
 use crate::output::emergence::MapRow;
 use crate::output::robustness::{FreeingColumns, SweepRow};
@@ -65,6 +65,21 @@ impl Table {
 /// standard deviation and quartiles of `lambda_m` over sessions.
 pub fn curves_csv(summary: &ArmSummary) -> Result<String, OutputError> {
     let dofs = summary.peaks.len();
+    let updates = summary.total.len();
+    let fits = |widths: Vec<usize>| widths.len() == updates && widths.iter().all(|&w| w == dofs);
+    let widths = |rows: &[Vec<f64>]| rows.iter().map(Vec::len).collect::<Vec<_>>();
+    if !(fits(widths(&summary.mean_lambda))
+        && fits(widths(&summary.relative))
+        && fits(widths(&summary.std_lambda))
+        && fits(summary.quartiles.iter().map(Vec::len).collect()))
+    {
+        return Err(ParameterError::new(
+            "arm summary",
+            format!("{updates} updates x {dofs} joints"),
+            "every curve needs one row per update and one value per joint",
+        )
+        .into());
+    }
     let mut header = vec!["update".to_string(), "total".to_string()];
     for prefix in ["lambda", "relative", "std", "q1", "median", "q3"] {
         header.extend((1..=dofs).map(|m| format!("{prefix}_{m}")));
@@ -92,6 +107,18 @@ pub fn curves_csv(summary: &ArmSummary) -> Result<String, OutputError> {
 /// with 6 significant digits.
 pub fn sessions_csv(study: &ArmStudy) -> Result<String, OutputError> {
     let updates = study.sessions.first().map_or(0, |s| s.lambdas.len());
+    if study
+        .sessions
+        .iter()
+        .any(|s| s.lambdas.len() != updates || s.lambdas.iter().any(|l| l.len() != study.dofs))
+    {
+        return Err(ParameterError::new(
+            "sessions",
+            format!("{updates} updates x {} joints", study.dofs),
+            "every session needs one row per update and one value per joint",
+        )
+        .into());
+    }
     let mut header: Vec<String> = [
         "target_index",
         "target_x",
@@ -157,6 +184,18 @@ pub fn session_csv(record: &SessionRecord) -> Result<String, OutputError> {
         header.push("saturated".into());
     }
     let mut t = Table::new(header)?;
+    let updates = record.lambdas.len();
+    if record.mean_costs.len() != updates
+        || record.sample_costs.len() != updates
+        || record.lambdas.iter().any(|l| l.len() != dofs)
+    {
+        return Err(ParameterError::new(
+            "session record",
+            format!("{updates} updates x {dofs} joints"),
+            "lambdas, mean costs and sample costs need one row per update, lambdas one value per joint",
+        )
+        .into());
+    }
     for (u, (lambdas, cost)) in record.lambdas.iter().zip(&record.mean_costs).enumerate() {
         let samples = &record.sample_costs[u];
         let min = samples.iter().copied().fold(f64::INFINITY, f64::min);
@@ -188,6 +227,7 @@ pub fn session_csv(record: &SessionRecord) -> Result<String, OutputError> {
 /// (named after the URDF joints), `tip_x`, `tip_y`, `kinetic`, `potential`,
 /// `energy`.
 pub fn motion_csv(morphology: &Morphology, motion: &Motion) -> Result<String, OutputError> {
+    motion.check(morphology.dofs())?;
     let names: Vec<&str> = morphology.joints().iter().map(|j| j.name.as_str()).collect();
     let mut header = vec!["time".to_string()];
     header.extend(names.iter().map(|n| format!("angle_{n}")));

@@ -24,10 +24,9 @@
 //!   links), pulled towards the desired angle and velocity with gains
 //!   `kp` (N m/rad) and `kd` (N m s/rad), capped at the joint's effort limit.
 
-use crate::error::ParameterError;
+use crate::error::{ParameterError, one_per_joint};
 use crate::model::Morphology;
 use crate::sim::inverse_dynamics::{fill_mass_matrix, inverse_dynamics};
-use crate::sim::world::one_per_joint;
 
 /// How the dynamic arm's joints are driven.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]

@@ -62,6 +62,42 @@ pub struct Motion {
 }
 
 impl Motion {
+    /// Checks that every column has one row per time and every row of
+    /// angles and velocities one value per joint of a `dofs`-joint arm (as
+    /// [`simulate`] makes them): what the writers and the viewer need of a
+    /// motion built or edited by hand.
+    pub fn check(&self, dofs: usize) -> Result<(), ParameterError> {
+        let rows = self.time.len();
+        for (what, len) in [
+            ("motion angles", self.angles.len()),
+            ("motion velocities", self.velocities.len()),
+            ("motion tip", self.tip.len()),
+            ("motion kinetic energy", self.kinetic.len()),
+            ("motion potential energy", self.potential.len()),
+        ] {
+            if len != rows {
+                return Err(ParameterError::new(
+                    what,
+                    format!("{len} rows for {rows} times"),
+                    "give one row per time",
+                ));
+            }
+        }
+        for (what, table) in [
+            ("motion angles", &self.angles),
+            ("motion velocities", &self.velocities),
+        ] {
+            if let Some(row) = table.iter().find(|r| r.len() != dofs) {
+                return Err(ParameterError::new(
+                    what,
+                    format!("a row of {} values for {dofs} joints", row.len()),
+                    "give one value per joint in every row",
+                ));
+            }
+        }
+        Ok(())
+    }
+
     /// Total energy of every row, kinetic plus potential (J).
     pub fn energy(&self) -> Vec<f64> {
         self.kinetic
@@ -91,6 +127,9 @@ impl Motion {
 
     /// One joint's angle over the motion, about its mean, with the mean.
     fn about_mean(&self, joint: usize) -> Option<(Vec<f64>, f64)> {
+        if self.time.len() != self.angles.len() {
+            return None;
+        }
         let q: Vec<f64> = self
             .angles
             .iter()
@@ -103,7 +142,7 @@ impl Motion {
     /// The mean period (s) of joint `joint`'s oscillation: the time between
     /// its first and last upward crossings of its mean angle (interpolated
     /// between rows), over their number less one. `None` with fewer than two
-    /// crossings (no full swing), or no such joint.
+    /// crossings (no full swing), no such joint, or not one time per row.
     pub fn period(&self, joint: usize) -> Option<f64> {
         let (q, _) = self.about_mean(joint)?;
         let crossings: Vec<f64> = (1..q.len())
@@ -124,7 +163,7 @@ impl Motion {
     /// its mean angle (each refined by the parabola through it and its
     /// neighbours) against time. Negative when it decays: −c / 2I for a
     /// pendulum with viscous damping c and inertia I about its pivot.
-    /// `None` with fewer than three peaks.
+    /// `None` with fewer than three peaks (or as [`Motion::period`]).
     pub fn amplitude_rate(&self, joint: usize) -> Option<f64> {
         let (q, _) = self.about_mean(joint)?;
         if q.len() < 3 {

@@ -21,7 +21,7 @@
 
 use rapier2d_f64::prelude::*;
 
-use crate::error::{DynamicsError, Error, ParameterError};
+use crate::error::{DynamicsError, Error, ParameterError, one_per_joint};
 use crate::model::{JointSpec, Morphology};
 use crate::sim::chain::{Chain, ChainOptions};
 use crate::sim::config::DynamicsConfig;
@@ -667,18 +667,5 @@ impl DynamicArm {
             }
         }
         out
-    }
-}
-
-/// A slice of `got` values where the arm's `n` joints need one each.
-pub(crate) fn one_per_joint(what: &'static str, got: usize, n: usize) -> Result<(), ParameterError> {
-    if got == n {
-        Ok(())
-    } else {
-        Err(ParameterError::new(
-            what,
-            format!("{got} values for {n} joints"),
-            "give one per joint of the arm",
-        ))
     }
 }

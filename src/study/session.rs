@@ -6,7 +6,7 @@
 //! let morphology = Morphology::from_file("urdf/human.urdf")?;
 //! let record = Session::new(&morphology, [0.0, 0.85], SessionConfig::default(), 1)?.run(&mut [])?;
 //! println!("final reach error {:.3}", record.final_error);
-//! println!("lambda of the shoulder per update: {:?}", record.lambda_of(0));
+//! println!("lambda of the shoulder per update: {:?}", record.lambda_of(0)?);
 //! # Ok::<(), pdff::error::Error>(())
 //! ```
 
@@ -189,9 +189,21 @@ pub struct SessionRecord {
 }
 
 impl SessionRecord {
-    /// `lambda_m` of joint `joint` at every update.
-    pub fn lambda_of(&self, joint: usize) -> Vec<f64> {
-        self.lambdas.iter().map(|l| l[joint]).collect()
+    /// `lambda_m` of joint `joint` (0 is the shoulder) at every update; an
+    /// error for a joint the session's arm lacks.
+    pub fn lambda_of(&self, joint: usize) -> Result<Vec<f64>, ParameterError> {
+        self.lambdas
+            .iter()
+            .map(|l| l.get(joint).copied())
+            .collect::<Option<Vec<f64>>>()
+            .ok_or_else(|| {
+                let dofs = self.lambdas.first().map_or(0, Vec::len);
+                ParameterError::new(
+                    "joint",
+                    format!("{joint} of {dofs}"),
+                    "give a joint from 0 (the shoulder) to the arm's joints less one",
+                )
+            })
     }
 
     /// `Σ_m lambda_m` at every update.

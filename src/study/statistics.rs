@@ -94,7 +94,9 @@ pub struct PeakInterval {
 pub const BOOTSTRAP_RESAMPLES: usize = 200;
 
 /// Per joint, the update and value of the first maximum of the relative
-/// exploration `lambda_m / Σ lambda` of the averaged curves `mean`.
+/// exploration `lambda_m / Σ lambda` of the averaged curves `mean` (as
+/// many joints as the first update has; an update lacking a joint is no
+/// peak of it).
 pub fn relative_peaks<R: AsRef<[f64]>>(mean: &[R]) -> Vec<Peak> {
     let dofs = mean.first().map_or(0, |l| l.as_ref().len());
     let mut best = vec![(0usize, f64::MIN); dofs];
@@ -102,7 +104,8 @@ pub fn relative_peaks<R: AsRef<[f64]>>(mean: &[R]) -> Vec<Peak> {
         let l = l.as_ref();
         let total: f64 = l.iter().sum();
         for (m, b) in best.iter_mut().enumerate() {
-            let r = l[m] / total;
+            // A row shorter than the first lacks the joint: no peak there.
+            let r = l.get(m).map_or(f64::NAN, |x| x / total);
             if r > b.1 {
                 *b = (u, r);
             }
@@ -144,10 +147,22 @@ pub struct CurveStats {
 }
 
 impl CurveStats {
-    /// The statistics of mean curves `mean_lambda[u][m]`; refuses empty curves.
+    /// The statistics of mean curves `mean_lambda[u][m]`; refuses empty
+    /// curves and updates with another number of joints than the first.
     pub fn of(mean_lambda: &[Vec<f64>]) -> Result<Self, ParameterError> {
-        if mean_lambda.first().is_none_or(Vec::is_empty) {
+        let Some(dofs) = mean_lambda.first().map(Vec::len).filter(|&d| d > 0) else {
             return Err(empty("mean curves"));
+        };
+        if let Some(u) = mean_lambda.iter().position(|l| l.len() != dofs) {
+            return Err(ParameterError::new(
+                "mean curves",
+                format!(
+                    "update {} has {} joints, update 1 has {dofs}",
+                    u + 1,
+                    mean_lambda[u].len()
+                ),
+                "every update needs a value for every joint",
+            ));
         }
         let peaks = relative_peaks(mean_lambda);
         let total: Vec<f64> = mean_lambda.iter().map(|l| l.iter().sum()).collect();

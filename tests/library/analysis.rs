@@ -107,3 +107,21 @@ fn interactions_are_the_same_with_rapier_and_with_closed_form_kinematics() {
         assert_eq!(by(Kinematics::Rapier), by(Kinematics::Analytic), "{name}");
     }
 }
+
+#[test]
+fn ragged_or_inconsistent_curves_give_errors_or_nothing_not_panics() {
+    use pdff::analysis::freeing::{FreeingRule, freeing};
+    use pdff::study::CurveStats;
+    let ragged = vec![vec![1.0, 2.0], vec![1.0]];
+    let err = CurveStats::of(&ragged).unwrap_err().to_string();
+    assert!(err.contains("update 2 has 1 joints"), "{err}");
+    let joints = freeing(&ragged, FreeingRule::default());
+    assert_eq!(joints.len(), 2);
+    // A motion with fewer times than rows has no period.
+    let mut m = pdff::sim::Motion::default();
+    m.angles = vec![vec![-1.0], vec![1.0], vec![-1.0], vec![1.0]];
+    assert_eq!(m.period(0), None);
+    assert_eq!(m.amplitude_rate(0), None);
+    m.time = vec![0.0, 0.1, 0.2, 0.3];
+    assert!(m.period(0).is_some());
+}

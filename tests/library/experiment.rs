@@ -278,3 +278,46 @@ fn the_paper_as_one_library_call_holds_pdff_papers_defaults() {
     shard.shard = Some(pdff::study::Shard::new(1, 4).unwrap());
     assert!(shard.planned_sessions() < paper.planned_sessions() / 3);
 }
+
+/// A study of two sessions of two updates on one target.
+fn tiny_study() -> pdff::study::ArmStudy {
+    let mut s = SessionConfig::default();
+    s.updates = 2;
+    s.optimizer.samples = 2;
+    let c = StudyConfig::new(s, vec![[0.5, 0.5]], 2, 1);
+    let human = Morphology::paper(PaperArm::Human).unwrap();
+    Experiment::new(&human, "human", &c).run().unwrap()
+}
+
+#[test]
+fn records_edited_out_of_shape_are_refused_by_the_writers_not_panicked_on() {
+    let study = tiny_study();
+    pdff::output::sessions_csv(&study).unwrap();
+    pdff::output::curves_csv(&study.summary).unwrap();
+    let mut st = study.clone();
+    st.dofs += 1;
+    let err = pdff::output::sessions_csv(&st).unwrap_err().to_string();
+    assert!(err.contains("one value per joint"), "{err}");
+    let mut st = study.clone();
+    st.summary.total.push(1.0);
+    assert!(pdff::output::curves_csv(&st.summary).is_err());
+    let mut st = study.clone();
+    st.summary.peaks.clear();
+    st.summary.total.clear();
+    let _ = pdff::analysis::claims(&st);
+
+    let mut r = SessionRecord::default();
+    r.lambdas = vec![vec![0.1]];
+    r.mean_costs = vec![pdff::learn::Cost::default()];
+    r.final_lambdas = vec![0.1];
+    let err = pdff::output::session_csv(&r).unwrap_err().to_string();
+    assert!(err.contains("sample costs"), "{err}");
+    r.sample_costs = vec![vec![1.0, 2.0]];
+    pdff::output::session_csv(&r).unwrap();
+
+    let human = Morphology::paper(PaperArm::Human).unwrap();
+    let mut m = pdff::sim::Motion::default();
+    m.time.push(0.0);
+    let err = pdff::output::motion_csv(&human, &m).unwrap_err().to_string();
+    assert!(err.contains("motion angles"), "{err}");
+}

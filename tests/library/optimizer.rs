@@ -560,3 +560,24 @@ fn the_fixed_control_moves_the_mean_and_keeps_the_covariance() {
     let back: PiBBConfig = serde_json::from_str(&json).unwrap();
     assert_eq!(back, c);
 }
+
+#[test]
+fn sizes_beyond_memory_are_errors_not_capacity_overflows() {
+    use pdff::learn::{Policy, PolicyConfig};
+    use pdff::optim::CmaEs;
+    let err = PiBB::new(PiBBConfig::default(), 1 << 62, 1)
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("too many weights"), "{err}");
+    assert!(PiBB::new(PiBBConfig::default(), usize::MAX, 2).is_err());
+    let mut big_k = PiBBConfig::default();
+    big_k.samples = 100_000;
+    let err = PiBB::new(big_k, 1000, 5).unwrap_err().to_string();
+    assert!(err.contains("at most 50 million numbers"), "{err}");
+    assert!(CmaEs::new(20, 0.05, 1 << 62, 4).is_err());
+    assert!(CmaEs::new(20, 0.05, 1000, 5).is_err(), "a 5000 x 5000 covariance");
+    CmaEs::new(20, 0.05, 6, 5).unwrap();
+    assert!(Policy::new(PolicyConfig::default(), 1 << 62).is_err());
+    assert!(pdff::analysis::sweep::geometric_lengths(2.0, usize::MAX).is_err());
+    assert!(pdff::analysis::pibb_illustration(0.05, usize::MAX, 1).is_err());
+}

@@ -826,3 +826,14 @@ fn the_human_urdf_example_writes_its_recording() {
     assert_eq!(lambda_1.len(), 101);
     assert_eq!(lambda_1[0].1, 0.05);
 }
+
+#[test]
+fn a_motion_out_of_shape_is_an_error_not_a_panic() {
+    let (rec, _storage) = rerun::RecordingStreamBuilder::new("pdff_test").memory().unwrap();
+    let mut m = pdff::sim::Motion::default();
+    m.time.push(0.0);
+    let err = pdff::observer::rerun::log_motion(&rec, "t", &human(), &m, [0.0, -9.81])
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("motion angles"), "{err}");
+}

@@ -133,8 +133,10 @@ fn observers_see_every_update_in_order() {
     );
     assert_eq!(log.0[1].2, 0.05);
     assert_eq!(log.0[6].2, record.final_lambdas[0]);
+    let err = record.lambda_of(6).unwrap_err().to_string();
+    assert!(err.contains("joint") && err.contains("6 of 6"), "{err}");
     assert_eq!(
-        record.lambda_of(0),
+        record.lambda_of(0).unwrap(),
         log.0[1..6].iter().map(|x| x.2).collect::<Vec<_>>()
     );
 }

@@ -26,6 +26,9 @@ pub fn log_motion(
     motion: &Motion,
     gravity: [f64; 2],
 ) -> Result<(), StreamError> {
+    motion
+        .check(morphology.dofs())
+        .map_err(|e| StreamError::Deliver(e.to_string()))?;
     let radius = morphology.total_length();
     Layout::new(
         Part::horizontal(
