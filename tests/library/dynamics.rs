@@ -561,8 +561,8 @@ fn driving_an_arm_with_the_wrong_number_of_values_is_an_error_not_a_panic() {
         qd: &six,
         acc: &six,
     };
-    let err = ComputedTorque::new(false, 0.5, 0)
-        .torques(
+    let mut controller_for = |dofs: usize| {
+        ComputedTorque::new(false, 0.5, dofs).torques(
             &m,
             [0.0, -9.81],
             &six,
@@ -572,19 +572,8 @@ fn driving_an_arm_with_the_wrong_number_of_values_is_an_error_not_a_panic() {
             0.01,
             &mut out,
         )
-        .unwrap_err()
-        .to_string();
+    };
+    let err = controller_for(0).unwrap_err().to_string();
     assert!(err.contains("controller joints"), "{err}");
-    ComputedTorque::new(false, 0.5, 6)
-        .torques(
-            &m,
-            [0.0, -9.81],
-            &six,
-            None,
-            (&six, &six),
-            &reference,
-            0.01,
-            &mut out,
-        )
-        .unwrap();
+    controller_for(6).unwrap();
 }
