@@ -65,7 +65,8 @@ impl Samples {
 
     /// Sample `k`, if there is one.
     pub fn row(&self, k: usize) -> Option<&[f64]> {
-        self.data.get(k * self.dim..(k + 1) * self.dim)
+        let start = k.checked_mul(self.dim)?;
+        self.data.get(start..start.checked_add(self.dim)?)
     }
 
     /// Every sample, in order.

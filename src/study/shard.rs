@@ -63,7 +63,9 @@ impl Shard {
 
     /// How many of `pieces` pieces (indices `0..pieces`) this shard owns.
     pub fn share(&self, pieces: usize) -> usize {
-        (pieces + self.count - self.index) / self.count
+        // The pieces k < `pieces` with k % count == index - 1, without
+        // overflowing for any `pieces`.
+        pieces / self.count + usize::from(pieces % self.count >= self.index)
     }
 
     /// Whether piece `k` (0-based, in the study's order) is this shard's.
@@ -126,6 +128,10 @@ mod tests {
                 }
             }
         }
+        // No overflow at the top: usize::MAX = 2 q + 1 pieces.
+        let q = usize::MAX / 2;
+        assert_eq!(Shard::new(1, 2).unwrap().share(usize::MAX), q + 1);
+        assert_eq!(Shard::new(2, 2).unwrap().share(usize::MAX), q);
     }
 
     #[test]

@@ -580,4 +580,8 @@ fn sizes_beyond_memory_are_errors_not_capacity_overflows() {
     assert!(Policy::new(PolicyConfig::default(), 1 << 62).is_err());
     assert!(pdff::analysis::sweep::geometric_lengths(2.0, usize::MAX).is_err());
     assert!(pdff::analysis::pibb_illustration(0.05, usize::MAX, 1).is_err());
+    // A row index whose offset overflows is no row (it wrapped to row 0).
+    let samples = pdff::optim::Samples::zeros(3, 2);
+    assert!(samples.row(2).is_some());
+    assert_eq!(samples.row(usize::MAX / 2 + 1), None);
 }
