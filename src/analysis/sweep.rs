@@ -23,7 +23,11 @@ use crate::study::CurveStats;
 /// The most links [`geometric_lengths`] generates.
 pub const MAX_LINKS: usize = 1000;
 
-/// Six link lengths proportional to `r^i`, summing to 1.
+/// The shortest link [`geometric_lengths`] makes, as a share of the arm.
+const MIN_SHARE: f64 = 1e-9;
+
+/// `links` link lengths proportional to `r^i`, summing to 1; refused when
+/// the shortest would be below 1e-9 of the arm (or not finite).
 pub fn geometric_lengths(r: f64, links: usize) -> Result<Vec<f64>, ParameterError> {
     if !(r.is_finite() && r > 0.0) {
         return Err(ParameterError::new("ratio", r, "must be a finite number > 0"));
@@ -37,7 +41,19 @@ pub fn geometric_lengths(r: f64, links: usize) -> Result<Vec<f64>, ParameterErro
     }
     let raw: Vec<f64> = (0..links).map(|i| r.powi(i as i32)).collect();
     let total: f64 = raw.iter().sum();
-    Ok(raw.iter().map(|l| l / total).collect())
+    let lengths: Vec<f64> = raw.iter().map(|l| l / total).collect();
+    if lengths.iter().any(|&l| !l.is_finite() || l < MIN_SHARE) {
+        return Err(ParameterError::new(
+            "ratio",
+            if (1e-4..1e6).contains(&r) {
+                format!("{r} over {links} links")
+            } else {
+                format!("{r:e} over {links} links")
+            },
+            "makes a link shorter than 1e-9 of the arm: choose a ratio closer to 1 (or fewer links)",
+        ));
+    }
+    Ok(lengths)
 }
 
 /// The geometric-mean ratio of consecutive link lengths,

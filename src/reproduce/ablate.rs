@@ -19,7 +19,7 @@ use crate::model::{Morphology, PaperArm};
 use crate::output::figures::effects_figure;
 use crate::output::robustness::ablation_markdown;
 use crate::output::{ablation_effects_csv, ablation_variants_csv, write_result};
-use crate::reproduce::folder::{pieces_record, prepare_shard_folder, record_pieces, stored_piece};
+use crate::reproduce::folder::{pieces_record, prepare_folder, prepare_shard_folder, stored_piece};
 use crate::reproduce::outcome::{Outcome, ShardReport};
 use crate::study::{
     CurveStats, Difference, Experiment, Shard, ShardWork, StudyConfig, StudyObserver, canonical_json, fnv1a,
@@ -39,6 +39,10 @@ pub struct Ablation {
     pub out: PathBuf,
     /// Reuse stored variants of the same configuration.
     pub resume: bool,
+    /// Write into a folder whose `study.json` records another ablation
+    /// (whose variants are then computed again); without it such a folder
+    /// is refused.
+    pub force: bool,
     /// How many of the best variants the report's ranking shows (the paper
     /// and the 2013 code are always shown).
     pub shown: usize,
@@ -69,6 +73,7 @@ impl Ablation {
             base,
             out: out.into(),
             resume: false,
+            force: false,
             shown: 10,
             shard: None,
         }
@@ -122,7 +127,7 @@ pub(crate) fn ablate_all(a: &Ablation, observer: &dyn StudyObserver) -> Result<A
     a.base.validate()?;
     check_arms(a)?;
     let dir = a.out.join("ablation");
-    record_pieces(&dir, &record(a)?, a.resume, observer)?;
+    prepare_folder(&dir, &record(a)?, a.resume, a.force, observer)?;
     let mut variants = Vec::with_capacity(VARIANTS);
     let mut resumed = 0;
     for index in 0..VARIANTS {
@@ -260,7 +265,7 @@ pub(crate) fn ablate_shard(
     let dir = a.out.join("ablation");
     // Every shard checks (the first creates) the folder's record: a shard
     // of another ablation is refused before it computes or writes anything.
-    prepare_shard_folder(&dir, &record(a)?, shard, false)?;
+    prepare_shard_folder(&dir, &record(a)?, shard, a.force)?;
     let mut work = ShardWork::default();
     for index in (0..VARIANTS).filter(|&k| shard.owns(k)) {
         let (_, _, was_stored) = variant(a, index, &dir, observer)?;

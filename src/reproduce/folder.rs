@@ -117,27 +117,3 @@ pub(crate) fn pieces_record(
             .collect::<Result<_, _>>()?,
     ))
 }
-
-/// Records a study of pieces in `dir` before it runs unsharded (or merges
-/// its shards with `resume`). Its pieces carry their own fingerprints, so
-/// a folder of another such study is not refused: when resuming, `observer`
-/// is told what differs and that those pieces are computed again.
-pub(crate) fn record_pieces(
-    dir: &Path,
-    record: &StudyRecord,
-    resume: bool,
-    observer: &dyn StudyObserver,
-) -> Result<(), StoreError> {
-    if resume && let Ok(Some(earlier)) = StudyRecord::load(dir) {
-        let differences = record.differences(&earlier);
-        if !differences.is_empty() {
-            observer.notice(&format!(
-                "'{}' was stored by another {} ({}): its stored pieces are computed again",
-                dir.display(),
-                record.command,
-                differences.join("; ")
-            ));
-        }
-    }
-    record.save(dir)
-}

@@ -20,7 +20,7 @@ use crate::output::map_csv;
 use crate::output::robustness::rule_text;
 use crate::output::write_result;
 use crate::reproduce::family::{FamilyStudy, generated_arm};
-use crate::reproduce::folder::{pieces_record, prepare_shard_folder, record_pieces};
+use crate::reproduce::folder::{pieces_record, prepare_folder, prepare_shard_folder};
 use crate::reproduce::outcome::{Outcome, ShardReport};
 use crate::study::{Shard, ShardWork, StudyConfig, StudyObserver, session_seed};
 
@@ -43,6 +43,9 @@ pub struct Map {
     pub out: PathBuf,
     /// Reuse stored arms of the same configuration.
     pub resume: bool,
+    /// Write into a folder whose `study.json` records another map (whose
+    /// arms are then computed again); without it such a folder is refused.
+    pub force: bool,
     /// Study only this shard's arms (by index, row by row) and write no
     /// table; `None`: the whole map.
     pub shard: Option<Shard>,
@@ -69,6 +72,7 @@ impl Map {
             rule: FreeingRule::default(),
             out: out.into(),
             resume: false,
+            force: false,
             shard: None,
         }
     }
@@ -159,11 +163,14 @@ pub(crate) fn map_all(m: &Map, observer: &dyn StudyObserver) -> Result<Mapped, E
     m.config.validate()?;
     m.rule.validate()?;
     let dir = m.out.join("map");
-    record_pieces(&dir, &record(m)?, m.resume, observer)?;
+    // The grid is generated (and any impossible cell refused) before the
+    // folder is touched.
+    let grid = grid(m)?;
+    prepare_folder(&dir, &record(m)?, m.resume, m.force, observer)?;
     let study = m.family_study(&dir);
     let mut rows = Vec::with_capacity(m.arms());
     let mut resumed = 0;
-    for (name, ratio, joints, text) in grid(m)? {
+    for (name, ratio, joints, text) in grid {
         let morphology = generated_arm(&dir, &name, &text)?;
         let (arm, was_stored) = study.arm(&name, &morphology, observer)?;
         resumed += usize::from(was_stored);
@@ -232,10 +239,11 @@ pub(crate) fn map_shard(m: &Map, shard: Shard, observer: &dyn StudyObserver) -> 
     m.config.validate()?;
     m.rule.validate()?;
     let dir = m.out.join("map");
-    prepare_shard_folder(&dir, &record(m)?, shard, false)?;
+    let grid = grid(m)?;
+    prepare_shard_folder(&dir, &record(m)?, shard, m.force)?;
     let study = m.family_study(&dir);
     let mut work = ShardWork::default();
-    for (k, (name, _, _, text)) in grid(m)?.into_iter().enumerate() {
+    for (k, (name, _, _, text)) in grid.into_iter().enumerate() {
         if shard.owns(k) {
             let morphology = generated_arm(&dir, &name, &text)?;
             let (_, was_stored) = study.arm(&name, &morphology, observer)?;

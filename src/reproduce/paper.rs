@@ -65,7 +65,7 @@ impl Ablation {
     /// The ablation `pdff paper` runs beside the reproduction `r`: the
     /// paper's three arms of `r`, its first run's targets and sessions per
     /// target, sessions configured as `session` (its switches are set per
-    /// variant), master seed `seed`, `r`'s folder and resumption. `Err`
+    /// variant), master seed `seed`, `r`'s folder, resumption and force. `Err`
     /// says why there is none: `r` lacks one of the paper's arms, or its
     /// study is dynamic (the ablation is kinematic).
     pub fn beside(r: &Reproduction, session: SessionConfig, seed: u64) -> Result<Self, &'static str> {
@@ -84,6 +84,7 @@ impl Ablation {
         let (targets, sessions) = (study.targets, study.sessions_per_target);
         let mut a = Self::new(arms, StudyConfig::new(session, targets, sessions, seed), &r.out);
         a.resume = r.resume;
+        a.force = r.force;
         Ok(a)
     }
 }
@@ -92,10 +93,11 @@ impl Sweep {
     /// The sweep `pdff paper` runs beside the reproduction `r`: the default
     /// family beside `r`'s arms that are the paper's (by name: `human`,
     /// `equidistant`, `inverted_human`), every arm studied with `config`,
-    /// in `r`'s folder and resumed as `r` is.
+    /// in `r`'s folder, resumed and forced as `r` is.
     pub fn beside(r: &Reproduction, config: StudyConfig) -> Self {
         let mut s = Self::new(paper_marks(r), config, &r.out);
         s.resume = r.resume;
+        s.force = r.force;
         s
     }
 }
@@ -103,7 +105,7 @@ impl Sweep {
 impl Emergence {
     /// The section `pdff paper` runs beside the reproduction `r`: the
     /// default map and the five optimizers on `r`'s paper arms, every arm
-    /// studied with `config`, in `r`'s folder and resumed as `r` is. `Err`
+    /// studied with `config`, in `r`'s folder, resumed and forced as `r` is. `Err`
     /// says why there is none: `r` lacks one of the paper's arms.
     pub fn beside(r: &Reproduction, config: StudyConfig) -> Result<Self, &'static str> {
         let arms = paper_arms(r).ok_or(
@@ -111,6 +113,7 @@ impl Emergence {
         )?;
         let mut e = Self::new(arms, config, &r.out);
         e.map.resume = r.resume;
+        e.map.force = r.force;
         Ok(e)
     }
 }

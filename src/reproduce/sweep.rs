@@ -15,7 +15,7 @@ use crate::output::figures::sweep_figure;
 use crate::output::robustness::{SweepRow, rule_text, sweep_markdown};
 use crate::output::{sweep_csv, write_result};
 use crate::reproduce::family::{FamilyStudy, generated_arm};
-use crate::reproduce::folder::{pieces_record, prepare_shard_folder, record_pieces};
+use crate::reproduce::folder::{pieces_record, prepare_folder, prepare_shard_folder};
 use crate::reproduce::outcome::{Outcome, ShardReport};
 use crate::study::{Shard, ShardWork, StudyConfig, StudyObserver};
 
@@ -42,6 +42,9 @@ pub struct Sweep {
     pub out: PathBuf,
     /// Reuse stored arms of the same configuration.
     pub resume: bool,
+    /// Write into a folder whose `study.json` records another sweep (whose
+    /// arms are then computed again); without it such a folder is refused.
+    pub force: bool,
     /// Study only this shard's arms (by index: the family, then the
     /// marks) and write no table; `None`: the whole sweep.
     pub shard: Option<Shard>,
@@ -68,6 +71,7 @@ impl Sweep {
             config,
             out: out.into(),
             resume: false,
+            force: false,
             shard: None,
             rule: FreeingRule::default(),
         }
@@ -139,8 +143,11 @@ pub fn sweep(s: &Sweep, observer: &dyn StudyObserver) -> Result<Outcome<Swept>, 
 pub(crate) fn sweep_all(s: &Sweep, observer: &dyn StudyObserver) -> Result<Swept, Error> {
     s.config.validate()?;
     let dir = s.out.join("sweep");
-    record_pieces(&dir, &record(s)?, s.resume, observer)?;
-    let arms = family(s, &dir)?;
+    // The family is generated (and any impossible ratio refused) before the
+    // folder is touched.
+    let urdfs = family_urdfs(s)?;
+    prepare_folder(&dir, &record(s)?, s.resume, s.force, observer)?;
+    let arms = family(s, &dir, urdfs)?;
     let mut rows = Vec::with_capacity(arms.len());
     let mut resumed = 0;
     let study = s.family_study(&dir);
@@ -188,12 +195,21 @@ pub(crate) fn sweep_all(s: &Sweep, observer: &dyn StudyObserver) -> Result<Swept
     })
 }
 
-/// The family's arms (their URDF files written to `dir/urdf/`, then
-/// loaded), then the marks: each with its name and whether it is a mark.
-fn family(s: &Sweep, dir: &Path) -> Result<Vec<(String, Morphology, bool)>, Error> {
+/// The family's arms, name and URDF text, ratio by ratio.
+fn family_urdfs(s: &Sweep) -> Result<Vec<(String, String)>, Error> {
+    s.ratios.iter().map(|&r| family_arm(r)).collect()
+}
+
+/// The family's arms of `urdfs` (their URDF files written to `dir/urdf/`,
+/// then loaded), then the marks: each with its name and whether it is a
+/// mark.
+fn family(
+    s: &Sweep,
+    dir: &Path,
+    urdfs: Vec<(String, String)>,
+) -> Result<Vec<(String, Morphology, bool)>, Error> {
     let mut arms: Vec<(String, Morphology, bool)> = Vec::new();
-    for &r in &s.ratios {
-        let (name, text) = family_arm(r)?;
+    for (name, text) in urdfs {
         let morphology = generated_arm(dir, &name, &text)?;
         arms.push((name, morphology, false));
     }
@@ -212,10 +228,11 @@ pub(crate) fn sweep_shard(s: &Sweep, shard: Shard, observer: &dyn StudyObserver)
     let dir = s.out.join("sweep");
     // Every shard checks (the first creates) the folder's record: a shard
     // of another sweep is refused before it computes or writes anything.
-    prepare_shard_folder(&dir, &record(s)?, shard, false)?;
+    let urdfs = family_urdfs(s)?;
+    prepare_shard_folder(&dir, &record(s)?, shard, s.force)?;
     let mut work = ShardWork::default();
     let study = s.family_study(&dir);
-    for (k, (name, morphology, _)) in family(s, &dir)?.iter().enumerate() {
+    for (k, (name, morphology, _)) in family(s, &dir, urdfs)?.iter().enumerate() {
         if shard.owns(k) {
             let (_, was_stored) = study.arm(name, morphology, observer)?;
             work.owned += 1;

@@ -150,8 +150,13 @@ fn ablate_runs_every_combination_and_resumes() {
         std::fs::read_to_string(out.join("ablation/variants.csv")).unwrap() == before,
         "a resumed ablation gives the same table, bit for bit"
     );
-    // Another study reuses nothing.
-    let o = run(&["--resume", "--seed", "2"]);
+    // Another study is refused, and forced it reuses nothing.
+    fails_with(
+        &run(&["--resume", "--seed", "2"]),
+        2,
+        &["another configuration", "--force"],
+    );
+    let o = run(&["--resume", "--seed", "2", "--force"]);
     assert!(text(&o).0.contains("(0 read from the folder)"), "{:?}", text(&o));
     fails_with(&run(&["--preset", "paper"]), 2, &["leave out --preset"]);
     fails_with(&run(&["--covariance", "matlab2013"]), 2, &["switches"]);
@@ -270,8 +275,13 @@ fn map_writes_a_heat_map_and_table_and_resumes_bit_for_bit() {
     );
     assert_eq!(std::fs::read_to_string(out.join("map/map.csv")).unwrap(), csv);
     assert_eq!(std::fs::read_to_string(out.join("map/MAP.md")).unwrap(), md);
-    // Another rule is another map: nothing reused.
-    let o = small_map(&out, &["--resume", "--margin", "1.25"]);
+    // Another rule is another map: refused, and forced nothing is reused.
+    fails_with(
+        &small_map(&out, &["--resume", "--margin", "1.25"]),
+        2,
+        &["another configuration", "--force"],
+    );
+    let o = small_map(&out, &["--resume", "--margin", "1.25", "--force"]);
     assert!(text(&o).0.contains("(0 read from the folder)"), "{:?}", text(&o));
     // Impossible grids and rules are refused before anything runs.
     let bad = dir.path().join("bad");

@@ -254,14 +254,44 @@ fn a_shard_of_another_ablation_or_sweep_is_refused_and_changes_nothing() {
             ],
         );
         assert!(tree(&out) == before, "{name}: the folder is intact");
-        // Merging with other settings says that the stored pieces are
-        // computed again.
-        let o = run(&out, &["--resume", "--seed", "7"]);
-        let (stdout, err) = text(&o);
-        assert!(o.status.success(), "{name}: {err}");
-        assert!(
-            format!("{stdout}{err}").contains("computed again"),
-            "{name}: {stdout}{err}"
+        // Merging with other settings is refused too, unless forced.
+        fails_with(
+            &run(&out, &["--resume", "--seed", "7"]),
+            2,
+            &["another configuration", "--force"],
         );
+        assert!(tree(&out) == before, "{name}: the folder is intact");
+        let o = run(&out, &["--resume", "--seed", "7", "--force"]);
+        assert!(o.status.success(), "{name}: {:?}", text(&o));
     }
+}
+
+#[test]
+fn an_ablation_sweep_or_map_of_another_configuration_is_refused_and_changes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    for (name, run) in [
+        ("ablation", &small_ablation as &dyn Fn(&Path, &[&str]) -> _),
+        ("sweep", &small_sweep),
+        ("map", &crate::robustness::small_map),
+    ] {
+        let out = dir.path().join(name);
+        assert!(run(&out, &[]).status.success(), "{name}");
+        let before = tree(&out);
+        for extra in [&["--seed", "7"][..], &["--seed", "7", "--resume"]] {
+            fails_with(&run(&out, extra), 2, &["another configuration", "--force"]);
+            assert!(tree(&out) == before, "{name} {extra:?}: the folder is intact");
+        }
+        let o = run(&out, &["--seed", "7", "--force"]);
+        assert!(o.status.success(), "{name}: {:?}", text(&o));
+        assert!(tree(&out) != before, "{name}: forced, it is the new study");
+    }
+    // A run that fails on its own options leaves the folder as it was.
+    let out = dir.path().join("sweep");
+    let before = tree(&out);
+    fails_with(
+        &small_sweep(&out, &["--seed", "7", "--force", "--to", "1e300"]),
+        2,
+        &["ratio", "closer to 1"],
+    );
+    assert!(tree(&out) == before, "a failing sweep wrote nothing");
 }

@@ -45,6 +45,10 @@ pub struct AblateArgs {
     /// Reuse the variants already stored in OUT/ablation/variants/ (same configuration only).
     #[arg(long)]
     pub resume: bool,
+    /// Write into (or resume) a folder whose OUT/ablation/study.json records another ablation; its
+    /// stored variants of another configuration are recomputed, never reused.
+    #[arg(long)]
+    pub force: bool,
     /// How many of the best variants the ranking in ABLATION.md shows (the paper and the 2013
     /// code are always shown).
     #[arg(long, default_value_t = 10)]
@@ -107,6 +111,7 @@ pub fn run(args: &AblateArgs) -> Result<()> {
         &args.out,
     );
     a.resume = args.resume;
+    a.force = args.force;
     a.shown = args.shown;
     a.shard = args.shard;
     let count = Count(

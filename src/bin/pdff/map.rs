@@ -54,6 +54,10 @@ pub struct MapArgs {
     /// Reuse the arms already stored in OUT/map/arms/ (same configuration only).
     #[arg(long)]
     pub resume: bool,
+    /// Write into (or resume) a folder whose OUT/map/study.json records another map; its
+    /// stored arms of another configuration are recomputed, never reused.
+    #[arg(long)]
+    pub force: bool,
     /// Study only shard I of N of the arms (1-based: those whose index, row by row, is I-1
     /// modulo N) into OUT/map/arms/, which all shards share; no table. When every shard is
     /// done, the same command with --resume instead of --shard writes it.
@@ -80,6 +84,7 @@ pub fn run(args: &MapArgs) -> Result<()> {
         .with_joints(args.min_joints, args.max_joints)?;
     m.rule = pdff::analysis::freeing::FreeingRule::new(args.margin, args.hold)?;
     m.resume = args.resume;
+    m.force = args.force;
     m.shard = args.shard;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads)

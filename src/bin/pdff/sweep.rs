@@ -95,6 +95,10 @@ pub struct SweepArgs {
     /// Reuse the arms already stored in OUT/sweep/arms/ (same configuration only).
     #[arg(long)]
     pub resume: bool,
+    /// Write into (or resume) a folder whose OUT/sweep/study.json records another sweep; its
+    /// stored arms of another configuration are recomputed, never reused.
+    #[arg(long)]
+    pub force: bool,
     /// Study only shard I of N of the arms (1-based: those whose index, the family then the
     /// marks, is I-1 modulo N) into OUT/sweep/arms/, which all shards share; no table. When
     /// every shard is done, the same command with --resume instead of --shard writes it.
@@ -130,6 +134,7 @@ pub fn run(args: &SweepArgs) -> Result<()> {
         .sweep
         .sweep(marks, args.sweep.study(&args.learning, args.seed)?, &args.out)?;
     s.resume = args.resume;
+    s.force = args.force;
     s.shard = args.shard;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads)
