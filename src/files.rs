@@ -77,11 +77,18 @@ fn temporary_beside(
     let name = path
         .file_name()
         .map_or_else(|| "file".into(), |n| n.to_string_lossy());
-    let mut tmp = tempfile::Builder::new()
-        .prefix(&format!(".{name}."))
-        .suffix(".tmp")
-        .tempfile_in(dir)
-        .map_err(fail(dir))?;
+    let prefix = format!(".{name}.");
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(&prefix).suffix(".tmp");
+    // Results are files like any other: read-write for all, less the
+    // user's umask (0644 under the usual 022), not the temporary file's
+    // private 0600.
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        builder.permissions(std::fs::Permissions::from_mode(0o666));
+    }
+    let mut tmp = builder.tempfile_in(dir).map_err(fail(dir))?;
     tmp.write_all(contents).map_err(fail(tmp.path()))?;
     if durability == Durability::Synced {
         tmp.as_file().sync_all().map_err(fail(tmp.path()))?;
@@ -102,6 +109,26 @@ mod tests {
         assert_eq!(std::fs::read(&path).unwrap(), b"two");
         let names: Vec<_> = std::fs::read_dir(path.parent().unwrap()).unwrap().collect();
         assert_eq!(names.len(), 1, "only the file itself: {names:?}");
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn results_get_the_umasks_mode_not_a_temporary_files() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("r.csv");
+        write_atomic(&path, b"x", Durability::Unsynced).unwrap();
+        let mode = std::fs::metadata(&path).unwrap().permissions().mode() & 0o777;
+        // Whatever the umask, the owner can read and write, and nothing
+        // the umask allows is taken away: the temporary file's 0600 would
+        // fail this under the usual 022 (0644 expected).
+        let umask_allows_group_read = {
+            let probe = dir.path().join("probe");
+            std::fs::write(&probe, b"").unwrap();
+            std::fs::metadata(&probe).unwrap().permissions().mode() & 0o040 != 0
+        };
+        assert_eq!(mode & 0o600, 0o600, "{mode:o}");
+        assert_eq!(mode & 0o040 != 0, umask_allows_group_read, "{mode:o}");
     }
 
     #[test]

@@ -227,7 +227,9 @@ const MAX_ROWS: f64 = 10_000_000.0;
 /// Releases `morphology`, simulated with `dynamics` (its gravity, substeps,
 /// solver iterations and obstacles; no controller acts), from `release`'s
 /// state, applies its constant torques and records the state at every
-/// physics step (`release.dt / dynamics.substeps`).
+/// physics step (`release.dt / dynamics.substeps`). Release angles beyond
+/// a joint's limits, and a motion whose state stops being finite (it
+/// diverged), are errors.
 pub fn simulate(
     morphology: &Morphology,
     dynamics: &DynamicsConfig,
@@ -265,6 +267,19 @@ pub fn simulate(
         )
         .into());
     }
+    for (joint, &angle) in morphology.joints().iter().zip(&release.angles) {
+        if !(joint.lower..=joint.upper).contains(&angle) {
+            return Err(ParameterError::new(
+                "release angles",
+                format!(
+                    "{angle} for joint '{}' (limits {} to {})",
+                    joint.name, joint.lower, joint.upper
+                ),
+                "release every joint within its limits",
+            )
+            .into());
+        }
+    }
     // No controller acts on a free motion: computed torque is only ever
     // computed when a rollout asks (a PD controller would add motors).
     let mut config = dynamics.clone();
@@ -281,6 +296,14 @@ pub fn simulate(
         }
         arm.angles_into(&mut q);
         arm.velocities_into(&mut qd);
+        if !q.iter().chain(&qd).all(|x| x.is_finite()) {
+            return Err(ParameterError::new(
+                "release",
+                format!("a state that is no longer finite at t = {} s", k as f64 * h),
+                "the simulation diverged: release with smaller velocities or torques, or use a smaller dt or more substeps",
+            )
+            .into());
+        }
         motion.time.push(k as f64 * h);
         motion.angles.push(q.clone());
         motion.velocities.push(qd.clone());

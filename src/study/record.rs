@@ -129,8 +129,13 @@ impl StudyRecord {
                 .and_then(serde_json::Value::as_u64)
                 .unwrap_or(1);
             if format != u64::from(STUDY_FORMAT) {
+                let age = if format > u64::from(STUDY_FORMAT) {
+                    "a newer"
+                } else {
+                    "an older"
+                };
                 return Err(unusable(format!(
-                    "it was written by an older pdff ({}, study format {format}; this pdff reads format \
+                    "it was written by {age} pdff ({}, study format {format}; this pdff reads format \
                      {STUDY_FORMAT}), whose stored sessions cannot be reused",
                     value["pdff"].as_str().unwrap_or("?")
                 )));

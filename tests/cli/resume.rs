@@ -229,4 +229,16 @@ fn a_folder_made_by_an_older_pdff_is_refused_with_a_clear_message() {
         ],
     );
     assert!(tree(&out) == before, "the format-2 folder is left alone");
+    // One from a later pdff is called newer.
+    std::fs::write(
+        out.join("study.json"),
+        r#"{"format": 99, "pdff": "9.0.0", "command": "reproduce", "seed": 1, "options": {},
+            "presets": [], "arms": []}"#,
+    )
+    .unwrap();
+    fails_with(
+        &small_study(&out, &["--resume"]),
+        2,
+        &["a newer pdff", "study format 99"],
+    );
 }

@@ -144,3 +144,20 @@ fn the_hanging_acrobot_stays_at_rest_and_swings_about_world_down() {
     assert!(lo < -0.1 && hi > 0.1, "it swings to both sides: {lo} .. {hi}");
     assert!(mean.abs() < 0.05, "about world down: mean {mean}");
 }
+
+#[test]
+fn a_release_beyond_the_limits_or_a_diverging_motion_is_an_error_not_nan() {
+    let human = Morphology::paper(pdff::model::PaperArm::Human).unwrap();
+    let d = DynamicsConfig::default();
+    let mut angles = vec![0.0; 6];
+    angles[0] = 1e308;
+    let err = simulate(&human, &d, &Release::new(angles.clone(), 0.1, 0.02))
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("release angles") && err.contains("limits"), "{err}");
+    angles[0] = 0.0;
+    let mut release = Release::new(angles, 0.1, 0.02);
+    release.velocities = vec![1e308; 6];
+    let err = simulate(&human, &d, &release).unwrap_err().to_string();
+    assert!(err.contains("diverged"), "{err}");
+}
