@@ -152,6 +152,27 @@ fn row_unknown_preset_switch_value_or_flag() {
 }
 
 #[test]
+fn row_dynamic_options_without_mode_dynamic() {
+    usage(&[
+        (
+            &["learn", "--obstacles", "o.toml", "--kp", "nan"],
+            &[
+                "--kp, --obstacles apply to dynamic mode only",
+                "add --mode dynamic",
+            ],
+        ),
+        (
+            &["reproduce", "--substeps", "0"],
+            &["--substeps applies to dynamic mode only"],
+        ),
+        (
+            &["sweep", "--mode", "dynamic"],
+            &["the sweep and the map run kinematic studies only"],
+        ),
+    ]);
+}
+
+#[test]
 fn row_study_size() {
     usage(&[
         (

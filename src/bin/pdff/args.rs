@@ -214,9 +214,49 @@ fn parse_obstacle(text: &str) -> Result<Obstacle, String> {
 }
 
 impl DynamicsOptions {
-    /// The session mode these options describe (obstacle files are read here).
+    /// The dynamic-only options given away from their defaults (a NaN
+    /// counts as given), by their flags.
+    fn dynamic_only_given(&self) -> Vec<&'static str> {
+        let moved = |v: f64, default: f64| v.to_bits() != default.to_bits();
+        [
+            ("--controller", self.controller != ControllerArg::ComputedTorque),
+            ("--kp", moved(self.kp, DEFAULT_KP)),
+            ("--kd", moved(self.kd, DEFAULT_KD)),
+            ("--ct-feedback", moved(self.ct_feedback, CT_FEEDBACK)),
+            ("--gravity", self.gravity != GravityArg::World),
+            ("--gravity-compensation", self.gravity_compensation),
+            ("--substeps", self.substeps != DEFAULT_SUBSTEPS),
+            (
+                "--solver-iterations",
+                self.solver_iterations != DEFAULT_SOLVER_ITERATIONS,
+            ),
+            ("--obstacles", self.obstacles.is_some()),
+            ("--obstacle", !self.obstacle.is_empty()),
+            ("--collision-weight", moved(self.collision_weight, 0.0)),
+        ]
+        .into_iter()
+        .filter_map(|(flag, given)| given.then_some(flag))
+        .collect()
+    }
+
+    /// The session mode these options describe (obstacle files are read
+    /// here). Dynamic-only options without `--mode dynamic` are a usage
+    /// error, not silently ignored.
     pub fn mode(&self) -> Result<Mode> {
         if self.mode == ModeArg::Kinematic {
+            let given = self.dynamic_only_given();
+            if !given.is_empty() {
+                bail!(crate::UsageError(format!(
+                    "{} {} dynamic mode only (the kinematic arm has no physics): add --mode dynamic, or leave {} out",
+                    given.join(", "),
+                    if given.len() == 1 {
+                        "applies to"
+                    } else {
+                        "apply to"
+                    },
+                    if given.len() == 1 { "it" } else { "them" },
+                )));
+            }
             return Ok(Mode::Kinematic);
         }
         let mut obstacles = match &self.obstacles {

@@ -3,11 +3,11 @@
 
 use std::path::PathBuf;
 
-use anyhow::{Result, bail};
+use anyhow::Result;
 use clap::Args;
 
 use pdff::reproduce::{Map, Outcome, map};
-use pdff::study::{Mode, Preset};
+use pdff::study::Preset;
 
 use crate::args::{LearningOptions, Notices, check_threads, print_shard_stored};
 use crate::sweep::family_study;
@@ -72,11 +72,6 @@ pub struct MapArgs {
 /// Runs `pdff map`.
 pub fn run(args: &MapArgs) -> Result<()> {
     check_threads(args.threads)?;
-    if !matches!(args.learning.dynamics.mode()?, Mode::Kinematic) {
-        bail!(crate::UsageError(
-            "the map runs kinematic studies only: leave out --mode dynamic".into()
-        ));
-    }
     let preset = args.learning.preset.map_or(Preset::Matlab2013, Into::into);
     let study = family_study(args.targets, args.sessions, preset, &args.learning, args.seed)?;
     let mut m = Map::new(study, &args.out)

@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use anyhow::Result;
+use anyhow::{Result, bail};
 use clap::Args;
 
 use pdff::learn::paper_targets;
@@ -56,7 +56,8 @@ impl Default for SweepOptions {
 /// The study every arm of a family (the sweep's or the map's) gets:
 /// `targets` of the paper's targets, `sessions` sessions per target of
 /// `preset` as `learning` adjusts it (kinematic, closed-form kinematics
-/// unless `--fk` says otherwise), master seed `seed`.
+/// unless `--fk` says otherwise), master seed `seed`. `--mode dynamic`
+/// is refused: a family's studies are kinematic.
 pub fn family_study(
     targets: usize,
     sessions: usize,
@@ -64,6 +65,11 @@ pub fn family_study(
     learning: &LearningOptions,
     seed: u64,
 ) -> Result<StudyConfig> {
+    if !matches!(learning.dynamics.mode()?, Mode::Kinematic) {
+        bail!(crate::UsageError(
+            "the sweep and the map run kinematic studies only: leave out --mode dynamic".into()
+        ));
+    }
     let all = paper_targets();
     let targets = if targets == all.len() {
         all
