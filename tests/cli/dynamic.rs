@@ -151,3 +151,34 @@ fn dynamic_mode_learns_reproduces_and_refuses_bad_physics() {
     ]);
     fails_with(&o, 1, &["'l1'", "<inertial>"]);
 }
+
+#[test]
+fn a_dynamic_paper_studies_its_sweep_kinematically_where_sweep_itself_refuses_dynamic() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("paper");
+    let o = pdff(&[
+        "paper",
+        "--mode",
+        "dynamic",
+        "--updates",
+        "2",
+        "--targets",
+        "1",
+        "--sessions",
+        "1",
+        "--seeds",
+        "1",
+        "--no-ablation",
+        "--no-map",
+        "-q",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{:?}", text(&o));
+    assert!(out.join("sweep/SWEEP.md").exists(), "the sweep ran beside it");
+    fails_with(
+        &pdff(&["sweep", "--mode", "dynamic"]),
+        2,
+        &["the sweep and the map run kinematic studies only"],
+    );
+}

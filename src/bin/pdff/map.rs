@@ -10,7 +10,7 @@ use pdff::reproduce::{Map, Outcome, map};
 use pdff::study::Preset;
 
 use crate::args::{LearningOptions, Notices, check_threads, print_shard_stored};
-use crate::sweep::family_study;
+use crate::sweep::{family_study, refuse_dynamic};
 
 /// `pdff map`.
 #[derive(Args, Debug)]
@@ -72,6 +72,7 @@ pub struct MapArgs {
 /// Runs `pdff map`.
 pub fn run(args: &MapArgs) -> Result<()> {
     check_threads(args.threads)?;
+    refuse_dynamic(&args.learning)?;
     let preset = args.learning.preset.map_or(Preset::Matlab2013, Into::into);
     let study = family_study(args.targets, args.sessions, preset, &args.learning, args.seed)?;
     let mut m = Map::new(study, &args.out)

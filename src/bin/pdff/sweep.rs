@@ -56,8 +56,7 @@ impl Default for SweepOptions {
 /// The study every arm of a family (the sweep's or the map's) gets:
 /// `targets` of the paper's targets, `sessions` sessions per target of
 /// `preset` as `learning` adjusts it (kinematic, closed-form kinematics
-/// unless `--fk` says otherwise), master seed `seed`. `--mode dynamic`
-/// is refused: a family's studies are kinematic.
+/// unless `--fk` says otherwise), master seed `seed`.
 pub fn family_study(
     targets: usize,
     sessions: usize,
@@ -65,11 +64,6 @@ pub fn family_study(
     learning: &LearningOptions,
     seed: u64,
 ) -> Result<StudyConfig> {
-    if !matches!(learning.dynamics.mode()?, Mode::Kinematic) {
-        bail!(crate::UsageError(
-            "the sweep and the map run kinematic studies only: leave out --mode dynamic".into()
-        ));
-    }
     let all = paper_targets();
     let targets = if targets == all.len() {
         all
@@ -78,6 +72,18 @@ pub fn family_study(
     };
     let session = learning.config(preset, Kinematics::Analytic, &Mode::Kinematic);
     Ok(StudyConfig::new(session, targets, sessions, seed))
+}
+
+/// Refuses `--mode dynamic` (and dynamic-only options) for `pdff sweep`
+/// and `pdff map`, whose families are studied kinematically; `pdff paper`
+/// studies its sweep and map kinematically beside a dynamic reproduction.
+pub fn refuse_dynamic(learning: &LearningOptions) -> Result<()> {
+    if !matches!(learning.dynamics.mode()?, Mode::Kinematic) {
+        bail!(crate::UsageError(
+            "the sweep and the map run kinematic studies only: leave out --mode dynamic".into()
+        ));
+    }
+    Ok(())
 }
 
 /// `pdff sweep`.
@@ -131,6 +137,7 @@ impl SweepOptions {
 /// Runs `pdff sweep`.
 pub fn run(args: &SweepArgs) -> Result<()> {
     check_threads(args.threads)?;
+    refuse_dynamic(&args.learning)?;
     let marks = match &args.urdf {
         None => load_arms(&[], &UrdfOptions::default())?,
         Some(paths) if paths.is_empty() => Vec::new(),
