@@ -11,7 +11,7 @@ use crate::model::Morphology;
 use crate::output::emergence::MapRow;
 use crate::output::robustness::{FreeingColumns, SweepRow};
 use crate::sim::Motion;
-use crate::study::{ArmStudy, ArmSummary, Difference, SessionRecord};
+use crate::study::{ArmStudy, ArmSummary, Difference, SessionRecord, same_shape};
 
 /// A CSV table being written: a header, then rows of already formatted
 /// fields, or rows formatted field by field ([`Table::field`]).
@@ -107,18 +107,7 @@ pub fn curves_csv(summary: &ArmSummary) -> Result<String, OutputError> {
 /// with 6 significant digits.
 pub fn sessions_csv(study: &ArmStudy) -> Result<String, OutputError> {
     let updates = study.sessions.first().map_or(0, |s| s.lambdas.len());
-    if study
-        .sessions
-        .iter()
-        .any(|s| s.lambdas.len() != updates || s.lambdas.iter().any(|l| l.len() != study.dofs))
-    {
-        return Err(ParameterError::new(
-            "sessions",
-            format!("{updates} updates x {} joints", study.dofs),
-            "every session needs one row per update and one value per joint",
-        )
-        .into());
-    }
+    same_shape(&study.sessions, updates, study.dofs)?;
     let mut header: Vec<String> = [
         "target_index",
         "target_x",

@@ -297,7 +297,7 @@ fn records_edited_out_of_shape_are_refused_by_the_writers_not_panicked_on() {
     let mut st = study.clone();
     st.dofs += 1;
     let err = pdff::output::sessions_csv(&st).unwrap_err().to_string();
-    assert!(err.contains("one value per joint"), "{err}");
+    assert!(err.contains("same number of updates and joints"), "{err}");
     let mut st = study.clone();
     st.summary.total.push(1.0);
     assert!(pdff::output::curves_csv(&st.summary).is_err());
