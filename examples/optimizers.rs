@@ -22,8 +22,9 @@
 //! 90 % bootstrap interval, and how well the arm learned to reach.
 
 use pdff::analysis::freeing::FreeingRule;
-use pdff::analysis::optimizers::{Contender, compare_optimizers};
+use pdff::analysis::optimizers::compare_optimizers;
 use pdff::prelude::*;
+use pdff::study::Optimizer;
 use pdff::study::{Silent, StudyConfig};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -46,7 +47,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let runs = compare_optimizers(
         &arms,
         &study,
-        &Contender::WITH_DIAGNOSTIC,
+        &Optimizer::WITH_DIAGNOSTIC,
         FreeingRule::default(),
         &Silent,
     )?;
@@ -82,7 +83,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         println!(
             "{:<15} {:<27} {:<20} {:<34} {:<26} {:>6.0}% {:>7.3}",
             r.arm,
-            r.contender.name(),
+            r.optimizer.name(),
             order.join(","),
             freed.join(" "),
             index,

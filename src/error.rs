@@ -319,7 +319,7 @@ pub const LISTED_PROBLEMS: usize = 10;
 
 /// A parameter outside its allowed range (policy, task, optimizer, session).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("invalid {name} = {value}: {why}")]
+#[error("invalid {} = {value}: {why}", quoted(.name))]
 pub struct ParameterError {
     /// The parameter's name as the user sees it (CLI flag or field name).
     pub name: &'static str,
@@ -337,6 +337,16 @@ impl ParameterError {
             value: value.to_string(),
             why,
         }
+    }
+}
+
+/// A parameter's name in backticks, as the library writes parameters in
+/// messages (a description with spaces, such as `map joints`, as it is).
+fn quoted(name: &str) -> String {
+    if !name.is_empty() && name.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_') {
+        format!("`{name}`")
+    } else {
+        name.to_string()
     }
 }
 
@@ -375,6 +385,9 @@ pub(crate) fn one_per_joint(what: &'static str, got: usize, n: usize) -> Result<
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum OptimizerError {
+    /// `tell` came without the samples of an `ask` to tell the costs of.
+    #[error("tell() needs the samples of an ask() first")]
+    TellBeforeAsk,
     /// `tell` got a different number of costs than samples.
     #[error("tell() got {samples} samples but {costs} costs")]
     LengthMismatch {
@@ -576,6 +589,65 @@ pub enum OutputError {
     Data(#[from] ParameterError),
 }
 
+/// A request that cannot be planned as asked: options that do not apply to
+/// it, or that contradict each other. Parameters are named as the library
+/// names them, in backticks (`` `gravity` ``); the command line and Python
+/// render them in their own spelling (`--gravity`, `gravity=`).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum RequestError {
+    /// Options of dynamic mode given for a kinematic session.
+    #[error(
+        "{} {} dynamic mode only (the kinematic arm has no physics): set `mode` to dynamic, or leave {} out",
+        list_parameters(.parameters),
+        if .parameters.len() == 1 { "applies to" } else { "apply to" },
+        if .parameters.len() == 1 { "it" } else { "them" }
+    )]
+    DynamicOnly {
+        /// The options given, by their library names.
+        parameters: Vec<&'static str>,
+    },
+    /// A study that runs kinematically only was asked for dynamic mode.
+    #[error("{study} runs kinematic studies only: leave out `mode` (or set it to kinematic)")]
+    KinematicOnly {
+        /// Which study (`the sweep`, `the map`, `the ablation`).
+        study: &'static str,
+    },
+    /// An option that the study sets itself.
+    #[error("{study} sets `{parameter}` itself: {why}")]
+    SetByStudy {
+        /// Which study.
+        study: &'static str,
+        /// The option given.
+        parameter: &'static str,
+        /// Why, and what to do instead.
+        why: &'static str,
+    },
+    /// Two options that exclude each other.
+    #[error("`{first}` and `{second}` exclude each other: {why}")]
+    Exclusive {
+        /// One option.
+        first: &'static str,
+        /// The other.
+        second: &'static str,
+        /// Why, and what to do instead.
+        why: &'static str,
+    },
+    /// Two arms of one study with the same name (their names seed the
+    /// sessions and name the files).
+    #[error("two arms are named '{name}' (an arm from a file is named by the file's stem): rename one file")]
+    DuplicateArm {
+        /// The name.
+        name: String,
+    },
+}
+
+/// `` `a`, `b`, `c` ``: the parameters, each in backticks.
+fn list_parameters(parameters: &[&'static str]) -> String {
+    let quoted: Vec<String> = parameters.iter().map(|p| format!("`{p}`")).collect();
+    quoted.join(", ")
+}
+
 /// Any error the library can return.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
@@ -617,6 +689,18 @@ pub enum Error {
     /// An output could not be made or written.
     #[error(transparent)]
     Output(#[from] OutputError),
+    /// A request could not be planned as asked.
+    #[error(transparent)]
+    Request(#[from] RequestError),
+    /// An arm of a request could not be loaded: which one, and why.
+    #[error("{arm} is not a usable arm: {source}")]
+    Arm {
+        /// The arm: its file (`'urdf/x.urdf'`), or the built-in arm.
+        arm: String,
+        /// Why.
+        #[source]
+        source: MorphologyError,
+    },
 }
 
 /// Why an observer of an optimisation run failed; the run stops with it.

@@ -35,7 +35,8 @@
 //! analysis       E2, E3, DTW, the figures' data, the published claims checked
 //! output         CSV, JSON, Markdown, SVG figures (render only)
 //! observer       rerun sinks and the live stream
-//! reproduce      the E1 study and the whole paper into a folder, one call
+//! reproduce      the front door: a plan per kind of study, one engine that runs,
+//!                shards, resumes and assembles them
 //! guide          the user's guide (documentation only)
 //! ```
 //!
@@ -90,10 +91,14 @@ pub mod prelude {
     pub use crate::learn::{paper_targets, scaled_targets};
     pub use crate::model::{Morphology, PaperArm, Selection};
     pub use crate::optim::{Flow, Observer, PiBB, PiBBConfig, UpdateState, Weighting};
-    pub use crate::reproduce::{Extent, Outcome, Reproduction, reproduce};
+    pub use crate::reproduce::{
+        AblationPlan, Arms, Extent, LearnPlan, MapPlan, Outcome, PaperPlan, Reproduction, StudyPlan,
+        SweepPlan, reproduce,
+    };
     pub use crate::sim::{Arm, Controller, DynamicArm, DynamicsConfig, Kinematics, Obstacle};
     pub use crate::study::{
-        Experiment, Mode, Preset, Session, SessionConfig, SessionRecord, Silent, StudyConfig, rng_from_seed,
+        Experiment, Mode, Optimizer, Preset, Session, SessionConfig, SessionOptions, SessionRecord, Silent,
+        StudyConfig, rng_from_seed,
     };
 }
 

@@ -7,7 +7,8 @@ use numpy::ndarray::{Array2, Array3};
 use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArray3, PyArrayLikeDyn, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 
-use pdff::model::{Morphology, PaperArm, Selection};
+use pdff::model::{Morphology, PaperArm};
+use pdff::reproduce::plan::arm_name;
 use pdff::sim::Arm;
 
 use crate::errors;
@@ -19,6 +20,10 @@ use crate::errors;
 #[derive(Clone)]
 pub struct PyMorphology {
     pub inner: Morphology,
+    /// Its name in a study: its file's stem (the library's rule,
+    /// `pdff::reproduce::plan::arm_name`, as for `urdf=`), or the paper
+    /// arm's name.
+    pub study_name: String,
 }
 
 #[pymethods]
@@ -36,21 +41,11 @@ impl PyMorphology {
         lock: Option<HashMap<String, f64>>,
         tip: Option<String>,
     ) -> PyResult<Self> {
-        let mut selection = match joints {
-            Some(j) => Selection::joints(j),
-            None => Selection::all(),
-        };
-        let mut locks: Vec<(String, f64)> = lock.unwrap_or_default().into_iter().collect();
-        locks.sort_by(|a, b| a.0.cmp(&b.0));
-        for (name, angle) in locks {
-            selection = selection.lock(name, angle);
-        }
-        if let Some(t) = tip {
-            selection = selection.tip(t);
-        }
-        let loaded = py.detach(|| Morphology::loader().selection(selection).file(&path));
+        let loader = crate::options::loader(joints, lock, tip);
+        let loaded = py.detach(|| loader.file(&path));
         Ok(Self {
             inner: loaded.map_err(errors::morphology)?,
+            study_name: arm_name(&path),
         })
     }
 
@@ -70,6 +65,7 @@ impl PyMorphology {
             })?;
         Ok(Self {
             inner: Morphology::paper(arm).map_err(errors::morphology)?,
+            study_name: arm.name().to_string(),
         })
     }
 

@@ -6,9 +6,55 @@ use pyo3::prelude::*;
 
 use pdff::error::{Error, MorphologyError, OptimizerError, ParameterError};
 
+/// `message` with every parameter the library writes in backticks
+/// (`` `lambda_init` ``) spelled as Python's keyword (`lambda_init=`).
+pub fn keywords(message: &str) -> String {
+    let mut out = String::with_capacity(message.len());
+    let mut rest = message;
+    while let Some(start) = rest.find('`') {
+        out.push_str(&rest[..start]);
+        let after = &rest[start + 1..];
+        match after.find('`') {
+            Some(end)
+                if !after[..end].is_empty()
+                    && after[..end]
+                        .chars()
+                        .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_') =>
+            {
+                let name = &after[..end];
+                rest = &after[end + 1..];
+                // `invalid name = value`: the name alone reads best there.
+                if rest.starts_with(" = ") {
+                    out.push_str(name);
+                } else {
+                    out.push_str(&keyword(name));
+                }
+            }
+            _ => {
+                out.push('`');
+                rest = after;
+            }
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
+/// The keyword of the library's parameter `name`: `name=`, and for the
+/// parts of a study that are on unless turned off, the keyword that turns
+/// them off (`map=False`).
+fn keyword(name: &str) -> String {
+    match name {
+        "ablation" | "sweep" | "map" | "timings" => format!("{name}=False"),
+        _ => format!("{name}="),
+    }
+}
+
 /// An instance of the exception class `name` of `pdff._errors` with
-/// `message` (a `RuntimeError` if the module cannot be imported).
+/// `message`, its parameters spelled as keywords (a `RuntimeError` if the
+/// module cannot be imported).
 pub fn raise(name: &str, message: String) -> PyErr {
+    let message = keywords(&message);
     Python::attach(|py| {
         let class = py.import("pdff._errors").and_then(|m| m.getattr(name));
         match class {
@@ -25,8 +71,8 @@ pub fn raise(name: &str, message: String) -> PyErr {
 pub fn to_py(e: Error) -> PyErr {
     let message = e.to_string();
     match e {
-        Error::Morphology(_) => raise("UrdfError", message),
-        Error::Parameter(_) => raise("ParameterError", message),
+        Error::Morphology(_) | Error::Arm { .. } => raise("UrdfError", message),
+        Error::Parameter(_) | Error::Request(_) => raise("ParameterError", message),
         Error::Optimizer(_) => raise("OptimizerError", message),
         Error::Interrupted => PyKeyboardInterrupt::new_err(message),
         Error::Store(_) | Error::File(_) | Error::Output(_) => raise("StudyError", message),

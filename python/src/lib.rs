@@ -11,6 +11,7 @@ mod arms;
 mod errors;
 mod live;
 mod optimizer;
+mod options;
 mod session;
 mod study;
 
@@ -25,6 +26,10 @@ fn _pdff(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<session::PySession>()?;
     m.add_class::<session::SessionResult>()?;
     m.add_function(wrap_pyfunction!(study::reproduce, m)?)?;
+    m.add_function(wrap_pyfunction!(study::paper, m)?)?;
+    m.add_function(wrap_pyfunction!(study::ablate, m)?)?;
+    m.add_function(wrap_pyfunction!(study::sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(study::map, m)?)?;
     m.add("HAS_RERUN", cfg!(feature = "rerun"))?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

@@ -3,29 +3,35 @@
 //! recording gets it as a file instead, with a warning.
 
 use std::path::Path;
-use std::time::Duration;
 
 use pyo3::prelude::*;
 
-use pdff::observer::{Delivery, Live, RerunSink, StreamError};
+use pdff::error::Error;
+use pdff::observer::{Delivery, Live, StreamError};
+use pdff::reproduce::plan::StreamPlan;
 
 use crate::errors;
 
-/// The stream `rerun` asks for (`None`: none), falling back to `fallback`.
+/// The stream `rerun` asks for (`None`: none), falling back to
+/// `fallback`; the timeout is checked by the library.
 pub fn open(rerun: Option<&str>, title: &str, fallback: &Path, timeout: f64) -> PyResult<Option<Live>> {
     let Some(text) = rerun else {
         return Ok(None);
     };
-    let sink: RerunSink = text.parse().map_err(errors::parameter)?;
-    if !(timeout.is_finite() && timeout > 0.0 && timeout <= 86_400.0) {
-        return Err(errors::bad(
-            "rerun_timeout",
-            timeout,
-            "must be a number of seconds > 0 and at most 86400",
-        ));
+    let mut plan = StreamPlan::new(text.parse().map_err(errors::parameter)?);
+    plan.timeout = timeout;
+    plan.open(title, fallback).map_err(opening)
+}
+
+/// An error opening a stream; a build without rerun says how to get it.
+pub fn opening(e: Error) -> PyErr {
+    match e {
+        Error::Observer(o) => match o.0.downcast::<StreamError>() {
+            Ok(s) => stream(*s),
+            Err(other) => errors::raise("StudyError", other.to_string()),
+        },
+        other => errors::to_py(other),
     }
-    let live = Live::open(&sink, title, fallback).map_err(stream)?;
-    Ok(live.map(|l| l.with_timeout(Duration::from_secs_f64(timeout))))
 }
 
 /// A stream error; a build without rerun says how to get it.

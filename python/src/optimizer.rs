@@ -5,11 +5,12 @@ use numpy::ndarray::Array2;
 use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArrayLike1};
 use pyo3::prelude::*;
 
+use pdff::error::ObserverError;
 use pdff::optim::{
-    Bounds, CovarianceForm, DEFAULT_ELITES, DEFAULT_FLOOR, DEFAULT_H, DEFAULT_LAMBDA_INIT, DEFAULT_SAMPLES,
-    PiBB, PiBBConfig, Samples, Weighting,
+    Bounds, DEFAULT_ELITES, DEFAULT_FLOOR, DEFAULT_H, DEFAULT_LAMBDA_INIT, DEFAULT_SAMPLES, Flow, Observer,
+    PiBB, PiBBConfig, Search, UpdateState, Weighting,
 };
-use pdff::study::{SessionRng, rng_from_seed};
+use pdff::study::{SessionRng, WeightingKind, rng_from_seed};
 
 use crate::errors;
 
@@ -24,26 +25,18 @@ pub fn matrix<'py>(py: Python<'py>, rows: &[Vec<f64>], columns: usize) -> Bound<
     }
 }
 
-/// `covariance`: `"full"` or `"diagonal"`.
-pub fn covariance_form(covariance: &str) -> PyResult<CovarianceForm> {
-    match covariance {
-        "full" => Ok(CovarianceForm::Full),
-        "diagonal" => Ok(CovarianceForm::Diagonal),
-        other => Err(errors::bad("covariance", other, "use 'full' or 'diagonal'")),
-    }
-}
-
-/// `weighting`: `"pibb"` (with eliteness `h`), `"cem"` (with `elites`) or
-/// `"cma-es"`.
+/// `weighting` (`"pibb"` with eliteness `h`, `"cem"` with `elites`, or
+/// `"cma-es"`), through the library's names.
 pub fn weighting(weighting: &str, h: f64, elites: Option<usize>) -> PyResult<Weighting> {
-    match weighting {
-        "pibb" => Ok(Weighting::PiBB { h }),
-        "cem" => Ok(Weighting::CrossEntropy {
-            elites: elites.unwrap_or(DEFAULT_ELITES),
-        }),
-        "cma-es" | "cmaes" => Ok(Weighting::CmaEs),
-        other => Err(errors::bad("weighting", other, "use 'pibb', 'cem' or 'cma-es'")),
-    }
+    Ok(
+        match weighting.parse::<WeightingKind>().map_err(errors::parameter)? {
+            WeightingKind::PiBB => Weighting::PiBB { h },
+            WeightingKind::CrossEntropy => Weighting::CrossEntropy {
+                elites: elites.unwrap_or(DEFAULT_ELITES),
+            },
+            _ => Weighting::CmaEs,
+        },
+    )
 }
 
 /// PI^BB, ask/tell: one covariance-adapting Gaussian per block of the
@@ -59,12 +52,8 @@ pub fn weighting(weighting: &str, h: f64, elites: Option<usize>) -> PyResult<Wei
 /// every sample: the same seed gives the same numbers as the Rust library.
 #[pyclass(name = "PiBB", module = "pdff")]
 pub struct PyPiBB {
-    inner: PiBB,
+    search: Search,
     rng: SessionRng,
-    /// The samples of the last `ask()`, in one buffer (allocated once).
-    samples: Samples,
-    /// Whether `samples` waits for its costs.
-    asked: bool,
 }
 
 impl PyPiBB {
@@ -119,25 +108,28 @@ impl PyPiBB {
         config.samples = samples;
         config.lambda_init = lambda_init;
         config.weighting = weighting(weighting_name, h, elites)?;
-        config.covariance = covariance_form(covariance)?;
+        config.covariance = covariance.parse().map_err(errors::parameter)?;
         config.bounds = Bounds::new(floor, relative_floor, ceiling);
         config.mean_as_first_sample = mean_as_first_sample;
         let mut inner = PiBB::new(config, joints, size).map_err(errors::parameter)?;
         inner.set_mean(&mean).map_err(errors::optimizer)?;
         Ok(Self {
-            inner,
+            search: Search::new(inner),
             rng: rng_from_seed(seed),
-            samples: Samples::default(),
-            asked: false,
         })
+    }
+
+    /// The optimizer.
+    fn inner(&self) -> &PiBB {
+        self.search.optimizer()
     }
 
     /// The block-diagonal covariance of the whole parameter vector.
     fn covariance_rows(&self) -> Vec<Vec<f64>> {
-        let n = self.inner.dim();
+        let n = self.inner().dim();
         let mut rows = vec![vec![0.0; n]; n];
         let mut at = 0;
-        for d in self.inner.distributions() {
+        for d in self.inner().distributions() {
             let c = d.covariance();
             for i in 0..c.nrows() {
                 for j in 0..c.ncols() {
@@ -147,38 +139,6 @@ impl PyPiBB {
             at += c.nrows();
         }
         rows
-    }
-
-    /// Asks for K samples, into the buffer.
-    pub fn ask_into_buffer(&mut self) -> &Samples {
-        self.inner.ask_into(&mut self.rng, &mut self.samples);
-        self.asked = true;
-        &self.samples
-    }
-
-    /// Tells the costs of the samples last asked.
-    pub fn tell_costs(&mut self, costs: &[f64]) -> PyResult<()> {
-        if !self.asked {
-            return Err(errors::raise(
-                "OptimizerError",
-                "tell() needs the samples of an ask() first".into(),
-            ));
-        }
-        if costs.len() != self.samples.len() {
-            return Err(errors::raise(
-                "OptimizerError",
-                format!(
-                    "tell() got {} costs for the {} samples asked",
-                    costs.len(),
-                    self.samples.len()
-                ),
-            ));
-        }
-        self.inner
-            .tell_samples(&self.samples, costs)
-            .map_err(errors::optimizer)?;
-        self.asked = false;
-        Ok(())
     }
 }
 
@@ -222,9 +182,9 @@ impl PyPiBB {
 
     /// K samples to evaluate, shape (K, n).
     fn ask<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let n = self.inner.dim();
-        let samples = self.ask_into_buffer();
-        let array = Array2::from_shape_vec((samples.len(), n), samples.as_slice().to_vec())
+        let n = self.inner().dim();
+        let samples = self.search.ask(&mut self.rng).to_vec();
+        let array = Array2::from_shape_vec((samples.len() / n.max(1), n), samples)
             .map_err(|e| errors::raise("PdffError", format!("samples: {e}")))?;
         Ok(PyArray2::from_owned_array(py, array))
     }
@@ -234,53 +194,53 @@ impl PyPiBB {
     /// `OptimizerError`.
     fn tell(&mut self, costs: PyArrayLike1<'_, f64, AllowTypeChange>) -> PyResult<()> {
         let costs: Vec<f64> = costs.as_array().iter().copied().collect();
-        self.tell_costs(&costs)
+        self.search.tell(&costs).map_err(errors::optimizer)
     }
 
     /// The current mean, shape (n,).
     #[getter]
     fn mean<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        PyArray1::from_slice(py, self.inner.mean())
+        PyArray1::from_slice(py, self.inner().mean())
     }
 
     /// The current covariance, block-diagonal, shape (n, n).
     #[getter]
     fn covariance<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        matrix(py, &self.covariance_rows(), self.inner.dim())
+        matrix(py, &self.covariance_rows(), self.inner().dim())
     }
 
     /// Each block's exploration magnitude λ (its covariance's largest
     /// eigenvalue), shape (blocks,).
     #[getter]
     fn lambdas<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        PyArray1::from_slice(py, self.inner.lambdas())
+        PyArray1::from_slice(py, self.inner().lambdas())
     }
 
     /// Updates done so far.
     #[getter]
     fn updates(&self) -> usize {
-        self.inner.updates()
+        self.inner().updates()
     }
 
     /// The dimension n of the parameter vector.
     #[getter]
     fn dim(&self) -> usize {
-        self.inner.dim()
+        self.inner().dim()
     }
 
     /// Samples per update K.
     #[getter]
     fn samples(&self) -> usize {
-        self.inner.config().samples
+        self.inner().config().samples
     }
 
     fn __repr__(&self) -> String {
         format!(
             "PiBB(dim={}, blocks={}, samples={}, updates={})",
-            self.inner.dim(),
-            self.inner.distributions().len(),
-            self.inner.config().samples,
-            self.inner.updates()
+            self.inner().dim(),
+            self.inner().distributions().len(),
+            self.inner().config().samples,
+            self.inner().updates()
         )
     }
 }
@@ -341,7 +301,7 @@ pub fn minimize(
         return Err(errors::bad("updates", 0, "need at least one update"));
     }
     let mean: Vec<f64> = x0.as_array().iter().copied().collect();
-    let mut opt = PyPiBB::build(
+    let opt = PyPiBB::build(
         mean,
         sigma,
         blocks,
@@ -356,28 +316,49 @@ pub fn minimize(
         false,
         seed,
     )?;
-    let n = opt.inner.dim();
+    let mut rng = opt.rng;
+    let mut pibb = opt.search.optimizer().clone();
+    let n = pibb.dim();
+    let blocks = pibb.distributions().len();
+    // The cost function in Python: the first exception it raises is kept
+    // (every later evaluation is NaN, so that the run stops at once).
+    let mut failure: Option<PyErr> = None;
     let mut evaluations = 0usize;
-    let mut cost_of = |x: &[f64]| -> PyResult<f64> {
+    let mut cost = |x: &[f64]| -> f64 {
+        if failure.is_some() {
+            return f64::NAN;
+        }
         evaluations += 1;
-        f.call1((PyArray1::from_slice(py, x),))?.extract::<f64>()
+        match f
+            .call1((PyArray1::from_slice(py, x),))
+            .and_then(|v| v.extract::<f64>())
+        {
+            Ok(c) => c,
+            Err(e) => {
+                failure = Some(e);
+                f64::NAN
+            }
+        }
     };
-    let (mut means, mut costs, mut lambdas) = (Vec::new(), Vec::new(), Vec::new());
-    for _ in 0..updates {
-        py.check_signals()?;
-        means.push(opt.inner.mean().to_vec());
-        costs.push(cost_of(opt.inner.mean())?);
-        lambdas.push(opt.inner.lambdas().to_vec());
-        let rows: Vec<Vec<f64>> = opt.ask_into_buffer().to_rows();
-        let sample_costs = rows.iter().map(|r| cost_of(r)).collect::<PyResult<Vec<f64>>>()?;
-        opt.tell_costs(&sample_costs)?;
+    let mut history = History::default();
+    let outcome = pdff::optim::run(&mut pibb, &mut cost, updates, &mut rng, &mut [&mut history]);
+    if let Some(e) = failure.take() {
+        return Err(e);
     }
-    let x = opt.inner.mean().to_vec();
-    let fun = cost_of(&x)?;
+    if let Some(e) = history.interrupt.take() {
+        return Err(e);
+    }
+    let fun = outcome.map_err(errors::to_py)?;
+    let History {
+        mut means,
+        mut costs,
+        mut lambdas,
+        ..
+    } = history;
+    let x = pibb.mean().to_vec();
     means.push(x.clone());
     costs.push(fun);
-    lambdas.push(opt.inner.lambdas().to_vec());
-    let blocks = opt.inner.distributions().len();
+    lambdas.push(pibb.lambdas().to_vec());
     Ok(MinimizeResult {
         x: PyArray1::from_vec(py, x).unbind(),
         fun,
@@ -386,4 +367,28 @@ pub fn minimize(
         lambdas: matrix(py, &lambdas, blocks).unbind(),
         evaluations,
     })
+}
+
+/// What `minimize` keeps of every update, through the library's run loop;
+/// it stops the run on Ctrl-C.
+#[derive(Default)]
+struct History {
+    means: Vec<Vec<f64>>,
+    costs: Vec<f64>,
+    lambdas: Vec<Vec<f64>>,
+    interrupt: Option<PyErr>,
+}
+
+impl Observer<f64> for History {
+    fn observe_update(&mut self, s: &UpdateState<'_, f64>) -> Result<Flow, ObserverError> {
+        self.means.push(s.mean.to_vec());
+        self.costs.push(*s.mean_evaluation);
+        self.lambdas.push(s.lambdas.to_vec());
+        if let Err(e) = Python::attach(|py| py.check_signals()) {
+            let message = e.to_string();
+            self.interrupt = Some(e);
+            return Err(ObserverError::new(message));
+        }
+        Ok(Flow::Continue)
+    }
 }

@@ -1,132 +1,31 @@
-//! `pdff.Session`: one learning session, its record as numpy arrays, a
-//! callback per update, Ctrl-C within one update.
+//! `pdff.Session`: one learning session through the library's
+//! `LearnPlan`, its record as numpy arrays, a callback per update, Ctrl-C
+//! within one update.
 
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
-use pyo3::types::{PyAnyMethods, PyDict};
+use pyo3::types::PyDict;
 
+use pdff::analysis::movement;
 use pdff::error::{Error, ObserverError};
-use pdff::learn::{Cost, Policy, Rollout, Task};
+use pdff::learn::Cost;
 use pdff::optim::{Flow, Observer, UpdateState};
-use pdff::sim::{Arm, Controller, DynamicsConfig, Gravity};
-use pdff::study::{Mode, Preset, Session, SessionConfig, SessionRecord};
+use pdff::reproduce::plan::{ArmChoice, LearnPlan, Learning};
+use pdff::study::{SessionOptions, SessionRecord};
 
 use crate::arms::PyMorphology;
 use crate::errors;
-use crate::optimizer::{covariance_form, matrix};
+use crate::optimizer::matrix;
 
-/// `preset`: `"paper"` or `"matlab2013"`.
-pub fn preset(name: &str) -> PyResult<Preset> {
-    Preset::ALL
-        .into_iter()
-        .find(|p| p.name() == name)
-        .ok_or_else(|| errors::bad("preset", name, "use 'paper' or 'matlab2013'"))
-}
-
-/// The options a session takes besides its preset and mode, with what they set.
-const OVERRIDES: &str = "updates, samples, lambda_init, h, covariance, n_basis, gravity, gravity_compensation, substeps, solver_iterations";
-
-/// A preset's session configuration in `mode` with `overrides` applied.
-pub fn session_config(
-    preset_name: &str,
-    mode: &str,
-    overrides: Option<&Bound<'_, PyDict>>,
-) -> PyResult<SessionConfig> {
-    let mut config = preset(preset_name)?.config();
-    let mut dynamics = match mode {
-        "kinematic" => None,
-        "dynamic" => Some(DynamicsConfig::default()),
-        other => return Err(errors::bad("mode", other, "use 'kinematic' or 'dynamic'")),
-    };
-    let Some(overrides) = overrides else {
-        if let Some(d) = dynamics {
-            config.mode = Mode::Dynamic(d);
-        }
-        return Ok(config);
-    };
-    let mut keys: Vec<(String, Bound<'_, PyAny>)> = overrides
-        .iter()
-        .map(|(k, v)| Ok((k.extract::<String>()?, v)))
-        .collect::<PyResult<_>>()?;
-    keys.sort_by(|a, b| a.0.cmp(&b.0));
-    let dynamic_only = |d: &mut Option<DynamicsConfig>, key: &str| -> PyResult<()> {
-        if d.is_none() {
-            return Err(errors::raise(
-                "ParameterError",
-                format!("invalid {key}: it applies to mode='dynamic' only"),
-            ));
-        }
-        Ok(())
-    };
-    for (key, value) in keys {
-        match key.as_str() {
-            "updates" => config.updates = value.extract()?,
-            "samples" => config.optimizer.samples = value.extract()?,
-            "lambda_init" => config.optimizer.lambda_init = value.extract()?,
-            "h" => config.optimizer.weighting = pdff::optim::Weighting::PiBB { h: value.extract()? },
-            "covariance" => config.optimizer.covariance = covariance_form(&value.extract::<String>()?)?,
-            "n_basis" => config.policy.basis.n_basis = value.extract()?,
-            "gravity" => {
-                dynamic_only(&mut dynamics, "gravity")?;
-                let g = match value.extract::<String>()?.as_str() {
-                    "world" => Gravity::World,
-                    "off" => Gravity::Off,
-                    "plane" => Gravity::Plane,
-                    other => return Err(errors::bad("gravity", other, "use 'world', 'off' or 'plane'")),
-                };
-                if let Some(d) = dynamics.as_mut() {
-                    d.gravity = g;
-                }
-            }
-            "gravity_compensation" => {
-                dynamic_only(&mut dynamics, "gravity_compensation")?;
-                let on: bool = value.extract()?;
-                if let Some(d) = dynamics.as_mut()
-                    && let Controller::ComputedTorque {
-                        gravity_compensation, ..
-                    } = &mut d.controller
-                {
-                    *gravity_compensation = on;
-                }
-            }
-            "substeps" => {
-                dynamic_only(&mut dynamics, "substeps")?;
-                if let Some(d) = dynamics.as_mut() {
-                    d.substeps = value.extract()?;
-                }
-            }
-            "solver_iterations" => {
-                dynamic_only(&mut dynamics, "solver_iterations")?;
-                if let Some(d) = dynamics.as_mut() {
-                    d.solver_iterations = value.extract()?;
-                }
-            }
-            other => {
-                return Err(errors::raise(
-                    "ParameterError",
-                    format!("unknown session option '{other}': the options are {OVERRIDES}"),
-                ));
-            }
-        }
-    }
-    if let Some(d) = dynamics {
-        config.mode = Mode::Dynamic(d);
-    }
-    config.validate().map_err(errors::parameter)?;
-    Ok(config)
-}
-
-/// Records every update's mean, checks Ctrl-C and calls the user's
-/// callback (with the GIL, briefly) at every update.
+/// Checks Ctrl-C and calls the user's callback (with the GIL, briefly) at
+/// every update.
 struct PyObserver {
     callback: Option<Py<PyAny>>,
-    means: Vec<Vec<f64>>,
     error: Option<PyErr>,
 }
 
 impl Observer<Cost> for PyObserver {
     fn observe_update(&mut self, s: &UpdateState<'_, Cost>) -> Result<Flow, ObserverError> {
-        self.means.push(s.mean.to_vec());
         let flow = Python::attach(|py| -> PyResult<Flow> {
             py.check_signals()?;
             let Some(callback) = &self.callback else {
@@ -158,16 +57,16 @@ impl Observer<Cost> for PyObserver {
 
 /// One learning session: PI^BB learning to reach `target` with
 /// `morphology`, from `seed`, with a preset's configuration (`"paper"` or
-/// `"matlab2013"`) in `"kinematic"` or `"dynamic"` mode. Keyword overrides:
-/// `updates`, `samples`, `lambda_init`, `h`, `covariance`, `n_basis`, and in
-/// dynamic mode `gravity` (`"world"`, `"off"`, `"plane"`),
-/// `gravity_compensation`, `substeps`, `solver_iterations`.
+/// `"matlab2013"`) in `"kinematic"` or `"dynamic"` mode: `pdff learn`'s
+/// plan. Every other keyword is a session option of the library
+/// (`updates`, `samples`, `lambda_init`, `h`, `optimizer`, `covariance`,
+/// `n_basis`, and in dynamic mode `gravity` (`"world"`, `"off"`,
+/// `"plane"`), `gravity_compensation`, `substeps`, `solver_iterations`,
+/// `controller`, ...).
 #[pyclass(name = "Session", module = "pdff", frozen)]
 pub struct PySession {
     morphology: PyMorphology,
-    target: [f64; 2],
-    config: SessionConfig,
-    seed: u64,
+    learning: Learning,
 }
 
 #[pymethods]
@@ -182,15 +81,19 @@ impl PySession {
         seed: u64,
         overrides: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
-        let config = session_config(preset, mode, overrides)?;
-        let target = [target.0, target.1];
+        let mut options = SessionOptions::default();
+        options.preset = Some(preset.parse().map_err(errors::parameter)?);
+        crate::options::set_mode(&mut options, mode)?;
+        let mut plan = LearnPlan::default();
+        plan.arm = ArmChoice::Given(morphology.inner.clone());
+        plan.target = [target.0, target.1];
+        plan.seed = seed;
+        plan.session = crate::options::session_options(options, overrides)?;
         // Checks the target and the arm now, not at run().
-        Session::new(&morphology.inner, target, config.clone(), seed).map_err(errors::to_py)?;
+        let learning = plan.resolve().map_err(errors::to_py)?;
         Ok(Self {
             morphology: morphology.clone(),
-            target,
-            config,
-            seed,
+            learning,
         })
     }
 
@@ -211,25 +114,17 @@ impl PySession {
         rerun: Option<&str>,
         rerun_timeout: f64,
     ) -> PyResult<SessionResult> {
-        let name = self.morphology.inner.name().to_string();
-        let title = format!(
-            "learn {name} ({}, {}) seed {}",
-            self.target[0], self.target[1], self.seed
-        );
+        let l = &self.learning;
+        let name = l.morphology.name().to_string();
+        let title = format!("learn {name} ({}, {}) seed {}", l.target[0], l.target[1], l.seed);
         let fallback = std::path::PathBuf::from(format!("learn_{name}.rrd"));
         let live = crate::live::open(rerun, &title, &fallback, rerun_timeout)?;
         let mut observer = PyObserver {
             callback,
-            means: Vec::new(),
             error: None,
         };
         let outcome = py.detach(|| -> Result<SessionRecord, Error> {
-            let session = Session::new(
-                &self.morphology.inner,
-                self.target,
-                self.config.clone(),
-                self.seed,
-            )?;
+            let session = l.session()?;
             match &live {
                 Some(live) => {
                     live.show_session(&session, "", &title)
@@ -246,9 +141,7 @@ impl PySession {
             return Err(e);
         }
         let record = outcome.map_err(errors::to_py)?;
-        let mut means = observer.means;
-        means.push(record.final_mean.clone());
-        let mut result = SessionResult::new(py, &self.morphology, self.target, &self.config, record, means)?;
+        let mut result = SessionResult::new(py, &self.morphology, l, record)?;
         result.rerun = delivered?;
         Ok(result)
     }
@@ -256,17 +149,18 @@ impl PySession {
     /// The session's seed.
     #[getter]
     fn seed(&self) -> u64 {
-        self.seed
+        self.learning.seed
     }
 
     fn __repr__(&self) -> String {
+        let l = &self.learning;
         format!(
             "Session('{}', target=({}, {}), seed={}, {} updates)",
-            self.morphology.inner.name(),
-            self.target[0],
-            self.target[1],
-            self.seed,
-            self.config.updates
+            l.morphology.name(),
+            l.target[0],
+            l.target[1],
+            l.seed,
+            l.config.updates
         )
     }
 }
@@ -319,89 +213,48 @@ pub struct SessionResult {
     /// Where the rerun stream went (`None` without `rerun=`).
     #[pyo3(get)]
     pub rerun: Option<String>,
-    means: Vec<Vec<f64>>,
-    lambda_rows: Vec<Vec<f64>>,
-    morphology: PyMorphology,
-    config: SessionConfig,
+    record: SessionRecord,
+    learning: Learning,
 }
 
 impl SessionResult {
     fn new(
         py: Python<'_>,
         morphology: &PyMorphology,
-        target: [f64; 2],
-        config: &SessionConfig,
+        learning: &Learning,
         record: SessionRecord,
-        means: Vec<Vec<f64>>,
     ) -> PyResult<Self> {
         let d = morphology.inner.dofs();
-        let relative: Vec<Vec<f64>> = record
-            .lambdas
-            .iter()
-            .map(|l| {
-                let sum: f64 = l.iter().sum();
-                l.iter().map(|x| x / sum).collect()
-            })
-            .collect();
         let part =
             |f: fn(&Cost) -> f64| PyArray1::from_vec(py, record.mean_costs.iter().map(f).collect()).unbind();
         let k = record.sample_costs.first().map_or(0, Vec::len);
-        let movement = movement_of(morphology, target, config, &record.final_mean)?;
+        let learned = movement(
+            &learning.morphology,
+            learning.target,
+            &learning.config,
+            &record.final_mean,
+        )
+        .map_err(errors::to_py)?;
         Ok(Self {
             lambdas: matrix(py, &record.lambdas, d).unbind(),
-            relative: matrix(py, &relative, d).unbind(),
+            relative: matrix(py, &record.relative_exploration(), d).unbind(),
             costs: part(Cost::total),
             reach_costs: part(|c| c.reach),
             comfort_costs: part(|c| c.comfort),
             acceleration_costs: part(|c| c.acceleration),
             sample_costs: matrix(py, &record.sample_costs, k).unbind(),
-            final_angles: PyArray1::from_vec(py, movement.terminal_angles).unbind(),
+            final_angles: PyArray1::from_slice(py, learned.terminal_angles()).unbind(),
             tip: PyArray1::from_slice(py, &record.final_tip).unbind(),
             final_error: record.final_error,
             final_cost: record.final_cost.total(),
             non_finite: record.non_finite,
             updates: record.lambdas.len(),
-            target: (target[0], target[1]),
+            target: (learning.target[0], learning.target[1]),
             rerun: None,
-            means,
-            lambda_rows: record.lambdas.clone(),
-            morphology: morphology.clone(),
-            config: config.clone(),
+            record,
+            learning: learning.clone(),
         })
     }
-}
-
-/// A mean's desired movement (the policy's integrated accelerations, posed
-/// by the kinematic arm) and its angles at t_N.
-struct Movement {
-    time: Vec<f64>,
-    angles: Vec<Vec<f64>>,
-    tips: Vec<Vec<f64>>,
-    terminal_angles: Vec<f64>,
-}
-
-fn movement_of(
-    morphology: &PyMorphology,
-    target: [f64; 2],
-    config: &SessionConfig,
-    theta: &[f64],
-) -> PyResult<Movement> {
-    let m = &morphology.inner;
-    let arm = Arm::new(m).map_err(errors::to_py)?;
-    let policy = Policy::new(config.policy, m.dofs()).map_err(errors::parameter)?;
-    let task = Task::for_arm(m, target, config.cost);
-    let mut rollout = Rollout::new(&arm, &policy, &task).map_err(errors::parameter)?;
-    let (trajectory, _) = rollout.run(theta).map_err(errors::parameter)?;
-    let steps = trajectory.n_steps();
-    let angles: Vec<Vec<f64>> = (0..steps).map(|t| trajectory.angles(t).to_vec()).collect();
-    let tips = angles.iter().map(|q| m.end_effector(q).to_vec()).collect();
-    let terminal = rollout.terminal_step().min(steps.saturating_sub(1));
-    Ok(Movement {
-        time: (0..steps).map(|t| policy.time(t)).collect(),
-        terminal_angles: angles.get(terminal).cloned().unwrap_or_default(),
-        angles,
-        tips,
-    })
 }
 
 #[pymethods]
@@ -411,37 +264,32 @@ impl SessionResult {
     /// desired movement posed kinematically (in dynamic mode, what the
     /// controller was asked to track).
     fn movement<'py>(&self, py: Python<'py>, u: usize) -> PyResult<Bound<'py, PyDict>> {
-        let theta = u
-            .checked_sub(1)
-            .and_then(|i| self.means.get(i))
-            .ok_or_else(|| errors::bad("u", u, "give an update from 1 to U + 1 (the learned movement)"))?;
-        let mv = movement_of(
-            &self.morphology,
-            [self.target.0, self.target.1],
-            &self.config,
-            theta,
-        )?;
-        let d = self.morphology.inner.dofs();
+        let r = &self.record;
+        let theta = match u.checked_sub(1) {
+            Some(i) if i < r.means.len() => &r.means[i],
+            Some(i) if i == r.means.len() => &r.final_mean,
+            _ => {
+                return Err(errors::bad(
+                    "u",
+                    u,
+                    "give an update from 1 to U + 1 (the learned movement)",
+                ));
+            }
+        };
+        let l = &self.learning;
+        let mv = movement(&l.morphology, l.target, &l.config, theta).map_err(errors::to_py)?;
+        let tips: Vec<Vec<f64>> = mv.tips().iter().map(|t| t.to_vec()).collect();
         let out = PyDict::new(py);
-        out.set_item("time", PyArray1::from_vec(py, mv.time))?;
-        out.set_item("angles", matrix(py, &mv.angles, d))?;
-        out.set_item("tip", matrix(py, &mv.tips, 2))?;
+        out.set_item("time", PyArray1::from_slice(py, &mv.time))?;
+        out.set_item("angles", matrix(py, &mv.angles, l.morphology.dofs()))?;
+        out.set_item("tip", matrix(py, &tips, 2))?;
         Ok(out)
     }
 
     /// λ of one joint (0 is the shoulder) at every update, shape (U,).
     fn lambda_of<'py>(&self, py: Python<'py>, joint: usize) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        if joint >= self.morphology.inner.dofs() {
-            return Err(errors::bad(
-                "joint",
-                joint,
-                "give a joint from 0 (the shoulder) to D - 1",
-            ));
-        }
-        Ok(PyArray1::from_vec(
-            py,
-            self.lambda_rows.iter().map(|l| l[joint]).collect(),
-        ))
+        let lambdas = self.record.lambda_of(joint).map_err(errors::parameter)?;
+        Ok(PyArray1::from_vec(py, lambdas))
     }
 
     fn __repr__(&self) -> String {

@@ -22,7 +22,7 @@ use crate::analysis::compare::spearman;
 use crate::error::{Error, ParameterError};
 use crate::study::{
     ArmStudy, BOOTSTRAP_RESAMPLES, SessionResult, bootstrap_curves, bootstrap_seed, percentile_interval,
-    same_shape,
+    relative_exploration, same_shape,
 };
 
 /// When a joint counts as freed.
@@ -107,11 +107,7 @@ pub fn freeing<R: AsRef<[f64]>>(mean_lambda: &[R], rule: FreeingRule) -> Vec<Joi
     let threshold = rule.margin * uniform;
     let relative: Vec<Vec<f64>> = mean_lambda
         .iter()
-        .map(|l| {
-            let l = l.as_ref();
-            let total: f64 = l.iter().sum();
-            l.iter().map(|x| x / total).collect()
-        })
+        .map(|l| relative_exploration(l.as_ref()))
         .collect();
     (0..dofs)
         .map(|m| {
@@ -464,5 +460,45 @@ mod tests {
             fraction > 0.6 && fraction < 1.0,
             "freed in {fraction} of the resamples"
         );
+    }
+}
+
+/// The freeing measure of one arm, as its table rows show it.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct FreeingColumns {
+    /// Per joint, the update at which it is freed (`None`: never).
+    pub freed_at: Vec<Option<usize>>,
+    /// The freeing index (NaN: undefined).
+    pub index: f64,
+    /// How many joints are freed.
+    pub freed: usize,
+    /// The index's 90 % bootstrap interval.
+    pub interval: Option<[f64; 2]>,
+}
+
+impl FreeingColumns {
+    /// The columns of per-joint freeings and the index's interval.
+    pub fn of(joints: &[JointFreeing], interval: Option<[f64; 2]>) -> Self {
+        let index = freeing_index(joints);
+        Self {
+            freed_at: joints.iter().map(|j| j.freed_at).collect(),
+            index: index.rank_correlation,
+            freed: index.freed,
+            interval,
+        }
+    }
+}
+
+impl ArmFreeing {
+    /// Its per-joint freeings, index and the index's bootstrap interval,
+    /// as table rows show them.
+    pub fn columns(&self) -> FreeingColumns {
+        FreeingColumns {
+            freed_at: self.joints.iter().map(|j| j.freed_at).collect(),
+            index: self.index.rank_correlation,
+            freed: self.index.freed,
+            interval: self.bootstrap.index,
+        }
     }
 }

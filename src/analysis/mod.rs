@@ -6,7 +6,7 @@
 //!   (`analyses.rs`).
 //! * [`dtw`] and [`aligned_mean_std`] (`dtw.rs`), and the variance figure's
 //!   data, [`joint_variance`] (`variance.rs`).
-//! * [`learned_movements`] (`movements.rs`): the task figure's data.
+//! * [`movement`] and [`learned_movements`] (`movements.rs`): a mean's movement, and the task figure's data.
 //! * [`pibb_illustration`] (`illustration.rs`): the PI^BB figure's data.
 //! * [`claims`] (`claims.rs`): the published claims checked in words, and
 //!   as [`Claim`]s that hold or not.
@@ -48,7 +48,7 @@ pub use dtw::{aligned_mean_std, dtw};
 pub use illustration::{IllustratedUpdate, MAX_ILLUSTRATED_UPDATES, pibb_illustration};
 pub(crate) use interactions::check_draws;
 pub use interactions::{Interactions, interactions};
-pub use movements::{LearnedMovement, learned_movements};
+pub use movements::{LearnedMovement, Movement, learned_movements, movement};
 pub use replication::{
     ArmCurves, ArmSpread, AuthorsComparison, ClaimFraction, Replication, SeedRun, Spread, replicate,
 };

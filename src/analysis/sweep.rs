@@ -17,6 +17,7 @@
 
 use serde::Serialize;
 
+use crate::analysis::freeing::FreeingColumns;
 use crate::error::ParameterError;
 use crate::study::CurveStats;
 
@@ -207,4 +208,54 @@ mod tests {
         assert!((rs[4] - 1.0).abs() < 1e-12 && (rs[0] - 0.5).abs() < 1e-12 && (rs[8] - 2.0).abs() < 1e-12);
         assert!(geometric_lengths(0.0, 6).is_err() && ratios(2.0, 1.0, 3).is_err());
     }
+}
+
+/// One arm of the sweep, as the report shows it.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct SweepRow {
+    /// Its name (`r_0.71` or a paper arm's).
+    pub arm: String,
+    /// Its ratio `r` (effective for the paper arms).
+    pub ratio: f64,
+    /// Its link lengths.
+    pub lengths: Vec<f64>,
+    /// The rank correlation of joint number and peak update over freed joints.
+    pub rank_correlation: f64,
+    /// How many joints are freed.
+    pub freed: usize,
+    /// The shoulder's peak share.
+    pub shoulder_peak: f64,
+    /// The order of the peaks.
+    pub order: Vec<usize>,
+    /// Whether it is one of the paper's arms.
+    pub paper_arm: bool,
+    /// The freeing measure beside the peak order.
+    pub freeing: FreeingColumns,
+    /// Spearman's rank correlation of E2's sensitivity and how early each
+    /// joint is freed (NaN: undefined).
+    pub sensitivity_correlation: f64,
+}
+
+/// One cell of the morphology map.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct MapRow {
+    /// The arm's name (`r_0.71_j6`).
+    pub arm: String,
+    /// Its link ratio `r`.
+    pub ratio: f64,
+    /// Its number of joints.
+    pub joints: usize,
+    /// The shoulder's relative exploration at its peak.
+    pub shoulder_peak: f64,
+    /// The paper's order of the relative peaks.
+    pub order: Vec<usize>,
+    /// The freeing measure.
+    pub freeing: FreeingColumns,
+    /// The fraction of bootstrap resamples in which the index is defined.
+    pub index_defined: f64,
+    /// Spearman's rank correlation of E2's sensitivity and how early each
+    /// joint is freed (NaN: undefined).
+    pub sensitivity_correlation: f64,
 }

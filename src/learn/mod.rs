@@ -24,5 +24,5 @@ pub use policy::{
     Policy, PolicyConfig, Timing,
 };
 pub use rollout::Rollout;
-pub use task::{Task, paper_targets, scaled_targets};
+pub use task::{Task, paper_targets, scaled_targets, spread_targets};
 pub use trajectory::Trajectory;

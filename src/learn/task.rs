@@ -21,6 +21,17 @@ pub fn paper_targets() -> Vec<[f64; 2]> {
     out
 }
 
+/// `n` of the paper's 20 targets (1 to 20), spread evenly over
+/// [`paper_targets`]' order: target `i` is the `(i * 20 / n)`-th. All 20
+/// for `n = 20`; what a study of fewer targets uses, whichever door asks.
+pub fn spread_targets(n: usize) -> Result<Vec<[f64; 2]>, ParameterError> {
+    let all = paper_targets();
+    if n == 0 || n > all.len() {
+        return Err(ParameterError::new("targets", n, "must be between 1 and 20"));
+    }
+    Ok((0..n).map(|i| all[i * all.len() / n]).collect())
+}
+
 /// [`paper_targets`] scaled by an arm's total length.
 pub fn scaled_targets(reach: f64) -> Vec<[f64; 2]> {
     paper_targets()

@@ -69,3 +69,33 @@ pub fn planar_arm_urdf(name: &str, lengths: &[f64]) -> String {
     ));
     s
 }
+
+/// [`planar_arm_urdf`] of a user's request (`pdff urdf --name --lengths`),
+/// checked: the name of letters, digits, `_`, `-` and `.`; every length a
+/// finite number > 0; and the text a valid arm once loaded.
+pub fn checked_planar_arm_urdf(name: &str, lengths: &[f64]) -> Result<String, crate::error::Error> {
+    use crate::error::ParameterError;
+    if name.is_empty()
+        || !name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'))
+    {
+        return Err(ParameterError::new(
+            "name",
+            format!("'{name}'"),
+            "use letters, digits, '_', '-' and '.' only",
+        )
+        .into());
+    }
+    if let Some(l) = lengths.iter().find(|l| !(l.is_finite() && **l > 0.0)) {
+        return Err(
+            ParameterError::new("lengths", l, "every link length must be a finite number > 0").into(),
+        );
+    }
+    let text = planar_arm_urdf(name, lengths);
+    crate::model::morphology::Morphology::from_urdf_str(&text).map_err(|source| crate::error::Error::Arm {
+        arm: "the arm of these lengths".to_string(),
+        source,
+    })?;
+    Ok(text)
+}

@@ -30,7 +30,7 @@ mod shapes;
 mod urdf;
 mod urdf_xml;
 
-pub use generate::planar_arm_urdf;
+pub use generate::{checked_planar_arm_urdf, planar_arm_urdf};
 pub use loader::Loader;
 pub use meshes::MAX_MESH_BYTES;
 pub use morphology::{JointSpec, LinkSpec, Morphology};

@@ -10,7 +10,7 @@
 //! joints'.
 //!
 //! ```
-//! use pdff::optim::{CmaEs, Optimizer};
+//! use pdff::optim::{AskTell, CmaEs};
 //! use rand::SeedableRng;
 //!
 //! // Minimise the sphere in 4 dimensions (2 "joints" of 2 weights).
@@ -36,7 +36,7 @@ use crate::optim::distribution::{Bounds, JointDistribution, bound_all};
 use crate::optim::eigen::EigenSolver;
 use crate::optim::normal::fill_standard_normal;
 use crate::optim::pibb::{check_dimensions, check_mean, check_samples, check_update};
-use crate::optim::run::Optimizer;
+use crate::optim::run::AskTell;
 use crate::optim::samples::Samples;
 use crate::optim::weighting::{Weighting, rank_weight, weigh_into};
 
@@ -234,7 +234,7 @@ impl CmaEs {
     }
 }
 
-impl Optimizer for CmaEs {
+impl AskTell for CmaEs {
     fn samples(&self) -> usize {
         self.samples
     }

@@ -6,9 +6,10 @@
 //! * [`Weighting`] and [`weights`] (`weighting.rs`): costs into weights.
 //! * [`CmaEs`] (`cmaes.rs`): CMA-ES proper, one covariance over all joints
 //!   with evolution paths, the strategy PI^BB is compared with.
-//! * [`run`], [`Optimizer`], [`Problem`], [`Observer`] (`run.rs`): the loop,
+//! * [`run`], [`AskTell`], [`Problem`], [`Observer`] (`run.rs`): the loop,
 //!   what it drives, and its hooks.
-//! * [`Samples`] (`samples.rs`): the `K` samples of an update in one buffer.
+//! * [`Samples`] (`samples.rs`): the `K` samples of an update in one buffer;
+//!   [`Search`] (`search.rs`): PI^BB asked and told in turn.
 //! * `normal.rs`: the batch ziggurat of the standard normal draws.
 //! * `eigen.rs`: the symmetric eigen-decomposition (Householder and QR) the
 //!   bounds of full covariances need, in buffers allocated once.
@@ -22,6 +23,7 @@ mod normal;
 mod pibb;
 mod run;
 mod samples;
+mod search;
 mod weighting;
 
 pub use cmaes::{CmaEs, MAX_DIMENSION};
@@ -31,6 +33,7 @@ pub use pibb::{
     CovarianceForm, CovarianceUpdate, DEFAULT_H, DEFAULT_LAMBDA_INIT, DEFAULT_SAMPLES, MAX_SAMPLES,
     MAX_WEIGHTS, PiBB, PiBBConfig, UpdateInfo,
 };
-pub use run::{Evaluation, Flow, Observer, Optimizer, Problem, UpdateState, run};
+pub use run::{AskTell, Evaluation, Flow, Observer, Problem, UpdateState, run};
 pub use samples::Samples;
+pub use search::Search;
 pub use weighting::{DEFAULT_ELITES, Weighting, weights};

@@ -12,7 +12,7 @@ use crate::optim::samples::Samples;
 
 /// An ask/tell optimizer with one exploration magnitude per joint, as
 /// [`run`] drives it: [`PiBB`] (and its variants) and [`CmaEs`](crate::optim::CmaEs).
-pub trait Optimizer {
+pub trait AskTell {
     /// Samples per update, `K`.
     fn samples(&self) -> usize;
     /// Total dimension, joints x basis functions.
@@ -23,7 +23,7 @@ pub trait Optimizer {
     fn lambdas(&self) -> &[f64];
     /// Each joint's (marginal) search distribution.
     fn distributions(&self) -> &[JointDistribution];
-    /// Whether [`Optimizer::ask_into`] makes the first sample the mean
+    /// Whether [`AskTell::ask_into`] makes the first sample the mean
     /// itself (so that a deterministic problem need not evaluate it again).
     fn first_sample_is_mean(&self) -> bool;
     /// Draws the `K` samples of an update into `samples`.
@@ -35,7 +35,7 @@ pub trait Optimizer {
     fn update_samples(&mut self, samples: &Samples, weights: &[f64]) -> Result<(), OptimizerError>;
 }
 
-impl Optimizer for PiBB {
+impl AskTell for PiBB {
     fn samples(&self) -> usize {
         self.config().samples
     }
@@ -175,10 +175,10 @@ fn poll<E>(
 /// `problem`, telling every observer (an observer's [`Flow::Stop`] makes
 /// the current update the last). Returns the evaluation of the final mean.
 ///
-/// The loop reuses its buffers ([`Optimizer::ask_into`],
-/// [`Optimizer::update_samples`]): after the first update it allocates only
+/// The loop reuses its buffers ([`AskTell::ask_into`],
+/// [`AskTell::update_samples`]): after the first update it allocates only
 /// what the optimizer, the observers and the problem do.
-pub fn run<O: Optimizer, P: Problem, R: Rng + ?Sized>(
+pub fn run<O: AskTell, P: Problem, R: Rng + ?Sized>(
     optimizer: &mut O,
     problem: &mut P,
     updates: usize,

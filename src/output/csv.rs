@@ -5,11 +5,11 @@ use rayon::prelude::*;
 
 use crate::analysis::Analyses;
 use crate::analysis::ablation::{AblationAnalysis, STATISTICS, switches};
-use crate::analysis::optimizers::ContenderRun;
+use crate::analysis::optimizers::OptimizerRun;
+use crate::analysis::sweep::{MapRow, SweepRow};
 use crate::error::{OutputError, ParameterError};
 use crate::model::Morphology;
-use crate::output::emergence::MapRow;
-use crate::output::robustness::{FreeingColumns, SweepRow};
+use crate::output::robustness::{freed_joined, interval_fields};
 use crate::sim::Motion;
 use crate::study::{ArmStudy, ArmSummary, Difference, SessionRecord, same_shape};
 
@@ -349,7 +349,7 @@ pub fn sweep_csv(rows: &[SweepRow]) -> Result<String, OutputError> {
         let lengths: Vec<String> = r.lengths.iter().map(f64::to_string).collect();
         let order: Vec<String> = r.order.iter().map(usize::to_string).collect();
         let f = &r.freeing;
-        let [lo, hi] = f.interval_fields();
+        let [lo, hi] = interval_fields(&f);
         t.row([
             r.arm.clone(),
             r.paper_arm.to_string(),
@@ -359,7 +359,7 @@ pub fn sweep_csv(rows: &[SweepRow]) -> Result<String, OutputError> {
             r.freed.to_string(),
             r.shoulder_peak.to_string(),
             order.join(" "),
-            f.freed_joined(" "),
+            freed_joined(&f, " "),
             f.index.to_string(),
             f.freed.to_string(),
             lo,
@@ -389,7 +389,7 @@ pub fn map_csv(rows: &[MapRow]) -> Result<String, OutputError> {
     ])?;
     for r in rows {
         let f = &r.freeing;
-        let [lo, hi] = f.interval_fields();
+        let [lo, hi] = interval_fields(&f);
         let order: Vec<String> = r.order.iter().map(usize::to_string).collect();
         t.row([
             r.arm.clone(),
@@ -400,7 +400,7 @@ pub fn map_csv(rows: &[MapRow]) -> Result<String, OutputError> {
             hi,
             r.index_defined.to_string(),
             f.freed.to_string(),
-            f.freed_joined(" "),
+            freed_joined(&f, " "),
             crate::output::emergence::verdict(f).to_string(),
             r.shoulder_peak.to_string(),
             order.join(" "),
@@ -411,7 +411,7 @@ pub fn map_csv(rows: &[MapRow]) -> Result<String, OutputError> {
 }
 
 /// `optimizers.csv`: one row per arm and optimizer.
-pub fn optimizers_csv(runs: &[ContenderRun]) -> Result<String, OutputError> {
+pub fn optimizers_csv(runs: &[OptimizerRun]) -> Result<String, OutputError> {
     let mut t = Table::new([
         "arm",
         "optimizer",
@@ -428,14 +428,14 @@ pub fn optimizers_csv(runs: &[ContenderRun]) -> Result<String, OutputError> {
         "median_error",
     ])?;
     for r in runs {
-        let columns = FreeingColumns::of(&r.freeing.joints, r.freeing.bootstrap.index);
-        let [lo, hi] = columns.interval_fields();
+        let columns = r.freeing.columns();
+        let [lo, hi] = interval_fields(&columns);
         let order: Vec<String> = r.freeing.peak_order.iter().map(usize::to_string).collect();
         t.row([
             r.arm.clone(),
-            r.contender.key().to_string(),
+            r.optimizer.key().to_string(),
             order.join(" "),
-            columns.freed_joined(" "),
+            freed_joined(&columns, " "),
             columns.index.to_string(),
             lo,
             hi,

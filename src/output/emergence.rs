@@ -4,37 +4,16 @@
 
 use std::fmt::Write as _;
 
+use crate::analysis::freeing::FreeingColumns;
 use crate::analysis::freeing::FreeingRule;
 use crate::analysis::mechanism::PooledCorrelation;
-use crate::analysis::optimizers::ContenderRun;
+use crate::analysis::optimizers::OptimizerRun;
 use crate::analysis::order_string;
+use crate::analysis::sweep::MapRow;
 use crate::analysis::sweep::RatioClass;
 use crate::output::figures::map_axes;
-use crate::output::robustness::{FreeingColumns, rule_text, signed_or_undefined};
+use crate::output::robustness::{freed_joined, index_text, rule_text, signed_or_undefined};
 use crate::study::StudyConfig;
-
-/// One cell of the morphology map.
-#[derive(Debug, Clone, PartialEq)]
-#[non_exhaustive]
-pub struct MapRow {
-    /// The arm's name (`r_0.71_j6`).
-    pub arm: String,
-    /// Its link ratio `r`.
-    pub ratio: f64,
-    /// Its number of joints.
-    pub joints: usize,
-    /// The shoulder's relative exploration at its peak.
-    pub shoulder_peak: f64,
-    /// The paper's order of the relative peaks.
-    pub order: Vec<usize>,
-    /// The freeing measure.
-    pub freeing: FreeingColumns,
-    /// The fraction of bootstrap resamples in which the index is defined.
-    pub index_defined: f64,
-    /// Spearman's rank correlation of E2's sensitivity and how early each
-    /// joint is freed (NaN: undefined).
-    pub sensitivity_correlation: f64,
-}
 
 /// How the cells' intervals place them: robustly shoulder first (the
 /// interval above 0), robustly hand first (below 0), undecided (it holds
@@ -136,7 +115,7 @@ pub fn map_markdown(
     for &n in &joints {
         let cells: Vec<String> = ratios
             .iter()
-            .map(|&r| cell(n, r).map_or("-".to_string(), |c| c.freeing.index_text()))
+            .map(|&r| cell(n, r).map_or("-".to_string(), |c| index_text(&c.freeing)))
             .collect();
         let _ = writeln!(s, "| {n} | {} |", cells.join(" | "));
     }
@@ -175,7 +154,7 @@ pub fn map_markdown(
 /// The optimizer comparison: per arm and optimizer, the peak order, when
 /// each joint is freed, the freeing index with its interval, the
 /// shoulder's peak share, how many sessions reach and the median error.
-pub fn optimizers_markdown(runs: &[ContenderRun], about: &str) -> String {
+pub fn optimizers_markdown(runs: &[OptimizerRun], about: &str) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "### The optimizer as a variable\n");
     let _ = writeln!(
@@ -194,7 +173,7 @@ pub fn optimizers_markdown(runs: &[ContenderRun], about: &str) -> String {
     );
     let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|");
     for r in runs {
-        let f = FreeingColumns::of(&r.freeing.joints, r.freeing.bootstrap.index);
+        let f = r.freeing.columns();
         let order = if r.freeing.peak_order.is_empty() {
             "none (every peak at update 1)".to_string()
         } else {
@@ -205,9 +184,9 @@ pub fn optimizers_markdown(runs: &[ContenderRun], about: &str) -> String {
             s,
             "| {} | {} | {order} | {} | {} | {:.2} | j{joint} {value:.2} | {:.0} % | {:.3} |",
             r.arm,
-            r.contender.name(),
-            f.freed_text(),
-            f.index_text(),
+            r.optimizer.name(),
+            freed_joined(&f, ", "),
+            index_text(&f),
             r.freeing.shoulder_peak,
             100.0 * r.reached,
             r.median_error

@@ -28,10 +28,9 @@ mod write;
 
 pub(crate) use csv::{ablation_effects_csv, ablation_variants_csv, map_csv, optimizers_csv, sweep_csv};
 pub use csv::{curves_csv, interactions_csv, motion_csv, sensitivity_csv, session_csv, sessions_csv};
-pub use emergence::MapRow;
 pub use json::summary_json;
 pub(crate) use markdown::{dynamic_comparison_markdown, report_markdown};
 pub use numbers::rounded;
-pub use robustness::{FreeingColumns, SweepRow};
+pub use robustness::index_text;
 pub use write::{write_analyses, write_result};
 pub(crate) use write::{write_pibb, write_run, write_task, write_variance};

@@ -5,7 +5,8 @@
 use std::fmt::Write as _;
 
 use crate::analysis::ablation::{AblationAnalysis, STATISTICS, SWITCHES};
-use crate::analysis::freeing::{FreeingRule, JointFreeing, freeing_index};
+use crate::analysis::freeing::{FreeingColumns, FreeingRule};
+use crate::analysis::sweep::SweepRow;
 use crate::analysis::{AuthorsArm, Claim, ClaimFraction, Replication, Spread, order_string};
 use crate::study::reference::PROVENANCE;
 use crate::study::{CurveStats, Difference, published};
@@ -376,91 +377,35 @@ pub fn ablation_markdown(a: &AblationAnalysis, figure: &str, shown: usize) -> St
     s
 }
 
-/// One arm of the sweep, as the report shows it.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SweepRow {
-    /// Its name (`r_0.71` or a paper arm's).
-    pub arm: String,
-    /// Its ratio `r` (effective for the paper arms).
-    pub ratio: f64,
-    /// Its link lengths.
-    pub lengths: Vec<f64>,
-    /// The rank correlation of joint number and peak update over freed joints.
-    pub rank_correlation: f64,
-    /// How many joints are freed.
-    pub freed: usize,
-    /// The shoulder's peak share.
-    pub shoulder_peak: f64,
-    /// The order of the peaks.
-    pub order: Vec<usize>,
-    /// Whether it is one of the paper's arms.
-    pub paper_arm: bool,
-    /// The freeing measure beside the peak order.
-    pub freeing: FreeingColumns,
-    /// Spearman's rank correlation of E2's sensitivity and how early each
-    /// joint is freed (NaN: undefined).
-    pub sensitivity_correlation: f64,
+/// `+0.90 [+0.70, +1.00] (4 freed)`, or `undefined (1 freed)`: a freeing
+/// index with its interval.
+pub fn index_text(f: &FreeingColumns) -> String {
+    let interval = f
+        .interval
+        .map_or(String::new(), |[a, b]| format!(" [{a:+.2}, {b:+.2}]"));
+    if f.index.is_finite() {
+        format!("{:+.2}{interval} ({} freed)", f.index, f.freed)
+    } else {
+        format!("undefined{interval} ({} freed)", f.freed)
+    }
 }
 
-/// The freeing measure of one arm, as its table rows show it.
-#[derive(Debug, Clone, PartialEq)]
-pub struct FreeingColumns {
-    /// Per joint, the update at which it is freed (`None`: never).
-    pub freed_at: Vec<Option<usize>>,
-    /// The freeing index (NaN: undefined).
-    pub index: f64,
-    /// How many joints are freed.
-    pub freed: usize,
-    /// The index's 90 % bootstrap interval.
-    pub interval: Option<[f64; 2]>,
+/// Each joint's freeing update, `never` when it is not freed, joined by
+/// `separator` (`3, 14, 27, never` with `", "`).
+pub fn freed_joined(f: &FreeingColumns, separator: &str) -> String {
+    let at: Vec<String> = f
+        .freed_at
+        .iter()
+        .map(|u| u.map_or("never".to_string(), |u| u.to_string()))
+        .collect();
+    at.join(separator)
 }
 
-impl FreeingColumns {
-    /// The columns of per-joint freeings and the index's interval.
-    pub fn of(joints: &[JointFreeing], interval: Option<[f64; 2]>) -> Self {
-        let index = freeing_index(joints);
-        Self {
-            freed_at: joints.iter().map(|j| j.freed_at).collect(),
-            index: index.rank_correlation,
-            freed: index.freed,
-            interval,
-        }
-    }
-
-    /// `+0.90 [+0.70, +1.00] (4 freed)`, or `undefined (1 freed)`.
-    pub fn index_text(&self) -> String {
-        let interval = self
-            .interval
-            .map_or(String::new(), |[a, b]| format!(" [{a:+.2}, {b:+.2}]"));
-        if self.index.is_finite() {
-            format!("{:+.2}{interval} ({} freed)", self.index, self.freed)
-        } else {
-            format!("undefined{interval} ({} freed)", self.freed)
-        }
-    }
-
-    /// `3, 14, 27, never, never, never`.
-    pub fn freed_text(&self) -> String {
-        self.freed_joined(", ")
-    }
-
-    /// Each joint's freeing update, `never` when it is not freed, joined
-    /// by `separator`.
-    pub fn freed_joined(&self, separator: &str) -> String {
-        let at: Vec<String> = self
-            .freed_at
-            .iter()
-            .map(|u| u.map_or("never".to_string(), |u| u.to_string()))
-            .collect();
-        at.join(separator)
-    }
-
-    /// The interval's ends as table fields (both empty without one).
-    pub fn interval_fields(&self) -> [String; 2] {
-        self.interval.map_or([String::new(), String::new()], |[a, b]| {
-            [a.to_string(), b.to_string()]
-        })
-    }
+/// The interval's ends as table fields (both empty without one).
+pub fn interval_fields(f: &FreeingColumns) -> [String; 2] {
+    f.interval.map_or([String::new(), String::new()], |[a, b]| {
+        [a.to_string(), b.to_string()]
+    })
 }
 
 /// `share above 1.5 x 1/n for 5 updates in a row`: a freeing rule in words.
@@ -520,8 +465,8 @@ pub fn sweep_markdown(rows: &[SweepRow], about: &str, rule: &str, figure: &str) 
             r.freed,
             r.shoulder_peak,
             order_string(&r.order),
-            r.freeing.freed_text(),
-            r.freeing.index_text(),
+            freed_joined(&r.freeing, ", "),
+            index_text(&r.freeing),
             signed_or_undefined(r.sensitivity_correlation),
         );
     }

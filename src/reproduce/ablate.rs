@@ -6,7 +6,7 @@
 //! stopped; variants run one after the other, each one's sessions in
 //! parallel, so the numbers do not depend on the thread count.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use serde::{Deserialize, Serialize};
 
@@ -19,10 +19,11 @@ use crate::model::{Morphology, PaperArm};
 use crate::output::figures::effects_figure;
 use crate::output::robustness::ablation_markdown;
 use crate::output::{ablation_effects_csv, ablation_variants_csv, write_result};
-use crate::reproduce::folder::{pieces_record, prepare_folder, prepare_shard_folder, stored_piece};
+use crate::reproduce::engine::{self, Group, RunOptions, Tally, Work};
+use crate::reproduce::folder::{pieces_record, stored_piece};
 use crate::reproduce::outcome::{Outcome, ShardReport};
 use crate::study::{
-    CurveStats, Difference, Experiment, Shard, ShardWork, StudyConfig, StudyObserver, canonical_json, fnv1a,
+    CurveStats, Difference, Experiment, Shard, StudyConfig, StudyObserver, StudyRecord, canonical_json, fnv1a,
 };
 
 /// What to ablate and where.
@@ -112,62 +113,106 @@ pub struct Ablated {
 /// Runs the ablation (see the module documentation), or with
 /// [`Ablation::shard`] one shard's share of its variants.
 pub fn ablate(a: &Ablation, observer: &dyn StudyObserver) -> Result<Outcome<Ablated>, Error> {
-    match a.shard {
-        Some(shard) => Ok(Outcome::Shard(ShardReport {
-            shard,
-            variants: Some(ablate_shard(a, shard, observer)?),
-            ..ShardReport::new(shard)
-        })),
-        None => ablate_all(a, observer).map(Outcome::Complete),
-    }
+    let options = RunOptions {
+        resume: a.resume,
+        force: a.force,
+        shard: a.shard,
+    };
+    let mut report = ShardReport::new(a.shard);
+    let done = report.take("ablation variants", engine::run(a, &options, observer)?);
+    Ok(report.outcome(done))
 }
 
-/// The whole ablation, its tables, figure and `ABLATION.md`.
-pub(crate) fn ablate_all(a: &Ablation, observer: &dyn StudyObserver) -> Result<Ablated, Error> {
-    a.base.validate()?;
-    check_arms(a)?;
-    let dir = a.out.join("ablation");
-    prepare_folder(&dir, &record(a)?, a.resume, a.force, observer)?;
-    let mut variants = Vec::with_capacity(VARIANTS);
-    let mut resumed = 0;
-    for index in 0..VARIANTS {
-        let (stats, interval, was_stored) = variant(a, index, &dir, observer)?;
-        resumed += usize::from(was_stored);
-        variants.push(VariantResult {
-            index,
-            name: variant_name(index),
-            score: score(&stats),
-            statistics: stats,
-            human_j2_interval: interval,
-        });
+/// The ablation as the engine runs it: 128 pieces, each a variant's study
+/// of the three arms.
+impl Work for Ablation {
+    type Setup = Vec<(StudyConfig, String)>;
+    type Piece = ([f64; 11], J2Interval);
+    type Done = Ablated;
+
+    fn setup(&self) -> Result<Self::Setup, Error> {
+        self.base.validate()?;
+        check_arms(self)?;
+        (0..VARIANTS)
+            .map(|index| {
+                let mut config = self.base.clone();
+                config.session = variant_config(index, &self.base.session);
+                let fingerprint = fingerprint(&config, &self.arms)?;
+                Ok((config, fingerprint))
+            })
+            .collect()
     }
-    let analysis = analyse(variants)?;
-    write_result(&dir.join("variants.csv"), &ablation_variants_csv(&analysis)?)?;
-    write_result(&dir.join("effects.csv"), &ablation_effects_csv(&analysis)?)?;
-    let rows: Vec<&str> = Difference::ALL.iter().map(|d| d.name()).collect();
-    let mut columns: Vec<&str> = vec!["score"];
-    columns.extend(STATISTICS);
-    let values: Vec<Vec<f64>> = (0..SWITCHES)
-        .map(|i| {
-            std::iter::once(analysis.main_effects[STATISTICS.len()][i])
-                .chain((0..STATISTICS.len()).map(|k| analysis.main_effects[k][i]))
-                .collect()
+
+    fn folder(&self) -> PathBuf {
+        self.out.join("ablation")
+    }
+
+    fn record(&self, _: &Self::Setup) -> Result<StudyRecord, StoreError> {
+        pieces_record("ablate", "base", &self.base, Default::default(), &self.arms)
+    }
+
+    fn groups(&self, _: &Self::Setup) -> Vec<Group> {
+        (0..VARIANTS).map(Group::one).collect()
+    }
+
+    fn piece(
+        &self,
+        setup: &Self::Setup,
+        index: usize,
+        resume: bool,
+        observer: &dyn StudyObserver,
+    ) -> Result<(Self::Piece, bool), Error> {
+        let (config, fingerprint) = &setup[index];
+        variant(self, index, config, fingerprint, resume, observer)
+    }
+
+    fn assemble(
+        &self,
+        _: Self::Setup,
+        pieces: Vec<Self::Piece>,
+        tally: &Tally,
+        _: &dyn StudyObserver,
+    ) -> Result<Ablated, Error> {
+        let dir = self.folder();
+        let variants = pieces
+            .into_iter()
+            .enumerate()
+            .map(|(index, (stats, interval))| VariantResult {
+                index,
+                name: variant_name(index),
+                score: score(&stats),
+                statistics: stats,
+                human_j2_interval: interval,
+            })
+            .collect();
+        let analysis = analyse(variants)?;
+        write_result(&dir.join("variants.csv"), &ablation_variants_csv(&analysis)?)?;
+        write_result(&dir.join("effects.csv"), &ablation_effects_csv(&analysis)?)?;
+        let rows: Vec<&str> = Difference::ALL.iter().map(|d| d.name()).collect();
+        let mut columns: Vec<&str> = vec!["score"];
+        columns.extend(STATISTICS);
+        let values: Vec<Vec<f64>> = (0..SWITCHES)
+            .map(|i| {
+                std::iter::once(analysis.main_effects[STATISTICS.len()][i])
+                    .chain((0..STATISTICS.len()).map(|k| analysis.main_effects[k][i]))
+                    .collect()
+            })
+            .collect();
+        let svg = effects_figure(
+            "main effects of the 2013 code's choices (each column scaled to its largest)",
+            &rows,
+            &columns,
+            &values,
+        )?;
+        write_result(&dir.join("effects.svg"), &svg)?;
+        let markdown = ablation_markdown(&analysis, "ablation/effects.svg", self.shown);
+        write_result(&dir.join("ABLATION.md"), &markdown)?;
+        Ok(Ablated {
+            analysis,
+            markdown,
+            resumed: tally.resumed(),
         })
-        .collect();
-    let svg = effects_figure(
-        "main effects of the 2013 code's choices (each column scaled to its largest)",
-        &rows,
-        &columns,
-        &values,
-    )?;
-    write_result(&dir.join("effects.svg"), &svg)?;
-    let markdown = ablation_markdown(&analysis, "ablation/effects.svg", a.shown);
-    write_result(&dir.join("ABLATION.md"), &markdown)?;
-    Ok(Ablated {
-        analysis,
-        markdown,
-        resumed,
-    })
+    }
 }
 
 /// The human j2 peak's interval of a variant: its value's and its update's bounds.
@@ -188,27 +233,26 @@ fn check_arms(a: &Ablation) -> Result<(), Error> {
     Ok(())
 }
 
-/// Variant `index`: read from `dir/variants/` when resuming and stored
-/// there under the same fingerprint (`true`), else computed and stored.
+/// Variant `index`, studied with `config`: read from the ablation's
+/// `variants/` folder when resuming and stored there under the same
+/// `fingerprint` (`true`), else computed and stored.
 fn variant(
     a: &Ablation,
     index: usize,
-    dir: &Path,
+    config: &StudyConfig,
+    fingerprint: &str,
+    resume: bool,
     observer: &dyn StudyObserver,
-) -> Result<([f64; 11], J2Interval, bool), Error> {
-    let mut config = a.base.clone();
-    config.session = variant_config(index, &a.base.session);
-    let fingerprint = fingerprint(&config, &a.arms)?;
-    let file = dir.join("variants").join(format!("{index:03}.json"));
-    let stored = stored_piece::<Stored>(a.resume, &file).filter(|s| {
+) -> Result<(([f64; 11], J2Interval), bool), Error> {
+    let file = a.folder().join("variants").join(format!("{index:03}.json"));
+    let stored = stored_piece::<Stored>(resume, &file).filter(|s| {
         s.fingerprint == fingerprint && s.index == index && s.statistics.len() == STATISTICS.len()
     });
     Ok(match stored {
         Some(s) => {
             let st: [f64; 11] = std::array::from_fn(|k| f64::from_bits(s.statistics[k]));
             (
-                st,
-                (s.human_j2_value.map(f64::from_bits), s.human_j2_update),
+                (st, (s.human_j2_value.map(f64::from_bits), s.human_j2_update)),
                 true,
             )
         }
@@ -217,7 +261,7 @@ fn variant(
             let mut summaries = Vec::new();
             for (arm, morphology) in &a.arms {
                 observer.starting(&format!("ablation {name}"), arm);
-                let study = Experiment::new(morphology, arm, &config)
+                let study = Experiment::new(morphology, arm, config)
                     .observer(observer)
                     .run()?;
                 summaries.push((arm.clone(), study.summary));
@@ -238,7 +282,7 @@ fn variant(
                 .map(|i| (i.value, i.update))
                 .unwrap_or(([f64::NAN; 2], [0; 2]));
             let stored = Stored {
-                fingerprint: fingerprint.clone(),
+                fingerprint: fingerprint.to_string(),
                 index,
                 statistics: st.iter().map(|v| v.to_bits()).collect(),
                 human_j2_value: j2.0.map(f64::to_bits),
@@ -246,39 +290,9 @@ fn variant(
             };
             let json = serde_json::to_string_pretty(&stored).map_err(crate::error::OutputError::from)?;
             write_result(&file, &(json + "\n"))?;
-            (st, j2, false)
+            ((st, j2), false)
         }
     })
-}
-
-/// Shard `shard` of the ablation: computes (or, resuming, reads) and
-/// stores the variants the shard owns (by index); no tables. Once every
-/// shard is done, [`ablate`] with `resume` reads them all and writes the
-/// outputs, bit for bit those of an unsharded ablation.
-pub(crate) fn ablate_shard(
-    a: &Ablation,
-    shard: Shard,
-    observer: &dyn StudyObserver,
-) -> Result<ShardWork, Error> {
-    a.base.validate()?;
-    check_arms(a)?;
-    let dir = a.out.join("ablation");
-    // Every shard checks (the first creates) the folder's record: a shard
-    // of another ablation is refused before it computes or writes anything.
-    prepare_shard_folder(&dir, &record(a)?, shard, a.force)?;
-    let mut work = ShardWork::default();
-    for index in (0..VARIANTS).filter(|&k| shard.owns(k)) {
-        let (_, _, was_stored) = variant(a, index, &dir, observer)?;
-        work.owned += 1;
-        work.resumed += usize::from(was_stored);
-    }
-    Ok(work)
-}
-
-/// The ablation's record (`ablation/study.json`): the study every variant
-/// starts from and the arms.
-fn record(a: &Ablation) -> Result<crate::study::StudyRecord, StoreError> {
-    pieces_record("ablate", "base", &a.base, Default::default(), &a.arms)
 }
 
 /// A variant's fingerprint: FNV-1a of its configuration's and arms' canonical JSON.

@@ -8,15 +8,16 @@ use std::path::PathBuf;
 
 use crate::analysis::freeing::FreeingRule;
 use crate::analysis::mechanism::pooled_correlation;
-use crate::analysis::optimizers::{Contender, ContenderRun, compare_optimizers};
+use crate::analysis::optimizers::{OptimizerRun, compare_optimizers};
 use crate::error::Error;
 use crate::model::Morphology;
 use crate::output::emergence::{emergence_markdown, optimizers_markdown, study_about};
+use crate::study::Optimizer;
 
 use crate::output::{optimizers_csv, write_result};
-use crate::reproduce::map::{Map, Mapped, map_all, map_shard};
+use crate::reproduce::map::{Map, Mapped};
 use crate::reproduce::sweep::Swept;
-use crate::study::{Shard, ShardWork, StudyConfig, StudyObserver, session_seed};
+use crate::study::{Shard, StudyConfig, StudyObserver, session_seed};
 
 /// What the section runs.
 #[derive(Debug, Clone)]
@@ -29,7 +30,7 @@ pub struct Emergence {
     /// Their study; each optimizer sets its own session configuration.
     pub study: StudyConfig,
     /// The optimizers compared.
-    pub contenders: Vec<Contender>,
+    pub optimizers: Vec<Optimizer>,
     /// When a joint counts as freed.
     pub rule: FreeingRule,
     /// The output folder (the comparison writes `OUT/optimizers/`).
@@ -43,14 +44,14 @@ pub struct Emerged {
     /// The map.
     pub map: Mapped,
     /// Every arm under every optimizer.
-    pub optimizers: Vec<ContenderRun>,
+    pub optimizers: Vec<OptimizerRun>,
     /// The section's text.
     pub markdown: String,
 }
 
 impl Emergence {
     /// The default map and the five optimizers
-    /// ([`Contender::WITH_DIAGNOSTIC`]) on `arms`, every arm
+    /// ([`Optimizer::WITH_DIAGNOSTIC`]) on `arms`, every arm
     /// studied with `study`, into `out`.
     pub fn new(arms: Vec<(String, Morphology)>, study: StudyConfig, out: impl Into<PathBuf>) -> Self {
         let out = out.into();
@@ -58,7 +59,7 @@ impl Emergence {
             map: Map::new(study.clone(), &out),
             arms,
             study,
-            contenders: Contender::WITH_DIAGNOSTIC.to_vec(),
+            optimizers: Optimizer::WITH_DIAGNOSTIC.to_vec(),
             rule: FreeingRule::default(),
             out,
         }
@@ -71,7 +72,7 @@ impl Emergence {
     pub fn sessions(&self, shard: Shard) -> usize {
         let comparison = if shard == Shard::whole() {
             self.arms.len()
-                * self.contenders.len()
+                * self.optimizers.len()
                 * self.study.targets.len()
                 * self.study.sessions_per_target
         } else {
@@ -81,15 +82,15 @@ impl Emergence {
     }
 }
 
-/// The whole section: the map, the comparison, the pooled correlation over
-/// the map's arms and `sweep`'s (when it ran).
-pub(crate) fn emergence_all(
+/// The rest of the section once the map is `map`: the comparison, the
+/// pooled correlation over the map's arms and `sweep`'s (when it ran).
+pub(crate) fn emergence_after_map(
     e: &Emergence,
+    map: Mapped,
     sweep: Option<&Swept>,
     observer: &dyn StudyObserver,
 ) -> Result<Emerged, Error> {
-    let map = map_all(&e.map, observer)?;
-    let optimizers = compare_optimizers(&e.arms, &e.study, &e.contenders, e.rule, observer)?;
+    let optimizers = compare_optimizers(&e.arms, &e.study, &e.optimizers, e.rule, observer)?;
     let dir = e.out.join("optimizers");
     write_result(&dir.join("optimizers.csv"), &optimizers_csv(&optimizers)?)?;
     let about = study_about(&e.study, e.rule);
@@ -107,14 +108,4 @@ pub(crate) fn emergence_all(
         optimizers,
         markdown,
     })
-}
-
-/// One shard's share of the section: the map's arms it owns (the
-/// optimizer comparison, a few seconds, runs in the final run).
-pub(crate) fn emergence_shard(
-    e: &Emergence,
-    shard: Shard,
-    observer: &dyn StudyObserver,
-) -> Result<ShardWork, Error> {
-    map_shard(&e.map, shard, observer)
 }

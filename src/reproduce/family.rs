@@ -1,22 +1,161 @@
-//! One arm of a family of generated arms (the sweep's, the map's), studied
-//! once and stored: its mean curves and the bootstrap of its freeing index,
-//! as bits, in `DIR/arms/NAME.json` with a fingerprint of everything that
-//! made them, so that an interrupted or sharded run resumes bit for bit.
+//! A family of generated arms (the sweep's, the map's), as one kind of
+//! [`Work`]: each arm is generated as a URDF file (`DIR/urdf/NAME.urdf`),
+//! loaded like any user's arm, studied once and stored: its mean curves and
+//! the bootstrap of its freeing index, as bits, in `DIR/arms/NAME.json` with
+//! a fingerprint of everything that made them, so that an interrupted or
+//! sharded run resumes bit for bit. The sweep and the map share all of it
+//! but their grid and their tables ([`Family`]).
 
-use std::path::Path;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
 use crate::analysis::arm_sensitivity;
+use crate::analysis::freeing::FreeingColumns;
 use crate::analysis::freeing::{ArmFreeing, FreeingRule, freeing};
 use crate::analysis::mechanism::sensitivity_freeing_correlation;
 use crate::error::{Error, StoreError};
 use crate::model::Morphology;
-use crate::output::FreeingColumns;
 use crate::output::write_result;
-use crate::reproduce::folder::stored_piece;
+use crate::reproduce::engine::{Group, Tally, Work};
+use crate::reproduce::folder::{pieces_record, stored_piece};
 use crate::sim::Arm;
-use crate::study::{CurveStats, Experiment, StudyConfig, StudyObserver, canonical_json, fnv1a};
+use crate::study::{CurveStats, Experiment, StudyConfig, StudyObserver, StudyRecord, canonical_json, fnv1a};
+
+/// One arm of a family: generated from its URDF text, or given (one of
+/// the arms a sweep marks beside its family).
+#[derive(Debug, Clone)]
+pub(crate) struct FamilyArm {
+    /// Its name (files, seeds).
+    pub name: String,
+    /// The generated URDF text, or the given arm.
+    pub source: ArmSource,
+    /// Its link ratio `r` (the grid's, for a generated arm).
+    pub ratio: f64,
+    /// Its number of joints.
+    pub joints: usize,
+}
+
+/// Where a family's arm comes from.
+#[derive(Debug, Clone)]
+pub(crate) enum ArmSource {
+    /// Generated: its URDF text, written to the family's folder, then loaded.
+    Generated(String),
+    /// Given (a mark).
+    Given(Morphology),
+}
+
+/// One studied arm of a family, with what its tables show.
+#[derive(Debug, Clone)]
+pub(crate) struct FamilyResult {
+    /// The arm.
+    pub arm: FamilyArm,
+    /// Its morphology.
+    pub morphology: Morphology,
+    /// Its study.
+    pub studied: StudiedArm,
+    /// Its peaks, freeing and sensitivity correlation.
+    pub measures: ArmMeasures,
+}
+
+/// What the sweep and the map each have of their own: their arms, their
+/// record's options, their tables.
+pub(crate) trait Family: Sync {
+    /// The family's folder under `OUT`, and its name in progress messages
+    /// (`sweep`, `map`).
+    const LABEL: &'static str;
+    /// The family's whole result.
+    type Done;
+    /// The study of every arm.
+    fn config(&self) -> &StudyConfig;
+    /// When a joint counts as freed.
+    fn rule(&self) -> FreeingRule;
+    /// The output folder (the family writes `OUT/LABEL/`).
+    fn out(&self) -> &Path;
+    /// The arms, in order (generated in memory, refused before any file is
+    /// written when impossible).
+    fn family_arms(&self) -> Result<Vec<FamilyArm>, Error>;
+    /// The options of the family's record, and the arms it names.
+    fn record_options(&self) -> (BTreeMap<String, String>, &[(String, Morphology)]);
+    /// The tables, figure and text of the studied arms, into `dir`.
+    fn finish(&self, dir: &Path, results: Vec<FamilyResult>, resumed: usize) -> Result<Self::Done, Error>;
+}
+
+/// Every family runs through the engine alike: a piece per arm.
+impl<F: Family> Work for F {
+    type Setup = Vec<FamilyArm>;
+    type Piece = (Morphology, StudiedArm);
+    type Done = F::Done;
+
+    fn setup(&self) -> Result<Vec<FamilyArm>, Error> {
+        self.config().validate()?;
+        self.rule().validate()?;
+        self.family_arms()
+    }
+
+    fn folder(&self) -> PathBuf {
+        self.out().join(F::LABEL)
+    }
+
+    fn record(&self, _: &Vec<FamilyArm>) -> Result<StudyRecord, StoreError> {
+        let (options, arms) = self.record_options();
+        pieces_record(F::LABEL, "arms", self.config(), options, arms)
+    }
+
+    fn groups(&self, arms: &Vec<FamilyArm>) -> Vec<Group> {
+        (0..arms.len()).map(Group::one).collect()
+    }
+
+    fn piece(
+        &self,
+        arms: &Vec<FamilyArm>,
+        k: usize,
+        resume: bool,
+        observer: &dyn StudyObserver,
+    ) -> Result<(Self::Piece, bool), Error> {
+        let dir = self.folder();
+        let arm = arms
+            .get(k)
+            .ok_or_else(|| crate::error::ParameterError::new("arm", k, "is not one of the family's arms"))?;
+        let morphology = match &arm.source {
+            ArmSource::Generated(text) => generated_arm(&dir, &arm.name, text)?,
+            ArmSource::Given(m) => m.clone(),
+        };
+        let study = FamilyStudy {
+            label: F::LABEL,
+            config: self.config(),
+            rule: self.rule(),
+            resume,
+            dir: &dir,
+        };
+        let (studied, stored) = study.arm(&arm.name, &morphology, observer)?;
+        Ok(((morphology, studied), stored))
+    }
+
+    fn assemble(
+        &self,
+        arms: Vec<FamilyArm>,
+        pieces: Vec<Self::Piece>,
+        tally: &Tally,
+        _: &dyn StudyObserver,
+    ) -> Result<F::Done, Error> {
+        let results = arms
+            .into_iter()
+            .zip(pieces)
+            .map(|(arm, (morphology, studied))| {
+                let measures = studied.measures(&morphology, self.rule())?;
+                Ok(FamilyResult {
+                    arm,
+                    morphology,
+                    studied,
+                    measures,
+                })
+            })
+            .collect::<Result<Vec<_>, Error>>()?;
+        self.finish(&self.folder(), results, tally.resumed())
+    }
+}
 
 /// A generated arm of a family: its URDF `text` written to
 /// `dir/urdf/NAME.urdf` (so that the folder shows what was studied), then

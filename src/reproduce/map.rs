@@ -7,22 +7,23 @@
 //! (`OUT/map/arms/NAME.json`, with a fingerprint), so an interrupted map
 //! resumes, and `--shard I/N` splits it over machines.
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use crate::analysis::freeing::FreeingRule;
 use crate::analysis::mechanism::{PooledCorrelation, pooled_correlation};
-use crate::analysis::sweep::{RatioClass, geometric_lengths, ratios};
-use crate::error::{Error, ParameterError, StoreError};
-use crate::model::planar_arm_urdf;
-use crate::output::emergence::{MapRow, map_markdown, study_about};
+use crate::analysis::sweep::{MapRow, RatioClass, geometric_lengths, ratios};
+use crate::error::{Error, ParameterError};
+use crate::model::{Morphology, planar_arm_urdf};
+use crate::output::emergence::{map_markdown, study_about};
 use crate::output::figures::{MapCell, map_figure};
 use crate::output::map_csv;
 use crate::output::robustness::rule_text;
 use crate::output::write_result;
-use crate::reproduce::family::{FamilyStudy, generated_arm};
-use crate::reproduce::folder::{pieces_record, prepare_folder, prepare_shard_folder};
+use crate::reproduce::engine::{self, RunOptions};
+use crate::reproduce::family::{ArmSource, Family, FamilyArm, FamilyResult};
 use crate::reproduce::outcome::{Outcome, ShardReport};
-use crate::study::{Shard, ShardWork, StudyConfig, StudyObserver, session_seed};
+use crate::study::{Shard, StudyConfig, StudyObserver, session_seed};
 
 /// The most joints an arm of the map may have.
 pub const MAX_JOINTS: usize = 20;
@@ -105,16 +106,6 @@ impl Map {
     pub fn sessions(&self, shard: Shard) -> usize {
         shard.share(self.arms()) * self.config.targets.len() * self.config.sessions_per_target
     }
-
-    fn family_study<'a>(&'a self, dir: &'a Path) -> FamilyStudy<'a> {
-        FamilyStudy {
-            label: "map",
-            config: &self.config,
-            rule: self.rule,
-            resume: self.resume,
-            dir,
-        }
-    }
 }
 
 /// What [`map`] did.
@@ -132,138 +123,121 @@ pub struct Mapped {
     pub resumed: usize,
 }
 
-/// The map's arms: name, ratio, joints and URDF text, row by row.
-fn grid(m: &Map) -> Result<Vec<(String, f64, usize, String)>, Error> {
-    let mut arms = Vec::with_capacity(m.arms());
-    for &n in &m.joints {
-        for &r in &m.ratios {
-            let name = format!("r_{r:.2}_j{n}");
-            let text = planar_arm_urdf(&name, &geometric_lengths(r, n)?);
-            arms.push((name, r, n, text));
-        }
-    }
-    Ok(arms)
-}
-
 /// Runs the map (see the module documentation), or with [`Map::shard`]
 /// one shard's share of its arms.
 pub fn map(m: &Map, observer: &dyn StudyObserver) -> Result<Outcome<Mapped>, Error> {
-    match m.shard {
-        Some(shard) => Ok(Outcome::Shard(ShardReport {
-            shard,
-            arms: Some(map_shard(m, shard, observer)?),
-            ..ShardReport::new(shard)
-        })),
-        None => map_all(m, observer).map(Outcome::Complete),
-    }
-}
-
-/// The whole map: every cell, the table, the heat map and `MAP.md`.
-pub(crate) fn map_all(m: &Map, observer: &dyn StudyObserver) -> Result<Mapped, Error> {
-    m.config.validate()?;
-    m.rule.validate()?;
-    let dir = m.out.join("map");
-    // The grid is generated (and any impossible cell refused) before the
-    // folder is touched.
-    let grid = grid(m)?;
-    prepare_folder(&dir, &record(m)?, m.resume, m.force, observer)?;
-    let study = m.family_study(&dir);
-    let mut rows = Vec::with_capacity(m.arms());
-    let mut resumed = 0;
-    for (name, ratio, joints, text) in grid {
-        let morphology = generated_arm(&dir, &name, &text)?;
-        let (arm, was_stored) = study.arm(&name, &morphology, observer)?;
-        resumed += usize::from(was_stored);
-        let measures = arm.measures(&morphology, m.rule)?;
-        rows.push(MapRow {
-            arm: name,
-            ratio,
-            joints,
-            shoulder_peak: measures.stats.peaks.first().map_or(f64::NAN, |p| p.value),
-            order: measures.stats.order,
-            freeing: measures.freeing,
-            index_defined: arm.index_defined,
-            sensitivity_correlation: measures.sensitivity_correlation,
-        });
-    }
-    let pool = |label: &str, class: Option<RatioClass>| -> Result<PooledCorrelation, Error> {
-        let correlations: Vec<f64> = rows
-            .iter()
-            .filter(|r| class.is_none_or(|c| RatioClass::of(r.ratio) == c))
-            .map(|r| r.sensitivity_correlation)
-            .collect();
-        Ok(pooled_correlation(
-            &correlations,
-            1000,
-            session_seed(m.config.seed, label, 0, 0),
-        )?)
+    let options = RunOptions {
+        resume: m.resume,
+        force: m.force,
+        shard: m.shard,
     };
-    let pooled = pool("map", None)?;
-    let by_ratio = RatioClass::ALL
-        .into_iter()
-        .map(|c| Ok((c, pool(c.label(), Some(c))?)))
-        .collect::<Result<Vec<_>, Error>>()?;
-    write_result(&dir.join("map.csv"), &map_csv(&rows)?)?;
-    let cells: Vec<MapCell> = rows
-        .iter()
-        .map(|r| MapCell {
-            ratio: r.ratio,
-            joints: r.joints,
-            index: r.freeing.index,
-            interval: r.freeing.interval,
-            shoulder_peak: r.shoulder_peak,
-            freed: r.freeing.freed,
-        })
-        .collect();
-    write_result(&dir.join("map.svg"), &map_figure(&cells)?)?;
-    let about = study_about(&m.config, m.rule);
-    // MAP.md sits beside its figure; the report, one folder up.
-    write_result(
-        &dir.join("MAP.md"),
-        &map_markdown(&rows, &pooled, &by_ratio, &about, "map.svg"),
-    )?;
-    let markdown = map_markdown(&rows, &pooled, &by_ratio, &about, "map/map.svg");
-    Ok(Mapped {
-        rows,
-        pooled,
-        markdown,
-        resumed,
-    })
+    let mut report = ShardReport::new(m.shard);
+    let done = report.take("map arms", engine::run(m, &options, observer)?);
+    Ok(report.outcome(done))
 }
 
-/// Shard `shard` of the map: studies (or, resuming, reads) and stores the
-/// arms it owns (by index, row by row); no table. Once every shard is done,
-/// [`map`] with `resume` reads them all and writes the outputs, bit for bit
-/// those of an unsharded map.
-pub(crate) fn map_shard(m: &Map, shard: Shard, observer: &dyn StudyObserver) -> Result<ShardWork, Error> {
-    m.config.validate()?;
-    m.rule.validate()?;
-    let dir = m.out.join("map");
-    let grid = grid(m)?;
-    prepare_shard_folder(&dir, &record(m)?, shard, m.force)?;
-    let study = m.family_study(&dir);
-    let mut work = ShardWork::default();
-    for (k, (name, _, _, text)) in grid.into_iter().enumerate() {
-        if shard.owns(k) {
-            let morphology = generated_arm(&dir, &name, &text)?;
-            let (_, was_stored) = study.arm(&name, &morphology, observer)?;
-            work.owned += 1;
-            work.resumed += usize::from(was_stored);
-        }
+/// The map's arms, row by row (joints), ratio by ratio.
+impl Family for Map {
+    const LABEL: &'static str = "map";
+    type Done = Mapped;
+
+    fn config(&self) -> &StudyConfig {
+        &self.config
     }
-    Ok(work)
-}
 
-/// The map's record (`map/study.json`): the study of every arm, the grid
-/// and the freeing rule.
-fn record(m: &Map) -> Result<crate::study::StudyRecord, StoreError> {
-    let ratios: Vec<String> = m.ratios.iter().map(|r| format!("{r:?}")).collect();
-    let joints: Vec<String> = m.joints.iter().map(usize::to_string).collect();
-    let options = [
-        ("ratios".to_string(), ratios.join(", ")),
-        ("joints".to_string(), joints.join(", ")),
-        ("freeing rule".to_string(), rule_text(m.rule)),
-    ]
-    .into();
-    pieces_record("map", "arms", &m.config, options, &[])
+    fn rule(&self) -> FreeingRule {
+        self.rule
+    }
+
+    fn out(&self) -> &Path {
+        &self.out
+    }
+
+    fn family_arms(&self) -> Result<Vec<FamilyArm>, Error> {
+        let mut arms = Vec::with_capacity(self.arms());
+        for &n in &self.joints {
+            for &r in &self.ratios {
+                let name = format!("r_{r:.2}_j{n}");
+                let text = planar_arm_urdf(&name, &geometric_lengths(r, n)?);
+                arms.push(FamilyArm {
+                    name,
+                    source: ArmSource::Generated(text),
+                    ratio: r,
+                    joints: n,
+                });
+            }
+        }
+        Ok(arms)
+    }
+
+    fn record_options(&self) -> (BTreeMap<String, String>, &[(String, Morphology)]) {
+        let ratios: Vec<String> = self.ratios.iter().map(|r| format!("{r:?}")).collect();
+        let joints: Vec<String> = self.joints.iter().map(usize::to_string).collect();
+        let options = [
+            ("ratios".to_string(), ratios.join(", ")),
+            ("joints".to_string(), joints.join(", ")),
+            ("freeing rule".to_string(), rule_text(self.rule)),
+        ]
+        .into();
+        (options, &[])
+    }
+
+    fn finish(&self, dir: &Path, results: Vec<FamilyResult>, resumed: usize) -> Result<Mapped, Error> {
+        let rows: Vec<MapRow> = results
+            .into_iter()
+            .map(|r| MapRow {
+                arm: r.arm.name,
+                ratio: r.arm.ratio,
+                joints: r.arm.joints,
+                shoulder_peak: r.measures.stats.peaks.first().map_or(f64::NAN, |p| p.value),
+                order: r.measures.stats.order,
+                freeing: r.measures.freeing,
+                index_defined: r.studied.index_defined,
+                sensitivity_correlation: r.measures.sensitivity_correlation,
+            })
+            .collect();
+        let pool = |label: &str, class: Option<RatioClass>| -> Result<PooledCorrelation, Error> {
+            let correlations: Vec<f64> = rows
+                .iter()
+                .filter(|r| class.is_none_or(|c| RatioClass::of(r.ratio) == c))
+                .map(|r| r.sensitivity_correlation)
+                .collect();
+            Ok(pooled_correlation(
+                &correlations,
+                1000,
+                session_seed(self.config.seed, label, 0, 0),
+            )?)
+        };
+        let pooled = pool("map", None)?;
+        let by_ratio = RatioClass::ALL
+            .into_iter()
+            .map(|c| Ok((c, pool(c.label(), Some(c))?)))
+            .collect::<Result<Vec<_>, Error>>()?;
+        write_result(&dir.join("map.csv"), &map_csv(&rows)?)?;
+        let cells: Vec<MapCell> = rows
+            .iter()
+            .map(|r| MapCell {
+                ratio: r.ratio,
+                joints: r.joints,
+                index: r.freeing.index,
+                interval: r.freeing.interval,
+                shoulder_peak: r.shoulder_peak,
+                freed: r.freeing.freed,
+            })
+            .collect();
+        write_result(&dir.join("map.svg"), &map_figure(&cells)?)?;
+        let about = study_about(&self.config, self.rule);
+        // MAP.md sits beside its figure; the report, one folder up.
+        write_result(
+            &dir.join("MAP.md"),
+            &map_markdown(&rows, &pooled, &by_ratio, &about, "map.svg"),
+        )?;
+        let markdown = map_markdown(&rows, &pooled, &by_ratio, &about, "map/map.svg");
+        Ok(Mapped {
+            rows,
+            pooled,
+            markdown,
+            resumed,
+        })
+    }
 }

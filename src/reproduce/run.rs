@@ -1,41 +1,25 @@
-//! The optimisation study (E1) into a folder, and with it, for `pdff
-//! paper`, the rest of the paper, the replication over seeds, the ablation
-//! and the sweep: what the `reproduce` and `paper` commands do, as one
-//! library call ([`reproduce`]) on one description ([`Reproduction`]).
+//! The optimisation study (E1) as resolved, [`Reproduction`]: the arms, the
+//! runs (one per preset), the seeds, and for `pdff paper` the rest of the
+//! paper, the ablation, the sweep and "Where PDFF emerges";
+//! [`reproduce`](crate::reproduce::reproduce) runs it. Plans
+//! ([`crate::reproduce::plan`]) make it from a request.
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
-use std::sync::Mutex;
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::time::Instant;
 
-use crate::analysis::{
-    Analyses, Replication, against_authors, check_draws, joint_variance, learned_movements, pibb_illustration,
-};
+use crate::analysis::{Analyses, Replication, check_draws};
 use crate::error::{Error, ParameterError, StoreError};
 use crate::learn::paper_targets;
 use crate::model::Morphology;
-use crate::output::markdown::{task_intro, variance_intro};
-use crate::output::robustness::authors_markdown;
-use crate::output::{
-    dynamic_comparison_markdown, report_markdown, summary_json, write_analyses, write_pibb, write_result,
-    write_run, write_task, write_variance,
-};
 use crate::reproduce::ablate::{Ablated, Ablation};
 use crate::reproduce::emergence::{Emerged, Emergence};
-use crate::reproduce::folder::{prepare_folder, prepare_shard_folder};
 use crate::reproduce::sweep::{Sweep, Swept};
 use crate::sim::Kinematics;
 use crate::study::{
-    ArmRecord, DEFAULT_SESSIONS_PER_TARGET, Difference, Experiment, Mode, Preset, PresetRecord, PresetRun,
-    SessionConfig, SessionFiles, SessionResult, Shard, ShardWork, StudyConfig, StudyObserver, StudyRecord,
+    ArmRecord, DEFAULT_SESSIONS_PER_TARGET, Difference, Mode, Preset, PresetRecord, PresetRun, SessionConfig,
+    Shard, StudyConfig, StudyRecord,
 };
 
-/// The PI^BB illustration's `lambda_init` (the paper gives none; see the
-/// guide's choices).
-const ILLUSTRATION_LAMBDA_INIT: f64 = 4.0;
-/// The PI^BB illustration's number of updates.
-const ILLUSTRATION_UPDATES: usize = 15;
 /// The most seeds one replication may run.
 pub const MAX_SEEDS: usize = 1000;
 /// The E3 draws per target of the paper (and of `pdff paper`'s default).
@@ -96,11 +80,15 @@ pub struct PlannedRun {
 
 /// Everything `pdff reproduce` and `pdff paper` do: the arms, the runs,
 /// the seeds, what runs beside the study, the folder and what may be done
-/// with it. [`reproduce`](fn@crate::reproduce::reproduce) runs it.
+/// with it. [`reproduce`](crate::reproduce::reproduce) runs it.
 ///
-/// Start from [`Reproduction::new`] (the optimisation study) or
-/// [`Reproduction::paper`] (everything `pdff paper` runs) and change the
-/// fields: every field is public, and new ones come with defaults.
+/// A plan makes it from a request ([`StudyPlan::resolve`],
+/// [`PaperPlan::resolve`]: what the commands and Python run); for full
+/// control, start from [`Reproduction::new`] and change the fields: every
+/// field is public, and new ones come with defaults.
+///
+/// [`StudyPlan::resolve`]: crate::reproduce::plan::StudyPlan::resolve
+/// [`PaperPlan::resolve`]: crate::reproduce::plan::PaperPlan::resolve
 #[derive(Debug, Clone)]
 #[non_exhaustive]
 pub struct Reproduction {
@@ -317,7 +305,7 @@ impl Reproduction {
             .sum()
     }
 
-    /// Every session [`reproduce`](fn@crate::reproduce::reproduce) will go
+    /// Every session [`reproduce`](crate::reproduce::reproduce) will go
     /// through, computed or read: every
     /// seed's study, the ablation's and the sweep's, this shard's share of
     /// them (for progress bars).
@@ -337,7 +325,7 @@ impl Reproduction {
     }
 }
 
-/// What [`reproduce`](fn@crate::reproduce::reproduce) did with a whole study.
+/// What [`reproduce`](crate::reproduce::reproduce) did with a whole study.
 #[derive(Debug, Clone)]
 #[non_exhaustive]
 pub struct Reproduced {
@@ -365,182 +353,6 @@ pub struct Reproduced {
     pub sweep: Option<Swept>,
     /// "Where PDFF emerges", when [`Reproduction::emergence`] asked for it.
     pub emergence: Option<Emerged>,
-}
-
-/// Counts resumed and discarded sessions for the report, passing every
-/// event on to the caller's observer.
-struct Counting<'a> {
-    inner: &'a dyn StudyObserver,
-    resumed: AtomicUsize,
-    discarded: AtomicUsize,
-    first_discarded: Mutex<Option<String>>,
-}
-
-impl StudyObserver for Counting<'_> {
-    fn session_done(&self, arm: &str, result: &SessionResult) {
-        self.inner.session_done(arm, result);
-    }
-
-    fn session_resumed(&self, arm: &str, result: &SessionResult) {
-        self.resumed.fetch_add(1, Ordering::Relaxed);
-        self.inner.session_resumed(arm, result);
-    }
-
-    fn session_discarded(&self, arm: &str, why: &StoreError) {
-        self.discarded.fetch_add(1, Ordering::Relaxed);
-        let mut first = self.first_discarded.lock().unwrap_or_else(|p| p.into_inner());
-        first.get_or_insert_with(|| why.to_string());
-        self.inner.session_discarded(arm, why);
-    }
-
-    fn proceed(&self) -> bool {
-        self.inner.proceed()
-    }
-
-    fn starting(&self, run: &str, arm: &str) {
-        self.inner.starting(run, arm);
-    }
-
-    fn notice(&self, message: &str) {
-        self.inner.notice(message);
-    }
-}
-
-/// One seed's whole study of `r` (its first seed) into `r.out`: see
-/// [`reproduce`].
-pub(crate) fn study_into(r: &Reproduction, observer: &dyn StudyObserver) -> Result<Reproduced, Error> {
-    prepare_folder(&r.out, &r.record()?, r.resume, r.force, observer)?;
-    let counting = Counting {
-        inner: observer,
-        resumed: AtomicUsize::new(0),
-        discarded: AtomicUsize::new(0),
-        first_discarded: Mutex::new(None),
-    };
-    let started = Instant::now();
-    let mut runs = Vec::with_capacity(r.runs.len());
-    for plan in &r.runs {
-        let t0 = Instant::now();
-        let resumed_before = counting.resumed.load(Ordering::Relaxed);
-        let files = SessionFiles::new(r.out.join(&plan.label).join("sessions"), r.resume);
-        let mut studies = Vec::with_capacity(r.arms.len());
-        for (name, morphology) in &r.arms {
-            counting.starting(&plan.label, name);
-            studies.push(
-                Experiment::new(morphology, name, &plan.config)
-                    .observer(&counting)
-                    .store(&files)
-                    .run()?,
-            );
-        }
-        runs.push(PresetRun {
-            label: plan.label.clone(),
-            switches: plan.switches.clone(),
-            config: plan.config.clone(),
-            studies,
-            seconds: r.timings.then(|| t0.elapsed().as_secs_f64()),
-            resumed: counting.resumed.load(Ordering::Relaxed) - resumed_before,
-            kinematic_twin: plan.kinematic_twin,
-        });
-    }
-    let seconds = started.elapsed().as_secs_f64();
-    let mut figures = Vec::with_capacity(runs.len());
-    for run in &runs {
-        figures.push(write_run(&r.out.join(&run.label), run)?);
-    }
-    write_result(&r.out.join("summary.json"), &summary_json(&runs)?)?;
-    let mut report = report_markdown(&runs, &figures);
-    let authors = against_authors(&runs)?;
-    if !authors.is_empty() {
-        report.push('\n');
-        report.push_str(&authors_markdown(&authors));
-    }
-    if runs.iter().any(|run| run.kinematic_twin.is_some()) {
-        report.push('\n');
-        report.push_str(&dynamic_comparison_markdown(&runs));
-    }
-    let analyses = match r.extent {
-        Extent::Study => None,
-        Extent::Paper { draws, dtw_band } => {
-            let a = Analyses::default()
-                .with_kinematics(r.kinematics())
-                .with_sensitivity(&r.arms)?
-                .with_interactions(&r.arms, draws, r.seed())?;
-            report.push('\n');
-            report.push_str(&write_analyses(&r.out, &a)?);
-            report.push_str(&paper_figures(r, &runs, dtw_band)?);
-            Some(a)
-        }
-    };
-    let path = r.out.join("REPORT.md");
-    write_result(&path, &report)?;
-    let first_discarded = counting
-        .first_discarded
-        .into_inner()
-        .unwrap_or_else(|p| p.into_inner());
-    Ok(Reproduced {
-        runs,
-        analyses,
-        resumed: counting.resumed.into_inner(),
-        discarded: (counting.discarded.into_inner(), first_discarded),
-        seconds,
-        report: path,
-        report_text: report,
-        replication: Replication::default(),
-        ablation: None,
-        sweep: None,
-        emergence: None,
-    })
-}
-
-/// Runs shard `shard` of `r`'s study (its first seed) on the current rayon
-/// pool: checks (or, first, creates) the folder's `study.json` as every
-/// shard does (see [`prepare_shard_folder`]), then computes and stores the
-/// sessions of every run and arm that the shard owns (with `r.resume`,
-/// reading those already stored). Writes no report: once every shard is
-/// done, [`reproduce`] with `resume` reads all their sessions and writes
-/// the outputs, byte for byte those of an unsharded run.
-pub(crate) fn study_shard(
-    r: &Reproduction,
-    shard: Shard,
-    observer: &dyn StudyObserver,
-) -> Result<ShardWork, Error> {
-    r.validate()?;
-    prepare_shard_folder(&r.out, &r.record()?, shard, r.force)?;
-    let mut work = ShardWork::default();
-    for plan in &r.runs {
-        let files = SessionFiles::new(r.out.join(&plan.label).join("sessions"), r.resume);
-        for (name, morphology) in &r.arms {
-            observer.starting(&plan.label, name);
-            work += Experiment::new(morphology, name, &plan.config)
-                .observer(observer)
-                .run_shard(&files, shard)?;
-        }
-    }
-    Ok(work)
-}
-
-/// The paper's remaining figures for every run: the variance of the human
-/// arm's shoulder (if a `human` arm is in the run), the learned movements
-/// to (0, 0.85) x reach of every arm, and the PI^BB illustration. Returns
-/// their Markdown.
-fn paper_figures(r: &Reproduction, runs: &[PresetRun], dtw_band: Option<usize>) -> Result<String, Error> {
-    let mut md = variance_intro();
-    for run in runs {
-        let Some(human) = run.studies.iter().find(|s| s.name == "human") else {
-            continue;
-        };
-        if let Some(v) = joint_variance(human, 0, dtw_band) {
-            md.push_str(&write_variance(&r.out, &run.label, "human", &v)?);
-        }
-    }
-    md.push_str(&task_intro());
-    for run in runs {
-        let movements = learned_movements(&r.arms, &run.config.session, r.seed())?;
-        md.push_str(&write_task(&r.out, &run.label, &movements)?);
-    }
-    let (first, history) = pibb_illustration(ILLUSTRATION_LAMBDA_INIT, ILLUSTRATION_UPDATES, r.seed())?;
-    md.push_str(&write_pibb(&r.out, &first, &history)?);
-    Ok(md)
 }
 
 /// Checks a replication's seeds: at least one, at most [`MAX_SEEDS`], each

@@ -5,19 +5,20 @@
 //! Every finished arm is stored (`OUT/sweep/arms/NAME.json`, with a
 //! fingerprint), so an interrupted sweep resumes.
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use crate::analysis::freeing::FreeingRule;
-use crate::analysis::sweep::{effective_ratio, geometric_lengths, proximodistal_index, ratios};
-use crate::error::{Error, ParameterError, StoreError};
+use crate::analysis::sweep::{SweepRow, effective_ratio, geometric_lengths, proximodistal_index, ratios};
+use crate::error::{Error, ParameterError};
 use crate::model::{Morphology, planar_arm_urdf};
 use crate::output::figures::sweep_figure;
-use crate::output::robustness::{SweepRow, rule_text, sweep_markdown};
+use crate::output::robustness::{rule_text, sweep_markdown};
 use crate::output::{sweep_csv, write_result};
-use crate::reproduce::family::{FamilyStudy, generated_arm};
-use crate::reproduce::folder::{pieces_record, prepare_folder, prepare_shard_folder};
+use crate::reproduce::engine::{self, RunOptions};
+use crate::reproduce::family::{ArmSource, Family, FamilyArm, FamilyResult};
 use crate::reproduce::outcome::{Outcome, ShardReport};
-use crate::study::{Shard, ShardWork, StudyConfig, StudyObserver};
+use crate::study::{Shard, StudyConfig, StudyObserver};
 
 /// Links of every arm of the family (the paper's six).
 pub(crate) const LINKS: usize = 6;
@@ -89,17 +90,6 @@ impl Sweep {
         self.ratios.len() + self.marks.len()
     }
 
-    /// How every arm is studied and stored, in `dir`.
-    fn family_study<'a>(&'a self, dir: &'a Path) -> FamilyStudy<'a> {
-        FamilyStudy {
-            label: "sweep",
-            config: &self.config,
-            rule: self.rule,
-            resume: self.resume,
-            dir,
-        }
-    }
-
     /// How many sessions `shard`'s share of the sweep runs (all of them
     /// for [`Shard::whole`]), for progress bars.
     pub fn sessions(&self, shard: Shard) -> usize {
@@ -129,127 +119,107 @@ pub(crate) fn family_arm(r: f64) -> Result<(String, String), Error> {
 /// Runs the sweep (see the module documentation), or with
 /// [`Sweep::shard`] one shard's share of its arms.
 pub fn sweep(s: &Sweep, observer: &dyn StudyObserver) -> Result<Outcome<Swept>, Error> {
-    match s.shard {
-        Some(shard) => Ok(Outcome::Shard(ShardReport {
-            shard,
-            arms: Some(sweep_shard(s, shard, observer)?),
-            ..ShardReport::new(shard)
-        })),
-        None => sweep_all(s, observer).map(Outcome::Complete),
-    }
-}
-
-/// The whole sweep, its table, figure and `SWEEP.md`.
-pub(crate) fn sweep_all(s: &Sweep, observer: &dyn StudyObserver) -> Result<Swept, Error> {
-    s.config.validate()?;
-    let dir = s.out.join("sweep");
-    // The family is generated (and any impossible ratio refused) before the
-    // folder is touched.
-    let urdfs = family_urdfs(s)?;
-    prepare_folder(&dir, &record(s)?, s.resume, s.force, observer)?;
-    let arms = family(s, &dir, urdfs)?;
-    let mut rows = Vec::with_capacity(arms.len());
-    let mut resumed = 0;
-    let study = s.family_study(&dir);
-    for (name, morphology, paper) in &arms {
-        let (arm, was_stored) = study.arm(name, morphology, observer)?;
-        resumed += usize::from(was_stored);
-        let measures = arm.measures(morphology, s.rule)?;
-        let index = proximodistal_index(&measures.stats);
-        let lengths = morphology.lengths();
-        rows.push(SweepRow {
-            arm: name.clone(),
-            ratio: effective_ratio(&lengths),
-            lengths,
-            rank_correlation: index.rank_correlation,
-            freed: index.freed,
-            shoulder_peak: index.shoulder_peak,
-            order: measures.stats.order,
-            paper_arm: *paper,
-            freeing: measures.freeing,
-            sensitivity_correlation: measures.sensitivity_correlation,
-        });
-    }
-    write_result(&dir.join("sweep.csv"), &sweep_csv(&rows)?)?;
-    let point = |r: &SweepRow| {
-        let label = if r.paper_arm { r.arm.clone() } else { String::new() };
-        (label, r.ratio, r.rank_correlation, r.shoulder_peak)
+    let options = RunOptions {
+        resume: s.resume,
+        force: s.force,
+        shard: s.shard,
     };
-    let family: Vec<_> = rows.iter().filter(|r| !r.paper_arm).map(point).collect();
-    let marks: Vec<_> = rows.iter().filter(|r| r.paper_arm).map(point).collect();
-    write_result(&dir.join("sweep.svg"), &sweep_figure(&family, &marks)?)?;
-    let c = &s.config;
-    let about = format!(
-        "Each arm: {} targets x {} sessions of {} updates (seed {}).",
-        c.targets.len(),
-        c.sessions_per_target,
-        c.session.updates,
-        c.seed
-    );
-    let markdown = sweep_markdown(&rows, &about, &rule_text(s.rule), "sweep/sweep.svg");
-    write_result(&dir.join("SWEEP.md"), &markdown)?;
-    Ok(Swept {
-        rows,
-        markdown,
-        resumed,
-    })
+    let mut report = ShardReport::new(s.shard);
+    let done = report.take("sweep arms", engine::run(s, &options, observer)?);
+    Ok(report.outcome(done))
 }
 
-/// The family's arms, name and URDF text, ratio by ratio.
-fn family_urdfs(s: &Sweep) -> Result<Vec<(String, String)>, Error> {
-    s.ratios.iter().map(|&r| family_arm(r)).collect()
-}
+/// The sweep's arms: the family's, ratio by ratio, then the marks.
+impl Family for Sweep {
+    const LABEL: &'static str = "sweep";
+    type Done = Swept;
 
-/// The family's arms of `urdfs` (their URDF files written to `dir/urdf/`,
-/// then loaded), then the marks: each with its name and whether it is a
-/// mark.
-fn family(
-    s: &Sweep,
-    dir: &Path,
-    urdfs: Vec<(String, String)>,
-) -> Result<Vec<(String, Morphology, bool)>, Error> {
-    let mut arms: Vec<(String, Morphology, bool)> = Vec::new();
-    for (name, text) in urdfs {
-        let morphology = generated_arm(dir, &name, &text)?;
-        arms.push((name, morphology, false));
+    fn config(&self) -> &StudyConfig {
+        &self.config
     }
-    for (name, m) in &s.marks {
-        arms.push((name.clone(), m.clone(), true));
-    }
-    Ok(arms)
-}
 
-/// Shard `shard` of the sweep: studies (or, resuming, reads) and stores
-/// the arms the shard owns (by their index: the family, then the marks);
-/// no table. Once every shard is done, [`sweep`] with `resume` reads them
-/// all and writes the outputs, bit for bit those of an unsharded sweep.
-pub(crate) fn sweep_shard(s: &Sweep, shard: Shard, observer: &dyn StudyObserver) -> Result<ShardWork, Error> {
-    s.config.validate()?;
-    let dir = s.out.join("sweep");
-    // Every shard checks (the first creates) the folder's record: a shard
-    // of another sweep is refused before it computes or writes anything.
-    let urdfs = family_urdfs(s)?;
-    prepare_shard_folder(&dir, &record(s)?, shard, s.force)?;
-    let mut work = ShardWork::default();
-    let study = s.family_study(&dir);
-    for (k, (name, morphology, _)) in family(s, &dir, urdfs)?.iter().enumerate() {
-        if shard.owns(k) {
-            let (_, was_stored) = study.arm(name, morphology, observer)?;
-            work.owned += 1;
-            work.resumed += usize::from(was_stored);
+    fn rule(&self) -> FreeingRule {
+        self.rule
+    }
+
+    fn out(&self) -> &Path {
+        &self.out
+    }
+
+    fn family_arms(&self) -> Result<Vec<FamilyArm>, Error> {
+        let mut arms = Vec::with_capacity(self.arms());
+        for &r in &self.ratios {
+            let (name, text) = family_arm(r)?;
+            arms.push(FamilyArm {
+                name,
+                source: ArmSource::Generated(text),
+                ratio: r,
+                joints: LINKS,
+            });
         }
+        for (name, m) in &self.marks {
+            arms.push(FamilyArm {
+                name: name.clone(),
+                source: ArmSource::Given(m.clone()),
+                ratio: effective_ratio(&m.lengths()),
+                joints: m.dofs(),
+            });
+        }
+        Ok(arms)
     }
-    Ok(work)
-}
 
-/// The sweep's record (`sweep/study.json`): the study of every arm, the
-/// family's ratios and the marked arms.
-fn record(s: &Sweep) -> Result<crate::study::StudyRecord, StoreError> {
-    let ratios: Vec<String> = s.ratios.iter().map(|r| format!("{r:?}")).collect();
-    let options = [
-        ("ratios".to_string(), ratios.join(", ")),
-        ("freeing rule".to_string(), rule_text(s.rule)),
-    ]
-    .into();
-    pieces_record("sweep", "arms", &s.config, options, &s.marks)
+    fn record_options(&self) -> (BTreeMap<String, String>, &[(String, Morphology)]) {
+        let ratios: Vec<String> = self.ratios.iter().map(|r| format!("{r:?}")).collect();
+        let options = [
+            ("ratios".to_string(), ratios.join(", ")),
+            ("freeing rule".to_string(), rule_text(self.rule)),
+        ]
+        .into();
+        (options, &self.marks)
+    }
+
+    fn finish(&self, dir: &Path, results: Vec<FamilyResult>, resumed: usize) -> Result<Swept, Error> {
+        let rows: Vec<SweepRow> = results
+            .into_iter()
+            .map(|r| {
+                let index = proximodistal_index(&r.measures.stats);
+                let lengths = r.morphology.lengths();
+                SweepRow {
+                    arm: r.arm.name,
+                    ratio: effective_ratio(&lengths),
+                    lengths,
+                    rank_correlation: index.rank_correlation,
+                    freed: index.freed,
+                    shoulder_peak: index.shoulder_peak,
+                    order: r.measures.stats.order,
+                    paper_arm: matches!(r.arm.source, ArmSource::Given(_)),
+                    freeing: r.measures.freeing,
+                    sensitivity_correlation: r.measures.sensitivity_correlation,
+                }
+            })
+            .collect();
+        write_result(&dir.join("sweep.csv"), &sweep_csv(&rows)?)?;
+        let point = |r: &SweepRow| {
+            let label = if r.paper_arm { r.arm.clone() } else { String::new() };
+            (label, r.ratio, r.rank_correlation, r.shoulder_peak)
+        };
+        let family: Vec<_> = rows.iter().filter(|r| !r.paper_arm).map(point).collect();
+        let marks: Vec<_> = rows.iter().filter(|r| r.paper_arm).map(point).collect();
+        write_result(&dir.join("sweep.svg"), &sweep_figure(&family, &marks)?)?;
+        let c = &self.config;
+        let about = format!(
+            "Each arm: {} targets x {} sessions of {} updates (seed {}).",
+            c.targets.len(),
+            c.sessions_per_target,
+            c.session.updates,
+            c.seed
+        );
+        let markdown = sweep_markdown(&rows, &about, &rule_text(self.rule), "sweep/sweep.svg");
+        write_result(&dir.join("SWEEP.md"), &markdown)?;
+        Ok(Swept {
+            rows,
+            markdown,
+            resumed,
+        })
+    }
 }

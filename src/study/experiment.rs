@@ -21,7 +21,6 @@ use crate::study::config::StudyConfig;
 use crate::study::job::{Job, SessionResult, run_job_on};
 use crate::study::seeds::bootstrap_seed;
 use crate::study::session::Mode;
-use crate::study::shard::{Shard, ShardWork};
 use crate::study::store::{Expected, SessionFiles, study_fingerprint};
 use crate::study::summary::ArmSummary;
 
@@ -149,7 +148,6 @@ impl<'a> Experiment<'a> {
     pub fn run(&self) -> Result<ArmStudy, Error> {
         let config = self.config;
         config.validate()?;
-        let reach = self.morphology.total_length();
         // One kinematic arm for all the sessions (each would build its own).
         let arm = Arm::new(self.morphology)?;
         let files = match self.files {
@@ -159,96 +157,79 @@ impl<'a> Experiment<'a> {
         let sessions = config
             .jobs()
             .into_par_iter()
-            .map(|job| self.stored_or_computed(&arm, files, reach, job).map(|(r, _)| r))
+            .map(|job| stored_or_computed(&arm, self.name, config, files, job, self.observer).map(|(r, _)| r))
             .collect::<Result<Vec<_>, Error>>()?;
+        ArmStudy::of_sessions(self.morphology, self.name, config, sessions)
+    }
+}
+
+impl ArmStudy {
+    /// The study of `morphology` named `name` made of its `sessions` (all
+    /// of `config`'s, in job order): their aggregate.
+    pub(crate) fn of_sessions(
+        morphology: &Morphology,
+        name: &str,
+        config: &StudyConfig,
+        sessions: Vec<SessionResult>,
+    ) -> Result<Self, Error> {
+        let reach = morphology.total_length();
         Ok(ArmStudy {
-            name: self.name.to_string(),
+            name: name.to_string(),
             reach,
-            dofs: self.morphology.dofs(),
+            dofs: morphology.dofs(),
             gravity: match &config.session.mode {
-                Mode::Dynamic(d) => d.gravity.in_plane(self.morphology),
+                Mode::Dynamic(d) => d.gravity.in_plane(morphology),
                 Mode::Kinematic => [0.0, 0.0],
             },
-            summary: ArmSummary::new(&sessions, reach, bootstrap_seed(config.seed, self.name))?,
+            summary: ArmSummary::new(&sessions, reach, bootstrap_seed(config.seed, name))?,
             sessions,
-        })
-    }
-
-    /// The share of `shard` of the study: computes (or, when `files`
-    /// resumes, reads) only the sessions the shard owns (by their index in
-    /// job order) and stores each in `files`; no aggregate (a later run
-    /// that resumes from every shard's files makes it, bit for bit that of
-    /// an unsharded run).
-    pub(crate) fn run_shard(&self, files: &SessionFiles, shard: Shard) -> Result<ShardWork, Error> {
-        let config = self.config;
-        config.validate()?;
-        let reach = self.morphology.total_length();
-        let arm = Arm::new(self.morphology)?;
-        let fingerprint = study_fingerprint(config, self.name, self.morphology)?;
-        let owned: Vec<_> = config
-            .jobs()
-            .into_iter()
-            .enumerate()
-            .filter(|(k, _)| shard.owns(*k))
-            .map(|(_, job)| job)
-            .collect();
-        let resumed = owned
-            .into_par_iter()
-            .map(|job| {
-                self.stored_or_computed(&arm, Some((files, fingerprint)), reach, job)
-                    .map(|(_, resumed)| usize::from(resumed))
-            })
-            .collect::<Result<Vec<_>, Error>>()?;
-        Ok(ShardWork {
-            owned: resumed.len(),
-            resumed: resumed.iter().sum(),
         })
     }
 }
 
-impl Experiment<'_> {
-    /// One session of a study: read from `files` when it resumes and holds it
-    /// (`true`), else computed and stored there (`false`).
-    fn stored_or_computed(
-        &self,
-        arm: &Arm,
-        files: Option<(&SessionFiles, u64)>,
-        reach: f64,
-        job: Job,
-    ) -> Result<(SessionResult, bool), Error> {
-        let (name, config, observer) = (self.name, self.config, self.observer);
-        if let Some((files, fingerprint)) = files
-            && files.resumes()
-            && let Some(target) = job.target(config, reach)
-        {
-            let expected = Expected {
-                fingerprint,
-                job,
-                seed: job.seed(config, name),
-                target,
-                updates: config.session.updates,
-                dofs: arm.dofs(),
-            };
-            match files.load(name, &expected) {
-                Ok(Some(r)) => {
-                    observer.session_resumed(name, &r);
-                    return Ok((r, true));
-                }
-                Ok(None) => {}
-                Err(e @ StoreError::Unusable { .. }) => observer.session_discarded(name, &e),
-                Err(e) => return Err(e.into()),
+/// Session `job` of the study `config` of the arm `arm` named `name`: read
+/// from `files` when it resumes and holds it (`true`), else computed and
+/// stored there (`false`); `observer` hears of either, and may stop the
+/// study before a session is computed ([`Error::Interrupted`]).
+pub(crate) fn stored_or_computed(
+    arm: &Arm,
+    name: &str,
+    config: &StudyConfig,
+    files: Option<(&SessionFiles, u64)>,
+    job: Job,
+    observer: &dyn StudyObserver,
+) -> Result<(SessionResult, bool), Error> {
+    if let Some((files, fingerprint)) = files
+        && files.resumes()
+        && let Some(target) = job.target(config, arm.morphology().total_length())
+    {
+        let expected = Expected {
+            fingerprint,
+            job,
+            seed: job.seed(config, name),
+            target,
+            updates: config.session.updates,
+            dofs: arm.dofs(),
+        };
+        match files.load(name, &expected) {
+            Ok(Some(r)) => {
+                observer.session_resumed(name, &r);
+                return Ok((r, true));
             }
+            Ok(None) => {}
+            Err(e @ StoreError::Unusable { .. }) => observer.session_discarded(name, &e),
+            Err(e) => return Err(e.into()),
         }
-        if !observer.proceed() {
-            return Err(Error::Interrupted);
-        }
-        let r = run_job_on(arm, name, config, job)?;
-        if let Some((files, fingerprint)) = files {
-            files.save(name, fingerprint, &r)?;
-        }
-        observer.session_done(name, &r);
-        Ok((r, false))
     }
+    if !observer.proceed() {
+        return Err(Error::Interrupted);
+    }
+    let r = run_job_on(arm, name, config, job)?;
+    if let Some((files, fingerprint)) = files {
+        files.save(name, fingerprint, &r)?;
+    }
+    observer.session_done(name, &r);
+    Ok((r, false))
 }
 
 /// One preset's run of the study over several arms.

@@ -22,7 +22,10 @@
 
 mod config;
 mod experiment;
+mod exploration;
 mod job;
+mod optimizer;
+mod options;
 mod preset;
 pub mod published;
 mod record;
@@ -35,8 +38,11 @@ mod store;
 mod summary;
 
 pub use config::{DEFAULT_SESSIONS_PER_TARGET, StudyConfig};
+pub(crate) use experiment::stored_or_computed;
 pub use experiment::{ArmStudy, Experiment, PresetRun, Silent, StudyObserver};
 pub use job::{Job, SessionResult};
+pub use optimizer::Optimizer;
+pub use options::{ControllerKind, DynamicsOptions, SessionOptions, WeightingKind};
 pub use preset::{Difference, Preset};
 pub use record::{ArmRecord, PresetRecord, STUDY_FORMAT, StudyRecord};
 pub use seeds::{SessionRng, rng_from_seed, session_seed};
@@ -46,9 +52,10 @@ pub use shard::{Shard, ShardWork};
 pub(crate) use statistics::{
     BOOTSTRAP_RESAMPLES, argmax, bootstrap_curves, median, percentile_interval, same_shape,
 };
+pub use exploration::relative_exploration;
 pub use statistics::{CurveStats, Peak, PeakInterval};
 pub use store::SessionFiles;
-pub(crate) use store::canonical_json;
+pub(crate) use store::{canonical_json, study_fingerprint};
 pub use summary::{ArmSummary, REACHED_FRACTION};
 
 #[cfg(test)]

@@ -14,11 +14,10 @@ use crate::error::{Error, ObserverError, ParameterError};
 use crate::learn::distance;
 use crate::learn::{Cost, CostConfig, DynamicRollout, Policy, PolicyConfig, Rollout, Task};
 use crate::model::Morphology;
-use crate::optim::{
-    CmaEs, Evaluation, Flow, Observer, Optimizer, PiBB, PiBBConfig, Problem, UpdateState, run,
-};
+use crate::optim::{AskTell, CmaEs, Evaluation, Flow, Observer, PiBB, PiBBConfig, Problem, UpdateState, run};
 use crate::sim::{Arm, DynamicArm, DynamicsConfig, Kinematics, check_inertia};
 use crate::study::seeds::rng_from_seed;
+use crate::study::exploration::relative_exploration;
 
 /// Updates per session in the paper.
 pub const DEFAULT_UPDATES: usize = 100;
@@ -168,6 +167,8 @@ impl Problem for DynamicRollout<'_> {
 pub struct SessionRecord {
     /// `lambdas[u][m]`: exploration magnitude of joint `m` before update `u + 1`.
     pub lambdas: Vec<Vec<f64>>,
+    /// The mean (all joints' weights) before update `u + 1`.
+    pub means: Vec<Vec<f64>>,
     /// Cost of the mean before update `u + 1`, with its parts.
     pub mean_costs: Vec<Cost>,
     /// The total costs of the `K` samples of update `u + 1`.
@@ -206,6 +207,12 @@ impl SessionRecord {
             })
     }
 
+    /// `lambda_m / Σ lambda` of every joint at every update: each joint's
+    /// share of the exploration.
+    pub fn relative_exploration(&self) -> Vec<Vec<f64>> {
+        self.lambdas.iter().map(|l| relative_exploration(l)).collect()
+    }
+
     /// `Σ_m lambda_m` at every update.
     pub fn total_exploration(&self) -> Vec<f64> {
         self.lambdas.iter().map(|l| l.iter().sum()).collect()
@@ -222,6 +229,7 @@ pub(crate) struct Recorder {
 impl Observer<Cost> for Recorder {
     fn observe_update(&mut self, s: &UpdateState<'_, Cost>) -> Result<Flow, ObserverError> {
         self.record.lambdas.push(s.lambdas.to_vec());
+        self.record.means.push(s.mean.to_vec());
         self.record.mean_costs.push(*s.mean_evaluation);
         self.record
             .sample_costs
@@ -372,7 +380,7 @@ impl<'a> Session<'a> {
         }
     }
 
-    fn run_optimizer<O: Optimizer, P: Problem<Evaluation = Cost>>(
+    fn run_optimizer<O: AskTell, P: Problem<Evaluation = Cost>>(
         &self,
         mut optimizer: O,
         mut rollout: P,

@@ -3,6 +3,7 @@
 use serde::Serialize;
 
 use crate::error::ParameterError;
+use crate::study::exploration::relative_exploration;
 use crate::study::job::SessionResult;
 use crate::study::statistics::{
     BOOTSTRAP_RESAMPLES, Peak, PeakInterval, argmax, bootstrap_peaks, peak_order, quartiles, relative_peaks,
@@ -83,11 +84,7 @@ impl ArmSummary {
             }
         }
         let total: Vec<f64> = mean_lambda.iter().map(|l| l.iter().sum()).collect();
-        let relative: Vec<Vec<f64>> = mean_lambda
-            .iter()
-            .zip(&total)
-            .map(|(l, t)| l.iter().map(|x| x / t).collect())
-            .collect();
+        let relative: Vec<Vec<f64>> = mean_lambda.iter().map(|l| relative_exploration(l)).collect();
         let peaks = relative_peaks(&mean_lambda);
 
         let (at, top) = argmax(&total);

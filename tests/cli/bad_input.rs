@@ -158,17 +158,15 @@ fn row_dynamic_options_without_mode_dynamic() {
             &["learn", "--obstacles", "o.toml", "--kp", "nan"],
             &[
                 "--kp, --obstacles apply to dynamic mode only",
-                "add --mode dynamic",
+                "set --mode to dynamic",
             ],
         ),
         (
             &["reproduce", "--substeps", "0"],
             &["--substeps applies to dynamic mode only"],
         ),
-        (
-            &["sweep", "--mode", "dynamic"],
-            &["the sweep and the map run kinematic studies only"],
-        ),
+        // The sweep and the map are kinematic: they have no --mode at all.
+        (&["sweep", "--mode", "dynamic"], &["unexpected argument '--mode'"]),
     ]);
 }
 
@@ -267,7 +265,7 @@ fn row_two_arms_with_the_same_file_name() {
     std::fs::copy("urdf/human.urdf", &other).unwrap();
     let mut args = vec!["reproduce", "--urdf", "urdf/human.urdf", other.as_str()];
     args.extend(SMALL);
-    fails_with(&pdff(&args), 1, &["two arms are named 'human'"]);
+    fails_with(&pdff(&args), 2, &["two arms are named 'human'"]);
 }
 
 #[test]
@@ -295,7 +293,7 @@ fn row_rerun_session_outside_the_study() {
     args.extend(["--targets", "2", "--sessions", "1", "--updates", "2", "-q"]);
     usage(&[(
         &args,
-        &["invalid --rerun-session = 3,1: TARGET must be at most --targets and SESSION at most --sessions"],
+        &["rerun-session = 3,1: give TARGET,SESSION from 1, TARGET at most the study's targets"],
     )]);
 }
 

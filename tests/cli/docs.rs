@@ -57,7 +57,7 @@ const OTHER_PROGRAMS_FLAGS: &[&str] = &[
 /// Flags the guide names on purpose though `--help` does not list them: the
 /// hidden options of the resume tests, and an unknown flag as an example of
 /// bad input.
-const NAMED_ON_PURPOSE: &[&str] = &["--stop-after", "--hang-after", "--frobnicate"];
+const NAMED_ON_PURPOSE: &[&str] = &["--frobnicate"];
 
 /// The README and every chapter of the guide.
 fn documents() -> Vec<PathBuf> {

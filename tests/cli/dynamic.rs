@@ -176,9 +176,10 @@ fn a_dynamic_paper_studies_its_sweep_kinematically_where_sweep_itself_refuses_dy
     ]);
     assert!(o.status.success(), "{:?}", text(&o));
     assert!(out.join("sweep/SWEEP.md").exists(), "the sweep ran beside it");
+    // The sweep itself is kinematic: it has no --mode at all.
     fails_with(
         &pdff(&["sweep", "--mode", "dynamic"]),
         2,
-        &["the sweep and the map run kinematic studies only"],
+        &["unexpected argument '--mode'"],
     );
 }

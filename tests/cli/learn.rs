@@ -190,14 +190,15 @@ fn learn_takes_any_of_the_compared_optimizers() {
     assert!(!text(&o).1.contains("optimizer"), "{:?}", text(&o));
     fails_with(&pdff(&["learn", "--optimizer", "sgd"]), 2, &["sgd"]);
     // Where the optimizer is the experiment's own variable, it is refused.
+    // The ablation's switches are PI^BB's: it has no --optimizer at all.
     fails_with(
         &pdff(&["ablate", "--optimizer", "cmaes"]),
         2,
-        &["leave out --optimizer"],
+        &["unexpected argument '--optimizer'"],
     );
     fails_with(
         &pdff(&["paper", "--optimizer", "cem"]),
         2,
-        &["leave out --optimizer, or add --no-map"],
+        &["leave out --optimizer, or leave out the map (--no-map)"],
     );
 }

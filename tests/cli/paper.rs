@@ -111,8 +111,19 @@ fn paper_resumes_its_e1_study_to_the_same_bytes() {
     let dir = tempfile::tempdir().unwrap();
     let (whole, parts) = (dir.path().join("whole"), dir.path().join("parts"));
     assert!(small_paper(&whole, &[]).status.success());
-    fails_with(&small_paper(&parts, &["--stop-after", "4"]), 1, &["--resume"]);
-    assert_eq!(session_files(&parts), 4);
+    // Half of the main seed's sessions (one shard of two of that seed
+    // alone), as a stopped run leaves them.
+    let half = [
+        "--seeds",
+        "1",
+        "--shard",
+        "1/2",
+        "--no-ablation",
+        "--no-sweep",
+        "--no-map",
+    ];
+    assert!(small_paper(&parts, &half).status.success());
+    assert_eq!(session_files(&parts), 6);
     // reproduce and paper are different studies: one cannot resume the other.
     fails_with(
         &small_study(&parts, &["--resume"]),
@@ -122,7 +133,7 @@ fn paper_resumes_its_e1_study_to_the_same_bytes() {
     let o = small_paper(&parts, &["--resume"]);
     assert!(o.status.success(), "{:?}", text(&o));
     assert!(
-        text(&o).0.contains("4 of 12 sessions were read"),
+        text(&o).0.contains("6 of 12 sessions were read"),
         "{:?}",
         text(&o)
     );

@@ -73,7 +73,7 @@ fn reproduce_refuses_impossible_studies() {
     );
     fails_with(
         &pdff(&["reproduce", "--urdf", "urdf/human.urdf", "urdf/human.urdf"]),
-        1,
+        2,
         &["two arms"],
     );
 }

@@ -6,7 +6,7 @@ use crate::common::*;
 use crate::helpers::*;
 
 #[test]
-fn a_stopped_study_resumes_to_the_same_bytes_as_an_uninterrupted_one() {
+fn a_partly_computed_study_resumes_to_the_same_bytes_as_an_uninterrupted_one() {
     let dir = tempfile::tempdir().unwrap();
     let (whole, parts) = (dir.path().join("whole"), dir.path().join("parts"));
     let o = small_study(&whole, &[]);
@@ -14,27 +14,20 @@ fn a_stopped_study_resumes_to_the_same_bytes_as_an_uninterrupted_one() {
     // 2 presets x 2 arms x 2 targets x 3 sessions.
     assert_eq!(session_files(&whole), 24);
 
-    fails_with(&small_study(&parts, &["--stop-after", "5"]), 1, &["--resume"]);
+    // A study stopped halfway holds some of its sessions and no report:
+    // one shard of four stores 6 of them.
+    let o = small_study(&parts, &["--shard", "1/4"]);
+    assert!(o.status.success(), "{:?}", text(&o));
     assert_eq!(
         session_files(&parts),
-        5,
-        "exactly the computed sessions are stored"
+        6,
+        "exactly the shard's sessions are stored"
     );
     assert!(!parts.join("REPORT.md").exists());
-    fails_with(
-        &small_study(&parts, &["--stop-after", "7", "--resume"]),
-        1,
-        &["--resume"],
-    );
-    assert_eq!(
-        session_files(&parts),
-        12,
-        "a resumed run adds to the stored sessions"
-    );
     let o = small_study(&parts, &["--resume"]);
     let (out, err) = text(&o);
     assert!(o.status.success(), "{err}");
-    assert!(out.contains("12 of 24 sessions were read"), "{out}");
+    assert!(out.contains("6 of 24 sessions were read"), "{out}");
     same_tree(&whole, &parts);
 
     // A damaged session file is computed again, with a warning.
@@ -52,11 +45,24 @@ fn a_stopped_study_resumes_to_the_same_bytes_as_an_uninterrupted_one() {
     same_tree(&whole, &parts);
 }
 
+/// Sends `signal` (`STOP`, `KILL`) to process `pid`.
+#[cfg(unix)]
+fn signal(pid: u32, signal: &str) {
+    let status = Command::new("kill")
+        .args([&format!("-{signal}"), &pid.to_string()])
+        .status()
+        .unwrap();
+    assert!(status.success(), "kill -{signal} {pid}");
+}
+
+#[cfg(unix)]
 #[test]
 fn a_killed_study_resumes_to_the_same_bytes_as_an_uninterrupted_one() {
     let dir = tempfile::tempdir().unwrap();
     let (whole, killed) = (dir.path().join("whole"), dir.path().join("killed"));
-    // 3 arms x 20 targets x 10 sessions of 20 updates, one preset.
+    // 3 arms x 20 targets x 10 sessions of 20 updates, one preset, over
+    // four seeds on one thread: seconds of work, so that the kill comes
+    // long before the end.
     let study = |out: &std::path::Path| -> Vec<String> {
         [
             "reproduce",
@@ -64,6 +70,10 @@ fn a_killed_study_resumes_to_the_same_bytes_as_an_uninterrupted_one() {
             "paper",
             "--updates",
             "20",
+            "--seeds",
+            "1..4",
+            "--threads",
+            "1",
             "--no-timings",
             "-q",
             "--out",
@@ -73,37 +83,39 @@ fn a_killed_study_resumes_to_the_same_bytes_as_an_uninterrupted_one() {
         .chain([out.display().to_string()])
         .collect()
     };
-    // One worker that stops making progress once 37 sessions are stored
-    // (the hidden --hang-after): the kill then comes at a known point, not
-    // at whatever a polling loop happened to see.
-    const STORED: usize = 37;
-    let mut killed_run = study(&killed);
-    killed_run.extend(["--threads", "1", "--hang-after", "37"].map(String::from));
     let mut child = Command::new(env!("CARGO_BIN_EXE_pdff"))
-        .args(&killed_run)
+        .args(study(&killed))
         .current_dir(root())
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::null())
         .spawn()
         .unwrap();
+    // Once sessions are stored the process is frozen (SIGSTOP), so the
+    // folder holds a known number of them when it is killed (SIGKILL: no
+    // chance to clean up, as when a machine's job limit strikes).
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(120);
-    while session_files(&killed) < STORED {
-        if let Some(status) = child.try_wait().unwrap() {
-            panic!("the study ended before it was killed: {status}");
-        }
+    while session_files(&killed) < 3 {
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "the study ended before it was stopped"
+        );
         assert!(std::time::Instant::now() < deadline, "no progress in 2 minutes");
-        std::thread::sleep(std::time::Duration::from_millis(20));
+        std::thread::sleep(std::time::Duration::from_millis(5));
     }
-    // Child::kill is SIGKILL on unix (TerminateProcess elsewhere): no
-    // chance to clean up, as when a machine's job limit strikes.
-    child.kill().unwrap();
+    signal(child.id(), "STOP");
+    let stored = session_files(&killed);
+    signal(child.id(), "KILL");
     let status = child.wait().unwrap();
     assert!(!status.success(), "killed, not finished: {status}");
     assert!(!killed.join("REPORT.md").exists());
+    assert!(
+        stored < 600,
+        "{stored} sessions: the first seed's study was not done"
+    );
     assert_eq!(
         session_files(&killed),
-        STORED,
-        "exactly the sessions stored before the hang"
+        stored,
+        "the frozen process wrote nothing more"
     );
 
     let o = pdff(&study(&whole).iter().map(String::as_str).collect::<Vec<_>>());
@@ -114,9 +126,18 @@ fn a_killed_study_resumes_to_the_same_bytes_as_an_uninterrupted_one() {
     let (out, err) = text(&o);
     assert!(o.status.success(), "{err}");
     assert!(
-        out.contains(&format!("{STORED} of 600 sessions were read")),
+        out.contains(&format!("{stored} of 600 sessions were read")),
         "{out}"
     );
+    // A temporary file a kill left behind (a session being written) is not
+    // part of the study.
+    let leftovers: Vec<String> = tree(&killed)
+        .into_keys()
+        .filter(|k| k.ends_with(".tmp"))
+        .collect();
+    for k in &leftovers {
+        std::fs::remove_file(killed.join(k)).unwrap();
+    }
     same_tree(&whole, &killed);
 }
 

@@ -158,8 +158,17 @@ fn ablate_runs_every_combination_and_resumes() {
     );
     let o = run(&["--resume", "--seed", "2", "--force"]);
     assert!(text(&o).0.contains("(0 read from the folder)"), "{:?}", text(&o));
-    fails_with(&run(&["--preset", "paper"]), 2, &["leave out --preset"]);
-    fails_with(&run(&["--covariance", "matlab2013"]), 2, &["switches"]);
+    // The ablation sets the preset's switches itself: it has no such flags.
+    fails_with(
+        &run(&["--preset", "paper"]),
+        2,
+        &["unexpected argument '--preset'"],
+    );
+    fails_with(
+        &run(&["--covariance", "matlab2013"]),
+        2,
+        &["unexpected argument '--covariance'"],
+    );
 }
 
 #[test]
@@ -170,9 +179,9 @@ fn sweep_generates_loadable_arms_and_a_figure() {
         "sweep",
         "--steps",
         "5",
-        "--sweep-targets",
+        "--targets",
         "2",
-        "--sweep-sessions",
+        "--sessions",
         "1",
         "--updates",
         "15",
@@ -296,6 +305,6 @@ fn map_writes_a_heat_map_and_table_and_resumes_bit_for_bit() {
     fails_with(&map(&["--margin", "0.9"]), 2, &["freeing margin"]);
     fails_with(&map(&["--hold", "0"]), 2, &["freeing hold"]);
     fails_with(&map(&["--from", "-1"]), 2, &["sweep ratios"]);
-    fails_with(&map(&["--mode", "dynamic"]), 2, &["kinematic studies only"]);
+    fails_with(&map(&["--mode", "dynamic"]), 2, &["unexpected argument '--mode'"]);
     assert!(!bad.exists(), "a refused map writes nothing");
 }

@@ -52,9 +52,11 @@ fn a_sharded_paper_with_its_seeds_ablation_and_sweep_gives_the_unsharded_bytes()
     let o = run(&parts, &["--shard", "2/3"]);
     let (stdout, err) = text(&o);
     assert!(o.status.success(), "{err}");
-    // 2 seeds x 2 presets x 3 arms x 2 sessions, 128 variants, 12 sweep arms.
+    // 2 seeds x 2 presets x 3 arms x 2 sessions (a seed's 12 sessions are
+    // its pieces 0 to 11, shard 2 of 3 owns 1, 4, 7 and 10), 128 variants,
+    // 12 sweep arms.
     assert!(
-        stdout.contains("12 of 24 sessions")
+        stdout.contains("8 of 24 sessions")
             && stdout.contains("43 of 128 ablation variants")
             && stdout.contains("4 of 12 sweep arms"),
         "{stdout}"
@@ -87,9 +89,9 @@ fn small_sweep(out: &Path, extra: &[&str]) -> std::process::Output {
         "sweep",
         "--steps",
         "4",
-        "--sweep-targets",
+        "--targets",
         "2",
-        "--sweep-sessions",
+        "--sessions",
         "1",
         "--updates",
         "10",
@@ -116,7 +118,7 @@ fn sharded_ablations_sweeps_and_maps_give_the_unsharded_bytes() {
     }
     let o = ablate(&dir.path().join("one"), &["--shard", "3/5"]);
     assert!(
-        text(&o).0.contains("shard 3/5: 26 of 128 variants"),
+        text(&o).0.contains("shard 3/5: 26 of 128 ablation variants"),
         "{:?}",
         text(&o)
     );
@@ -226,7 +228,7 @@ fn a_shard_of_another_study_is_refused_and_changes_nothing() {
     fails_with(
         &small_study(&out, &["--shard", "1/2", "--rerun", "spawn"]),
         2,
-        &["--rerun", "final --resume run"],
+        &["--rerun", "final run (--resume), not to a shard"],
     );
 }
 

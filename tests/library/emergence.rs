@@ -5,8 +5,9 @@
 use pdff::analysis::arm_sensitivity;
 use pdff::analysis::freeing::{FreeingRule, freeing};
 use pdff::analysis::mechanism::sensitivity_freeing_correlation;
-use pdff::analysis::optimizers::{Contender, compare_optimizers};
+use pdff::analysis::optimizers::compare_optimizers;
 use pdff::prelude::*;
+use pdff::study::Optimizer;
 use pdff::study::{Algorithm, Experiment, Silent, StudyConfig};
 
 /// The 2013 preset on 5 of the paper's targets, 4 sessions each, 60 updates.
@@ -21,16 +22,16 @@ fn small_study() -> StudyConfig {
 #[test]
 fn the_fixed_control_frees_nothing_and_pibb_frees_the_human_shoulder() {
     let human = vec![("human".to_string(), Morphology::paper(PaperArm::Human).unwrap())];
-    let contenders = [
-        Contender::PiBB,
-        Contender::FixedSigma,
-        Contender::CmaEs,
-        Contender::CrossEntropy,
+    let optimizers = [
+        Optimizer::PiBB,
+        Optimizer::FixedSigma,
+        Optimizer::CmaEs,
+        Optimizer::CrossEntropy,
     ];
     let runs = compare_optimizers(
         &human,
         &small_study(),
-        &contenders,
+        &optimizers,
         FreeingRule::default(),
         &Silent,
     )
@@ -38,12 +39,12 @@ fn the_fixed_control_frees_nothing_and_pibb_frees_the_human_shoulder() {
     assert_eq!(runs.len(), 4);
     let [pibb, fixed, cma, cem] = [&runs[0], &runs[1], &runs[2], &runs[3]];
     assert_eq!(
-        (pibb.contender, fixed.contender, cma.contender, cem.contender),
+        (pibb.optimizer, fixed.optimizer, cma.optimizer, cem.optimizer),
         (
-            Contender::PiBB,
-            Contender::FixedSigma,
-            Contender::CmaEs,
-            Contender::CrossEntropy
+            Optimizer::PiBB,
+            Optimizer::FixedSigma,
+            Optimizer::CmaEs,
+            Optimizer::CrossEntropy
         )
     );
     // PI^BB: the shoulder is freed first, early.
@@ -77,7 +78,7 @@ fn the_fixed_control_frees_nothing_and_pibb_frees_the_human_shoulder() {
     // equal weights on the 10 best make smaller steps; measured: a median
     // error of 0.26 of the reach here).
     for r in [pibb, fixed, cma] {
-        assert!(r.median_error < 0.05, "{:?}: {}", r.contender, r.median_error);
+        assert!(r.median_error < 0.05, "{:?}: {}", r.optimizer, r.median_error);
     }
     assert!(cem.median_error.is_finite() && cem.median_error < 1.0);
     assert!(
@@ -92,7 +93,7 @@ fn the_fixed_control_frees_nothing_and_pibb_frees_the_human_shoulder() {
 fn cmaes_studies_give_the_same_bits_on_one_thread_and_on_two() {
     let arm = Morphology::paper(PaperArm::Equidistant).unwrap();
     let mut study = small_study();
-    study.session = Contender::CmaEs.session(&study.session);
+    study.session = Optimizer::CmaEs.session(&study.session);
     assert_eq!(study.session.algorithm, Algorithm::CmaEs);
     let on = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new()

@@ -239,14 +239,29 @@ fn a_dynamic_study_is_the_same_on_one_thread_and_on_two() {
     assert_ne!(k.sessions, one.sessions, "the mode matters");
 }
 
+/// Collects a plan's notices.
+#[derive(Default)]
+struct Notices(std::sync::Mutex<Vec<String>>);
+
+impl pdff::study::StudyObserver for Notices {
+    fn notice(&self, message: &str) {
+        self.0.lock().unwrap().push(message.to_string());
+    }
+}
+
 #[test]
-fn the_paper_as_one_library_call_holds_pdff_papers_defaults() {
-    use pdff::reproduce::{Ablation, Extent, Reproduction};
+fn the_paper_plan_holds_pdff_papers_defaults() {
+    use pdff::reproduce::plan::{Arms, PaperPlan};
+    use pdff::reproduce::{Ablation, Extent};
     let arms: Vec<(String, Morphology)> = PaperArm::ALL
         .into_iter()
         .map(|a| (a.name().to_string(), Morphology::paper(a).unwrap()))
         .collect();
-    let paper = Reproduction::paper(arms.clone(), "out");
+    let mut plan = PaperPlan::default();
+    plan.study.folder = pdff::reproduce::Folder::new("out");
+    let notices = Notices::default();
+    let paper = plan.resolve(&notices).unwrap();
+    assert!(notices.0.lock().unwrap().is_empty());
     assert_eq!(paper.extent, Extent::paper());
     assert_eq!(paper.seeds, (1..=10).collect::<Vec<u64>>());
     assert_eq!(paper.runs.len(), 2, "both presets");
@@ -258,7 +273,7 @@ fn the_paper_as_one_library_call_holds_pdff_papers_defaults() {
     assert_eq!(sweep.config.session.policy, Preset::Matlab2013.config().policy);
     let emergence = paper.emergence.as_ref().expect("where PDFF emerges");
     assert_eq!((emergence.map.ratios.len(), emergence.map.joints.len()), (9, 8));
-    assert_eq!((emergence.arms.len(), emergence.contenders.len()), (3, 5));
+    assert_eq!((emergence.arms.len(), emergence.optimizers.len()), (3, 5));
     assert_eq!(emergence.map.config, sweep.config);
     // Every session it will go through: ten seeds of both presets' 3 x 200,
     // 128 variants of 3 x 200, 12 sweep arms of 200, 72 map arms of 200 and
@@ -267,15 +282,26 @@ fn the_paper_as_one_library_call_holds_pdff_papers_defaults() {
         paper.planned_sessions(),
         10 * 2 * 3 * 200 + Ablation::VARIANTS * 3 * 200 + 12 * 200 + 72 * 200 + 3 * 5 * 200
     );
-    paper.validate().unwrap();
-    // Without the paper's three arms there is no ablation, and it says why.
-    let two = Reproduction::paper(arms[..2].to_vec(), "out");
-    assert!(two.ablation.is_none() && two.emergence.is_none());
-    let why = Ablation::beside(&two, Preset::Paper.config(), 1).unwrap_err();
-    assert!(why.contains("three arms"), "{why}");
+    // Without the paper's three arms there is no ablation and no map, and
+    // the plan says why.
+    let mut two = plan.clone();
+    two.study.arms = Arms::Given(arms[..2].to_vec());
+    let notices = Notices::default();
+    let r = two.resolve(&notices).unwrap();
+    assert!(r.ablation.is_none() && r.emergence.is_none());
+    let said = notices.0.lock().unwrap().join("\n");
+    assert!(
+        said.contains("the ablation needs the paper's three arms"),
+        "{said}"
+    );
+    assert!(
+        said.contains("compares optimizers on the paper's three arms"),
+        "{said}"
+    );
     // A shard's share of the sessions.
-    let mut shard = Reproduction::paper(arms, "out");
-    shard.shard = Some(pdff::study::Shard::new(1, 4).unwrap());
+    let mut shard = plan.clone();
+    shard.study.folder.shard = Some(pdff::study::Shard::new(1, 4).unwrap());
+    let shard = shard.resolve(&notices).unwrap();
     assert!(shard.planned_sessions() < paper.planned_sessions() / 3);
 }
 

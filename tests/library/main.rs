@@ -13,6 +13,7 @@ mod mechanics;
 mod morphology;
 mod optimizer;
 mod packages;
+mod plans;
 #[cfg(feature = "rerun")]
 mod rerun;
 #[cfg(feature = "rerun")]

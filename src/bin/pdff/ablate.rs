@@ -1,24 +1,17 @@
 //! `pdff ablate`: the factorial ablation of the seven paper-vs-code
-//! switches (SPEC §7), 128 studies of the paper's three arms.
+//! switches, 128 studies of the paper's three arms, through the library's
+//! [`AblationPlan`].
 
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
-use anyhow::{Result, bail};
+use anyhow::Result;
 use clap::Args;
 
-use pdff::reproduce::{Ablation, Outcome, ablate};
-use pdff::sim::Kinematics;
-use pdff::study::{
-    DEFAULT_SESSIONS_PER_TARGET, Mode, Preset, SessionResult, Shard, StudyConfig, StudyObserver,
-};
+use pdff::reproduce::plan::{AblationPlan, Arms, on_threads};
+use pdff::reproduce::{Ablation, ablate};
+use pdff::study::DEFAULT_SESSIONS_PER_TARGET;
 
-use crate::args::{
-    LearningOptions, Notices, UrdfOptions, check_threads, load_arms, pick_targets, print_shard_stored,
-};
-
-/// The variants, as the library counts them.
-const VARIANTS: usize = Ablation::VARIANTS;
+use crate::args::{NumericArgs, Progress, StudyArgs, complete, session_options};
 
 /// `pdff ablate`.
 #[derive(Args, Debug)]
@@ -36,108 +29,47 @@ pub struct AblateArgs {
     /// Master seed (the same for every variant).
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Output folder: the ablation writes OUT/ablation/ (variants, tables, figure, ABLATION.md).
-    #[arg(long, default_value = "results")]
-    pub out: PathBuf,
-    /// Worker threads (0: one per core). The results do not depend on it.
-    #[arg(long, default_value_t = 0)]
-    pub threads: usize,
-    /// Reuse the variants already stored in OUT/ablation/variants/ (same configuration only).
-    #[arg(long)]
-    pub resume: bool,
-    /// Write into (or resume) a folder whose OUT/ablation/study.json records another ablation; its
-    /// stored variants of another configuration are recomputed, never reused.
-    #[arg(long)]
-    pub force: bool,
     /// How many of the best variants the ranking in ABLATION.md shows (the paper and the 2013
     /// code are always shown).
     #[arg(long, default_value_t = 10)]
     pub shown: usize,
-    /// No progress, only the summary.
-    #[arg(long, short)]
-    pub quiet: bool,
-    /// Compute only shard I of N of the variants (1-based: those whose index is I-1 modulo N)
-    /// into OUT/ablation/variants/, which all shards share; no tables. When every shard is
-    /// done, the same command with --resume instead of --shard writes them.
-    #[arg(long, value_parser = crate::args::parse_shard, value_name = "I/N")]
-    pub shard: Option<pdff::study::Shard>,
+    /// The ablation writes OUT/ablation/ (variants, tables, figure, ABLATION.md); its
+    /// pieces are the 128 variants.
     #[command(flatten)]
-    pub learning: LearningOptions,
+    pub study: StudyArgs,
+    /// The numbers every variant shares (each variant sets the preset's switches itself).
+    #[command(flatten)]
+    pub numeric: NumericArgs,
 }
 
-/// Counts computed sessions for a progress line.
-struct Count(AtomicUsize, usize, bool);
-
-impl StudyObserver for Count {
-    fn session_done(&self, _arm: &str, _r: &SessionResult) {
-        let n = self.0.fetch_add(1, Ordering::Relaxed) + 1;
-        if !self.2 && n.is_multiple_of((self.1 / 20).max(1)) {
-            eprintln!("ablation: {n} of {} sessions", self.1);
-        }
-    }
-
-    fn notice(&self, message: &str) {
-        Notices.notice(message);
+impl AblateArgs {
+    /// The library's plan.
+    pub fn plan(&self) -> AblationPlan {
+        let mut p = AblationPlan::default();
+        p.arms = Arms::files_or_paper(&self.urdf);
+        p.session = session_options(None, None, &self.numeric, None);
+        p.targets = self.targets;
+        p.sessions = self.sessions;
+        p.seed = self.seed;
+        p.shown = self.shown;
+        p.folder = self.study.folder();
+        p.threads = self.study.threads;
+        p
     }
 }
 
 /// Runs `pdff ablate`.
 pub fn run(args: &AblateArgs) -> Result<()> {
-    check_threads(args.threads)?;
-    if args.learning.preset.is_some() || !args.learning.switches().is_empty() {
-        bail!(crate::UsageError(
-            "the ablation sets every switch (and so the preset) itself: leave out --preset and the switches"
-                .into()
-        ));
-    }
-    if args.learning.optimizer.is_some() {
-        bail!(crate::UsageError(
-            "the ablation's switches are PI^BB's (SPEC §7): leave out --optimizer".into()
-        ));
-    }
-    if !matches!(args.learning.dynamics.mode()?, Mode::Kinematic) {
-        bail!(crate::UsageError(
-            "the ablation runs kinematic studies only: leave out --mode dynamic".into()
-        ));
-    }
-    let targets = pick_targets(args.targets)?;
-    let arms = load_arms(&args.urdf, &UrdfOptions::default())?;
-    let session = args
-        .learning
-        .config(Preset::Paper, Kinematics::Analytic, &Mode::Kinematic);
-    let mut a = Ablation::new(
-        arms,
-        StudyConfig::new(session, targets, args.sessions, args.seed),
-        &args.out,
+    let a = args.plan().resolve()?;
+    let progress = Progress::new(
+        a.sessions(a.shard.unwrap_or_else(pdff::study::Shard::whole)),
+        args.study.quiet,
     );
-    a.resume = args.resume;
-    a.force = args.force;
-    a.shown = args.shown;
-    a.shard = args.shard;
-    let count = Count(
-        AtomicUsize::new(0),
-        a.sessions(args.shard.unwrap_or_else(Shard::whole)),
-        args.quiet,
-    );
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.threads)
-        .build()?;
     let started = std::time::Instant::now();
-    let done = match pool.install(|| ablate(&a, &count))? {
-        Outcome::Complete(done) => done,
-        Outcome::Shard(report) => {
-            let folder = args.out.join("ablation/variants");
-            let total = (VARIANTS, "variants");
-            print_shard_stored(
-                report.shard,
-                report.variants,
-                total,
-                &folder,
-                started,
-                "the tables",
-            );
-            return Ok(());
-        }
+    let outcome = on_threads(args.study.threads, || ablate(&a, &progress));
+    progress.finish();
+    let Some(done) = complete(outcome?, &args.study.out, started) else {
+        return Ok(());
     };
     let mut ranked = done.analysis.variants.clone();
     ranked.sort_by(|x, y| x.score.total_cmp(&y.score));
@@ -172,10 +104,10 @@ pub fn run(args: &AblateArgs) -> Result<()> {
     );
     println!(
         "{} variants ({} read from the folder) in {:.1} s; wrote {}",
-        done.analysis.variants.len(),
+        Ablation::VARIANTS,
         done.resumed,
         started.elapsed().as_secs_f64(),
-        args.out.join("ablation/ABLATION.md").display()
+        args.study.out.join("ablation/ABLATION.md").display()
     );
     Ok(())
 }

@@ -1,14 +1,14 @@
-//! `pdff sensitivity` (E2) and `pdff interactions` (E3) alone.
+//! `pdff sensitivity` (E2) and `pdff interactions` (E3) alone, through the
+//! library's [`AnalysisPlan`].
 
 use std::path::PathBuf;
 
 use anyhow::Result;
 use clap::Args;
 
-use pdff::analysis::Analyses;
-use pdff::output::write_analyses;
+use pdff::reproduce::plan::{Analysis, AnalysisPlan, Arms, on_threads};
 
-use crate::args::{UrdfOptions, load_arms};
+use crate::args::UrdfOptions;
 
 /// `pdff sensitivity` and `pdff interactions`.
 #[derive(Args, Debug)]
@@ -28,19 +28,37 @@ pub struct AnalysisArgs {
     /// Output folder.
     #[arg(long, default_value = "results")]
     pub out: PathBuf,
+    /// Worker threads (0: one per core). The results do not depend on it.
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+    /// Print only where the tables went.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+impl AnalysisArgs {
+    /// The library's plan of `analysis`.
+    pub fn plan(&self, analysis: Analysis) -> AnalysisPlan {
+        let mut p = AnalysisPlan::new(analysis);
+        p.arms = Arms::files_or_paper(&self.urdf);
+        p.loader = self.urdf_options.loader();
+        p.draws = self.draws;
+        p.seed = self.seed;
+        p.out = self.out.clone();
+        p
+    }
 }
 
 /// Runs E3 (`interactions`) or E2 and writes its files.
 pub fn run(args: &AnalysisArgs, interactions: bool) -> Result<()> {
-    let arms = load_arms(&args.urdf, &args.urdf_options)?;
-    let a = if interactions {
-        Analyses::default().with_interactions(&arms, args.draws, args.seed)?
+    let plan = args.plan(if interactions {
+        Analysis::Interactions
     } else {
-        Analyses::default().with_sensitivity(&arms)?
-    };
-    write_analyses(&args.out, &a)?;
+        Analysis::Sensitivity
+    });
+    let a = on_threads(args.threads, || plan.run())?;
     if interactions {
-        for (name, i) in &a.interactions {
+        for (name, i) in a.interactions.iter().filter(|_| !args.quiet) {
             println!("{name:<16} median {:.3}", i.median);
             for (p, row) in i.ratio.iter().enumerate() {
                 let cells: Vec<String> = row
@@ -58,7 +76,7 @@ pub fn run(args: &AnalysisArgs, interactions: bool) -> Result<()> {
         }
         println!("wrote {}", args.out.join("interactions.csv").display());
     } else {
-        for (name, _, v) in &a.sensitivity {
+        for (name, _, v) in a.sensitivity.iter().filter(|_| !args.quiet) {
             let cells: Vec<String> = v.iter().map(|x| format!("{x:.3}")).collect();
             println!("{name:<16} {}", cells.join(" "));
         }

@@ -8,8 +8,9 @@ use clap::Args;
 
 use pdff::model::{Morphology, Note};
 use pdff::output::rounded;
+use pdff::reproduce::plan::ArmChoice;
 
-use crate::args::{UrdfOptions, load};
+use crate::args::UrdfOptions;
 use crate::error_chain;
 
 /// `pdff inspect`.
@@ -104,13 +105,14 @@ pub fn run(args: &InspectArgs) -> Result<()> {
         )
         .into());
     }
+    let loader = args.urdf_options.loader();
     let mut failed = 0;
     for path in &paths {
-        match load(path, &args.urdf_options) {
-            Ok(m) => print(path, &m),
+        match ArmChoice::File(path.to_path_buf()).resolve(&loader) {
+            Ok((m, _)) => print(path, &m),
             Err(e) => {
                 failed += 1;
-                eprintln!("error: {}", error_chain(&e));
+                eprintln!("error: {}", error_chain(&e.into()));
             }
         }
     }

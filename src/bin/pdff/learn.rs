@@ -1,4 +1,4 @@
-//! `pdff learn`: one session.
+//! `pdff learn`: one session, through the library's [`LearnPlan`].
 
 use std::path::PathBuf;
 
@@ -10,10 +10,13 @@ use pdff::learn::Cost;
 use pdff::model::Note;
 use pdff::optim::{Flow, Observer, UpdateState};
 use pdff::output::{session_csv, write_result};
-use pdff::sim::Kinematics;
-use pdff::study::{Mode, Preset, REACHED_FRACTION, Session};
+use pdff::reproduce::plan::{ArmChoice, LearnPlan};
+use pdff::study::{Mode, REACHED_FRACTION};
 
-use crate::args::{LearningOptions, RerunArgs, UrdfOptions, load_or_human, parse_point};
+use crate::args::{
+    DynamicsArgs, NumericArgs, OptimizerArgs, PresetArgs, RerunArgs, UrdfOptions, parse_point,
+    session_options,
+};
 use crate::live::{finish_live, open_live};
 
 /// `pdff learn`.
@@ -36,10 +39,37 @@ pub struct LearnArgs {
     /// Print only the final result.
     #[arg(long, short)]
     pub quiet: bool,
+    /// The preset (default: paper) and its switches.
     #[command(flatten)]
-    pub learning: LearningOptions,
+    pub preset: PresetArgs,
+    #[command(flatten)]
+    pub optimizer: OptimizerArgs,
+    #[command(flatten)]
+    pub numeric: NumericArgs,
+    #[command(flatten)]
+    pub dynamics: DynamicsArgs,
     #[command(flatten)]
     pub rerun: RerunArgs,
+}
+
+impl LearnArgs {
+    /// The library's plan.
+    pub fn plan(&self) -> LearnPlan {
+        let mut p = LearnPlan::default();
+        if let Some(path) = &self.urdf {
+            p.arm = ArmChoice::File(path.clone());
+        }
+        p.loader = self.urdf_options.loader();
+        p.target = self.target;
+        p.seed = self.seed;
+        p.session = session_options(
+            Some(&self.preset),
+            Some(&self.optimizer),
+            &self.numeric,
+            Some(&self.dynamics),
+        );
+        p
+    }
 }
 
 /// Prints one line every `every` updates.
@@ -70,15 +100,14 @@ impl Observer<Cost> for Progress {
 
 /// Runs `pdff learn`.
 pub fn learn(args: &LearnArgs) -> Result<()> {
-    let (morphology, source) = load_or_human(args.urdf.as_deref(), &args.urdf_options)?;
-    let target = args.target;
-    let mode = args.learning.dynamics.mode()?;
-    let config = args.learning.config(
-        args.learning.preset.map_or(Preset::Paper, Preset::from),
-        Kinematics::Rapier,
-        &mode,
+    let learning = args.plan().resolve()?;
+    let (morphology, source, target, config) = (
+        &learning.morphology,
+        &learning.source,
+        learning.target,
+        &learning.config,
     );
-    let session = Session::new(&morphology, target, config.clone(), args.seed)?;
+    let session = learning.session()?;
     let dynamic = matches!(config.mode, Mode::Dynamic(_));
     for note in &morphology.info().notes {
         // Unlimited joints matter in dynamic mode only: there they are a warning.
@@ -88,14 +117,8 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
             eprintln!("note: {note}");
         }
     }
-    let distance = target[0].hypot(target[1]);
-    if distance > morphology.total_length() * (1.0 + 1e-9) {
-        eprintln!(
-            "warning: target ({}, {}) is {distance:.3} from the base, beyond the arm's reach {:.3}; learning runs anyway",
-            target[0],
-            target[1],
-            morphology.total_length()
-        );
+    for notice in learning.notices() {
+        eprintln!("warning: {notice}");
     }
     if !args.quiet {
         eprintln!(
@@ -115,18 +138,13 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
                     "dynamic ({}, gravity {} {:?} m/s² in the plane, {} substep(s), {} obstacle(s))",
                     d.controller.label(),
                     d.gravity.name(),
-                    d.gravity.in_plane(&morphology),
+                    d.gravity.in_plane(morphology),
                     d.substeps,
                     d.obstacles.len()
                 ),
             },
-            match args
-                .learning
-                .optimizer
-                .map(pdff::analysis::optimizers::Contender::from)
-            {
-                Some(o) if o != pdff::analysis::optimizers::Contender::PiBB =>
-                    format!(", optimizer {}", o.name()),
+            match learning_optimizer(args) {
+                Some(o) if o != pdff::study::Optimizer::PiBB => format!(", optimizer {}", o.name()),
                 _ => String::new(),
             }
         );
@@ -140,7 +158,7 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
         morphology.name(),
         target[0],
         target[1],
-        args.seed
+        learning.seed
     );
     let live = open_live(
         &args.rerun,
@@ -149,7 +167,7 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
     )?;
     let mut viewer = match &live {
         Some(live) => {
-            for note in live.shape_notes(&morphology) {
+            for note in live.shape_notes(morphology) {
                 eprintln!("rerun: {note}");
             }
             live.show_session(&session, "", &title)?;
@@ -221,4 +239,9 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
         println!("wrote {}", out.display());
     }
     finish_live(live)
+}
+
+/// The optimizer asked for.
+fn learning_optimizer(args: &LearnArgs) -> Option<pdff::study::Optimizer> {
+    args.optimizer.optimizer.map(pdff::study::Optimizer::from)
 }

@@ -14,10 +14,12 @@ use pdff::observer::{Delivery, Live};
 
 use crate::args::RerunArgs;
 
-/// Opens the live stream asked for, telling the user where it goes.
+/// Opens the live stream asked for (its timeout checked by the library),
+/// telling the user where it goes.
 pub fn open_live(args: &RerunArgs, name: &str, fallback: &Path) -> Result<Option<Live>> {
-    let timeout = args.timeout()?;
-    let live = Live::open(&args.rerun, name, fallback)?.map(|l| l.with_timeout(timeout));
+    let stream = args.stream([1, 1]);
+    let timeout = stream.timeout()?;
+    let live = stream.open(name, fallback)?;
     if let Some(live) = &live {
         if let Some(notice) = live.notice() {
             eprintln!("rerun: {notice}");

@@ -22,7 +22,7 @@ use clap::{Parser, Subcommand};
 use pdff::error::{Error, ParameterError, StoreError};
 use pdff::model::PaperArm;
 
-use crate::args::PaperArmArg;
+use crate::urdf::PaperArmArg;
 
 /// Proximodistal freezing and freeing of degrees of freedom (Stulp & Oudeyer):
 /// planar URDF arms learning to reach with PI^BB.
@@ -47,13 +47,16 @@ enum Command {
     /// Writes under --out: per-update curves (curves_ARM.csv), every
     /// session's lambda curves (sessions_ARM.csv), the results figure per arm
     /// (figure_ARM.svg), summary.json and REPORT.md with the published
-    /// numbers beside the measured ones. By default both presets run.
+    /// numbers beside the measured ones. By default both presets run (in
+    /// dynamic mode, the paper's alone).
     Reproduce(study::ReproduceArgs),
     /// The whole paper in one folder: the E1 study of reproduce (both presets),
-    /// the sensitivity (E2) and interaction (E3) analyses, the DTW variance
-    /// figure, the task figure and the PI^BB illustration, with REPORT.md
-    /// embedding every figure and the published numbers beside ours.
-    Paper(study::ReproduceArgs),
+    /// replicated over 10 seeds, the sensitivity (E2) and interaction (E3)
+    /// analyses, the DTW variance figure, the task figure and the PI^BB
+    /// illustration, then the factorial ablation, the morphology sweep and
+    /// "Where PDFF emerges", with REPORT.md embedding every figure and the
+    /// published numbers beside ours.
+    Paper(study::PaperArgs),
     /// Sensitivity analysis (E2): per arm and joint, the mean over the 20
     /// targets of the reach cost of the straight arm minus that with the
     /// joint at π/10. Writes sensitivity.csv, sensitivity.svg, analyses.md.
@@ -63,7 +66,7 @@ enum Command {
     /// interactions.svg, analyses.md.
     Interactions(analyses::AnalysisArgs),
     /// Factorial ablation: all 128 combinations of the seven switches between the paper's text
-    /// and the authors' 2013 code (SPEC §7), each an E1 study of the three paper arms with the
+    /// and the authors' 2013 code (the guide's presets chapter), each an E1 study of the three paper arms with the
     /// same seeds, scored against the published numbers; main effects, interactions, a heat map.
     ///
     /// Writes OUT/ablation/: variants.csv, effects.csv, effects.svg, ABLATION.md; every finished
@@ -116,8 +119,9 @@ enum Command {
     },
 }
 
-/// An error and its causes, each once: a library error's message often
-/// quotes its source already.
+/// An error and its causes, each once (a library error's message often
+/// quotes its source already), with the library's parameters spelled as
+/// this command line's flags.
 pub(crate) fn error_chain(e: &anyhow::Error) -> String {
     let mut message = String::new();
     for cause in e.chain().map(|c| c.to_string()) {
@@ -128,7 +132,52 @@ pub(crate) fn error_chain(e: &anyhow::Error) -> String {
             message.push_str(&cause);
         }
     }
-    message
+    flags(&message)
+}
+
+/// `message` with every parameter the library writes in backticks
+/// (`` `lambda_init` ``) spelled as this command line's flag
+/// (`--lambda-init`).
+pub(crate) fn flags(message: &str) -> String {
+    let mut out = String::with_capacity(message.len());
+    let mut rest = message;
+    while let Some(start) = rest.find('`') {
+        out.push_str(&rest[..start]);
+        let after = &rest[start + 1..];
+        match after.find('`') {
+            Some(end) if is_parameter(&after[..end]) => {
+                out.push_str(&flag(&after[..end]));
+                rest = &after[end + 1..];
+            }
+            _ => {
+                out.push('`');
+                rest = after;
+            }
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
+/// Whether `name` is a parameter name (snake case).
+fn is_parameter(name: &str) -> bool {
+    !name.is_empty()
+        && name
+            .chars()
+            .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
+}
+
+/// The flag of the library's parameter `name`.
+fn flag(name: &str) -> String {
+    match name {
+        // The library's switches on by default are flags that turn them off.
+        "ablation" | "sweep" | "map" | "timings" => format!("--no-{name}"),
+        "obstacle_file" => "--obstacles".to_string(),
+        "obstacles" => "--obstacle".to_string(),
+        "kinematics" => "--fk".to_string(),
+        "switches" => "the switches (--basis-form, --comfort, ...)".to_string(),
+        _ => format!("--{}", name.replace('_', "-")),
+    }
 }
 
 /// A usage error found by the binary itself (exit code 2).
@@ -150,7 +199,8 @@ fn is_usage_error(e: &anyhow::Error) -> bool {
             || c.downcast_ref::<UsageError>().is_some()
             || c.downcast_ref::<StoreError>().is_some_and(store)
             || match c.downcast_ref::<Error>() {
-                Some(Error::Parameter(_)) => true,
+                Some(Error::Parameter(_) | Error::Request(_)) => true,
+                Some(Error::Obstacle(pdff::error::ObstacleError::Parameter(_))) => true,
                 Some(Error::Store(s)) => store(s),
                 _ => false,
             }
@@ -174,8 +224,8 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Learn(args) => learn::learn(args),
-        Command::Reproduce(args) => study::run(args, false),
-        Command::Paper(args) => study::run(args, true),
+        Command::Reproduce(args) => study::run_reproduce(args),
+        Command::Paper(args) => study::run_paper(args),
         Command::Sensitivity(args) => analyses::run(args, false),
         Command::Interactions(args) => analyses::run(args, true),
         Command::Ablate(args) => ablate::run(args),

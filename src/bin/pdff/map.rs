@@ -1,16 +1,16 @@
 //! `pdff map`: the morphology map over link ratio and number of joints,
-//! with the freeing index, its interval and the shoulder's share per cell.
-
-use std::path::PathBuf;
+//! with the freeing index, its interval and the shoulder's share per cell,
+//! through the library's [`MapPlan`].
 
 use anyhow::Result;
 use clap::Args;
 
-use pdff::reproduce::{Map, Outcome, map};
-use pdff::study::Preset;
+use pdff::output::index_text;
+use pdff::reproduce::plan::{MapPlan, on_threads};
+use pdff::reproduce::{Map, map};
+use pdff::study::{DEFAULT_SESSIONS_PER_TARGET, Shard};
 
-use crate::args::{LearningOptions, Notices, check_threads, print_shard_stored};
-use crate::sweep::{family_study, refuse_dynamic};
+use crate::args::{NumericArgs, OptimizerArgs, PresetArgs, Progress, StudyArgs, complete, session_options};
 
 /// `pdff map`.
 #[derive(Args, Debug)]
@@ -34,7 +34,7 @@ pub struct MapArgs {
     #[arg(long, default_value_t = 20)]
     pub targets: usize,
     /// Sessions per target of each arm's study.
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = DEFAULT_SESSIONS_PER_TARGET)]
     pub sessions: usize,
     /// A joint is freed when its share of the exploration stays above MARGIN x 1/n ...
     #[arg(long, allow_negative_numbers = true, default_value_t = 1.5)]
@@ -45,68 +45,59 @@ pub struct MapArgs {
     /// Master seed.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Output folder: the map writes OUT/map/ (URDFs, map.csv, map.svg, MAP.md).
-    #[arg(long, default_value = "results")]
-    pub out: PathBuf,
-    /// Worker threads (0: one per core).
-    #[arg(long, default_value_t = 0)]
-    pub threads: usize,
-    /// Reuse the arms already stored in OUT/map/arms/ (same configuration only).
-    #[arg(long)]
-    pub resume: bool,
-    /// Write into (or resume) a folder whose OUT/map/study.json records another map; its
-    /// stored arms of another configuration are recomputed, never reused.
-    #[arg(long)]
-    pub force: bool,
-    /// Study only shard I of N of the arms (1-based: those whose index, row by row, is I-1
-    /// modulo N) into OUT/map/arms/, which all shards share; no table. When every shard is
-    /// done, the same command with --resume instead of --shard writes it.
-    #[arg(long, value_parser = crate::args::parse_shard, value_name = "I/N")]
-    pub shard: Option<pdff::study::Shard>,
+    /// The map writes OUT/map/ (URDFs, map.csv, map.svg, MAP.md); its pieces are the arms,
+    /// row by row.
+    #[command(flatten)]
+    pub study: StudyArgs,
     /// The study of every arm (default preset: matlab2013, the choices that reproduce the
     /// paper's figures).
     #[command(flatten)]
-    pub learning: LearningOptions,
+    pub preset: PresetArgs,
+    #[command(flatten)]
+    pub optimizer: OptimizerArgs,
+    #[command(flatten)]
+    pub numeric: NumericArgs,
+}
+
+impl MapArgs {
+    /// The library's plan.
+    pub fn plan(&self) -> MapPlan {
+        let mut p = MapPlan::default();
+        p.from = self.from;
+        p.to = self.to;
+        p.steps = self.steps;
+        p.min_joints = self.min_joints;
+        p.max_joints = self.max_joints;
+        p.targets = self.targets;
+        p.sessions = self.sessions;
+        p.margin = self.margin;
+        p.hold = self.hold;
+        p.seed = self.seed;
+        p.session = session_options(Some(&self.preset), Some(&self.optimizer), &self.numeric, None);
+        p.folder = self.study.folder();
+        p.threads = self.study.threads;
+        p
+    }
 }
 
 /// Runs `pdff map`.
 pub fn run(args: &MapArgs) -> Result<()> {
-    check_threads(args.threads)?;
-    refuse_dynamic(&args.learning)?;
-    let preset = args.learning.preset.map_or(Preset::Matlab2013, Into::into);
-    let study = family_study(args.targets, args.sessions, preset, &args.learning, args.seed)?;
-    let mut m = Map::new(study, &args.out)
-        .with_ratios(args.from, args.to, args.steps)?
-        .with_joints(args.min_joints, args.max_joints)?;
-    m.rule = pdff::analysis::freeing::FreeingRule::new(args.margin, args.hold)?;
-    m.resume = args.resume;
-    m.force = args.force;
-    m.shard = args.shard;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.threads)
-        .build()?;
+    let m = args.plan().resolve()?;
+    if !args.study.quiet {
+        eprintln!(
+            "mapping {} arms ({} ratios x {} joint counts), {} sessions each",
+            m.arms(),
+            m.ratios.len(),
+            m.joints.len(),
+            m.config.targets.len() * m.config.sessions_per_target
+        );
+    }
+    let progress = Progress::new(m.sessions(m.shard.unwrap_or_else(Shard::whole)), args.study.quiet);
     let started = std::time::Instant::now();
-    eprintln!(
-        "mapping {} arms ({} ratios x {} joint counts), {} sessions each",
-        m.arms(),
-        m.ratios.len(),
-        m.joints.len(),
-        m.config.targets.len() * m.config.sessions_per_target
-    );
-    let done = match pool.install(|| map(&m, &Notices))? {
-        Outcome::Complete(done) => done,
-        Outcome::Shard(report) => {
-            let folder = args.out.join("map/arms");
-            print_shard_stored(
-                report.shard,
-                report.arms,
-                (m.arms(), "arms"),
-                &folder,
-                started,
-                "the map",
-            );
-            return Ok(());
-        }
+    let outcome = on_threads(args.study.threads, || map(&m, &progress));
+    progress.finish();
+    let Some(done) = complete(outcome?, &args.study.out, started) else {
+        return Ok(());
     };
     println!(
         "{:<12} {:>6} {:>6} {:>30} {:>9} {:>12}",
@@ -118,7 +109,7 @@ pub fn run(args: &MapArgs) -> Result<()> {
             r.arm,
             r.ratio,
             r.joints,
-            r.freeing.index_text(),
+            index_text(&r.freeing),
             r.shoulder_peak,
             if r.sensitivity_correlation.is_finite() {
                 format!("{:+.2}", r.sensitivity_correlation)
@@ -140,7 +131,7 @@ pub fn run(args: &MapArgs) -> Result<()> {
         done.rows.len(),
         done.resumed,
         started.elapsed().as_secs_f64(),
-        args.out.join("map/MAP.md").display()
+        args.study.out.join("map/MAP.md").display()
     );
     Ok(())
 }

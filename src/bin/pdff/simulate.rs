@@ -1,5 +1,5 @@
 //! `pdff simulate`: a free motion of the simulated arm, to check a URDF's
-//! physics before learning on it.
+//! physics before learning on it, through the library's [`SimulatePlan`].
 
 use std::path::PathBuf;
 
@@ -8,9 +8,10 @@ use clap::Args;
 
 use pdff::learn::DEFAULT_DT;
 use pdff::output::{motion_csv, write_result};
-use pdff::sim::{DEFAULT_SOLVER_ITERATIONS, DEFAULT_SUBSTEPS, DynamicsConfig, Release, simulate};
+use pdff::reproduce::plan::{ArmChoice, SimulatePlan};
+use pdff::sim::{DEFAULT_SOLVER_ITERATIONS, DEFAULT_SUBSTEPS};
 
-use crate::args::{GravityArg, RerunArgs, UrdfOptions, load_or_human};
+use crate::args::{GravityArg, RerunArgs, UrdfOptions};
 use crate::live::{finish_live, open_live};
 
 /// `pdff simulate`.
@@ -55,26 +56,37 @@ pub struct SimulateArgs {
     pub rerun: RerunArgs,
 }
 
+impl SimulateArgs {
+    /// The library's plan.
+    pub fn plan(&self) -> SimulatePlan {
+        let mut p = SimulatePlan::default();
+        if let Some(path) = &self.urdf {
+            p.arm = ArmChoice::File(path.clone());
+        }
+        p.loader = self.urdf_options.loader();
+        p.angles = self.angles.clone();
+        p.velocities = self.velocities.clone();
+        p.torques = self.torques.clone();
+        p.seconds = self.seconds;
+        p.dt = self.dt;
+        p.substeps = self.substeps;
+        p.solver_iterations = self.solver_iterations;
+        p.gravity = self.gravity.into();
+        p
+    }
+}
+
 /// Runs `pdff simulate`.
 pub fn run(args: &SimulateArgs) -> Result<()> {
-    let (morphology, source) = load_or_human(args.urdf.as_deref(), &args.urdf_options)?;
-    let n = morphology.dofs();
-    let angles = if args.angles.is_empty() {
-        vec![0.0; n]
-    } else {
-        args.angles.clone()
-    };
-    let mut dynamics = DynamicsConfig::default();
-    dynamics.gravity = args.gravity.into();
-    dynamics.substeps = args.substeps;
-    dynamics.solver_iterations = args.solver_iterations;
-    let mut release = Release::new(angles, args.seconds, args.dt);
-    release.velocities = args.velocities.clone();
-    release.torques = args.torques.clone();
-    let gravity = dynamics.gravity.in_plane(&morphology);
     let started = std::time::Instant::now();
-    let motion = simulate(&morphology, &dynamics, &release)?;
+    let simulated = args.plan().run()?;
     let wall = started.elapsed().as_secs_f64();
+    let (morphology, source, motion, gravity) = (
+        &simulated.morphology,
+        &simulated.source,
+        &simulated.motion,
+        simulated.gravity,
+    );
     let energy = motion.energy();
     let (first, last) = (energy[0], energy[energy.len() - 1]);
     let largest = motion.largest_energy_change().unwrap_or(0.0);
@@ -87,7 +99,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         args.seconds,
         motion.time.len() - 1,
         args.dt / args.substeps as f64,
-        args.gravity.name(),
+        simulated.dynamics.gravity.name(),
         gravity,
         wall
     );
@@ -131,7 +143,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         }
     }
     if let Some(out) = &args.out {
-        write_result(out, &motion_csv(&morphology, &motion)?)?;
+        write_result(out, &motion_csv(morphology, motion)?)?;
         println!("wrote {}", out.display());
     }
     let title = format!("simulate {}", morphology.name());
@@ -141,7 +153,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         &PathBuf::from(format!("simulate_{}.rrd", morphology.name())),
     )?;
     if let Some(live) = &live {
-        live.show_motion(&title, &morphology, &motion, gravity)?;
+        live.show_motion(&title, morphology, motion, gravity)?;
     }
     finish_live(live)
 }

@@ -2,35 +2,14 @@
 
 use std::path::Path;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 
-use pdff::error::ParameterError;
-use pdff::model::{Morphology, PaperArm, planar_arm_urdf};
+use pdff::model::{PaperArm, checked_planar_arm_urdf};
 use pdff::output::write_result;
 
 /// Writes the arm `name` with link `lengths` to `out` (or standard output).
 pub fn run(name: &str, lengths: &[f64], out: Option<&Path>) -> Result<()> {
-    if name.is_empty()
-        || !name
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'))
-    {
-        return Err(ParameterError::new(
-            "name",
-            format!("'{name}'"),
-            "use letters, digits, '_', '-' and '.' only",
-        )
-        .into());
-    }
-    if let Some(l) = lengths.iter().find(|l| !(l.is_finite() && **l > 0.0)) {
-        return Err(
-            ParameterError::new("lengths", l, "every link length must be a finite number > 0").into(),
-        );
-    }
-    // Validate through the loader: the written file must load.
-    let text = planar_arm_urdf(name, lengths);
-    Morphology::from_urdf_str(&text).context("these lengths do not make a valid arm")?;
-    write(&text, out)
+    write(&checked_planar_arm_urdf(name, lengths)?, out)
 }
 
 /// Writes the paper's arm `arm`, as built into pdff, to `out` (or standard output).
@@ -44,6 +23,26 @@ fn write(text: &str, out: Option<&Path>) -> Result<()> {
         None => {
             print!("{text}");
             Ok(())
+        }
+    }
+}
+
+/// `pdff urdf --paper`.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum PaperArmArg {
+    Human,
+    Equidistant,
+    /// Also `inverted_human`, the arm's name in files and reports.
+    #[value(alias = "inverted_human")]
+    InvertedHuman,
+}
+
+impl From<PaperArmArg> for PaperArm {
+    fn from(a: PaperArmArg) -> Self {
+        match a {
+            PaperArmArg::Human => PaperArm::Human,
+            PaperArmArg::Equidistant => PaperArm::Equidistant,
+            PaperArmArg::InvertedHuman => PaperArm::InvertedHuman,
         }
     }
 }
