@@ -7,8 +7,8 @@
 //!   sections beyond the paper (the authors' code, seeds, ablation, sweep).
 //! * `emergence.rs`: "Where PDFF emerges", the morphology map's table and
 //!   the optimizer comparison's.
-//! * `figures.rs`: SVG figures of plain data; `palette.rs`: the colours the
-//!   figures and the rerun viewer share.
+//! * `figures/`: SVG figures of plain data, a module per topic;
+//!   `palette.rs`: the colours the figures and the rerun viewer share.
 //! * `numbers.rs`: [`rounded`], numbers as shown in figures and text.
 //! * `write.rs`: a run's files in its folder, each through
 //!   `files::write_atomic` (a temporary file, then a rename).
