@@ -1,7 +1,9 @@
 //! The optimisation layer: PI^BB, an evolution strategy with one
 //! covariance-adapting Gaussian per joint (SPEC §5), in the ask/tell style.
 //!
-//! * [`PiBB`] and its configuration (`pibb.rs`): ask, tell, update, bounds.
+//! * [`PiBB`] and its configuration (`pibb.rs`): ask, tell, update, bounds;
+//!   its inner loops per joint, unrolled for each number of basis
+//!   functions (`kernels.rs`).
 //! * [`JointDistribution`] (`distribution.rs`): one joint's Gaussian.
 //! * [`Weighting`] and [`weights`] (`weighting.rs`): costs into weights.
 //! * [`CmaEs`] (`cmaes.rs`): CMA-ES proper, one covariance over all joints
@@ -18,6 +20,7 @@
 mod cmaes;
 mod distribution;
 pub(crate) mod eigen;
+mod kernels;
 mod normal;
 mod pibb;
 mod run;

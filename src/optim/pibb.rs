@@ -45,6 +45,7 @@ use rand::Rng;
 use crate::error::{OptimizerError, ParameterError, positive};
 use crate::optim::distribution::{Bounds, JointDistribution, bound_all};
 use crate::optim::eigen::EigenSolver;
+use crate::optim::kernels::{accumulate, accumulate_dynamic, draw, draw_dynamic, recentre_covariances};
 use crate::optim::normal::fill_standard_normal;
 use crate::optim::samples::Samples;
 use crate::optim::weighting::{Weighting, weigh_into};
@@ -473,7 +474,10 @@ impl PiBB {
             6 => accumulate::<6, _>(joints, means, samples, weights, diagonal),
             7 => accumulate::<7, _>(joints, means, samples, weights, diagonal),
             8 => accumulate::<8, _>(joints, means, samples, weights, diagonal),
-            _ => accumulate_dynamic(joints, means, samples, weights, diagonal, &mut self.work),
+            _ => {
+                let Workspace { d, wd, mean, .. } = &mut self.work;
+                accumulate_dynamic(joints, means, samples, weights, diagonal, (d, wd, mean))
+            }
         }
         match self.config.covariance_update {
             CovarianceUpdate::AboutOldMean => {}
@@ -494,221 +498,5 @@ impl PiBB {
             *l = joint.lambda();
         }
         self.updates += 1;
-    }
-}
-
-/// Fills `samples` with the mean plus, per sample and joint, `F z` for the
-/// joint's `B` standard normal draws `z` (the next `B` of `normals`) and
-/// its factor `F` (the first sample is the mean itself when
-/// `first_is_mean`, and takes no draws), for `B` basis functions with
-/// every loop unrolled; a diagonal factor adds `F(i, i) z_i`.
-fn draw<const B: usize>(
-    joints: &[JointDistribution],
-    mean: &[f64],
-    first_is_mean: bool,
-    normals: &[f64],
-    samples: &mut Samples,
-) {
-    let mut normals = normals.as_chunks::<B>().0.iter();
-    for (k, sample) in samples.rows_mut().enumerate() {
-        if k == 0 && first_is_mean {
-            sample.copy_from_slice(mean);
-            continue;
-        }
-        let blocks = sample.chunks_exact_mut(B).zip(mean.chunks_exact(B));
-        for ((joint, (block, centre)), z) in joints.iter().zip(blocks).zip(normals.by_ref()) {
-            let (columns, _) = joint.factor.as_chunks::<B>();
-            if joint.diagonal_factor {
-                for (i, ((s, &c), column)) in block.iter_mut().zip(centre).zip(columns).enumerate() {
-                    *s = c + column[i] * z[i];
-                }
-            } else {
-                let mut acc = [0.0f64; B];
-                for (column, &zj) in columns.iter().zip(z) {
-                    for (a, &f) in acc.iter_mut().zip(column) {
-                        *a += f * zj;
-                    }
-                }
-                for ((s, &c), a) in block.iter_mut().zip(centre).zip(acc) {
-                    *s = c + a;
-                }
-            }
-        }
-    }
-}
-
-/// [`draw`] for any number of basis functions.
-fn draw_dynamic(
-    joints: &[JointDistribution],
-    mean: &[f64],
-    first_is_mean: bool,
-    normals: &[f64],
-    samples: &mut Samples,
-) {
-    let b = joints.first().map_or(1, |j| j.mean.len());
-    let mut normals = normals.chunks_exact(b);
-    for (k, sample) in samples.rows_mut().enumerate() {
-        sample.copy_from_slice(mean);
-        if k == 0 && first_is_mean {
-            continue;
-        }
-        for ((joint, block), z) in joints
-            .iter()
-            .zip(sample.chunks_exact_mut(b))
-            .zip(normals.by_ref())
-        {
-            let f = &joint.factor;
-            for (i, s) in block.iter_mut().enumerate() {
-                *s += if joint.diagonal_factor {
-                    f[i + i * b] * z[i]
-                } else {
-                    (0..b).map(|j| f[i + j * b] * z[j]).sum::<f64>()
-                };
-            }
-        }
-    }
-}
-
-/// Every joint's new mean `Σ_k w_k x_k` and covariance
-/// `Σ_k w_k (x_k - old)(x_k - old)'` around its old mean (the diagonal only
-/// for a diagonal covariance), samples of weight 0 left out, written into
-/// the joints (and the means into `means`): for `B` basis functions, with
-/// every loop unrolled. Each entry is accumulated over the samples in order
-/// as `+= (w_k d_i) d_j`, `d = x_k - old`, the upper triangle only (then
-/// mirrored), as [`accumulate_dynamic`] does.
-fn accumulate<'s, const B: usize, I: Iterator<Item = &'s [f64]> + Clone>(
-    joints: &mut [JointDistribution],
-    means: &mut [f64],
-    samples: I,
-    weights: &[f64],
-    diagonal: bool,
-) {
-    for (m, (joint, new_mean)) in joints.iter_mut().zip(means.chunks_exact_mut(B)).enumerate() {
-        let mut old = [0.0f64; B];
-        old.copy_from_slice(joint.mean.as_slice());
-        let mut mean = [0.0f64; B];
-        // cov[j][i]: entry (i, j), column-major as the joint's matrix.
-        let mut cov = [[0.0f64; B]; B];
-        for (s, &wk) in samples.clone().zip(weights) {
-            let Some(x) = s
-                .get(m * B..(m + 1) * B)
-                .and_then(|x| <&[f64; B]>::try_from(x).ok())
-            else {
-                continue;
-            };
-            if wk == 0.0 {
-                continue;
-            }
-            let (mut d, mut wd) = ([0.0f64; B], [0.0f64; B]);
-            for i in 0..B {
-                d[i] = x[i] - old[i];
-                wd[i] = wk * d[i];
-                mean[i] += wk * x[i];
-            }
-            if diagonal {
-                for j in 0..B {
-                    cov[j][j] += wd[j] * d[j];
-                }
-            } else {
-                // The upper triangle (rows 0..=j of column j); mirrored below.
-                for (j, (column, &dj)) in cov.iter_mut().zip(&d).enumerate() {
-                    for (c, &w) in column[..=j].iter_mut().zip(&wd[..=j]) {
-                        *c += w * dj;
-                    }
-                }
-            }
-        }
-        if !diagonal {
-            #[allow(clippy::needless_range_loop)] // rows and columns of `cov` swap
-            for j in 0..B {
-                for i in 0..j {
-                    cov[i][j] = cov[j][i];
-                }
-            }
-        }
-        for (target, column) in joint.covariance.as_mut_slice().chunks_exact_mut(B).zip(&cov) {
-            target.copy_from_slice(column);
-        }
-        joint.mean.copy_from_slice(&mean);
-        new_mean.copy_from_slice(&mean);
-    }
-}
-
-/// Moves every joint's covariance, accumulated around its old mean (the
-/// joints' means are already the new ones), to the new mean: with weights
-/// summing to `s`, `Σ P_k (x_k - new)(x_k - new)' = Σ P_k (x_k - old)(x_k - old)' - s d d'`
-/// for `d = new - old` (only the diagonal when `diagonal`).
-/// `d` (one joint's size) is scratch, so that the update allocates nothing.
-fn recentre_covariances(
-    joints: &mut [JointDistribution],
-    old_mean: &[f64],
-    weights: &[f64],
-    diagonal: bool,
-    d: &mut [f64],
-) {
-    let s: f64 = weights.iter().sum();
-    let b = d.len();
-    for (joint, old) in joints.iter_mut().zip(old_mean.chunks_exact(b.max(1))) {
-        for ((di, n), o) in d.iter_mut().zip(joint.mean.iter()).zip(old) {
-            *di = n - o;
-        }
-        for j in 0..b {
-            for i in 0..b {
-                if diagonal && i != j {
-                    continue;
-                }
-                joint.covariance[(i, j)] -= s * d[i] * d[j];
-            }
-        }
-    }
-}
-
-/// [`accumulate`] for any number of basis functions, in the workspace's
-/// buffers.
-fn accumulate_dynamic<'s>(
-    joints: &mut [JointDistribution],
-    means: &mut [f64],
-    samples: impl Iterator<Item = &'s [f64]> + Clone,
-    weights: &[f64],
-    diagonal: bool,
-    work: &mut Workspace,
-) {
-    let Workspace { d, wd, mean, .. } = work;
-    let b = mean.len();
-    for (m, (joint, new_mean)) in joints.iter_mut().zip(means.chunks_exact_mut(b)).enumerate() {
-        mean.fill(0.0);
-        let cov = joint.covariance.as_mut_slice();
-        cov.fill(0.0);
-        for (s, &wk) in samples.clone().zip(weights) {
-            if wk == 0.0 {
-                continue;
-            }
-            let x = &s[m * b..(m + 1) * b];
-            for i in 0..b {
-                d[i] = x[i] - joint.mean[i];
-                wd[i] = wk * d[i];
-                mean[i] += wk * x[i];
-            }
-            if diagonal {
-                for j in 0..b {
-                    cov[j + j * b] += wd[j] * d[j];
-                }
-            } else {
-                for (j, (column, &dj)) in cov.chunks_exact_mut(b).zip(d.iter()).enumerate() {
-                    for (c, &w) in column[..=j].iter_mut().zip(wd[..=j].iter()) {
-                        *c += w * dj;
-                    }
-                }
-            }
-        }
-        if !diagonal {
-            for j in 0..b {
-                for i in 0..j {
-                    cov[j + i * b] = cov[i + j * b];
-                }
-            }
-        }
-        joint.mean.copy_from_slice(mean);
-        new_mean.copy_from_slice(mean);
     }
 }
