@@ -2,7 +2,7 @@
 //! that a failing row does not hide the others. Each row runs every example
 //! the table gives and checks the message and the exit code. The rows on
 //! URDF files, study folders and rerun sinks are tested with them
-//! (`tests/library/morphology.rs`, `resume.rs`, `tests/library/rerun.rs`).
+//! (`tests/library/morphology.rs`, `resume.rs`, `tests/library/rerun_files.rs`).
 
 use crate::helpers::*;
 

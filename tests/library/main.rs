@@ -16,6 +16,10 @@ mod packages;
 #[cfg(feature = "rerun")]
 mod rerun;
 #[cfg(feature = "rerun")]
+mod rerun_files;
+#[cfg(feature = "rerun")]
+mod rerun_look;
+#[cfg(feature = "rerun")]
 mod rerun_stream;
 mod robots;
 mod robustness;
