@@ -131,7 +131,7 @@ impl<'a> Rollout<'a> {
             6 => joint_terms::<6>(terms, theta, angles),
             7 => joint_terms::<7>(terms, theta, angles),
             8 => joint_terms::<8>(terms, theta, angles),
-            _ => joint_terms_dynamic(terms, nb, theta, angles),
+            _ => joint_terms_any_size(terms, nb, theta, angles),
         };
         let last_joint_max = if self.task.cost.comfort == Comfort::LastJointOverMovement {
             let w = &theta[theta.len() - nb..];
@@ -144,7 +144,7 @@ impl<'a> Rollout<'a> {
                 6 => largest_step_angle::<6>(gains, w),
                 7 => largest_step_angle::<7>(gains, w),
                 8 => largest_step_angle::<8>(gains, w),
-                _ => largest_step_angle_dynamic(gains, w),
+                _ => largest_step_angle_any_size(gains, w),
             }
         } else {
             0.0
@@ -204,7 +204,7 @@ impl<'a> Rollout<'a> {
 /// one vector register.
 fn largest_step_angle<const B: usize>(gains: &[f64], w: &[f64]) -> f64 {
     let Some(w) = w.first_chunk::<B>() else {
-        return largest_step_angle_dynamic(gains, w);
+        return largest_step_angle_any_size(gains, w);
     };
     let steps = gains.len() / B;
     let columns: [&[f64]; B] = std::array::from_fn(|b| &gains[b * steps..(b + 1) * steps]);
@@ -231,7 +231,7 @@ fn largest_step_angle<const B: usize>(gains: &[f64], w: &[f64]) -> f64 {
 }
 
 /// [`largest_step_angle`] for any number of basis functions.
-fn largest_step_angle_dynamic(gains: &[f64], w: &[f64]) -> f64 {
+fn largest_step_angle_any_size(gains: &[f64], w: &[f64]) -> f64 {
     let steps = gains.len() / w.len().max(1);
     (0..steps)
         .map(|t| {
@@ -251,12 +251,12 @@ type JointTerms<'r> = (&'r [f64], &'r [f64], &'r [f64]);
 /// into `angles`, for `B` basis functions with every loop unrolled. Each
 /// product `G_i · theta_m` and `a_tN · theta_m` is summed over the basis
 /// functions in order from -0.0 (as `Iterator::sum`), `theta_m' G theta_m`
-/// over `i` in order from 0.0, as [`joint_terms_dynamic`] does.
+/// over `i` in order from 0.0, as [`joint_terms_any_size`] does.
 fn joint_terms<const B: usize>((gram, gain, weights): JointTerms, theta: &[f64], angles: &mut [f64]) -> f64 {
     let (rows, _) = gram.as_chunks::<B>();
     let (joints, _) = theta.as_chunks::<B>();
     let Some(gain) = gain.first_chunk::<B>() else {
-        return joint_terms_dynamic((gram, gain, weights), B, theta, angles);
+        return joint_terms_any_size((gram, gain, weights), B, theta, angles);
     };
     let mut acceleration = 0.0;
     for ((w, weight), angle) in joints.iter().zip(weights).zip(angles) {
@@ -279,7 +279,7 @@ fn joint_terms<const B: usize>((gram, gain, weights): JointTerms, theta: &[f64],
 }
 
 /// [`joint_terms`] for any number `nb` of basis functions.
-fn joint_terms_dynamic(
+fn joint_terms_any_size(
     (gram, gain, weights): JointTerms,
     nb: usize,
     theta: &[f64],
@@ -304,7 +304,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_unrolled_terms_are_the_dynamic_terms_bit_for_bit() {
+    fn the_unrolled_terms_are_the_any_size_terms_bit_for_bit() {
         // Numbers of every magnitude and sign, zeros of both signs among them.
         let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(11);
         let mut next = || {
@@ -327,7 +327,7 @@ mod tests {
                 let terms = (&gram[..], &gain[..], &weights[..]);
                 let (mut fast, mut slow) = (vec![0.0; dofs], vec![0.0; dofs]);
                 let a = joint_terms::<B>(terms, &theta, &mut fast);
-                let b = joint_terms_dynamic(terms, B, &theta, &mut slow);
+                let b = joint_terms_any_size(terms, B, &theta, &mut slow);
                 assert_eq!(a.to_bits(), b.to_bits(), "B = {B}");
                 let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
                 assert_eq!(bits(&fast), bits(&slow), "B = {B}");
@@ -371,7 +371,7 @@ mod tests {
                     let w: Vec<f64> = (0..B).map(|_| next()).collect();
                     let want = passes(&gains, &w).to_bits();
                     assert_eq!(largest_step_angle::<B>(&gains, &w).to_bits(), want, "B = {B}");
-                    assert_eq!(largest_step_angle_dynamic(&gains, &w).to_bits(), want, "B = {B}");
+                    assert_eq!(largest_step_angle_any_size(&gains, &w).to_bits(), want, "B = {B}");
                 }
             }
         }

@@ -54,7 +54,7 @@ pub(super) fn draw<const B: usize>(
 }
 
 /// [`draw`] for any number of basis functions.
-pub(super) fn draw_dynamic(
+pub(super) fn draw_any_size(
     joints: &[JointDistribution],
     mean: &[f64],
     first_is_mean: bool,
@@ -91,7 +91,7 @@ pub(super) fn draw_dynamic(
 /// the joints (and the means into `means`): for `B` basis functions, with
 /// every loop unrolled. Each entry is accumulated over the samples in order
 /// as `+= (w_k d_i) d_j`, `d = x_k - old`, the upper triangle only (then
-/// mirrored), as [`accumulate_dynamic`] does.
+/// mirrored), as [`accumulate_any_size`] does.
 pub(super) fn accumulate<'s, const B: usize, I: Iterator<Item = &'s [f64]> + Clone>(
     joints: &mut [JointDistribution],
     means: &mut [f64],
@@ -181,7 +181,7 @@ pub(super) fn recentre_covariances(
 
 /// [`accumulate`] for any number of basis functions, in the caller's
 /// buffers.
-pub(super) fn accumulate_dynamic<'s>(
+pub(super) fn accumulate_any_size<'s>(
     joints: &mut [JointDistribution],
     means: &mut [f64],
     samples: impl Iterator<Item = &'s [f64]> + Clone,

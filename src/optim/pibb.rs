@@ -45,7 +45,7 @@ use rand::Rng;
 use crate::error::{OptimizerError, ParameterError, positive};
 use crate::optim::distribution::{Bounds, JointDistribution, bound_all};
 use crate::optim::eigen::EigenSolver;
-use crate::optim::kernels::{accumulate, accumulate_dynamic, draw, draw_dynamic, recentre_covariances};
+use crate::optim::kernels::{accumulate, accumulate_any_size, draw, draw_any_size, recentre_covariances};
 use crate::optim::normal::fill_standard_normal;
 use crate::optim::samples::Samples;
 use crate::optim::weighting::{Weighting, weigh_into};
@@ -404,7 +404,7 @@ impl PiBB {
             6 => draw::<6>(joints, mean, first, z, samples),
             7 => draw::<7>(joints, mean, first, z, samples),
             8 => draw::<8>(joints, mean, first, z, samples),
-            _ => draw_dynamic(joints, mean, first, z, samples),
+            _ => draw_any_size(joints, mean, first, z, samples),
         }
     }
 
@@ -476,7 +476,7 @@ impl PiBB {
             8 => accumulate::<8, _>(joints, means, samples, weights, diagonal),
             _ => {
                 let Workspace { d, wd, mean, .. } = &mut self.work;
-                accumulate_dynamic(joints, means, samples, weights, diagonal, (d, wd, mean))
+                accumulate_any_size(joints, means, samples, weights, diagonal, (d, wd, mean))
             }
         }
         match self.config.covariance_update {
