@@ -140,8 +140,8 @@ impl<'a> DynamicRollout<'a> {
         for step in 1..=last {
             let acc = &desired.qdd[step * n..(step + 1) * n];
             for sub in 0..substeps {
-                self.arm.angles_into(q);
-                self.arm.velocities_into(qd);
+                self.arm.read_angles(q);
+                self.arm.read_velocities(qd);
                 // The reference inside the policy step, interpolated linearly:
                 // PD motors aim at its value at the end of the physics step,
                 // computed torque corrects towards its value at the start.
@@ -174,8 +174,8 @@ impl<'a> DynamicRollout<'a> {
                 self.arm.step();
             }
             let k = step * n;
-            self.arm.angles_into(&mut m.trajectory.q[k..k + n]);
-            self.arm.velocities_into(&mut m.trajectory.qd[k..k + n]);
+            self.arm.read_angles(&mut m.trajectory.q[k..k + n]);
+            self.arm.read_velocities(&mut m.trajectory.qd[k..k + n]);
             for i in 0..n {
                 m.trajectory.qdd[k + i] = (m.trajectory.qd[k + i] - m.trajectory.qd[k - n + i]) / dt;
             }

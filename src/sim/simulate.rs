@@ -294,8 +294,8 @@ pub fn simulate(
             arm.apply_torques(&torques);
             arm.step();
         }
-        arm.angles_into(&mut q);
-        arm.velocities_into(&mut qd);
+        arm.read_angles(&mut q);
+        arm.read_velocities(&mut qd);
         if !q.iter().chain(&qd).all(|x| x.is_finite()) {
             return Err(ParameterError::new(
                 "release",

@@ -391,20 +391,33 @@ impl DynamicArm {
             .sum()
     }
 
-    /// Joint angles in the URDF's convention (one per joint, rad).
-    ///
-    /// # Panics
-    /// If `out` is shorter than [`DynamicArm::dofs`] (the same for every
-    /// slice argument of the methods below: they are the per-step inner
-    /// loop of a dynamic rollout).
-    pub fn angles_into(&self, out: &mut [f64]) {
+    /// Joint angles in the URDF's convention (rad) into `out`, which has
+    /// one entry per joint, or an error (and `out` is left as it was).
+    pub fn angles_into(&self, out: &mut [f64]) -> Result<(), ParameterError> {
+        one_per_joint("angles (out)", out.len(), self.dofs())?;
+        self.read_angles(out);
+        Ok(())
+    }
+
+    /// [`DynamicArm::angles_into`] of one entry per joint (checked by the
+    /// caller): the per-step inner loop of a dynamic rollout.
+    pub(crate) fn read_angles(&self, out: &mut [f64]) {
         for (i, o) in out.iter_mut().enumerate().take(self.dofs()) {
             *o = self.morphology.joints[i].sign * self.link(i).joint.coords()[2];
         }
     }
 
-    /// Joint velocities in the URDF's convention (rad/s).
-    pub fn velocities_into(&self, out: &mut [f64]) {
+    /// Joint velocities in the URDF's convention (rad/s) into `out`, which
+    /// has one entry per joint, or an error (and `out` is left as it was).
+    pub fn velocities_into(&self, out: &mut [f64]) -> Result<(), ParameterError> {
+        one_per_joint("velocities (out)", out.len(), self.dofs())?;
+        self.read_velocities(out);
+        Ok(())
+    }
+
+    /// [`DynamicArm::velocities_into`] of one entry per joint (checked by
+    /// the caller).
+    pub(crate) fn read_velocities(&self, out: &mut [f64]) {
         let v = self.multibody().generalized_velocity();
         for (i, o) in out.iter_mut().enumerate().take(self.dofs()) {
             *o = self.morphology.joints[i].sign * v[self.chain.dof_index[i]];

@@ -75,7 +75,7 @@ fn the_controller_model_is_rapiers_mass_matrix() {
         arm.step();
     }
     let mut q = vec![0.0; 6];
-    arm.angles_into(&mut q);
+    arm.angles_into(&mut q).unwrap();
     assert!(q.iter().any(|x| x.abs() > 0.05), "the arm moved: {q:?}");
     let ours = mass_matrix(&m, &q).unwrap();
     let rapier = arm.rapier_mass_matrix();
@@ -489,7 +489,7 @@ fn pd_motors_pull_the_joints_to_their_targets() {
         arm.set_motor_targets(&[1.0, -0.5], &[0.0, 0.0]).unwrap();
         arm.step();
     }
-    arm.angles_into(&mut q);
+    arm.angles_into(&mut q).unwrap();
     assert!((q[0] - 1.0).abs() < 1e-3 && (q[1] + 0.5).abs() < 1e-3, "{q:?}");
 }
 
@@ -576,4 +576,36 @@ fn driving_an_arm_with_the_wrong_number_of_values_is_an_error_not_a_panic() {
     let err = controller_for(0).unwrap_err().to_string();
     assert!(err.contains("controller joints"), "{err}");
     controller_for(6).unwrap();
+}
+
+/// Reading the state needs one entry per joint: a slice of another length
+/// is an error that leaves it untouched (a short one used to be filled in
+/// part, a long one beyond the joints left as it was, both silently).
+#[test]
+fn reading_the_state_into_a_slice_of_the_wrong_length_is_an_error_not_a_partial_read() {
+    let m = human();
+    let mut arm = DynamicArm::new(&m, &DynamicsConfig::default()).unwrap();
+    let (angles, velocities) = ([0.1, -0.2, 0.3, -0.4, 0.5, -0.6], [1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
+    arm.set_state(&angles, &velocities).unwrap();
+    for len in [0, 1, 5, 7] {
+        let mut out = vec![f64::NAN; len];
+        let err = arm.angles_into(&mut out).unwrap_err().to_string();
+        assert!(
+            err.contains("angles") && err.contains(&format!("{len} values for 6 joints")),
+            "{err}"
+        );
+        let err = arm.velocities_into(&mut out).unwrap_err().to_string();
+        assert!(
+            err.contains("velocities") && err.contains(&format!("{len} values for 6 joints")),
+            "{err}"
+        );
+        assert!(out.iter().all(|x| x.is_nan()), "left untouched: {out:?}");
+    }
+    let (mut q, mut qd) = ([0.0; 6], [0.0; 6]);
+    arm.angles_into(&mut q).unwrap();
+    arm.velocities_into(&mut qd).unwrap();
+    for i in 0..6 {
+        assert!((q[i] - angles[i]).abs() < 1e-12, "{q:?}");
+        assert!((qd[i] - velocities[i]).abs() < 1e-12, "{qd:?}");
+    }
 }
