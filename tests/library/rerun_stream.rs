@@ -1,11 +1,14 @@
 //! Delivering the stream: never a hang, never a lost result. Each test runs
 //! `pdff learn` against a real gRPC endpoint (rerun's message-proxy
 //! protocol, served in-process by `viewer_server`), or against nothing, or
-//! with a viewer that cannot start, and checks the time it took, the CSV,
-//! and where the recording went.
+//! with a viewer that cannot start, and checks that it returns, the CSV,
+//! what pdff says it waited for, and where the recording went. No test
+//! asserts that something is fast: a run that does not return within
+//! [`HANG`] fails as a hang, and a test that must not wait for a viewer
+//! gives pdff a `--rerun-timeout` longer than that.
 
 use std::path::Path;
-use std::process::{Command, Output, Stdio};
+use std::process::{Child, Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
 use crate::common::root;
@@ -13,6 +16,15 @@ use crate::viewer_server::{Server, free_port, url};
 use pdff::observer::rerun::{PORT_VARIABLE, Readback, VIEWER_VARIABLE};
 
 const UPDATES: usize = 20;
+
+/// How long a pdff run may take before the test calls it a hang: far more
+/// than any run here needs (20 updates, then at most its own
+/// `--rerun-timeout` of waiting), so only a hang reaches it.
+const HANG: Duration = Duration::from_secs(300);
+
+/// A `--rerun-timeout` longer than [`HANG`]: a run that waited for a viewer
+/// would be caught as a hang.
+const LONGER_THAN_HANG: &str = "3600";
 
 /// How long the test server may take to decode what pdff delivered: pdff
 /// has returned by then, so this bounds only the test's own decoding (rerun
@@ -43,21 +55,24 @@ fn learn(dir: &Path, sink: &str, extra: &[&str]) -> Command {
     c
 }
 
-/// Runs `command`, failing the test if it takes longer than `limit`.
-fn within(mut command: Command, limit: Duration) -> (Output, Duration) {
+/// Runs `command` to its end, failing the test as a hang if it has not
+/// returned within [`HANG`].
+fn run(mut command: Command) -> Output {
+    finish(command.spawn().unwrap())
+}
+
+/// Waits for `child` to end (its output collected), failing the test as a
+/// hang if it has not within [`HANG`].
+fn finish(mut child: Child) -> Output {
     let start = Instant::now();
-    let mut child = command.spawn().unwrap();
-    loop {
-        if child.try_wait().unwrap().is_some() {
-            break;
-        }
-        if start.elapsed() > limit {
+    while child.try_wait().unwrap().is_none() {
+        if start.elapsed() > HANG {
             let _ = child.kill();
-            panic!("pdff did not return within {limit:?}");
+            panic!("pdff did not return within {HANG:?}: a hang");
         }
         std::thread::sleep(Duration::from_millis(20));
     }
-    (child.wait_with_output().unwrap(), start.elapsed())
+    child.wait_with_output().unwrap()
 }
 
 fn text(b: &[u8]) -> String {
@@ -101,20 +116,21 @@ fn delivered(server: &Server, err: &str) -> String {
 #[test]
 fn connect_with_no_viewer_listening_returns_in_time_with_the_csv_and_a_fallback_file() {
     let dir = tempfile::tempdir().unwrap();
-    let sink = format!("connect={}", url(free_port()));
-    let (o, took) = within(
-        learn(dir.path(), &sink, &["--rerun-timeout", "2"]),
-        Duration::from_secs(10),
-    );
+    let url = url(free_port());
+    let sink = format!("connect={url}");
+    let o = run(learn(dir.path(), &sink, &["--rerun-timeout", "2"]));
     let err = text(&o.stderr);
     assert!(o.status.success(), "{err}");
-    assert!(took < Duration::from_secs(10), "{took:?}");
     assert!(
         text(&o.stdout).contains("final: end effector"),
         "the result is printed"
     );
     assert_csv(dir.path());
-    assert!(err.contains("warning: rerun: no viewer answered at"), "{err}");
+    // In time: it gave up after its own timeout, as it says.
+    assert!(
+        err.contains(&format!("warning: rerun: no viewer answered at {url} within 2 s")),
+        "{err}"
+    );
     assert!(
         err.contains("saved the whole recording to learn_human.rrd"),
         "{err}"
@@ -128,7 +144,7 @@ fn connect_to_a_listening_viewer_delivers_everything() {
     let port = free_port();
     let server = Server::start(port);
     let sink = format!("connect={}", url(port));
-    let (o, _) = within(learn(dir.path(), &sink, &[]), Duration::from_secs(60));
+    let o = run(learn(dir.path(), &sink, &[]));
     let err = text(&o.stderr);
     assert!(o.status.success(), "{err}");
     assert!(err.contains("has the whole recording"), "{err}");
@@ -145,21 +161,27 @@ fn a_viewer_that_starts_late_gets_the_whole_recording() {
     let dir = tempfile::tempdir().unwrap();
     let port = free_port();
     let sink = format!("connect={}", url(port));
-    let started = Instant::now();
-    let child = learn(dir.path(), &sink, &["--rerun-timeout", "20"])
+    // A timeout no late viewer reaches: only a viewer that never gets the
+    // recording makes pdff give up, and then the test fails on its message.
+    let mut child = learn(dir.path(), &sink, &["--rerun-timeout", "240"])
         .spawn()
         .unwrap();
-    // pdff learns (a fraction of a second) and waits for a viewer; one comes.
-    std::thread::sleep(Duration::from_millis(1500));
+    // pdff writes its CSV once it has learned, then waits for a viewer:
+    // the viewer starts only then.
+    let csv = dir.path().join("run.csv");
+    let start = Instant::now();
+    while !csv.exists() {
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "pdff ended before writing its CSV"
+        );
+        assert!(start.elapsed() < HANG, "no CSV within {HANG:?}: a hang");
+        std::thread::sleep(Duration::from_millis(10));
+    }
     let server = Server::start(port);
-    let o = child.wait_with_output().unwrap();
+    let o = finish(child);
     let err = text(&o.stderr);
     assert!(o.status.success(), "{err}");
-    assert!(
-        started.elapsed() < Duration::from_secs(20),
-        "{:?}",
-        started.elapsed()
-    );
     assert_csv(dir.path());
     assert!(err.contains("has the whole recording"), "{err}");
     let readback = server.wait_for(DECODE_TIME, |r| {
@@ -195,17 +217,22 @@ fn dying_viewer(dir: &Path) -> std::path::PathBuf {
 fn spawn_without_a_display_saves_the_file_at_once() {
     let dir = tempfile::tempdir().unwrap();
     let viewer = dying_viewer(dir.path());
-    let mut command = learn(dir.path(), "spawn", &[]);
+    // At once: with a day to wait for a viewer, a run that waited for one
+    // would be caught as a hang.
+    let mut command = learn(dir.path(), "spawn", &["--rerun-timeout", LONGER_THAN_HANG]);
     command
         .env(VIEWER_VARIABLE, &viewer)
         .env_remove("DISPLAY")
         .env_remove("WAYLAND_DISPLAY");
-    let (o, took) = within(command, Duration::from_secs(10));
+    let o = run(command);
     let err = text(&o.stderr);
     assert!(o.status.success(), "{err}");
-    assert!(took < Duration::from_secs(10));
     assert!(err.contains("no display to open a viewer window on"), "{err}");
     assert!(!err.contains("fake viewer"), "the viewer was not started: {err}");
+    assert!(
+        err.contains("rerun: wrote learn_human.rrd"),
+        "straight to the file, no viewer waited for: {err}"
+    );
     assert_csv(dir.path());
     assert_whole(&Readback::from_file(&dir.path().join("learn_human.rrd")).unwrap());
 }
@@ -221,13 +248,16 @@ fn spawn_with_a_viewer_that_dies_falls_back_and_keeps_its_output_apart() {
         .env(VIEWER_VARIABLE, &viewer)
         .env(PORT_VARIABLE, port.to_string())
         .env("DISPLAY", ":31999");
-    let (o, took) = within(command, Duration::from_secs(10));
+    let o = run(command);
     let err = text(&o.stderr);
     assert!(o.status.success(), "{err}");
-    assert!(took < Duration::from_secs(10));
     assert_csv(dir.path());
     assert!(err.contains("started a viewer on port"), "{err}");
-    assert!(err.contains("exited (exit status: 3)"), "{err}");
+    // It gave up after its own timeout, as it says.
+    assert!(
+        err.contains("within 2 s; the viewer pdff started exited (exit status: 3)"),
+        "{err}"
+    );
     assert!(
         !err.contains("fake viewer:"),
         "the viewer's output stays out of pdff's: {err}"

@@ -14,6 +14,7 @@ use re_protos::sdk_comms::v1alpha1::message_proxy_service_server::{
     MessageProxyService, MessageProxyServiceServer,
 };
 use tonic::codegen::tokio_stream::Stream;
+use tonic::transport::server::TcpIncoming;
 use tonic::{Request, Response, Status, Streaming};
 
 use pdff::observer::rerun::Readback;
@@ -103,7 +104,9 @@ pub struct Server {
 }
 
 impl Server {
-    /// Starts serving on `port`; returns once it accepts connections.
+    /// Starts serving on `port`; returns once it accepts connections: the
+    /// port is bound and listening before this returns (connections queue
+    /// until the server's task takes them), so nobody has to wait for it.
     pub fn start(port: u16) -> Server {
         let runtime = tokio::runtime::Builder::new_multi_thread()
             .worker_threads(1)
@@ -114,22 +117,22 @@ impl Server {
         let received = proxy.received.clone();
         let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
         let addr = SocketAddr::from(([127, 0, 0, 1], port));
+        // Bound here, in the runtime's context, as serve_with_shutdown
+        // would bind it (with its default TCP_NODELAY).
+        let incoming = {
+            let _context = runtime.enter();
+            TcpIncoming::bind(addr)
+                .unwrap_or_else(|e| panic!("the test server cannot listen on {addr}: {e}"))
+                .with_nodelay(Some(true))
+        };
         runtime.spawn(async move {
             tonic::transport::Server::builder()
-                .serve_with_shutdown(addr, MessageProxyServiceServer::new(proxy), async {
+                .serve_with_incoming_shutdown(MessageProxyServiceServer::new(proxy), incoming, async {
                     let _ = stopped.await;
                 })
                 .await
                 .unwrap();
         });
-        let start = Instant::now();
-        while std::net::TcpStream::connect_timeout(&addr, Duration::from_millis(100)).is_err() {
-            assert!(
-                start.elapsed() < Duration::from_secs(10),
-                "the test server did not start"
-            );
-            std::thread::sleep(Duration::from_millis(20));
-        }
         Server {
             runtime: Some(runtime),
             stop: Some(stop),
