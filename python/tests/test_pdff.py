@@ -5,12 +5,12 @@ Run from the repository's root, after ``pip install ./python``:
 ``python -m pytest python/tests``.
 """
 
+import functools
 import os
 import pathlib
 import signal
 import subprocess
 import threading
-import time
 
 import numpy as np
 import pytest
@@ -195,27 +195,43 @@ def test_a_sub_chain_of_a_published_robot_loads_with_its_notes():
 
 
 def test_the_gil_is_released_while_a_session_runs():
-    ticks = []
-    stop = threading.Event()
+    # The session's callback is C code (dict.setdefault), so the session
+    # runs no Python bytecode of its own: were the GIL held while it runs,
+    # no other Python thread could run before it ended. The first update's
+    # callback leaves a mark; a thread that sees it asks the session to stop
+    # (its next callback returns False). The session stops long before its
+    # last update only if that thread ran while the session computed.
+    updates = 100_000
+    controls = {}
+    callback = functools.partial(controls.setdefault, "stop")
+    returned = threading.Event()
 
-    def count():
-        while not stop.is_set():
-            ticks.append(time.perf_counter())
-            time.sleep(0.001)
+    def stop_once_the_session_runs():
+        while "stop" not in controls and not returned.is_set():
+            returned.wait(0.001)
+        if not returned.is_set():
+            controls["stop"] = False
 
-    thread = threading.Thread(target=count)
+    # A generous timeout: were the GIL held, the session would compute all
+    # its updates (many minutes in dynamic mode); the alarm's handler, run
+    # by the session's check for Ctrl-C, turns that into a failure.
+    def hang(signum, frame):
+        raise TimeoutError("the session ran 120 s without the other thread running: the GIL is held")
+
+    previous = signal.signal(signal.SIGALRM, hang)
+    signal.alarm(120)
+    thread = threading.Thread(target=stop_once_the_session_runs)
     thread.start()
-    time.sleep(0.01)
-    before = len(ticks)
-    started = time.perf_counter()
-    pdff.Session(pdff.Morphology.paper("human"), (0, 0.85), mode="dynamic", updates=40).run()
-    took = time.perf_counter() - started
-    during = [t for t in ticks[before:] if started <= t <= started + took]
-    stop.set()
-    thread.join()
-    # The counter ran during the session: about one tick per millisecond.
-    assert took > 0.05, took
-    assert len(during) > 0.3 * took / 0.001, (len(during), took)
+    try:
+        session = pdff.Session(pdff.Morphology.paper("human"), (0, 0.85), mode="dynamic", updates=updates)
+        record = session.run(callback=callback)
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, previous)
+        returned.set()
+        thread.join()
+    assert controls["stop"] is False, "the other thread saw the session run"
+    assert 2 <= record.updates < updates, record.updates
 
 
 def tree(folder):
@@ -240,18 +256,24 @@ def test_an_interrupted_reproduce_resumes_to_the_bytes_of_an_uninterrupted_one(t
     # to be interrupted on a fast machine too.
     bigger = dict(preset="matlab2013", targets=20, sessions=10, threads=2, seeds=[1, 2, 3])
     cut = tmp_path / "cut"
+    returned = threading.Event()
 
+    # Waits for the first stored session, or for reproduce to return (then
+    # it sends nothing, and the test fails on its missing interrupt).
     def interrupt_when_sessions_are_stored():
-        deadline = time.monotonic() + 60
-        while time.monotonic() < deadline and not any(cut.rglob("*.bin")):
-            time.sleep(0.002)
-        os.kill(os.getpid(), signal.SIGINT)
+        while not any(cut.rglob("*.bin")) and not returned.is_set():
+            returned.wait(0.002)
+        if not returned.is_set():
+            os.kill(os.getpid(), signal.SIGINT)
 
     watcher = threading.Thread(target=interrupt_when_sessions_are_stored)
     watcher.start()
-    with pytest.raises(KeyboardInterrupt):
-        pdff.reproduce(out=cut, **bigger)
-    watcher.join()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            pdff.reproduce(out=cut, **bigger)
+    finally:
+        returned.set()
+        watcher.join()
     stored = list(cut.rglob("*.bin"))
     assert 0 < len(stored) < 1800, len(stored)
     resumed = pdff.reproduce(out=cut, resume=True, **bigger)
