@@ -37,7 +37,7 @@
 //! otherwise a shape is used only as the tip's end when no end-effector link
 //! says where the tip is.
 
-use crate::error::MorphologyError;
+use crate::error::{MorphologyError, ParameterError};
 use crate::model::selection::LoadInfo;
 use crate::model::shapes::LinkShape;
 
@@ -426,15 +426,47 @@ impl Morphology {
     }
 
     /// Planar forward kinematics computed analytically (no physics engine):
-    /// the positions of every joint and of the tip, in the plane frame.
-    /// `q` holds one angle per joint in the URDF's sign convention.
-    pub fn joint_positions(&self, q: &[f64]) -> Vec<[f64; 2]> {
+    /// the positions of the base, every further joint and the tip, in the
+    /// plane frame. `q` holds one angle per joint in the URDF's sign
+    /// convention, or it is an error (as for [`Arm`](crate::sim::Arm)).
+    pub fn joint_positions(&self, q: &[f64]) -> Result<Vec<[f64; 2]>, ParameterError> {
+        self.check_angles(q)?;
+        Ok(self.joint_positions_unchecked(q))
+    }
+
+    /// [`Morphology::joint_positions`] without checking `q`'s length: missing
+    /// angles end the chain early, extra ones are ignored.
+    pub(crate) fn joint_positions_unchecked(&self, q: &[f64]) -> Vec<[f64; 2]> {
         std::iter::once([0.0, 0.0]).chain(self.link_ends(q)).collect()
     }
 
-    /// The end effector's position (analytic forward kinematics, no allocation).
-    pub fn end_effector(&self, q: &[f64]) -> [f64; 2] {
+    /// The end effector's position (analytic forward kinematics, no
+    /// allocation) at `q`, one angle per joint, or an error (as for
+    /// [`Arm`](crate::sim::Arm)).
+    pub fn end_effector(&self, q: &[f64]) -> Result<[f64; 2], ParameterError> {
+        self.check_angles(q)?;
+        Ok(self.end_effector_unchecked(q))
+    }
+
+    /// [`Morphology::end_effector`] without checking `q`'s length, for hot
+    /// loops whose angles have the arm's size (the rollouts'): missing
+    /// angles give the tip of the links they reach, extra ones are ignored.
+    pub(crate) fn end_effector_unchecked(&self, q: &[f64]) -> [f64; 2] {
         self.link_ends(q).last().unwrap_or([0.0, 0.0])
+    }
+
+    /// Checks that `q` holds one angle per joint: the error of every
+    /// forward kinematics, analytic and rapier's.
+    pub(crate) fn check_angles(&self, q: &[f64]) -> Result<(), ParameterError> {
+        if q.len() == self.dofs() {
+            Ok(())
+        } else {
+            Err(ParameterError::new(
+                "joint angles",
+                format!("{} angles", q.len()),
+                "give one angle per joint of the arm",
+            ))
+        }
     }
 
     /// The far end of every link at angles `q`, proximal first.

@@ -176,7 +176,7 @@ impl Arm {
     ) -> [f64; 2] {
         match kinematics {
             Kinematics::Rapier => self.pose_tip(q, scratch),
-            Kinematics::Analytic => self.morphology.end_effector(q),
+            Kinematics::Analytic => self.morphology.end_effector_unchecked(q),
         }
     }
 
@@ -195,14 +195,6 @@ impl Arm {
     }
 
     fn check(&self, q: &[f64]) -> Result<(), ParameterError> {
-        if q.len() == self.dofs() {
-            Ok(())
-        } else {
-            Err(ParameterError::new(
-                "joint angles",
-                format!("{} angles", q.len()),
-                "give one angle per joint of the arm",
-            ))
-        }
+        self.morphology.check_angles(q)
     }
 }

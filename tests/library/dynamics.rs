@@ -155,7 +155,7 @@ fn with_gravity_and_a_zero_policy_the_arm_falls_down() {
     // The tip ends below the table's line.
     let mut last = vec![0.0; n];
     last.copy_from_slice(traj.angles(traj.n_steps() - 1));
-    assert!(m.end_effector(&last)[1] < -0.2);
+    assert!(m.end_effector(&last).unwrap()[1] < -0.2);
     // The default controller's error feedback resists: the arm sags the
     // same way, much less.
     let sagging = {

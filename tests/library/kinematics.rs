@@ -74,7 +74,7 @@ fn rapier_fk_handles_bent_rest_postures_and_reversed_axes() {
     let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(8);
     for _ in 0..500 {
         let q = random_posture(&mut rng, 3);
-        let (a, b) = (arm.end_effector(&q).unwrap(), m.end_effector(&q));
+        let (a, b) = (arm.end_effector(&q).unwrap(), m.end_effector(&q).unwrap());
         assert!(
             (a[0] - b[0]).abs() < 1e-9 && (a[1] - b[1]).abs() < 1e-9,
             "{a:?} vs {b:?}"
@@ -338,6 +338,32 @@ fn wrong_sizes_are_errors_not_panics() {
         Rollout::new(&arm, &three, &task).is_err(),
         "a policy for 3 joints on a 6-joint arm"
     );
+}
+
+/// The morphology's analytic kinematics refuse a posture with the wrong
+/// number of angles, with the rapier arm's error (they used to give the tip
+/// of the links the angles reached, and ignore extra angles).
+#[test]
+fn the_analytic_kinematics_refuse_the_wrong_number_of_angles_as_the_arm_does() {
+    let m = Morphology::from_file(root().join("urdf/human.urdf")).unwrap();
+    let arm = Arm::new(&m).unwrap();
+    for len in [0, 1, 5, 7] {
+        let q = vec![0.1; len];
+        let err = m.end_effector(&q).unwrap_err();
+        assert_eq!(err, arm.end_effector(&q).unwrap_err(), "{len} angles");
+        assert!(err.to_string().contains(&format!("{len} angles")), "{err}");
+        assert_eq!(
+            m.joint_positions(&q).unwrap_err(),
+            arm.joint_positions(&q).unwrap_err(),
+            "{len} angles"
+        );
+    }
+    let q = [0.1, -0.2, 0.3, 0.0, 0.5, -0.6];
+    let (analytic, rapier) = (m.end_effector(&q).unwrap(), arm.end_effector(&q).unwrap());
+    assert!((analytic[0] - rapier[0]).abs() < 1e-9 && (analytic[1] - rapier[1]).abs() < 1e-9);
+    let joints = m.joint_positions(&q).unwrap();
+    assert_eq!(joints.len(), 7);
+    assert_eq!(joints[6], analytic);
 }
 
 #[test]

@@ -107,7 +107,7 @@ fn reversed_axis_turns_the_other_way() {
     e[5] = revolute("j2", "a", "b", "0.3 0 0", "0 0 -1");
     let m = load(&e).unwrap();
     assert_eq!(m.joints()[1].sign, -1.0);
-    let tip = m.end_effector(&[0.0, 0.5]);
+    let tip = m.end_effector(&[0.0, 0.5]).unwrap();
     assert!(tip[1] < 0.0, "a positive angle about -z turns clockwise: {tip:?}");
 }
 
@@ -126,7 +126,7 @@ fn arm_in_another_plane_is_measured_in_its_own_plane() {
     let m = load(&e).unwrap();
     assert!((m.lengths()[0] - 0.3).abs() < 1e-12 && (m.lengths()[1] - 0.2).abs() < 1e-12);
     // A vertical plane: its +y is world up, so the arm stands along +y.
-    let tip = m.end_effector(&[0.0, 0.0]);
+    let tip = m.end_effector(&[0.0, 0.0]).unwrap();
     assert!(
         tip[0].abs() < 1e-12 && (tip[1] - 0.5).abs() < 1e-12,
         "zero posture points up: {tip:?}"

@@ -287,7 +287,7 @@ fn every_updates_movement_is_playable() {
         let trajectory = policy.rollout(&means[update - 1]).unwrap();
         for step in 0..policy.n_steps() {
             let t = update as f64 * period + policy.time(step);
-            let expected = arm.joint_positions(trajectory.angles(step));
+            let expected = arm.joint_positions(trajectory.angles(step)).unwrap();
             let shown = readback.points_at_time("arm/joints", MOVEMENT_TIMELINE, at(t));
             assert_eq!(shown.len(), 7, "update {update} step {step}");
             for (p, e) in shown.iter().zip(&expected) {
@@ -308,7 +308,7 @@ fn every_updates_movement_is_playable() {
             assert_eq!(links.len(), 6);
         }
         // The update timeline shows the same movement at t_N.
-        let expected = arm.joint_positions(trajectory.angles(terminal));
+        let expected = arm.joint_positions(trajectory.angles(terminal)).unwrap();
         let shown = readback.points_at_time("arm/joints", UPDATE_TIMELINE, update as i64);
         let hand = shown[6];
         assert!((hand[0] as f64 - expected[6][0]).abs() < 1e-5, "update {update}");
@@ -387,7 +387,7 @@ fn dynamic_mode_streams_the_simulated_movement_with_the_desired_as_a_ghost() {
     let policy = Policy::new(config.policy, 6).unwrap();
     let desired = policy.rollout(&means[4]).unwrap();
     let ghost = readback.strips_at_time("arm/desired/links", UPDATE_TIMELINE, 5);
-    let expected = arm.end_effector(desired.angles(terminal));
+    let expected = arm.end_effector(desired.angles(terminal)).unwrap();
     let ghost_hand = ghost[0].last().unwrap();
     assert!(
         (ghost_hand[0] as f64 - expected[0]).abs() < 1e-5,

@@ -254,7 +254,9 @@ fn check_accepted(m: &Morphology) -> Result<(), String> {
     let arm = Arm::new(m).map_err(|e| format!("Arm::new: {e}"))?;
     let q: Vec<f64> = (0..m.dofs()).map(|i| 0.1 * i as f64).collect();
     let tip = arm.end_effector(&q).map_err(|e| format!("end effector: {e}"))?;
-    let analytic = m.end_effector(&q);
+    let analytic = m
+        .end_effector(&q)
+        .map_err(|e| format!("analytic end effector: {e}"))?;
     if !tip.iter().chain(&analytic).all(|&x| fin(x)) {
         return Err(format!("end effector {tip:?} / {analytic:?}"));
     }

@@ -75,13 +75,13 @@ fn published_arms_in_vertical_planes_have_world_up_as_their_plus_y() {
     }
     // The iiwa stands straight up at zero, the acrobot hangs straight down.
     let iiwa = load("iiwa_like.urdf", Some(&["joint2", "joint4", "joint6"]));
-    let tip = iiwa.end_effector(&[0.0; 3]);
+    let tip = iiwa.end_effector(&[0.0; 3]).unwrap();
     assert!(
         tip[0].abs() < 1e-12 && (tip[1] - (0.42 + 0.40 + 0.081)).abs() < 1e-12,
         "{tip:?}"
     );
     let acrobot = load("acrobot.urdf", None);
-    let tip = acrobot.end_effector(&[0.0; 2]);
+    let tip = acrobot.end_effector(&[0.0; 2]).unwrap();
     assert!(tip[0].abs() < 1e-12 && tip[1] < -3.0, "{tip:?}");
 }
 
@@ -135,7 +135,7 @@ fn a_tilted_plane_has_world_up_projected_as_its_plus_y() {
     assert!((info.world_up[2].abs() - h).abs() < 1e-12, "{:?}", info.world_up);
     assert!(info.plane_x[2].abs() < 1e-12, "+x horizontal: {:?}", info.plane_x);
     // The arm lies along +x, and feels the in-plane part of gravity.
-    assert!(close(&m.end_effector(&[0.0, 0.0]), &[0.5, 0.0]));
+    assert!(close(&m.end_effector(&[0.0, 0.0]).unwrap(), &[0.5, 0.0]));
     let g = Gravity::World.in_plane(&m);
     assert!(
         g[0].abs() < 1e-12 && (g[1] + STANDARD_GRAVITY * h).abs() < 1e-12,

@@ -85,7 +85,9 @@ pub fn log_motion(
     let energy = motion.energy();
     for (i, &t) in motion.time.iter().enumerate() {
         rec.set_duration_secs(TIME_TIMELINE, t);
-        let joints = morphology.joint_positions(&motion.angles[i]);
+        let joints = morphology
+            .joint_positions(&motion.angles[i])
+            .map_err(|e| StreamError::Deliver(e.to_string()))?;
         let strips: Vec<Vec<[f32; 3]>> = joints.windows(2).map(|w| vec![xyz(w[0]), xyz(w[1])]).collect();
         let colours: Vec<_> = (0..dofs).map(|m| colour(joint_colour(m), 255)).collect();
         let _ = rec.log("arm/links", &LineStrips3D::new(strips).with_colors(colours));

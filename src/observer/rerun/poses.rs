@@ -19,7 +19,7 @@ impl RerunObserver<'_> {
         let morphology = self.arm.morphology().clone();
         let poses = |t: &Trajectory| -> Vec<Vec<[f64; 2]>> {
             (0..t.n_steps())
-                .map(|s| morphology.joint_positions(t.angles(s)))
+                .map(|s| morphology.joint_positions_unchecked(t.angles(s)))
                 .collect()
         };
         if let Some(d) = self.dynamic.as_mut() {
@@ -43,7 +43,11 @@ impl RerunObserver<'_> {
         if let Some(d) = self.dynamic.as_mut() {
             return match d.movement(theta) {
                 Ok(m) => (0..m.trajectory.n_steps())
-                    .map(|s| self.arm.morphology().end_effector(m.trajectory.angles(s)))
+                    .map(|s| {
+                        self.arm
+                            .morphology()
+                            .end_effector_unchecked(m.trajectory.angles(s))
+                    })
                     .collect(),
                 Err(_) => Vec::new(),
             };
@@ -51,7 +55,7 @@ impl RerunObserver<'_> {
         let mut trajectory = std::mem::take(&mut self.trajectory);
         self.policy.integrate_into(theta, &mut trajectory);
         let path = (0..trajectory.n_steps())
-            .map(|s| self.arm.morphology().end_effector(trajectory.angles(s)))
+            .map(|s| self.arm.morphology().end_effector_unchecked(trajectory.angles(s)))
             .collect();
         self.trajectory = trajectory;
         path
