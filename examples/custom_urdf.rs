@@ -14,7 +14,7 @@
 use std::path::Path;
 
 use pdff::observer::rerun::{RerunObserver, Stream, session_layout, shape_notes};
-use pdff::observer::{Delivery, RerunSink};
+use pdff::observer::RerunSink;
 use pdff::prelude::*;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -54,11 +54,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         None => session.run(&mut [])?,
     };
     if let Some(stream) = stream {
-        match stream.finish()? {
-            Delivery::Viewer(url) => println!("the viewer at {url} has the recording"),
-            Delivery::File(file) => println!("wrote {}", file.display()),
-            Delivery::Fallback { file, why } => println!("{why}: saved the recording to {}", file.display()),
-        }
+        // Where the recording went, in one line (the viewer, a file, or a file instead).
+        println!("{}", stream.finish()?);
     }
 
     println!(

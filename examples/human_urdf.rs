@@ -14,7 +14,7 @@ use std::path::Path;
 
 use pdff::error::ObserverError;
 use pdff::observer::rerun::{RerunObserver, Stream, session_layout};
-use pdff::observer::{Delivery, RerunSink};
+use pdff::observer::RerunSink;
 use pdff::optim::{Flow, Observer, UpdateState};
 use pdff::prelude::*;
 
@@ -83,17 +83,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     //    5 s to take the recording; if it does not, the recording is saved
     //    to human_urdf.rrd instead.
     if let Some(stream) = stream {
-        match stream.finish()? {
-            Delivery::Viewer(url) => println!("the viewer at {url} has the recording"),
-            Delivery::File(file) => println!("wrote {} (view it: rerun {})", file.display(), file.display()),
-            Delivery::Fallback { file, why } => {
-                println!(
-                    "{why}: saved the recording to {} (view it: rerun {})",
-                    file.display(),
-                    file.display()
-                )
-            }
-        }
+        // One line: the viewer has it, or the file it was written to.
+        println!("{}", stream.finish()?);
     }
 
     // 6. What the viewer shows, as a table: which joint explores most.

@@ -12,7 +12,9 @@ optimisation, in Rust, with numpy in and out:
   ``minimize(f, x0, ...)``: the one-call form;
 - ``Session(morphology, target, ...)``: one learning session, ``.run()``
   gives its curves as arrays;
-- ``reproduce(...)``: the paper's optimisation study (E1).
+- ``reproduce(...)``, ``paper(...)``, ``ablate(...)``, ``sweep(...)``,
+  ``map(...)``: the studies of the commands of the same names, through the
+  same plans of the library (the same request writes the same files).
 
 The GIL is released while Rust works, and Ctrl-C stops a long run within
 one update. Errors are the exceptions of this module (``UrdfError``,
@@ -37,8 +39,12 @@ from pdff._pdff import (
     Session,
     SessionResult,
     __version__,
+    ablate,
+    map,
     minimize,
+    paper,
     reproduce,
+    sweep,
 )
 
 __all__ = [
@@ -57,6 +63,10 @@ __all__ = [
     "StudyError",
     "UrdfError",
     "__version__",
+    "ablate",
+    "map",
     "minimize",
+    "paper",
     "reproduce",
+    "sweep",
 ]

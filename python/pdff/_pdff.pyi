@@ -146,7 +146,7 @@ class Session:
         preset: str = "paper",
         mode: str = "kinematic",
         seed: int = 1,
-        **overrides: Any,
+        **options: Any,
     ) -> None: ...
     @property
     def seed(self) -> int: ...
@@ -158,19 +158,102 @@ class Session:
     ) -> SessionResult:
         """Runs every update; rerun="spawn"|"connect"|"save=FILE.rrd" streams it."""
 
+Path = Union[str, "PathLike[str]"]
+
 def reproduce(
-    out: Optional[Union[str, "PathLike[str]"]] = None,
-    preset: Optional[str] = None,
+    out: Optional[Path] = None,
+    seed: int = 1,
     seeds: Optional[Sequence[int]] = None,
-    targets: Optional[int] = None,
+    targets: int = 20,
     sessions: int = 10,
-    threads: Optional[int] = None,
+    threads: int = 0,
     shard: Optional[str] = None,
     resume: bool = False,
     force: bool = False,
     arms: Optional[Sequence[Morphology]] = None,
+    urdf: Optional[Sequence[Path]] = None,
+    joints: Optional[Sequence[str]] = None,
+    lock: Optional[Dict[str, float]] = None,
+    tip: Optional[str] = None,
+    timings: bool = True,
     rerun: Optional[str] = None,
     rerun_session: Tuple[int, int] = (1, 1),
     rerun_timeout: float = 5.0,
+    **options: Any,
 ) -> Dict[str, Any]:
-    """The optimisation study (E1); see pdff.reproduce's docstring."""
+    """The optimisation study (E1), pdff reproduce's plan; see its docstring."""
+
+def paper(
+    out: Optional[Path] = None,
+    seed: int = 1,
+    seeds: Optional[Sequence[int]] = None,
+    targets: int = 20,
+    sessions: int = 10,
+    threads: int = 0,
+    shard: Optional[str] = None,
+    resume: bool = False,
+    force: bool = False,
+    arms: Optional[Sequence[Morphology]] = None,
+    urdf: Optional[Sequence[Path]] = None,
+    joints: Optional[Sequence[str]] = None,
+    lock: Optional[Dict[str, float]] = None,
+    tip: Optional[str] = None,
+    timings: bool = True,
+    draws: int = 100,
+    dtw_band: Optional[int] = None,
+    ablation: bool = True,
+    sweep: bool = True,
+    map: bool = True,
+    rerun: Optional[str] = None,
+    rerun_session: Tuple[int, int] = (1, 1),
+    rerun_timeout: float = 5.0,
+    **options: Any,
+) -> Dict[str, Any]:
+    """Everything pdff paper runs; see its docstring."""
+
+def ablate(
+    out: Optional[Path] = None,
+    urdf: Optional[Sequence[Path]] = None,
+    targets: int = 20,
+    sessions: int = 10,
+    seed: int = 1,
+    shown: int = 10,
+    threads: int = 0,
+    shard: Optional[str] = None,
+    resume: bool = False,
+    force: bool = False,
+    **options: Any,
+) -> Dict[str, Any]:
+    """The factorial ablation, pdff ablate's plan."""
+
+def sweep(
+    out: Optional[Path] = None,
+    ratios: Tuple[float, float, int] = (0.5, 2.0, 9),
+    marks: Optional[Sequence[Path]] = None,
+    targets: int = 20,
+    sessions: int = 10,
+    seed: int = 1,
+    threads: int = 0,
+    shard: Optional[str] = None,
+    resume: bool = False,
+    force: bool = False,
+    **options: Any,
+) -> Dict[str, Any]:
+    """The morphology sweep, pdff sweep's plan."""
+
+def map(
+    out: Optional[Path] = None,
+    ratios: Tuple[float, float, int] = (0.5, 2.0, 9),
+    joints: Tuple[int, int] = (3, 10),
+    targets: int = 20,
+    sessions: int = 10,
+    margin: float = 1.5,
+    hold: int = 5,
+    seed: int = 1,
+    threads: int = 0,
+    shard: Optional[str] = None,
+    resume: bool = False,
+    force: bool = False,
+    **options: Any,
+) -> Dict[str, Any]:
+    """The morphology map, pdff map's plan."""

@@ -56,22 +56,11 @@ pub fn finish(py: Python<'_>, live: Option<Live>) -> PyResult<Option<String>> {
         return Ok(None);
     };
     let delivery = py.detach(|| live.finish()).map_err(stream)?;
-    Ok(Some(match delivery {
-        Delivery::Viewer(url) => format!("the viewer at {url} has the whole recording"),
-        Delivery::File(file) => format!(
-            "wrote {} (open it with: rerun {})",
-            file.display(),
-            file.display()
-        ),
-        Delivery::Fallback { file, why } => {
-            let message = format!(
-                "rerun: {why}; saved the whole recording to {} instead (open it with: rerun {})",
-                file.display(),
-                file.display()
-            );
-            let warnings = py.import("warnings")?;
-            warnings.call_method1("warn", (message.clone(),))?;
-            message
-        }
-    }))
+    let message = delivery.to_string();
+    if matches!(delivery, Delivery::Fallback { .. }) {
+        let warnings = py.import("warnings")?;
+        warnings.call_method1("warn", (format!("rerun: {message}"),))?;
+        return Ok(Some(format!("rerun: {message}")));
+    }
+    Ok(Some(message))
 }

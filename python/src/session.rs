@@ -85,7 +85,7 @@ impl PySession {
         options.preset = Some(preset.parse().map_err(errors::parameter)?);
         crate::options::set_mode(&mut options, mode)?;
         let mut plan = LearnPlan::default();
-        plan.arm = ArmChoice::Given(morphology.inner.clone());
+        plan.arm = ArmChoice::Given(Box::new(morphology.inner.clone()));
         plan.target = [target.0, target.1];
         plan.seed = seed;
         plan.session = crate::options::session_options(options, overrides)?;

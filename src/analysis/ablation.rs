@@ -192,6 +192,7 @@ fn check(design: &[[bool; SWITCHES]], values: &[f64]) -> Result<(), ParameterErr
 
 /// One variant's outcome.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[non_exhaustive]
 pub struct VariantResult {
     /// Its index (its switches, bit by bit).
     pub index: usize,
@@ -233,6 +234,7 @@ impl VariantResult {
 /// The ablation's analysis: every variant, the main effects and the
 /// strongest interactions.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[non_exhaustive]
 pub struct AblationAnalysis {
     /// Every variant, by index.
     pub variants: Vec<VariantResult>,

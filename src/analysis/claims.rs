@@ -119,6 +119,7 @@ pub(crate) fn yes(b: bool) -> &'static str {
 /// A claim the paper makes about the optimisation study (E1) or the
 /// interaction analysis (E3), checkable on one run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize)]
+#[non_exhaustive]
 pub enum Claim {
     /// Human arm: joints 1, 2 and 3 are freed in that order (their relative
     /// exploration peaks at increasing updates).

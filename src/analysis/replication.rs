@@ -17,6 +17,7 @@ use crate::study::reference::authors_code;
 
 /// One arm's mean curves in one run.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct ArmCurves {
     /// The arm's name.
     pub arm: String,
@@ -24,9 +25,20 @@ pub struct ArmCurves {
     pub mean_lambda: Vec<Vec<f64>>,
 }
 
+impl ArmCurves {
+    /// One arm's mean curves, `mean_lambda[u][m]`.
+    pub fn new(arm: impl Into<String>, mean_lambda: Vec<Vec<f64>>) -> Self {
+        ArmCurves {
+            arm: arm.into(),
+            mean_lambda,
+        }
+    }
+}
+
 /// One seed's run: per preset (label), every arm's mean curves, and the E3
 /// medians per arm (empty when E3 was not run).
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct SeedRun {
     /// The master seed.
     pub seed: u64,
@@ -36,8 +48,17 @@ pub struct SeedRun {
     pub e3: Vec<(String, f64)>,
 }
 
+impl SeedRun {
+    /// One seed's run: `(preset label, arms)` and the E3 medians per arm
+    /// (empty when E3 was not run).
+    pub fn new(seed: u64, presets: Vec<(String, Vec<ArmCurves>)>, e3: Vec<(String, f64)>) -> Self {
+        SeedRun { seed, presets, e3 }
+    }
+}
+
 /// Mean and range of a quantity over seeds (or pairs of seeds).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[non_exhaustive]
 pub struct Spread {
     /// The mean.
     pub mean: f64,
@@ -61,6 +82,7 @@ impl Spread {
 
 /// One preset's arm over the seeds.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[non_exhaustive]
 pub struct ArmSpread {
     /// The preset's label.
     pub preset: String,
@@ -79,6 +101,7 @@ pub struct ArmSpread {
 
 /// How often a claim holds over the seeds.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[non_exhaustive]
 pub struct ClaimFraction {
     /// The claim.
     pub claim: Claim,
@@ -112,6 +135,7 @@ impl ClaimFraction {
 
 /// A preset's curves against the authors' code, beside the noise floor.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[non_exhaustive]
 pub struct AuthorsComparison {
     /// The preset's label.
     pub preset: String,

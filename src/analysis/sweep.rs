@@ -88,6 +88,7 @@ pub(crate) fn ratios(from: f64, to: f64, n: usize) -> Result<Vec<f64>, Parameter
 /// Where a link ratio sits in the family: proximal links longer, all
 /// equal, or distal links longer (`r` within 1e-9 of 1 counts as equal).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum RatioClass {
     /// `r < 1`: the proximal links are longer.
     ProximalLong,
@@ -124,6 +125,7 @@ impl RatioClass {
 
 /// How proximodistal one arm's freeing is.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[non_exhaustive]
 pub struct ProximodistalIndex {
     /// Spearman's rank correlation of joint number and peak update over the
     /// freed joints (NaN with fewer than two).

@@ -58,6 +58,7 @@ pub(crate) fn largest_angle(angles: &[f64]) -> f64 {
 
 /// Which angles the comfort cost looks at.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[non_exhaustive]
 pub enum Comfort {
     /// `max_m |q_tN,m|`: the largest final angle over all joints (paper).
     FinalMaxAngle,
@@ -74,6 +75,7 @@ pub enum Comfort {
 /// `t_N` as the end of the movement, and the 2013 preset as the last
 /// executed step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[non_exhaustive]
 pub enum Terminal {
     /// The end of the movement duration `T` (t = 0.5 s, step 25): the paper.
     MovementEnd,
@@ -193,6 +195,7 @@ impl CostConfig {
 
 /// The cost of one rollout, its three parts apart.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+#[non_exhaustive]
 pub struct Cost {
     /// `100 ‖x_tN - x_goal‖² / L²` (`L` the arm's length scale).
     pub reach: f64,

@@ -76,6 +76,7 @@ impl Timing {
 
 /// The formula of one basis function.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[non_exhaustive]
 pub enum BasisShape {
     /// `exp(-(t - c)^2 / w^2)`, as written in the paper.
     Paper,

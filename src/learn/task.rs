@@ -42,6 +42,7 @@ pub fn scaled_targets(reach: f64) -> Vec<[f64; 2]> {
 
 /// Reaching for one target.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct Task {
     /// The target in the arm's plane frame.
     pub target: [f64; 2],

@@ -3,6 +3,7 @@
 /// Joint angles, velocities and accelerations over time, row-major
 /// (`step * dofs + joint`).
 #[derive(Debug, Clone, PartialEq, Default)]
+#[non_exhaustive]
 pub struct Trajectory {
     /// Time step (s).
     pub dt: f64,

@@ -18,6 +18,7 @@ use nalgebra::{Isometry3, Translation3, UnitQuaternion};
 /// The geometry of one URDF `<visual>` or `<collision>` element, in its
 /// own frame (URDF conventions: cylinders and capsules along +z, centred).
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum ShapeGeometry {
     /// A box of full side lengths `size` (x, y, z).
     Box {
@@ -59,6 +60,7 @@ pub enum ShapeGeometry {
 
 /// Which URDF element a shape comes from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum ShapeSource {
     /// A `<visual>` element.
     Visual,
@@ -68,6 +70,7 @@ pub enum ShapeSource {
 
 /// One shape, placed in the frame of the link that carries it.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct LinkShape {
     /// The URDF link whose element this is (a fixed child merged into the
     /// movable link, or the link itself).

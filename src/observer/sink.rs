@@ -8,6 +8,7 @@ use crate::error::ParameterError;
 
 /// Where a live stream of learning goes (`--rerun` on the command line).
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
+#[non_exhaustive]
 pub enum RerunSink {
     /// No stream.
     #[default]
@@ -121,6 +122,7 @@ impl fmt::Display for RerunSink {
 
 /// Where a finished stream went.
 #[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum Delivery {
     /// The viewer at this URL has every message.
     Viewer(String),
@@ -134,6 +136,24 @@ pub enum Delivery {
         /// What went wrong with the viewer.
         why: String,
     },
+}
+
+/// One line for the user: where the recording went and how to open it.
+impl fmt::Display for Delivery {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Delivery::Viewer(url) => write!(f, "the viewer at {url} has the whole recording"),
+            Delivery::File(file) => {
+                write!(f, "wrote {} (open it with: rerun {})", file.display(), file.display())
+            }
+            Delivery::Fallback { file, why } => write!(
+                f,
+                "{why}; saved the whole recording to {} instead (open it with: rerun {})",
+                file.display(),
+                file.display()
+            ),
+        }
+    }
 }
 
 /// Why a live stream could not be opened or delivered.

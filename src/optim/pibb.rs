@@ -61,6 +61,7 @@ pub const DEFAULT_H: f64 = 10.0;
 
 /// Whether joints' covariances are full matrices or diagonal.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[non_exhaustive]
 pub enum CovarianceForm {
     /// Full `B x B` covariance per joint (paper).
     Full,
@@ -70,6 +71,7 @@ pub enum CovarianceForm {
 
 /// How an update sets each joint's covariance.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[non_exhaustive]
 pub enum CovarianceUpdate {
     /// The weighted covariance of the samples around the *old* mean
     /// (PI^BB, SPEC §5; the default).

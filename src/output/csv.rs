@@ -349,7 +349,7 @@ pub fn sweep_csv(rows: &[SweepRow]) -> Result<String, OutputError> {
         let lengths: Vec<String> = r.lengths.iter().map(f64::to_string).collect();
         let order: Vec<String> = r.order.iter().map(usize::to_string).collect();
         let f = &r.freeing;
-        let [lo, hi] = interval_fields(&f);
+        let [lo, hi] = interval_fields(f);
         t.row([
             r.arm.clone(),
             r.paper_arm.to_string(),
@@ -359,7 +359,7 @@ pub fn sweep_csv(rows: &[SweepRow]) -> Result<String, OutputError> {
             r.freed.to_string(),
             r.shoulder_peak.to_string(),
             order.join(" "),
-            freed_joined(&f, " "),
+            freed_joined(f, " "),
             f.index.to_string(),
             f.freed.to_string(),
             lo,
@@ -389,7 +389,7 @@ pub fn map_csv(rows: &[MapRow]) -> Result<String, OutputError> {
     ])?;
     for r in rows {
         let f = &r.freeing;
-        let [lo, hi] = interval_fields(&f);
+        let [lo, hi] = interval_fields(f);
         let order: Vec<String> = r.order.iter().map(usize::to_string).collect();
         t.row([
             r.arm.clone(),
@@ -400,7 +400,7 @@ pub fn map_csv(rows: &[MapRow]) -> Result<String, OutputError> {
             hi,
             r.index_defined.to_string(),
             f.freed.to_string(),
-            freed_joined(&f, " "),
+            freed_joined(f, " "),
             crate::output::emergence::verdict(f).to_string(),
             r.shoulder_peak.to_string(),
             order.join(" "),

@@ -43,7 +43,7 @@ pub(crate) enum ArmSource {
     /// Generated: its URDF text, written to the family's folder, then loaded.
     Generated(String),
     /// Given (a mark).
-    Given(Morphology),
+    Given(Box<Morphology>),
 }
 
 /// One studied arm of a family, with what its tables show.
@@ -120,7 +120,7 @@ impl<F: Family> Work for F {
             .ok_or_else(|| crate::error::ParameterError::new("arm", k, "is not one of the family's arms"))?;
         let morphology = match &arm.source {
             ArmSource::Generated(text) => generated_arm(&dir, &arm.name, text)?,
-            ArmSource::Given(m) => m.clone(),
+            ArmSource::Given(m) => (**m).clone(),
         };
         let study = FamilyStudy {
             label: F::LABEL,

@@ -160,7 +160,7 @@ impl Family for Sweep {
         for (name, m) in &self.marks {
             arms.push(FamilyArm {
                 name: name.clone(),
-                source: ArmSource::Given(m.clone()),
+                source: ArmSource::Given(Box::new(m.clone())),
                 ratio: effective_ratio(&m.lengths()),
                 joints: m.dofs(),
             });

@@ -37,6 +37,7 @@ impl std::fmt::Debug for Arm {
 
 /// Which forward kinematics a rollout uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[non_exhaustive]
 pub enum Kinematics {
     /// rapier2d's multibody forward kinematics (about 0.5 µs for 6 joints).
     #[default]

@@ -126,6 +126,7 @@ impl Controller {
 
 /// The reference a controller tracks over one physics step (URDF convention).
 #[derive(Debug, Clone, Copy)]
+#[non_exhaustive]
 pub struct Reference<'a> {
     /// Desired angles (rad).
     pub q: &'a [f64],
@@ -133,6 +134,13 @@ pub struct Reference<'a> {
     pub qd: &'a [f64],
     /// Desired accelerations (rad/s²), the policy's.
     pub acc: &'a [f64],
+}
+
+impl<'a> Reference<'a> {
+    /// The desired angles, velocities and accelerations of one step.
+    pub fn new(q: &'a [f64], qd: &'a [f64], acc: &'a [f64]) -> Self {
+        Reference { q, qd, acc }
+    }
 }
 
 /// The computed-torque law of [`Controller::ComputedTorque`] with its

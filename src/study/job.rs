@@ -35,6 +35,7 @@ pub struct SessionResult {
 /// One session of a study: which target, which session for it
 /// ([`StudyConfig::jobs`] lists them, [`StudyConfig::session`] makes one).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub struct Job {
     /// Index into the targets.
     pub target_index: usize,

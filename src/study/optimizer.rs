@@ -12,6 +12,7 @@ use crate::study::session::{Algorithm, SessionConfig};
 /// cross-entropy method, and two controls (see
 /// [`crate::analysis::optimizers`], which compares them).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[non_exhaustive]
 pub enum Optimizer {
     /// PI^BB as configured.
     PiBB,

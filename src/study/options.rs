@@ -308,30 +308,24 @@ impl DynamicsOptions {
             None => Vec::new(),
         };
         obstacles.extend(self.obstacles.iter().copied());
-        let mut config = DynamicsConfig::default();
-        config.controller = match self.controller.unwrap_or_default() {
-            ControllerKind::ComputedTorque => Controller::ComputedTorque {
-                gravity_compensation: self.gravity_compensation.unwrap_or(false),
-                feedback: self.ct_feedback.unwrap_or(CT_FEEDBACK),
+        let defaults = DynamicsConfig::default();
+        let config = DynamicsConfig {
+            controller: match self.controller.unwrap_or_default() {
+                ControllerKind::ComputedTorque => Controller::ComputedTorque {
+                    gravity_compensation: self.gravity_compensation.unwrap_or(false),
+                    feedback: self.ct_feedback.unwrap_or(CT_FEEDBACK),
+                },
+                ControllerKind::Pd => Controller::Pd {
+                    kp: self.kp.unwrap_or(DEFAULT_KP),
+                    kd: self.kd.unwrap_or(DEFAULT_KD),
+                },
             },
-            ControllerKind::Pd => Controller::Pd {
-                kp: self.kp.unwrap_or(DEFAULT_KP),
-                kd: self.kd.unwrap_or(DEFAULT_KD),
-            },
+            gravity: self.gravity.unwrap_or(defaults.gravity),
+            substeps: self.substeps.unwrap_or(defaults.substeps),
+            solver_iterations: self.solver_iterations.unwrap_or(defaults.solver_iterations),
+            obstacles,
+            collision_weight: self.collision_weight.unwrap_or(defaults.collision_weight),
         };
-        if let Some(g) = self.gravity {
-            config.gravity = g;
-        }
-        if let Some(s) = self.substeps {
-            config.substeps = s;
-        }
-        if let Some(s) = self.solver_iterations {
-            config.solver_iterations = s;
-        }
-        config.obstacles = obstacles;
-        if let Some(w) = self.collision_weight {
-            config.collision_weight = w;
-        }
         config.validate()?;
         Ok(Mode::Dynamic(config))
     }

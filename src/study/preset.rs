@@ -16,6 +16,7 @@ use crate::study::session::SessionConfig;
 
 /// A complete set of choices.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum Preset {
     /// The paper's text (SPEC §3-5).
     Paper,

@@ -3,6 +3,7 @@
 
 /// A published peak of relative exploration.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct PublishedPeak {
     /// Joint number, from 1.
     pub joint: usize,
@@ -14,6 +15,7 @@ pub struct PublishedPeak {
 
 /// What the paper reports for one arm in the optimisation study (E1).
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct PublishedE1 {
     /// The arm's short name (`human`, `equidistant`, `inverted_human`).
     pub arm: &'static str,
@@ -74,6 +76,7 @@ pub fn e1(arm: &str) -> Option<&'static PublishedE1> {
 
 /// A published ratio of the joint-interaction analysis (E3).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct PublishedInteraction {
     /// What it is, as the report's table names it.
     pub quantity: &'static str,

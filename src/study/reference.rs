@@ -6,6 +6,7 @@
 
 /// One arm's mean curves from the authors' code.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct AuthorsCurves {
     /// The arm's short name (`human`, `equidistant`, `inverted_human`).
     pub arm: &'static str,

@@ -48,6 +48,7 @@ impl Mode {
 
 /// Which optimizer a session runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[non_exhaustive]
 pub enum Algorithm {
     /// PI^BB, configured by [`SessionConfig::optimizer`] (the paper's; the
     /// cross-entropy method and the fixed-σ control are PI^BB

@@ -153,11 +153,7 @@ fn the_allocation_free_controller_gives_the_torques_of_the_old_formula() {
                             let (q, qd) = (rng.vec(n, 2.0), rng.vec(n, 3.0));
                             let (rq, rqd, acc) = (rng.vec(n, 2.0), rng.vec(n, 3.0), rng.vec(n, 20.0));
                             let realised = rng.vec(n, 3.0);
-                            let reference = Reference {
-                                q: &rq,
-                                qd: &rqd,
-                                acc: &acc,
-                            };
+                            let reference = Reference::new(&rq, &rqd, &acc);
                             let seen = (step > 0).then_some(&realised[..]);
                             let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
                             new.torques(&m, gravity, &effort, seen, (&q, &qd), &reference, h, &mut a)

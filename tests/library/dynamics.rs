@@ -556,11 +556,7 @@ fn driving_an_arm_with_the_wrong_number_of_values_is_an_error_not_a_panic() {
         .unwrap();
     assert!(out.iter().all(|t| t.is_finite()));
     // A controller made for another number of joints.
-    let reference = Reference {
-        q: &six,
-        qd: &six,
-        acc: &six,
-    };
+    let reference = Reference::new(&six, &six, &six);
     let mut controller_for = |dofs: usize| {
         ComputedTorque::new(false, 0.5, dofs).torques(
             &m,

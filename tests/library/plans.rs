@@ -183,6 +183,7 @@ fn a_plan_spreads_fewer_targets_over_the_papers_twenty_and_names_arms_by_their_f
 
 #[test]
 fn plans_refuse_what_does_not_apply_naming_parameters_not_flags() {
+    let mut said = Vec::new();
     let mut plan = StudyPlan::default();
     plan.session.dynamics.gravity = Some(pdff::sim::Gravity::Off);
     plan.session.dynamics.substeps = Some(2);
@@ -191,27 +192,36 @@ fn plans_refuse_what_does_not_apply_naming_parameters_not_flags() {
         e.contains("`gravity`, `substeps` apply to dynamic mode only") && e.contains("`mode`"),
         "{e}"
     );
+    said.push(e);
     let mut map = MapPlan::default();
     map.session.dynamics.dynamic = true;
     let e = map.resolve().unwrap_err().to_string();
     assert!(e.contains("the map runs kinematic studies only"), "{e}");
+    said.push(e);
     let mut ablation = AblationPlan::default();
     ablation.session.preset = Some(Preset::Paper);
     let e = ablation.resolve().unwrap_err().to_string();
     assert!(e.contains("the ablation sets `preset` itself"), "{e}");
+    said.push(e);
     let mut paper = PaperPlan::default();
     paper.study.session.optimizer = Some(pdff::study::Optimizer::CmaEs);
     let e = paper.resolve(&Silent).unwrap_err().to_string();
-    assert!(
-        e.contains("sets `optimizer` itself") && e.contains("(`map`)"),
-        "{e}"
-    );
+    assert!(e.contains("sets `optimizer` itself") && e.contains("(`map`)"), "{e}");
+    said.push(e);
     let mut shard = StudyPlan::default();
     shard.folder.shard = Some("1/2".parse().unwrap());
     shard.stream = Some(StreamPlan::new(pdff::observer::RerunSink::Spawn));
     let e = shard.resolve().unwrap_err().to_string();
     assert!(e.contains("`rerun` and `shard` exclude each other"), "{e}");
-    for e in [e] {
+    said.push(e);
+    let mut stream = StreamPlan::new(pdff::observer::RerunSink::Spawn);
+    stream.session = [21, 1];
+    plan = StudyPlan::default();
+    plan.stream = Some(stream);
+    let e = plan.resolve().unwrap_err().to_string();
+    assert!(e.contains("invalid `rerun_session` = 21,1"), "{e}");
+    said.push(e);
+    for e in &said {
         assert!(!e.contains("--"), "a library error names no flag: {e}");
     }
 }

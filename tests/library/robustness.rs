@@ -48,16 +48,11 @@ fn the_2013_preset_is_as_close_to_the_authors_code_as_two_seeds_are_to_each_othe
         };
         let curves = arms
             .iter()
-            .map(|(n, m)| ArmCurves {
-                arm: n.clone(),
-                mean_lambda: Experiment::new(m, n, &config).run().unwrap().summary.mean_lambda,
+            .map(|(n, m)| {
+                ArmCurves::new(n.clone(), Experiment::new(m, n, &config).run().unwrap().summary.mean_lambda)
             })
             .collect();
-        SeedRun {
-            seed,
-            presets: vec![(preset.name().to_string(), curves)],
-            e3: vec![],
-        }
+        SeedRun::new(seed, vec![(preset.name().to_string(), curves)], vec![])
     };
     let code: Vec<SeedRun> = (1..=3).map(|s| run(Preset::Matlab2013, s)).collect();
     let r = replicate(&code).unwrap();
@@ -138,30 +133,23 @@ fn claim_fractions_from_hand_made_seeds() {
         &[(5, 1.5), (6, 1.5), (7, 1.5), (8, 1.5), (9, 1.5), (50, 12.0)],
         22,
     );
-    let seed = |s: u64, human_curves: Vec<Vec<f64>>, e3: [f64; 3]| SeedRun {
-        seed: s,
-        presets: vec![(
+    let seed = |s: u64, human_curves: Vec<Vec<f64>>, e3: [f64; 3]| {
+        SeedRun::new(
+            s,
+            vec![(
             "p".to_string(),
             vec![
-                ArmCurves {
-                    arm: "human".into(),
-                    mean_lambda: human_curves,
-                },
-                ArmCurves {
-                    arm: "equidistant".into(),
-                    mean_lambda: flat.clone(),
-                },
-                ArmCurves {
-                    arm: "inverted_human".into(),
-                    mean_lambda: inverted.clone(),
-                },
+                ArmCurves::new("human", human_curves),
+                ArmCurves::new("equidistant", flat.clone()),
+                ArmCurves::new("inverted_human", inverted.clone()),
             ],
         )],
-        e3: vec![
-            ("human".into(), e3[0]),
-            ("equidistant".into(), e3[1]),
-            ("inverted_human".into(), e3[2]),
-        ],
+            vec![
+                ("human".into(), e3[0]),
+                ("equidistant".into(), e3[1]),
+                ("inverted_human".into(), e3[2]),
+            ],
+        )
     };
     let runs = [
         seed(1, human((18, 5.0), (27, 3.0), 22), [0.9, 0.8, 0.7]),

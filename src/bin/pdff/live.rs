@@ -42,18 +42,11 @@ pub fn finish_live(live: Option<Live>) -> Result<()> {
     let Some(live) = live else {
         return Ok(());
     };
-    match live.finish()? {
-        Delivery::Viewer(url) => eprintln!("rerun: the viewer at {url} has the whole recording"),
-        Delivery::File(file) => eprintln!(
-            "rerun: wrote {} (open it with: rerun {})",
-            file.display(),
-            file.display()
-        ),
-        Delivery::Fallback { file, why } => eprintln!(
-            "warning: rerun: {why}; saved the whole recording to {} instead (open it with: rerun {})",
-            file.display(),
-            file.display()
-        ),
+    let delivery = live.finish()?;
+    if matches!(delivery, Delivery::Fallback { .. }) {
+        eprintln!("warning: rerun: {delivery}");
+    } else {
+        eprintln!("rerun: {delivery}");
     }
     Ok(())
 }

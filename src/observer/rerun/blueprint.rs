@@ -120,6 +120,7 @@ impl View {
 
 /// A part of a layout: a view or a container of parts.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub enum Part {
     /// One view.
     View(View),

@@ -65,6 +65,7 @@ fn nice_spacing(x: f64) -> f64 {
 
 /// Where a plot's legend goes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum Legend {
     /// No legend (the series' names show on hover).
     Hidden,
@@ -158,6 +159,7 @@ pub fn session_layout(title: &str, prefix: &str, radius: f64) -> Layout {
 /// `prefix` (see [`log_summary`](crate::observer::rerun::log_summary)) for
 /// an arm with these joint names.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct StudyTab {
     /// The tab's title.
     pub title: String,

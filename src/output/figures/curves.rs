@@ -12,6 +12,7 @@ use crate::output::palette::NEUTRAL;
 /// every joint and the total, and each joint's peak as `(joint from 1,
 /// update from 1, value)`.
 #[derive(Debug, Clone, Copy)]
+#[non_exhaustive]
 pub struct ExplorationCurves<'a> {
     /// `relative[u][m]`: `lambda_m / Σ lambda` at update `u + 1`.
     pub relative: &'a [Vec<f64>],

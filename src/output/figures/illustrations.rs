@@ -71,6 +71,7 @@ pub type Gaussian2 = ([f64; 2], [[f64; 2]; 2]);
 
 /// One PI^BB update, as the illustration draws it.
 #[derive(Debug, Clone, Copy)]
+#[non_exhaustive]
 pub struct PibbUpdate<'a> {
     /// The samples.
     pub samples: &'a [[f64; 2]],

@@ -13,6 +13,7 @@ use crate::output::palette::{DIVERGING_NEGATIVE, DIVERGING_POSITIVE, NEUTRAL, WH
 /// joints, the freeing index (NaN: undefined) with its 90 % interval, and
 /// the shoulder's peak share.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct MapCell {
     /// The link ratio `r`.
     pub ratio: f64,

@@ -65,7 +65,7 @@ pub enum ArmChoice {
     /// A URDF file.
     File(PathBuf),
     /// An arm already loaded.
-    Given(Morphology),
+    Given(Box<Morphology>),
 }
 
 impl Default for ArmChoice {
@@ -81,7 +81,7 @@ impl ArmChoice {
         Ok(match self {
             ArmChoice::Paper(arm) => (load_paper(*arm, loader)?, "the built-in paper arm".to_string()),
             ArmChoice::File(path) => (load_file(path, loader)?, path.display().to_string()),
-            ArmChoice::Given(m) => (m.clone(), format!("the arm '{}'", m.name())),
+            ArmChoice::Given(m) => ((**m).clone(), format!("the arm '{}'", m.name())),
         })
     }
 }

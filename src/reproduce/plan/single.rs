@@ -177,10 +177,12 @@ impl SimulatePlan {
         } else {
             self.angles.clone()
         };
-        let mut dynamics = DynamicsConfig::default();
-        dynamics.gravity = self.gravity;
-        dynamics.substeps = self.substeps;
-        dynamics.solver_iterations = self.solver_iterations;
+        let dynamics = DynamicsConfig {
+            gravity: self.gravity,
+            substeps: self.substeps,
+            solver_iterations: self.solver_iterations,
+            ..DynamicsConfig::default()
+        };
         let mut release = Release::new(angles, self.seconds, self.dt);
         release.velocities = self.velocities.clone();
         release.torques = self.torques.clone();

@@ -130,7 +130,7 @@ impl StreamPlan {
     /// when no viewer takes it (`None` when the sink is off).
     pub fn open(&self, name: &str, fallback: &Path) -> Result<Option<Live>, Error> {
         let timeout = self.timeout()?;
-        let live = Live::open(&self.sink, name, fallback).map_err(|e| crate::error::ObserverError::new(e))?;
+        let live = Live::open(&self.sink, name, fallback).map_err(crate::error::ObserverError::new)?;
         Ok(live.map(|l| l.with_timeout(timeout)))
     }
 
