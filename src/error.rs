@@ -4,8 +4,56 @@
 //! the joint or link, the parameter and its bad value. The binary adds
 //! context on top; the library never panics on user input.
 //!
+//! # Parameters in messages
+//!
+//! The library is used through several doors (the `pdff` command line, the
+//! Python package, Rust), each with its own spelling of an option: `--lock`
+//! on the command line, `lock=` in Python, [`Selection::lock`] in Rust. A
+//! message of the library therefore never names a command-line flag; it
+//! names the *parameter*, by its snake_case name **in backticks**, and,
+//! where it helps, the Rust API beside it:
+//!
+//! ```text
+//! choose the tip link with `tip` (Selection::tip)
+//! raise the limit with `max_urdf_bytes`
+//! ```
+//!
+//! A door rewrites each parameter it has a spelling for with
+//! [`spell_parameters`]: the command line prints `--tip` and
+//! `--max-urdf-bytes`, Python `tip=`. A parameter a door has no spelling
+//! for stays as the library wrote it, in backticks. Backticks around
+//! anything else than a snake_case name (a command to run) are left alone.
+//! The parameters the messages name:
+//!
+//! | parameter | Rust | what |
+//! |---|---|---|
+//! | `joints` | [`Selection::joints`] | the joints of the arm |
+//! | `lock` | [`Selection::lock`] | locked joints and their angles |
+//! | `tip` | [`Selection::tip`] | the end-effector link |
+//! | `max_urdf_bytes` | [`Loader::max_bytes`] | the size limit of a URDF file |
+//! | `max_mesh_bytes` | [`Loader::max_mesh_bytes`] | the size limit of a mesh file |
+//! | `package_path` | [`Loader::package_path`] | the folder of a ROS package |
+//! | `out` | [`Reproduction::out`] | a study's folder |
+//! | `force` | [`Reproduction::force`] | replace a folder of another study |
+//! | `rerun` | [`RerunSink`] | where a live stream goes |
+//!
+//! A [`ParameterError`] holds its parameter's snake_case name in
+//! [`ParameterError::name`] and prints it bare (`invalid updates = 0: need
+//! at least one update`): a name, not a reference in prose, it reads the
+//! same through every door.
+//!
 //! This module is part of the foundation layer: it imports nothing from the
 //! rest of the crate, so every layer can use it.
+//!
+//! [`Selection::joints`]: crate::model::Selection::joints
+//! [`Selection::lock`]: crate::model::Selection::lock
+//! [`Selection::tip`]: crate::model::Selection::tip
+//! [`Loader::max_bytes`]: crate::model::Loader::max_bytes
+//! [`Loader::max_mesh_bytes`]: crate::model::Loader::max_mesh_bytes
+//! [`Loader::package_path`]: crate::model::Loader::package_path
+//! [`Reproduction::out`]: crate::reproduce::Reproduction::out
+//! [`Reproduction::force`]: crate::reproduce::Reproduction::force
+//! [`RerunSink`]: crate::observer::RerunSink
 
 use std::path::PathBuf;
 
@@ -119,7 +167,7 @@ pub enum MorphologyError {
     /// that do not coincide in the plane, and the last link has no geometry
     /// that would end it: the tip is ambiguous.
     #[error(
-        "after the last joint of the arm, link '{link}' branches into several end links ({candidates}) that lie at different points of the plane, and it has no box, cylinder, capsule or sphere to end the arm: choose the tip with --tip LINK (Selection::tip)"
+        "after the last joint of the arm, link '{link}' branches into several end links ({candidates}) that lie at different points of the plane, and it has no box, cylinder, capsule or sphere to end the arm: choose the tip link with `tip` (Selection::tip)"
     )]
     AmbiguousTip {
         /// The last link of the arm.
@@ -129,7 +177,7 @@ pub enum MorphologyError {
     },
     /// The tip asked for is not after the last joint of the arm.
     #[error(
-        "tip link '{link}' is not the last link of the arm nor linked to it by fixed (or locked) joints; candidates: {candidates}"
+        "`tip` names link '{link}', which is not the last link of the arm nor linked to it by fixed (or locked) joints; candidates: {candidates}"
     )]
     UnknownTip {
         /// The link asked for.
@@ -137,39 +185,39 @@ pub enum MorphologyError {
         /// The links that could be the tip, capped.
         candidates: String,
     },
-    /// A joint named in a selection (`--joints`, `--lock`) is not in the URDF.
+    /// A joint named in a selection (`joints`, `lock`) is not in the URDF.
     #[error(
-        "{role} names joint '{joint}', which the URDF does not have; its revolute and continuous joints: {candidates}"
+        "`{role}` names joint '{joint}', which the URDF does not have; its revolute and continuous joints: {candidates}"
     )]
     UnknownJoint {
         /// The name asked for.
         joint: String,
-        /// `--joints` or `--lock`.
+        /// The parameter that names it: `joints` or `lock`.
         role: &'static str,
         /// The revolute and continuous joints, capped.
         candidates: String,
     },
     /// A joint named in a selection is not revolute or continuous.
     #[error(
-        "{role} names joint '{joint}' of type {kind}: only revolute and continuous joints can be joints of the arm or locked"
+        "`{role}` names joint '{joint}' of type {kind}: only revolute and continuous joints can be joints of the arm or locked"
     )]
     NotRevolute {
         /// The joint.
         joint: String,
         /// Its type.
         kind: String,
-        /// `--joints` or `--lock`.
+        /// The parameter that names it: `joints` or `lock`.
         role: &'static str,
     },
     /// A joint both selected and locked.
-    #[error("joint '{joint}' is both a joint of the arm (--joints) and locked (--lock): choose one")]
+    #[error("joint '{joint}' is both a joint of the arm (`joints`) and locked (`lock`): choose one")]
     LockedAndSelected {
         /// The joint.
         joint: String,
     },
     /// A locked joint's angle is not finite or outside its limits.
     #[error(
-        "joint '{joint}' would be locked at {angle} rad, outside its limits [{lower}, {upper}]: give --lock {joint}=ANGLE with an angle within them"
+        "joint '{joint}' would be locked at {angle} rad, outside its limits [{lower}, {upper}]: give it an angle within them with `lock` (Selection::lock)"
     )]
     BadLockAngle {
         /// The joint.
@@ -183,7 +231,7 @@ pub enum MorphologyError {
     },
     /// The file is larger than the limit, refused before reading it.
     #[error(
-        "'{path}' is larger than the {limit} bytes a URDF file may have ({size}): is it really a URDF? (raise the limit with --max-urdf-bytes)"
+        "'{path}' is larger than the {limit} bytes a URDF file may have ({size}): is it really a URDF? (raise the limit with `max_urdf_bytes`)"
     )]
     TooLarge {
         /// The file.
@@ -321,7 +369,9 @@ pub const LISTED_PROBLEMS: usize = 10;
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("invalid {name} = {value}: {why}")]
 pub struct ParameterError {
-    /// The parameter's name as the user sees it (CLI flag or field name).
+    /// The parameter's name, snake_case (`updates`, `lambda_init`): the
+    /// library's, which each door spells its own way (see the [module
+    /// docs](self)).
     pub name: &'static str,
     /// The offending value, formatted.
     pub value: String,
@@ -338,6 +388,51 @@ impl ParameterError {
             why,
         }
     }
+}
+
+/// `text` with every parameter it names (a snake_case name in backticks,
+/// see the [module docs](self)) that `spelling` has a spelling for written
+/// that way; other parameters, and other text in backticks, stay as they
+/// are. How a door (the command line, Python) turns the library's messages
+/// into its own words:
+///
+/// ```
+/// use pdff::error::spell_parameters;
+///
+/// let flag = |name: &str| (name == "tip").then(|| "--tip".to_string());
+/// assert_eq!(
+///     spell_parameters("choose the tip link with `tip`, or run `make all`", flag),
+///     "choose the tip link with --tip, or run `make all`"
+/// );
+/// assert_eq!(spell_parameters("raise `max_urdf_bytes`", flag), "raise `max_urdf_bytes`");
+/// ```
+pub fn spell_parameters(text: &str, spelling: impl Fn(&str) -> Option<String>) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(open) = rest.find('`') {
+        out.push_str(&rest[..open]);
+        let inside = &rest[open + 1..];
+        let Some(close) = inside.find('`') else {
+            out.push_str(&rest[open..]);
+            return out;
+        };
+        let quoted = &inside[..close];
+        match spelling(quoted).filter(|_| is_parameter_name(quoted)) {
+            Some(spelled) => out.push_str(&spelled),
+            None => out.push_str(&rest[open..open + close + 2]),
+        }
+        rest = &inside[close + 1..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// Whether `text` is a parameter's name: snake_case, a lowercase letter first.
+fn is_parameter_name(text: &str) -> bool {
+    text.starts_with(|c: char| c.is_ascii_lowercase())
+        && text
+            .chars()
+            .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
 }
 
 /// Checks that `value` is finite and strictly positive.
@@ -426,7 +521,7 @@ pub enum StoreError {
     /// The folder holds a study made with another configuration, and was
     /// not to be replaced.
     #[error(
-        "'{}' holds a study made with another configuration ({}); {} the same options, choose another --out, or pass --force to replace it",
+        "'{}' holds a study made with another configuration ({}); {} the same options, choose another `out`, or pass `force` to replace it",
         .dir.display(),
         .differences.join("; "),
         if *.resume { "resume it with" } else { "rerun it with" }
@@ -445,7 +540,7 @@ pub enum StoreError {
     /// the folder first). Nothing in the folder was changed.
     #[error(
         "shard {shard}: '{}' holds another study ({}); every shard of one study must run the same command \
-         with the same --out (nothing in the folder was changed)",
+         with the same `out` (nothing in the folder was changed)",
         .dir.display(),
         .differences.join("; ")
     )]
@@ -459,7 +554,7 @@ pub enum StoreError {
     },
     /// The folder's `study.json` is damaged or from an older pdff, and the
     /// folder was not to be replaced.
-    #[error("{record}; choose another --out, or pass --force to replace the study in it")]
+    #[error("{record}; choose another `out`, or pass `force` to replace the study in it")]
     UnusableRecord {
         /// Why the record cannot be used.
         record: Box<StoreError>,

@@ -106,7 +106,12 @@ impl PyMorphology {
     /// What the loader assumed where the file was silent, one sentence each.
     #[getter]
     fn notes(&self) -> Vec<String> {
-        self.inner.info().notes.iter().map(ToString::to_string).collect()
+        self.inner
+            .info()
+            .notes
+            .iter()
+            .map(|n| errors::render(&n.to_string()))
+            .collect()
     }
 
     fn __repr__(&self) -> String {

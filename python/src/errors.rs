@@ -1,14 +1,72 @@
 //! The library's errors as the Python exceptions of `pdff/_errors.py`,
-//! with the library's messages.
+//! with the library's messages in Python's words: a parameter the library
+//! names (`` `lock` ``, see `pdff::error`) is written as the keyword
+//! argument that sets it (`lock=`).
 
 use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError};
 use pyo3::prelude::*;
 
-use pdff::error::{Error, MorphologyError, OptimizerError, ParameterError};
+use pdff::error::{Error, MorphologyError, OptimizerError, ParameterError, spell_parameters};
+
+/// The library's parameters that a keyword argument of the Python package
+/// sets (`Morphology.from_urdf`, `Session`, `Session.run`, `PiBB`,
+/// `minimize`, `reproduce`).
+const KEYWORDS: &[&str] = &[
+    "joints",
+    "lock",
+    "tip",
+    "preset",
+    "mode",
+    "seed",
+    "seeds",
+    "updates",
+    "samples",
+    "lambda_init",
+    "h",
+    "elites",
+    "covariance",
+    "weighting",
+    "sigma",
+    "blocks",
+    "floor",
+    "relative_floor",
+    "ceiling",
+    "n_basis",
+    "gravity",
+    "gravity_compensation",
+    "substeps",
+    "solver_iterations",
+    "out",
+    "targets",
+    "sessions",
+    "threads",
+    "shard",
+    "resume",
+    "force",
+    "arms",
+    "rerun",
+    "rerun_session",
+    "rerun_timeout",
+];
+
+/// The keyword argument of the library's parameter `name` (`lock` →
+/// `lock=`), if the Python package has one.
+pub fn keyword(name: &str) -> Option<String> {
+    KEYWORDS.contains(&name).then(|| format!("{name}="))
+}
+
+/// A message of the library with its parameters spelled as keyword
+/// arguments; a parameter Python has no keyword for stays as the library
+/// wrote it.
+pub fn render(message: &str) -> String {
+    spell_parameters(message, keyword)
+}
 
 /// An instance of the exception class `name` of `pdff._errors` with
-/// `message` (a `RuntimeError` if the module cannot be imported).
+/// `message`, its parameters spelled as keyword arguments (a `RuntimeError`
+/// if the module cannot be imported).
 pub fn raise(name: &str, message: String) -> PyErr {
+    let message = render(&message);
     Python::attach(|py| {
         let class = py.import("pdff._errors").and_then(|m| m.getattr(name));
         match class {
@@ -53,4 +111,35 @@ pub fn optimizer(e: OptimizerError) -> PyErr {
 /// A parameter error from its parts, as the library words them.
 pub fn bad(name: &'static str, value: impl std::fmt::Display, why: &'static str) -> PyErr {
     parameter(ParameterError::new(name, value, why))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use pdff::model::{Morphology, Selection};
+
+    /// The message of loading `urdf/robots/ur_like.urdf` with `selection`.
+    fn ur_like(selection: Selection) -> String {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../urdf/robots/ur_like.urdf");
+        match Morphology::loader().selection(selection).file(path) {
+            Ok(_) => panic!("{path} loaded"),
+            Err(e) => render(&e.to_string()),
+        }
+    }
+
+    #[test]
+    fn the_librarys_parameters_become_keyword_arguments() {
+        let lock = ur_like(Selection::all().lock("nope", 1.0));
+        assert!(lock.contains("lock= names joint 'nope'"), "{lock}");
+        assert!(!lock.contains("--lock") && !lock.contains("`lock`"), "{lock}");
+        let tip = ur_like(
+            Selection::joints(["shoulder_lift_joint", "elbow_joint", "wrist_1_joint"]).tip("nowhere"),
+        );
+        assert!(tip.contains("tip= names link 'nowhere'"), "{tip}");
+        let joints = ur_like(Selection::all());
+        assert!(joints.contains("with joints= (Selection::joints)"), "{joints}");
+        // A parameter without a keyword stays as the library wrote it.
+        assert_eq!(render("raise `max_urdf_bytes`"), "raise `max_urdf_bytes`");
+        assert_eq!(render("choose another `out`"), "choose another out=");
+    }
 }

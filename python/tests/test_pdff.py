@@ -194,6 +194,20 @@ def test_a_sub_chain_of_a_published_robot_loads_with_its_notes():
     assert panda.dofs == 2
 
 
+def test_errors_name_the_keyword_arguments_to_give():
+    # The library names its parameters; Python spells them as keywords.
+    ur = ROOT / "urdf/robots/ur_like.urdf"
+    with pytest.raises(pdff.UrdfError, match="lock= names joint 'nope'") as lock:
+        pdff.Morphology.from_urdf(ur, lock={"nope": 1.0})
+    assert "--lock" not in str(lock.value) and "`lock`" not in str(lock.value)
+    with pytest.raises(pdff.UrdfError, match=r"tip= names link 'nowhere'"):
+        pdff.Morphology.from_urdf(
+            ur, joints=["shoulder_lift_joint", "elbow_joint", "wrist_1_joint"], tip="nowhere"
+        )
+    with pytest.raises(pdff.UrdfError, match=r"with joints= \(Selection::joints\)"):
+        pdff.Morphology.from_urdf(ur)
+
+
 def test_the_gil_is_released_while_a_session_runs():
     ticks = []
     stop = threading.Event()

@@ -92,7 +92,7 @@ impl MeshFinder {
                 Some((dir, how)) => (dir.join(inner), Some((name.to_string(), dir, how))),
                 None => {
                     return Found::Missing(format!(
-                        "no package '{name}' was found (give its folder with --package-path {name}=DIR, or set ROS_PACKAGE_PATH)"
+                        "no package '{name}' was found (give its folder with `package_path`, or set ROS_PACKAGE_PATH)"
                     ));
                 }
             }
@@ -116,7 +116,7 @@ impl MeshFinder {
     /// The folder of package `name`, and how it was found.
     fn package_dir(&self, name: &str) -> Option<(PathBuf, &'static str)> {
         if let Some((_, dir)) = self.packages.iter().find(|(n, _)| n == name) {
-            return Some((dir.clone(), "--package-path"));
+            return Some((dir.clone(), "`package_path`"));
         }
         // The ancestors of the URDF's folder as an absolute path (a relative
         // one has none above the working folder).

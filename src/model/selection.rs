@@ -283,7 +283,7 @@ impl std::fmt::Display for Note {
                 max_bytes,
             } => write!(
                 f,
-                "{count} mesh file(s) larger than {max_bytes} bytes not read, not drawn ({meshes}); raise the bound with --max-mesh-bytes"
+                "{count} mesh file(s) larger than {max_bytes} bytes not read, not drawn ({meshes}); raise the bound with `max_mesh_bytes`"
             ),
             Note::Locked { joints, count } => write!(f, "{count} joint(s) locked: {joints}"),
             Note::ExtensionsIgnored { gazebo, others } => {

@@ -44,15 +44,15 @@ impl FromStr for RerunSink {
             ("connect", None) => Ok(RerunSink::Connect(None)),
             ("connect", Some(url)) => match check_viewer_url(url) {
                 Ok(()) => Ok(RerunSink::Connect(Some(url.to_string()))),
-                Err(why) => Err(ParameterError::new("--rerun", s, why)),
+                Err(why) => Err(ParameterError::new("rerun", s, why)),
             },
             ("save", Some(path)) if !path.is_empty() => Ok(RerunSink::Save(PathBuf::from(path))),
             ("save", _) => Err(ParameterError::new(
-                "--rerun",
+                "rerun",
                 s,
                 "save needs a file: save=PATH.rrd",
             )),
-            _ => Err(ParameterError::new("--rerun", s, WHY)),
+            _ => Err(ParameterError::new("rerun", s, WHY)),
         }
     }
 }
@@ -152,8 +152,8 @@ pub enum StreamError {
     Deliver(String),
     /// This build has no rerun support.
     #[error(
-        "--rerun {0}: this pdff was built without the `rerun` feature; rebuild with the default features \
-         (cargo build) or use --rerun off"
+        "`rerun` {0}: this pdff was built without the rerun feature; rebuild with the default features \
+         (cargo build) or use `rerun` off"
     )]
     NotBuilt(String),
 }
@@ -181,7 +181,7 @@ mod tests {
     fn bad_sinks_say_what_to_write() {
         for text in ["", "save", "save=", "spawn=now", "viewer"] {
             let err = text.parse::<RerunSink>().unwrap_err();
-            assert_eq!(err.name, "--rerun", "{text}");
+            assert_eq!(err.name, "rerun", "{text}");
             assert!(err.why.contains("save"), "{text}: {err}");
         }
     }

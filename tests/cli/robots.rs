@@ -132,7 +132,11 @@ fn a_lock_outside_the_limits_and_an_unknown_joint_are_refused_by_name() {
     fails_with(
         &o,
         1,
-        &["'panda_joint4'", "outside its limits", "--lock panda_joint4="],
+        &[
+            "'panda_joint4'",
+            "outside its limits",
+            "give it an angle within them with --lock",
+        ],
     );
     let o = pdff(&[
         "inspect",
@@ -166,6 +170,80 @@ fn tip_option_overrides_the_rule() {
     assert!(out.contains("tip link 'tool0'"), "{out}");
     let o = pdff(&["inspect", "urdf/robots/rrbot.urdf", "--tip", "nowhere"]);
     fails_with(&o, 1, &["'nowhere'", "'camera_link'"]);
+}
+
+#[test]
+fn the_librarys_errors_and_notes_name_the_flags_to_give() {
+    // The library names parameters (`lock`); the command line prints its flags.
+    let flags_only = |err: &str| assert!(!err.contains('`'), "a parameter left in backticks: {err}");
+    let learn = |extra: &[&str]| {
+        let mut args = vec![
+            "learn",
+            "--urdf",
+            "urdf/robots/ur_like.urdf",
+            "--updates",
+            "1",
+            "-q",
+        ];
+        args.extend_from_slice(extra);
+        pdff(&args)
+    };
+    let o = learn(&["--lock", "nope=1"]);
+    fails_with(
+        &o,
+        1,
+        &["--lock names joint 'nope', which the URDF does not have"],
+    );
+    flags_only(&text(&o).1);
+    let o = learn(&["--joints", "shoulder_lift_joint,nope"]);
+    fails_with(&o, 1, &["--joints names joint 'nope'"]);
+    let o = learn(&[
+        "--joints",
+        "shoulder_lift_joint,elbow_joint,wrist_1_joint",
+        "--tip",
+        "nowhere",
+    ]);
+    fails_with(
+        &o,
+        1,
+        &["--tip names link 'nowhere', which is not the last link of the arm"],
+    );
+    flags_only(&text(&o).1);
+    let o = learn(&[]);
+    fails_with(
+        &o,
+        1,
+        &["carve a planar sub-chain out of it with --joints (Selection::joints)"],
+    );
+    flags_only(&text(&o).1);
+    let o = learn(&[
+        "--joints",
+        "shoulder_lift_joint,elbow_joint",
+        "--lock",
+        "elbow_joint=0",
+    ]);
+    fails_with(
+        &o,
+        1,
+        &["is both a joint of the arm (--joints) and locked (--lock): choose one"],
+    );
+    let o = pdff(&["inspect", "urdf/human.urdf", "--max-urdf-bytes", "100"]);
+    fails_with(&o, 1, &["(raise the limit with --max-urdf-bytes)"]);
+    flags_only(&text(&o).1);
+    // Notes too.
+    let o = pdff(&[
+        "inspect",
+        "urdf/robots/panda_like.urdf",
+        "--joints",
+        "panda_joint2,panda_joint4,panda_joint6",
+    ]);
+    let (out, err) = text(&o);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        out.contains("no package 'franka_like' was found (give its folder with --package-path, or set ROS_PACKAGE_PATH)"),
+        "{out}"
+    );
+    flags_only(&out);
 }
 
 #[test]

@@ -10,6 +10,7 @@ mod experiment;
 mod kinematics;
 mod layers;
 mod mechanics;
+mod messages;
 mod morphology;
 mod optimizer;
 mod packages;

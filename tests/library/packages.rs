@@ -161,7 +161,10 @@ fn a_copy_without_its_package_says_how_to_give_the_package_folder() {
         MorphologyError::MeshTipUnavailable { link, mesh, why } => {
             assert_eq!(link, "hand");
             assert_eq!(mesh, "package://mesh_arm_description/meshes/hand.obj");
-            assert!(why.contains("--package-path mesh_arm_description=DIR"), "{why}");
+            assert_eq!(
+                why,
+                "no package 'mesh_arm_description' was found (give its folder with `package_path`, or set ROS_PACKAGE_PATH)"
+            );
         }
         other => panic!("{other}"),
     }
@@ -172,7 +175,7 @@ fn a_copy_without_its_package_says_how_to_give_the_package_folder() {
         .file(&lonely)
         .unwrap();
     assert_close(given.total_length(), 0.82, "reach");
-    assert!(packages_note(&given).contains("--package-path"));
+    assert!(packages_note(&given).contains("(`package_path`)"));
     let ros_path =
         std::env::join_paths([dir.path().join("nothing"), root().join("urdf/robots/packages")]).unwrap();
     let from_env = Morphology::loader()
@@ -285,7 +288,9 @@ fn meshes_larger_than_the_bound_are_not_read_and_cannot_give_the_tip() {
         Note::MeshesTooLarge { meshes, count: 1, max_bytes: 1000 } if meshes.contains("forearm.stl")
     )));
     match loader().max_mesh_bytes(100).file(mesh_arm()).unwrap_err() {
-        MorphologyError::MeshTipUnavailable { why, .. } => assert!(why.contains("--max-mesh-bytes"), "{why}"),
+        MorphologyError::MeshTipUnavailable { why, .. } => {
+            assert!(why.contains("(`max_mesh_bytes`)"), "{why}")
+        }
         other => panic!("{other}"),
     }
 }

@@ -819,7 +819,7 @@ fn the_human_urdf_example_writes_its_recording() {
         "{out}\n{}",
         String::from_utf8_lossy(&o.stderr)
     );
-    assert!(out.contains(&format!("no `{NO_VIEWER}` viewer on PATH")), "{out}");
+    assert!(out.contains(&format!("no '{NO_VIEWER}' viewer on PATH")), "{out}");
     assert!(out.contains("rerun human_urdf.rrd"), "{out}");
     let readback = Readback::from_file(&dir.path().join("human_urdf.rrd")).unwrap();
     let lambda_1 = readback.scalars("exploration/lambda/joint_1");

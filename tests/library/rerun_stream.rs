@@ -242,7 +242,7 @@ fn spawn_with_a_viewer_that_dies_falls_back_and_keeps_its_output_apart() {
 #[test]
 fn spawn_without_a_viewer_saves_the_file_and_says_how_to_view_it() {
     let dir = tempfile::tempdir().unwrap();
-    // An empty PATH: no `rerun` viewer to be found.
+    // An empty PATH: no 'rerun' viewer to be found.
     let o = Command::new(env!("CARGO_BIN_EXE_pdff"))
         .args(["learn", "--urdf"])
         .arg(root().join("urdf/human.urdf"))
@@ -254,7 +254,7 @@ fn spawn_without_a_viewer_saves_the_file_and_says_how_to_view_it() {
         .unwrap();
     let err = text(&o.stderr);
     assert!(o.status.success(), "{err}");
-    assert!(err.contains("no `rerun` viewer on PATH"), "{err}");
+    assert!(err.contains("no 'rerun' viewer on PATH"), "{err}");
     assert!(err.contains("rerun learn_human.rrd"), "{err}");
     assert!(
         err.contains("cargo install rerun-cli --locked --version 0.36"),

@@ -107,7 +107,7 @@ fn ur_like_whole_is_refused_for_its_axes_with_every_skew_joint_and_a_suggestion(
     let msg = e.to_string();
     assert!(msg.starts_with("4 problems"), "{msg}");
     assert!(
-        msg.contains("--joints")
+        msg.contains("with `joints` (Selection::joints)")
             && msg.contains("shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_3_joint"),
         "{msg}"
     );
@@ -156,7 +156,11 @@ fn a_locked_joint_outside_its_limits_is_refused_and_a_lock_inside_them_moves_the
         problems(&e).iter().any(|p| matches!(p, MorphologyError::BadLockAngle { joint, angle, .. } if joint == "panda_joint4" && *angle == 0.0)),
         "{e}"
     );
-    assert!(e.to_string().contains("--lock panda_joint4="), "{e}");
+    assert!(
+        e.to_string()
+            .contains("joint 'panda_joint4' would be locked at 0 rad, outside its limits [-3.0718, -0.0698]: give it an angle within them with `lock` (Selection::lock)"),
+        "{e}"
+    );
     let bent = panda(sel.lock("panda_joint4", -1.5)).unwrap();
     assert_eq!(bent.dofs(), 2);
     assert_eq!(
@@ -182,7 +186,7 @@ fn selection_mistakes_name_the_joint_and_the_candidates() {
     };
     let e = bad(Selection::joints(["panda_joint2", "elbow"]));
     assert!(
-        matches!(e, MorphologyError::UnknownJoint { ref joint, role: "--joints", ref candidates } if joint == "elbow" && candidates.contains("'panda_joint7'")),
+        matches!(e, MorphologyError::UnknownJoint { ref joint, role: "joints", ref candidates } if joint == "elbow" && candidates.contains("'panda_joint7'")),
         "{e}"
     );
     let e = bad(Selection::joints(["panda_finger_joint1"]));

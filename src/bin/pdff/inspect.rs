@@ -89,7 +89,7 @@ fn print(path: &std::path::Path, m: &Morphology) {
     }
     // (The locked joints are listed above.)
     for note in info.notes.iter().filter(|n| !matches!(n, Note::Locked { .. })) {
-        println!("  note: {note}");
+        println!("  note: {}", crate::errors::render(note));
     }
 }
 

@@ -83,9 +83,9 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
     for note in &morphology.info().notes {
         // Unlimited joints matter in dynamic mode only: there they are a warning.
         if dynamic && matches!(note, Note::UnlimitedRevolute { .. }) {
-            eprintln!("warning: {note}");
+            eprintln!("warning: {}", crate::errors::render(note));
         } else if !args.quiet {
-            eprintln!("note: {note}");
+            eprintln!("note: {}", crate::errors::render(note));
         }
     }
     let distance = target[0].hypot(target[1]);

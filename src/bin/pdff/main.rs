@@ -5,6 +5,7 @@
 mod ablate;
 mod analyses;
 mod args;
+mod errors;
 mod inspect;
 mod learn;
 mod live;
@@ -116,8 +117,9 @@ enum Command {
     },
 }
 
-/// An error and its causes, each once: a library error's message often
-/// quotes its source already.
+/// An error and its causes, each once (a library error's message often
+/// quotes its source already), with the library's parameters spelled as
+/// flags ([`errors::render`]).
 pub(crate) fn error_chain(e: &anyhow::Error) -> String {
     let mut message = String::new();
     for cause in e.chain().map(|c| c.to_string()) {
@@ -128,7 +130,7 @@ pub(crate) fn error_chain(e: &anyhow::Error) -> String {
             message.push_str(&cause);
         }
     }
-    message
+    errors::render(message)
 }
 
 /// A usage error found by the binary itself (exit code 2).

@@ -205,9 +205,9 @@ pub fn run(args: &ReproduceArgs, paper: bool) -> Result<()> {
         for note in &m.info().notes {
             // Unlimited joints matter in dynamic mode only: there they are a warning.
             if dynamic && matches!(note, Note::UnlimitedRevolute { .. }) {
-                eprintln!("warning: {name}: {note}");
+                eprintln!("warning: {name}: {}", crate::errors::render(note));
             } else if !args.quiet {
-                eprintln!("note: {name}: {note}");
+                eprintln!("note: {name}: {}", crate::errors::render(note));
             }
         }
     }

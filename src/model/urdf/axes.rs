@@ -79,7 +79,7 @@ pub(super) fn axes(
                 .map(|g| capped_list(g.iter().copied(), ""))
                 .collect();
             problems.hint = format!(
-                "\n  an arm needs parallel axes: carve a planar sub-chain out of it with --joints (Selection::joints); joints with parallel axes here: {}",
+                "\n  an arm needs parallel axes: carve a planar sub-chain out of it with `joints` (Selection::joints); joints with parallel axes here: {}",
                 listed.join("; ")
             );
         }

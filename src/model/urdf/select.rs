@@ -61,7 +61,7 @@ pub(super) fn select<'a>(
     };
     let locked_names: HashSet<&str> = selection.locks.iter().map(|(n, _)| n.as_str()).collect();
     for (name, angle) in &selection.locks {
-        if check_name(name, "--lock", problems)
+        if check_name(name, "lock", problems)
             && let Err(e) = check_lock(tree.joints[name.as_str()], *angle, prepared)
         {
             problems.push(e);
@@ -70,7 +70,7 @@ pub(super) fn select<'a>(
     let driven_names: HashSet<&str> = match &selection.joints {
         Some(names) => {
             for n in names {
-                if check_name(n, "--joints", problems) && locked_names.contains(n.as_str()) {
+                if check_name(n, "joints", problems) && locked_names.contains(n.as_str()) {
                     problems.push(MorphologyError::LockedAndSelected { joint: n.clone() });
                 }
             }

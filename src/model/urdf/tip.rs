@@ -135,7 +135,7 @@ fn geometry_tip(
                 ),
             },
             Found::TooLarge { path, bytes } => format!(
-                "{} is {bytes} bytes, more than the {} bytes meshes may have (--max-mesh-bytes)",
+                "{} is {bytes} bytes, more than the {} bytes meshes may have (`max_mesh_bytes`)",
                 path.display(),
                 meshes.max_bytes
             ),

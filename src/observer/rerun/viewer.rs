@@ -41,15 +41,15 @@ pub(crate) fn viewer_problem() -> Option<String> {
     let exe = viewer_executable();
     let output = match Command::new(&exe).arg("--version").stdin(Stdio::null()).output() {
         Ok(o) if o.status.success() => o,
-        _ => return Some(format!("no `{exe}` viewer on PATH")),
+        _ => return Some(format!("no '{exe}' viewer on PATH")),
     };
     let text = String::from_utf8_lossy(&output.stdout);
     let sdk = rerun::build_info().version;
     let wanted = format!("{}.{}.", sdk.major, sdk.minor);
     match text.split_whitespace().nth(1) {
         Some(v) if v.starts_with(&wanted) => None,
-        Some(v) => Some(format!("the `{exe}` on PATH is {v}, not {sdk}")),
-        None => Some(format!("the `{exe}` on PATH is {}, not {sdk}", text.trim())),
+        Some(v) => Some(format!("the '{exe}' on PATH is {v}, not {sdk}")),
+        None => Some(format!("the '{exe}' on PATH is {}, not {sdk}", text.trim())),
     }
 }
 
@@ -102,5 +102,5 @@ pub(crate) fn spawn_viewer(port: u16, log: &Path) -> Result<Child, String> {
     }
     command
         .spawn()
-        .map_err(|e| format!("cannot start `{}`: {e}", viewer_executable()))
+        .map_err(|e| format!("cannot start '{}': {e}", viewer_executable()))
 }

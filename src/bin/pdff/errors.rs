@@ -1,0 +1,60 @@
+//! The library's messages in the command line's words: a parameter the
+//! library names (`` `max_mesh_bytes` ``, see [`pdff::error`]) is printed
+//! as its flag (`--max-mesh-bytes`). Every error and note pdff prints from
+//! the library goes through [`render`].
+
+use std::collections::HashSet;
+use std::fmt::Display;
+use std::sync::OnceLock;
+
+use clap::CommandFactory;
+
+/// Every long flag of every command, without its dashes (`max-mesh-bytes`).
+fn long_flags() -> &'static HashSet<String> {
+    static FLAGS: OnceLock<HashSet<String>> = OnceLock::new();
+    FLAGS.get_or_init(|| {
+        fn collect(command: &clap::Command, flags: &mut HashSet<String>) {
+            flags.extend(
+                command
+                    .get_arguments()
+                    .filter_map(|a| a.get_long())
+                    .map(String::from),
+            );
+            for sub in command.get_subcommands() {
+                collect(sub, flags);
+            }
+        }
+        let mut flags = HashSet::new();
+        collect(&crate::Cli::command(), &mut flags);
+        flags
+    })
+}
+
+/// The flag of the library's parameter `name` (`lock` → `--lock`,
+/// `max_mesh_bytes` → `--max-mesh-bytes`), if pdff has one.
+pub(crate) fn flag(name: &str) -> Option<String> {
+    let long = name.replace('_', "-");
+    long_flags().contains(&long).then(|| format!("--{long}"))
+}
+
+/// A message of the library with its parameters spelled as flags; a
+/// parameter without a flag stays as the library wrote it.
+pub(crate) fn render(message: impl Display) -> String {
+    pdff::error::spell_parameters(&message.to_string(), flag)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parameters_become_flags_and_others_stay() {
+        assert_eq!(flag("lock").as_deref(), Some("--lock"));
+        assert_eq!(flag("max_mesh_bytes").as_deref(), Some("--max-mesh-bytes"));
+        assert_eq!(flag("no_such_option"), None);
+        assert_eq!(
+            render("raise `max_urdf_bytes`, not `no_such_option`, nor `make all`"),
+            "raise --max-urdf-bytes, not `no_such_option`, nor `make all`"
+        );
+    }
+}

@@ -1,0 +1,222 @@
+//! The library's messages speak of parameters, never of command-line flags
+//! (issue 34, "One front door"): the library is used from the command
+//! line, from Python and from Rust, and only the door knows its spelling
+//! (`--lock`, `lock=`, `Selection::lock`). Reads every file of `src/` but
+//! the binary's and fails on a string literal holding a `--flag`; the
+//! messages name their parameters in backticks, which each door spells.
+
+use std::path::{Path, PathBuf};
+
+use pdff::error::{MorphologyError, spell_parameters};
+use pdff::model::{Morphology, Selection};
+
+use crate::common::root;
+
+/// The string literals that must name flags, by file, each with a part of
+/// its text; nothing else in the library may.
+const ALLOWED: [(&str, &str, &str); 6] = [
+    (
+        "src/observer/rerun/viewer.rs",
+        "cargo install rerun-cli --locked --version",
+        "the command that installs the viewer: cargo's flags",
+    ),
+    (
+        "src/observer/rerun/viewer.rs",
+        "--version",
+        "an argument pdff gives the rerun viewer",
+    ),
+    (
+        "src/observer/rerun/viewer.rs",
+        "--port=",
+        "an argument pdff gives the rerun viewer",
+    ),
+    (
+        "src/observer/rerun/viewer.rs",
+        "--memory-limit=75%",
+        "an argument pdff gives the rerun viewer",
+    ),
+    (
+        "src/observer/rerun/viewer.rs",
+        "--expect-data-soon",
+        "an argument pdff gives the rerun viewer",
+    ),
+    (
+        "src/output/robustness.rs",
+        "`pdff reproduce --seeds",
+        "a command line quoted in a report file, which must stay byte for byte as it is",
+    ),
+];
+
+/// Every `.rs` file under `dir`, but those of `src/bin/`.
+fn library_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    entries.sort();
+    for p in entries {
+        if p.is_dir() {
+            if p.file_name().is_some_and(|n| n != "bin") {
+                library_files(&p, out);
+            }
+        } else if p.extension().is_some_and(|e| e == "rs") {
+            out.push(p);
+        }
+    }
+}
+
+/// The string literals of Rust `source` (plain, byte and raw strings, as
+/// written, escapes included), with their lines; comments, doc comments
+/// and character literals are skipped.
+fn string_literals(source: &str) -> Vec<(usize, &str)> {
+    let bytes = source.as_bytes();
+    let n = bytes.len();
+    let line = |at: usize| source[..at].matches('\n').count() + 1;
+    let ident = |at: usize| bytes[at].is_ascii_alphanumeric() || bytes[at] == b'_';
+    let mut found = Vec::new();
+    let mut i = 0;
+    while i < n {
+        match bytes[i] {
+            b'/' if bytes.get(i + 1) == Some(&b'/') => {
+                i = source[i..].find('\n').map_or(n, |j| i + j);
+            }
+            b'/' if bytes.get(i + 1) == Some(&b'*') => {
+                let mut depth = 1;
+                i += 2;
+                while i < n && depth > 0 {
+                    if source[i..].starts_with("/*") {
+                        depth += 1;
+                        i += 2;
+                    } else if source[i..].starts_with("*/") {
+                        depth -= 1;
+                        i += 2;
+                    } else {
+                        i += 1;
+                    }
+                }
+            }
+            b'r' if i == 0 || !ident(i - 1) || (bytes[i - 1] == b'b' && (i < 2 || !ident(i - 2))) => {
+                let mut j = i + 1;
+                while j < n && bytes[j] == b'#' {
+                    j += 1;
+                }
+                if j < n && bytes[j] == b'"' {
+                    let close = format!("\"{}", "#".repeat(j - i - 1));
+                    let end = source[j + 1..].find(&close).map_or(n, |e| j + 1 + e);
+                    found.push((line(i), &source[j + 1..end]));
+                    i = (end + close.len()).min(n);
+                } else {
+                    i += 1;
+                }
+            }
+            b'"' => {
+                let mut j = i + 1;
+                while j < n && bytes[j] != b'"' {
+                    j += if bytes[j] == b'\\' { 2 } else { 1 };
+                }
+                found.push((line(i), &source[i + 1..j.min(n)]));
+                i = j + 1;
+            }
+            b'\'' => {
+                // A character literal ('"', '\'', 'é') or a lifetime ('a).
+                if bytes.get(i + 1) == Some(&b'\\') {
+                    i = source[i + 3..].find('\'').map_or(n, |j| i + 3 + j + 1);
+                } else {
+                    let next = source[i + 1..].chars().next().map_or(1, char::len_utf8);
+                    i += if bytes.get(i + 1 + next) == Some(&b'\'') {
+                        next + 2
+                    } else {
+                        1
+                    };
+                }
+            }
+            _ => i += 1,
+        }
+    }
+    found
+}
+
+/// Whether `text` holds a flag: `--` and a lowercase letter, not after another `-`.
+fn names_a_flag(text: &str) -> bool {
+    let b = text.as_bytes();
+    (0..b.len().saturating_sub(2)).any(|i| {
+        b[i] == b'-' && b[i + 1] == b'-' && b[i + 2].is_ascii_lowercase() && (i == 0 || b[i - 1] != b'-')
+    })
+}
+
+#[test]
+fn the_scan_finds_literals_and_skips_comments_and_characters() {
+    let source = "// \"--no\"\n/* \"--no\" */ let a = '\"'; let b = \"--yes\"; let c: &'a str = r#\"--raw\"#; let d = '\\'';\nlet e = \"x\\\"--esc\";";
+    let got: Vec<(usize, &str)> = string_literals(source);
+    assert_eq!(got, [(2, "--yes"), (2, "--raw"), (3, "x\\\"--esc")]);
+    assert!(
+        names_a_flag("give --tip")
+            && names_a_flag("--rerun")
+            && !names_a_flag("|---|")
+            && !names_a_flag("a -- b")
+    );
+}
+
+#[test]
+fn no_message_of_the_library_names_a_command_line_flag() {
+    let root = root();
+    let mut files = Vec::new();
+    library_files(&root.join("src"), &mut files);
+    assert!(files.len() > 50, "{} files", files.len());
+    let mut flags = Vec::new();
+    for file in &files {
+        let relative = file
+            .strip_prefix(&root)
+            .unwrap()
+            .to_string_lossy()
+            .replace('\\', "/");
+        let source = std::fs::read_to_string(file).unwrap();
+        for (line, literal) in string_literals(&source) {
+            let allowed = ALLOWED
+                .iter()
+                .any(|(f, part, _)| *f == relative && literal.contains(part));
+            if names_a_flag(literal) && !allowed {
+                flags.push(format!("{relative}:{line}: \"{literal}\""));
+            }
+        }
+    }
+    assert!(
+        flags.is_empty(),
+        "the library names parameters (`lock`, see pdff::error), the doors spell them as flags; \
+         these literals name flags:\n{}",
+        flags.join("\n")
+    );
+}
+
+/// The message of loading `urdf/robots/ur_like.urdf` with `selection`.
+fn ur_like(selection: Selection) -> MorphologyError {
+    Morphology::loader()
+        .selection(selection)
+        .file(root().join("urdf/robots/ur_like.urdf"))
+        .unwrap_err()
+}
+
+#[test]
+fn selection_errors_name_their_parameter_in_backticks_for_every_door_to_spell() {
+    let e = ur_like(Selection::all().lock("nope", 1.0)).to_string();
+    assert!(
+        e.contains("`lock` names joint 'nope', which the URDF does not have"),
+        "{e}"
+    );
+    let flag = |name: &str| Some(format!("--{}", name.replace('_', "-")));
+    let keyword = |name: &str| Some(format!("{name}="));
+    assert!(
+        spell_parameters(&e, flag).contains("--lock names joint 'nope'"),
+        "{e}"
+    );
+    assert!(
+        spell_parameters(&e, keyword).contains("lock= names joint 'nope'"),
+        "{e}"
+    );
+    let e =
+        ur_like(Selection::joints(["shoulder_lift_joint", "elbow_joint", "wrist_1_joint"]).tip("nowhere"));
+    assert!(e.to_string().contains("`tip` names link 'nowhere'"), "{e}");
+    let e = ur_like(Selection::all()).to_string();
+    assert!(e.contains("with `joints` (Selection::joints)"), "{e}");
+    assert!(!e.contains("--"), "{e}");
+}
