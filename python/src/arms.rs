@@ -61,13 +61,7 @@ impl PyMorphology {
         let arm = PaperArm::ALL
             .into_iter()
             .find(|a| a.name() == name || a.name().replace('_', "-") == name)
-            .ok_or_else(|| {
-                errors::bad(
-                    "paper arm",
-                    name,
-                    "use 'human', 'equidistant' or 'inverted_human'",
-                )
-            })?;
+            .ok_or_else(|| errors::bad("name", name, "use 'human', 'equidistant' or 'inverted_human'"))?;
         Ok(Self {
             inner: Morphology::paper(arm).map_err(errors::morphology)?,
         })

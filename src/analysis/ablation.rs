@@ -182,7 +182,7 @@ fn contrast(design: &[[bool; SWITCHES]], values: &[f64], high: impl Fn(&[bool; S
 fn check(design: &[[bool; SWITCHES]], values: &[f64]) -> Result<(), ParameterError> {
     if design.is_empty() || design.len() != values.len() {
         return Err(ParameterError::new(
-            "ablation values",
+            "values",
             format!("{} values for {} variants", values.len(), design.len()),
             "need one value per variant",
         ));

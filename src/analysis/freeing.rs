@@ -54,17 +54,13 @@ impl FreeingRule {
     pub fn validate(&self) -> Result<(), ParameterError> {
         if !(self.margin.is_finite() && self.margin > 1.0) {
             return Err(ParameterError::new(
-                "freeing margin",
+                "margin",
                 self.margin,
                 "must be a finite multiple of the uniform share above 1",
             ));
         }
         if self.hold == 0 {
-            return Err(ParameterError::new(
-                "freeing hold",
-                0,
-                "needs at least one update",
-            ));
+            return Err(ParameterError::new("hold", 0, "needs at least one update"));
         }
         Ok(())
     }

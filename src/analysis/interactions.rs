@@ -57,7 +57,7 @@ pub fn interactions(
     sigma: f64,
     seed: u64,
 ) -> Result<Interactions, ParameterError> {
-    crate::error::positive("perturbation sigma", sigma)?;
+    crate::error::positive("sigma", sigma)?;
     check_draws(draws)?;
     if targets.is_empty() {
         return Err(ParameterError::new(
@@ -66,8 +66,7 @@ pub fn interactions(
             "needs at least one target",
         ));
     }
-    let normal = Normal::new(0.0, sigma)
-        .map_err(|_| ParameterError::new("perturbation sigma", sigma, "must be > 0"))?;
+    let normal = Normal::new(0.0, sigma).map_err(|_| ParameterError::new("sigma", sigma, "must be > 0"))?;
     let m = arm.dofs();
     // Every pair has its own stream, so the pairs run in parallel and are
     // collected in their order: the same numbers on any number of threads.

@@ -70,7 +70,7 @@ pub fn effective_ratio(lengths: &[f64]) -> f64 {
 pub(crate) fn ratios(from: f64, to: f64, n: usize) -> Result<Vec<f64>, ParameterError> {
     if !(from.is_finite() && to.is_finite() && from > 0.0 && to >= from) || n == 0 || n > 1000 {
         return Err(ParameterError::new(
-            "sweep ratios",
+            "ratios",
             format!("{from}..{to} in {n} steps"),
             "need 0 < from <= to and 1 to 1000 steps",
         ));

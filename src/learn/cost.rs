@@ -123,9 +123,9 @@ impl Default for CostConfig {
 impl CostConfig {
     /// Checks that every weight is finite and not negative.
     pub fn validate(&self) -> Result<(), ParameterError> {
-        non_negative("reach weight", self.reach_weight)?;
-        non_negative("acceleration weight", self.acceleration_weight)?;
-        non_negative("comfort weight", self.comfort_weight)
+        non_negative("reach_weight", self.reach_weight)?;
+        non_negative("acceleration_weight", self.acceleration_weight)?;
+        non_negative("comfort_weight", self.comfort_weight)
     }
 
     /// The reach cost of an end effector at `tip` for `target`, with

@@ -176,11 +176,11 @@ impl Policy {
                 "time steps x joints must be at most 10 million: a trajectory keeps every step of every joint",
             ));
         }
-        positive("basis width", b.width)?;
+        positive("width", b.width)?;
         let (first, last) = b.centres.unwrap_or((0.0, config.timing.duration));
         if !first.is_finite() || !last.is_finite() || first > last {
             return Err(ParameterError::new(
-                "basis centres",
+                "centres",
                 format!("{first}..{last}"),
                 "must be finite with first <= last",
             ));

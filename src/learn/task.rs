@@ -79,7 +79,7 @@ impl Task {
         }
         if !(self.length_scale.is_finite() && self.length_scale > 0.0) {
             return Err(ParameterError::new(
-                "length scale",
+                "length_scale",
                 self.length_scale,
                 "must be a finite number > 0 (the arm's reach)",
             ));
@@ -102,14 +102,14 @@ impl Task {
     ) -> Result<Cost, ParameterError> {
         if terminal >= trajectory.n_steps() {
             return Err(ParameterError::new(
-                "terminal step",
+                "terminal",
                 terminal,
                 "must be a step of the trajectory (below its number of steps)",
             ));
         }
         if joint_weights.len() != trajectory.dofs {
             return Err(ParameterError::new(
-                "joint weights",
+                "joint_weights",
                 format!("{} weights for {} joints", joint_weights.len(), trajectory.dofs),
                 "give one per joint (see learn::joint_weights)",
             ));

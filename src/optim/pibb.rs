@@ -133,11 +133,11 @@ impl PiBBConfig {
     pub fn validate(&self) -> Result<(), ParameterError> {
         check_samples(self.samples)?;
         positive("lambda_init", self.lambda_init)?;
-        positive("lambda_min (floor)", self.bounds.floor)?;
+        positive("floor", self.bounds.floor)?;
         if let Some(r) = self.bounds.relative_floor
             && !(r.is_finite() && (0.0..=1.0).contains(&r))
         {
-            return Err(ParameterError::new("relative floor", r, "must be in [0, 1]"));
+            return Err(ParameterError::new("relative_floor", r, "must be in [0, 1]"));
         }
         if let Some(c) = self.bounds.ceiling {
             positive("ceiling", c)?;
@@ -166,14 +166,14 @@ impl PiBBConfig {
 pub(crate) fn check_samples(samples: usize) -> Result<(), ParameterError> {
     if samples < 2 {
         return Err(ParameterError::new(
-            "samples (K)",
+            "samples",
             samples,
             "needs at least 2 samples per update to compare costs",
         ));
     }
     if samples > MAX_SAMPLES {
         return Err(ParameterError::new(
-            "samples (K)",
+            "samples",
             samples,
             "at most 100000 samples per update",
         ));
@@ -212,7 +212,7 @@ pub(crate) fn check_dimensions(
     }
     if samples.saturating_mul(n_joints * n_basis) > MAX_SAMPLE_VALUES {
         return Err(ParameterError::new(
-            "samples (K)",
+            "samples",
             format!("{samples} samples of {} weights", n_joints * n_basis),
             "an update's samples may hold at most 50 million numbers: use fewer samples",
         ));

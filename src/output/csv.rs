@@ -74,7 +74,7 @@ pub fn curves_csv(summary: &ArmSummary) -> Result<String, OutputError> {
         && fits(summary.quartiles.iter().map(Vec::len).collect()))
     {
         return Err(ParameterError::new(
-            "arm summary",
+            "summary",
             format!("{updates} updates x {dofs} joints"),
             "every curve needs one row per update and one value per joint",
         )
@@ -179,7 +179,7 @@ pub fn session_csv(record: &SessionRecord) -> Result<String, OutputError> {
         || record.lambdas.iter().any(|l| l.len() != dofs)
     {
         return Err(ParameterError::new(
-            "session record",
+            "record",
             format!("{updates} updates x {dofs} joints"),
             "lambdas, mean costs and sample costs need one row per update, lambdas one value per joint",
         )

@@ -178,7 +178,7 @@ fn check_arms(a: &Ablation) -> Result<(), Error> {
     for need in PAPER_ARMS {
         if !a.arms.iter().any(|(n, _)| n == need) {
             return Err(ParameterError::new(
-                "ablation arms",
+                "arms",
                 need,
                 "the ablation needs the paper's three arms, named human, equidistant and inverted_human",
             )
@@ -229,7 +229,7 @@ fn variant(
                     .and_then(|(_, s)| CurveStats::of(&s.mean_lambda).ok())
             };
             let st = statistics(&curves).ok_or_else(|| {
-                ParameterError::new("ablation arms", "six joints", "every paper arm needs six joints")
+                ParameterError::new("arms", "six joints", "every paper arm needs six joints")
             })?;
             let j2 = summaries
                 .iter()

@@ -87,7 +87,7 @@ impl Map {
     pub fn with_joints(mut self, from: usize, to: usize) -> Result<Self, ParameterError> {
         if from < 2 || to < from || to > MAX_JOINTS {
             return Err(ParameterError::new(
-                "map joints",
+                "joints",
                 format!("{from}..{to}"),
                 "need 2 <= from <= to <= 20 joints",
             ));

@@ -199,7 +199,7 @@ impl Arm {
             Ok(())
         } else {
             Err(ParameterError::new(
-                "joint angles",
+                "q",
                 format!("{} angles", q.len()),
                 "give one angle per joint of the arm",
             ))

@@ -112,12 +112,12 @@ impl DynamicsConfig {
         }
         if self.solver_iterations == 0 || self.solver_iterations > 1000 {
             return Err(ParameterError::new(
-                "solver iterations",
+                "solver_iterations",
                 self.solver_iterations,
                 "must be between 1 and 1000",
             ));
         }
-        crate::error::non_negative("collision weight", self.collision_weight)?;
+        crate::error::non_negative("collision_weight", self.collision_weight)?;
         for o in &self.obstacles {
             o.validate()?;
         }

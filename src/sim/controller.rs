@@ -89,7 +89,7 @@ impl Controller {
             && !(0.0..=1.0).contains(&feedback)
         {
             return Err(ParameterError::new(
-                "ct-feedback",
+                "feedback",
                 feedback,
                 "must be between 0 (pure feed-forward) and 1",
             ));
@@ -318,15 +318,15 @@ impl ComputedTorque {
     ) -> Result<(), ParameterError> {
         let n = morphology.dofs();
         for (what, len) in [
-            ("controller joints", self.mismatch.len()),
-            ("effort limits", effort.len()),
-            ("realised velocities", realised.map_or(n, <[f64]>::len)),
+            ("controller", self.mismatch.len()),
+            ("effort", effort.len()),
+            ("realised", realised.map_or(n, <[f64]>::len)),
             ("angles", q.len()),
             ("velocities", qd.len()),
-            ("reference angles", reference.q.len()),
-            ("reference velocities", reference.qd.len()),
-            ("reference accelerations", reference.acc.len()),
-            ("torques (out)", out.len()),
+            ("reference_angles", reference.q.len()),
+            ("reference_velocities", reference.qd.len()),
+            ("reference_accelerations", reference.acc.len()),
+            ("out", out.len()),
         ] {
             one_per_joint(what, len, n)?;
         }

@@ -21,11 +21,15 @@ pub fn inverse_dynamics(
     out: &mut [f64],
 ) -> Result<(), ParameterError> {
     let n = morphology.dofs();
-    if [angles.len(), vel.len(), acc.len(), out.len()]
-        .iter()
-        .any(|&l| l != n)
-    {
-        return Err(one_per_joint(n));
+    for (what, len) in [
+        ("angles", angles.len()),
+        ("vel", vel.len()),
+        ("acc", acc.len()),
+        ("out", out.len()),
+    ] {
+        if len != n {
+            return Err(one_per_joint(what, n));
+        }
     }
     // Forward pass: per link, the absolute angle, angular velocity and
     // acceleration, the vectors joint->COM and joint->next joint, the COM's
@@ -80,9 +84,9 @@ pub fn inverse_dynamics(
     Ok(())
 }
 
-fn one_per_joint(n: usize) -> ParameterError {
+fn one_per_joint(what: &'static str, n: usize) -> ParameterError {
     ParameterError::new(
-        "inverse dynamics input",
+        what,
         format!("{n} joints"),
         "angles, velocities, accelerations and torques need one entry per joint",
     )
@@ -113,8 +117,15 @@ pub(crate) fn fill_mass_matrix(
     m: &mut [f64],
 ) -> Result<(), ParameterError> {
     let n = morphology.dofs();
-    if m.len() != n * n || unit.len() != n {
-        return Err(one_per_joint(n));
+    if m.len() != n * n {
+        return Err(ParameterError::new(
+            "m",
+            format!("{} entries for {n} joints", m.len()),
+            "the mass matrix needs n x n entries",
+        ));
+    }
+    if unit.len() != n {
+        return Err(one_per_joint("unit", n));
     }
     for j in 0..n {
         unit.fill(0.0);

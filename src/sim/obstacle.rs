@@ -100,10 +100,10 @@ impl Obstacle {
             ));
         }
         match self.shape {
-            Shape::Ball { radius } => crate::error::positive("obstacle radius", radius),
+            Shape::Ball { radius } => crate::error::positive("radius", radius),
             Shape::Box { half_extents } => {
-                crate::error::positive("obstacle half extent", half_extents[0])?;
-                crate::error::positive("obstacle half extent", half_extents[1])
+                crate::error::positive("half_extents", half_extents[0])?;
+                crate::error::positive("half_extents", half_extents[1])
             }
         }
     }

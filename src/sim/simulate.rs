@@ -69,11 +69,11 @@ impl Motion {
     pub fn check(&self, dofs: usize) -> Result<(), ParameterError> {
         let rows = self.time.len();
         for (what, len) in [
-            ("motion angles", self.angles.len()),
-            ("motion velocities", self.velocities.len()),
-            ("motion tip", self.tip.len()),
-            ("motion kinetic energy", self.kinetic.len()),
-            ("motion potential energy", self.potential.len()),
+            ("angles", self.angles.len()),
+            ("velocities", self.velocities.len()),
+            ("tip", self.tip.len()),
+            ("kinetic", self.kinetic.len()),
+            ("potential", self.potential.len()),
         ] {
             if len != rows {
                 return Err(ParameterError::new(
@@ -83,10 +83,7 @@ impl Motion {
                 ));
             }
         }
-        for (what, table) in [
-            ("motion angles", &self.angles),
-            ("motion velocities", &self.velocities),
-        ] {
+        for (what, table) in [("angles", &self.angles), ("velocities", &self.velocities)] {
             if let Some(row) = table.iter().find(|r| r.len() != dofs) {
                 return Err(ParameterError::new(
                     what,
@@ -270,7 +267,7 @@ pub fn simulate(
     for (joint, &angle) in morphology.joints().iter().zip(&release.angles) {
         if !(joint.lower..=joint.upper).contains(&angle) {
             return Err(ParameterError::new(
-                "release angles",
+                "angles",
                 format!(
                     "{angle} for joint '{}' (limits {} to {})",
                     joint.name, joint.lower, joint.upper

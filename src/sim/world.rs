@@ -248,7 +248,7 @@ impl DynamicArm {
 
     /// Sets the physics step (s).
     pub fn set_timestep(&mut self, dt: f64) -> Result<(), ParameterError> {
-        crate::error::positive("physics step", dt)?;
+        crate::error::positive("dt", dt)?;
         self.params.dt = dt;
         Ok(())
     }
@@ -441,8 +441,8 @@ impl DynamicArm {
     /// limit); no effect with another controller. One angle and one
     /// velocity per joint, or an error.
     pub fn set_motor_targets(&mut self, angles: &[f64], velocities: &[f64]) -> Result<(), ParameterError> {
-        one_per_joint("motor target angles", angles.len(), self.dofs())?;
-        one_per_joint("motor target velocities", velocities.len(), self.dofs())?;
+        one_per_joint("angles", angles.len(), self.dofs())?;
+        one_per_joint("velocities", velocities.len(), self.dofs())?;
         self.aim_motors(angles, velocities);
         Ok(())
     }
@@ -484,10 +484,10 @@ impl DynamicArm {
         for (what, len) in [
             ("angles", q.len()),
             ("velocities", qd.len()),
-            ("reference angles", q_ref.len()),
-            ("reference velocities", qd_ref.len()),
+            ("reference_angles", q_ref.len()),
+            ("reference_velocities", qd_ref.len()),
             ("accelerations", acc.len()),
-            ("torques (out)", out.len()),
+            ("out", out.len()),
         ] {
             one_per_joint(what, len, n)?;
         }

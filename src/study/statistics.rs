@@ -151,11 +151,11 @@ impl CurveStats {
     /// curves and updates with another number of joints than the first.
     pub fn of(mean_lambda: &[Vec<f64>]) -> Result<Self, ParameterError> {
         let Some(dofs) = mean_lambda.first().map(Vec::len).filter(|&d| d > 0) else {
-            return Err(empty("mean curves"));
+            return Err(empty("mean_lambda"));
         };
         if let Some(u) = mean_lambda.iter().position(|l| l.len() != dofs) {
             return Err(ParameterError::new(
-                "mean curves",
+                "mean_lambda",
                 format!(
                     "update {} has {} joints, update 1 has {dofs}",
                     u + 1,
@@ -223,7 +223,7 @@ pub(crate) fn bootstrap_curves<T: Send>(
     let first = sessions.first().ok_or_else(|| empty("sessions"))?;
     let dofs = first.lambdas.first().ok_or_else(|| empty("updates"))?.len();
     if resamples == 0 {
-        return Err(empty("bootstrap resamples"));
+        return Err(empty("resamples"));
     }
     let mut rng = rng_from_seed(seed);
     let (n, updates) = (sessions.len(), first.lambdas.len());

@@ -31,10 +31,13 @@ const SMALL: [&str; 7] = ["--targets", "1", "--sessions", "1", "--updates", "2",
 #[test]
 fn row_k_below_2_or_above_100000() {
     usage(&[
-        (&["learn", "--samples", "1"], &["samples (K) = 1", "at least 2"]),
+        (
+            &["learn", "--samples", "1"],
+            &["invalid samples = 1", "at least 2"],
+        ),
         (
             &["learn", "--samples", "200000"],
-            &["samples (K)", "at most 100000"],
+            &["invalid samples", "at most 100000"],
         ),
     ]);
 }
@@ -51,7 +54,7 @@ fn row_h_not_positive() {
 fn row_lambda_not_positive() {
     usage(&[
         (&["learn", "--lambda-init", "0"], &["lambda_init = 0", "> 0"]),
-        (&["learn", "--lambda-min", "-0.1"], &["lambda_min (floor) = -0.1"]),
+        (&["learn", "--lambda-min", "-0.1"], &["invalid floor = -0.1"]),
     ]);
 }
 
@@ -64,7 +67,7 @@ fn row_ceiling_below_the_floor_or_relative_floor_outside_0_1() {
         ),
         (
             &["learn", "--relative-floor", "2"],
-            &["relative floor = 2", "[0, 1]"],
+            &["invalid relative_floor = 2", "[0, 1]"],
         ),
     ]);
 }
@@ -112,7 +115,7 @@ fn row_impossible_timing_or_basis() {
         (&["learn", "--dt", "1"], &["dt = 1", "at most the horizon"]),
         (&["learn", "--dt", "1e-9"], &["dt", "million time steps"]),
         (&["learn", "--n-basis", "0"], &["n_basis = 0"]),
-        (&["learn", "--width", "-0.05"], &["basis width = -0.05"]),
+        (&["learn", "--width", "-0.05"], &["invalid width = -0.05"]),
     ]);
 }
 

@@ -319,5 +319,5 @@ fn records_edited_out_of_shape_are_refused_by_the_writers_not_panicked_on() {
     let mut m = pdff::sim::Motion::default();
     m.time.push(0.0);
     let err = pdff::output::motion_csv(&human, &m).unwrap_err().to_string();
-    assert!(err.contains("motion angles"), "{err}");
+    assert!(err.contains("invalid angles = 0 rows for 1 times"), "{err}");
 }

@@ -154,7 +154,7 @@ fn a_release_beyond_the_limits_or_a_diverging_motion_is_an_error_not_nan() {
     let err = simulate(&human, &d, &Release::new(angles.clone(), 0.1, 0.02))
         .unwrap_err()
         .to_string();
-    assert!(err.contains("release angles") && err.contains("limits"), "{err}");
+    assert!(err.contains("invalid angles") && err.contains("limits"), "{err}");
     angles[0] = 0.0;
     let mut release = Release::new(angles, 0.1, 0.02);
     release.velocities = vec![1e308; 6];

@@ -220,3 +220,65 @@ fn selection_errors_name_their_parameter_in_backticks_for_every_door_to_spell() 
     assert!(e.contains("with `joints` (Selection::joints)"), "{e}");
     assert!(!e.contains("--"), "{e}");
 }
+
+/// The names given as a string literal to the constructors of
+/// [`pdff::error::ParameterError`] in `source` (and to the helpers that
+/// make one: `positive`, `non_negative`, `one_per_joint`, `empty`, and
+/// Python's `errors::bad`).
+fn parameter_names(source: &str) -> Vec<&str> {
+    let mut names = Vec::new();
+    for call in [
+        "ParameterError::new(",
+        "positive(",
+        "non_negative(",
+        "one_per_joint(",
+        "empty(",
+        "errors::bad(",
+    ] {
+        let mut rest = source;
+        while let Some(at) = rest.find(call) {
+            let before = rest[..at].chars().last();
+            rest = &rest[at + call.len()..];
+            if before.is_some_and(|c| c.is_alphanumeric() || c == '_') {
+                continue; // is_empty(, a longer name
+            }
+            if let Some(literal) = rest.trim_start().strip_prefix('"') {
+                names.push(&literal[..literal.find('"').unwrap_or(0)]);
+            }
+        }
+    }
+    names
+}
+
+#[test]
+fn every_parameter_error_names_its_parameter_in_snake_case() {
+    let root = root();
+    let mut files = Vec::new();
+    library_files(&root.join("src"), &mut files);
+    library_files(&root.join("python/src"), &mut files);
+    let snake = |n: &str| {
+        n.starts_with(|c: char| c.is_ascii_lowercase())
+            && n.chars()
+                .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
+    };
+    let mut seen = 0;
+    let mut bad = Vec::new();
+    for file in &files {
+        let source = std::fs::read_to_string(file).unwrap();
+        for name in parameter_names(&source) {
+            seen += 1;
+            if !snake(name) {
+                bad.push(format!(
+                    "{}: {name:?}",
+                    file.strip_prefix(&root).unwrap().display()
+                ));
+            }
+        }
+    }
+    assert!(seen > 100, "{seen} names");
+    assert!(
+        bad.is_empty(),
+        "ParameterError::name is the parameter's snake_case name; these are not:\n{}",
+        bad.join("\n")
+    );
+}

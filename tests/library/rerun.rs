@@ -835,5 +835,5 @@ fn a_motion_out_of_shape_is_an_error_not_a_panic() {
     let err = pdff::observer::rerun::log_motion(&rec, "t", &human(), &m, [0.0, -9.81])
         .unwrap_err()
         .to_string();
-    assert!(err.contains("motion angles"), "{err}");
+    assert!(err.contains("invalid angles = 0 rows for 1 times"), "{err}");
 }
