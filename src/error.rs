@@ -61,14 +61,10 @@ use std::path::PathBuf;
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum MorphologyError {
-    /// The file could not be read (missing, unreadable, not UTF-8).
-    #[error("cannot read URDF file '{path}': {source}")]
-    Io {
-        /// The file that was asked for.
-        path: PathBuf,
-        /// The underlying I/O error.
-        source: std::io::Error,
-    },
+    /// The file could not be read (missing, unreadable, a folder, not
+    /// UTF-8): `cannot read URDF file 'PATH': why`.
+    #[error(transparent)]
+    Io(IoError),
     /// The text is not a URDF document urdf-rs can parse.
     #[error("invalid URDF XML: {message}")]
     Xml {
@@ -503,13 +499,8 @@ pub enum OptimizerError {
 #[non_exhaustive]
 pub enum StoreError {
     /// A file of the study folder could not be read or written.
-    #[error("cannot access '{path}': {source}")]
-    Io {
-        /// The file or folder.
-        path: PathBuf,
-        /// The underlying I/O error.
-        source: std::io::Error,
-    },
+    #[error(transparent)]
+    Io(#[from] IoError),
     /// A stored file is truncated, corrupt, or belongs to another configuration.
     #[error("'{path}' cannot be used: {why}")]
     Unusable {
@@ -577,22 +568,34 @@ pub enum DynamicsError {
     },
 }
 
-/// Why a file could not be written (results are written through a
-/// temporary file and a rename).
+/// A file or folder that could not be read or written: the one shape of
+/// every I/O failure of the library, which names the path and keeps the
+/// [`std::io::Error`] as its [`source`](std::error::Error::source). The
+/// errors of what was being done wrap it ([`MorphologyError::Io`],
+/// [`ObstacleError::Io`], [`StoreError::Io`], [`OutputError::Io`],
+/// [`Error::Io`]) without changing its message. (Results are written
+/// through a temporary file and a rename: a failed write leaves the file
+/// as it was.)
 #[derive(Debug, thiserror::Error)]
-#[error("cannot write '{path}': {source}")]
-pub struct FileError {
+#[error("cannot {action} '{path}': {source}")]
+pub struct IoError {
+    /// What was being done: `read URDF file`, `read obstacle file`,
+    /// `read`, `write`.
+    pub action: &'static str,
     /// The file or folder.
     pub path: PathBuf,
     /// The underlying I/O error.
+    #[source]
     pub source: std::io::Error,
 }
 
-impl From<FileError> for StoreError {
-    fn from(e: FileError) -> Self {
-        StoreError::Io {
-            path: e.path,
-            source: e.source,
+impl IoError {
+    /// The failure `source` of `action` (`read`, `write`, ...) on `path`.
+    pub fn new(action: &'static str, path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+        Self {
+            action,
+            path: path.into(),
+            source,
         }
     }
 }
@@ -601,14 +604,9 @@ impl From<FileError> for StoreError {
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum ObstacleError {
-    /// The file could not be read.
-    #[error("cannot read obstacle file '{path}': {source}")]
-    Io {
-        /// The file.
-        path: PathBuf,
-        /// The I/O error.
-        source: std::io::Error,
-    },
+    /// The file could not be read: `cannot read obstacle file 'PATH': why`.
+    #[error(transparent)]
+    Io(#[from] IoError),
     /// The text is not TOML of the expected form.
     #[error("invalid obstacle TOML: {message}")]
     Toml {
@@ -656,7 +654,7 @@ pub struct FigureError {
 pub enum OutputError {
     /// A file or folder could not be written.
     #[error(transparent)]
-    File(#[from] FileError),
+    Io(#[from] IoError),
     /// A figure failed.
     #[error(transparent)]
     Figure(#[from] FigureError),
@@ -700,9 +698,9 @@ pub enum Error {
     /// An obstacle description was refused.
     #[error(transparent)]
     Obstacle(#[from] ObstacleError),
-    /// A file could not be written.
+    /// A file or folder could not be read or written.
     #[error(transparent)]
-    File(#[from] FileError),
+    Io(#[from] IoError),
     /// rapier could not build an arm's chain.
     #[error(transparent)]
     Chain(#[from] ChainError),

@@ -13,7 +13,7 @@
 use std::io::Write as _;
 use std::path::Path;
 
-use crate::error::FileError;
+use crate::error::IoError;
 
 /// Whether [`write_atomic`] waits for the data to reach the disk before the
 /// rename.
@@ -31,12 +31,10 @@ pub enum Durability {
 
 /// Writes `contents` to `path` through a uniquely named temporary file in
 /// the same folder and a rename, creating the parent folders first.
-pub fn write_atomic(path: &Path, contents: &[u8], durability: Durability) -> Result<(), FileError> {
+pub fn write_atomic(path: &Path, contents: &[u8], durability: Durability) -> Result<(), IoError> {
     let tmp = temporary_beside(path, contents, durability)?;
-    tmp.persist(path).map_err(|e| FileError {
-        path: path.to_path_buf(),
-        source: e.error,
-    })?;
+    tmp.persist(path)
+        .map_err(|e| IoError::new("write", path, e.error))?;
     Ok(())
 }
 
@@ -45,15 +43,12 @@ pub fn write_atomic(path: &Path, contents: &[u8], durability: Durability) -> Res
 /// taken): of several processes creating one file at once exactly one
 /// succeeds, and every reader sees a complete file. Returns whether this
 /// call created it (`false`: it existed, and is left as it is).
-pub fn create_atomic(path: &Path, contents: &[u8]) -> Result<bool, FileError> {
+pub fn create_atomic(path: &Path, contents: &[u8]) -> Result<bool, IoError> {
     let tmp = temporary_beside(path, contents, Durability::Synced)?;
     match tmp.persist_noclobber(path) {
         Ok(_) => Ok(true),
         Err(e) if e.error.kind() == std::io::ErrorKind::AlreadyExists => Ok(false),
-        Err(e) => Err(FileError {
-            path: path.to_path_buf(),
-            source: e.error,
-        }),
+        Err(e) => Err(IoError::new("write", path, e.error)),
     }
 }
 
@@ -64,10 +59,10 @@ fn temporary_beside(
     path: &Path,
     contents: &[u8],
     durability: Durability,
-) -> Result<tempfile::NamedTempFile, FileError> {
+) -> Result<tempfile::NamedTempFile, IoError> {
     let fail = |path: &Path| {
         let path = path.to_path_buf();
-        move |source: std::io::Error| FileError { path, source }
+        move |source: std::io::Error| IoError::new("write", path, source)
     };
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,

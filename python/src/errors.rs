@@ -87,7 +87,7 @@ pub fn to_py(e: Error) -> PyErr {
         Error::Parameter(_) => raise("ParameterError", message),
         Error::Optimizer(_) => raise("OptimizerError", message),
         Error::Interrupted => PyKeyboardInterrupt::new_err(message),
-        Error::Store(_) | Error::File(_) | Error::Output(_) => raise("StudyError", message),
+        Error::Store(_) | Error::Io(_) | Error::Output(_) => raise("StudyError", message),
         Error::Dynamics(_) | Error::Chain(_) | Error::Obstacle(_) => raise("SimulationError", message),
         _ => raise("PdffError", message),
     }

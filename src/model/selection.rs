@@ -5,7 +5,7 @@
 use std::io::Read;
 use std::path::Path;
 
-use crate::error::MorphologyError;
+use crate::error::{IoError, MorphologyError};
 
 /// The largest URDF file read by default (16 MiB): the largest published
 /// robot descriptions without meshes are a few hundred kB.
@@ -362,10 +362,7 @@ pub struct LoadInfo {
 /// limit is refused from its size without reading; anything else (a pipe,
 /// `/dev/zero`) is read up to one byte past the limit.
 pub(crate) fn read_urdf(path: &Path, max_bytes: u64) -> Result<String, MorphologyError> {
-    let io = |source| MorphologyError::Io {
-        path: path.to_path_buf(),
-        source,
-    };
+    let io = |source| MorphologyError::Io(IoError::new("read URDF file", path, source));
     let file = std::fs::File::open(path).map_err(io)?;
     let meta = file.metadata().map_err(io)?;
     if meta.is_dir() {

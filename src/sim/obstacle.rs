@@ -23,7 +23,7 @@
 
 use std::path::Path;
 
-use crate::error::{ObstacleError, ParameterError};
+use crate::error::{IoError, ObstacleError, ParameterError};
 
 /// The shape of an obstacle.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -159,10 +159,8 @@ impl Obstacle {
     /// Reads obstacles from a TOML file.
     pub fn from_file(path: impl AsRef<Path>) -> Result<Vec<Self>, ObstacleError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|source| ObstacleError::Io {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        let text = std::fs::read_to_string(path)
+            .map_err(|source| IoError::new("read obstacle file", path, source))?;
         Self::from_toml_str(&text)
     }
 }

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::StoreError;
+use crate::error::{IoError, StoreError};
 use crate::files::{Durability, create_atomic, write_atomic};
 use crate::model::Morphology;
 use crate::study::config::StudyConfig;
@@ -115,7 +115,7 @@ impl StudyRecord {
         let text = match std::fs::read_to_string(&path) {
             Ok(t) => t,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
-            Err(source) => return Err(StoreError::Io { path, source }),
+            Err(source) => return Err(IoError::new("read", path, source).into()),
         };
         let unusable = |why: String| StoreError::Unusable {
             path: path.clone(),

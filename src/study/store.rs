@@ -43,7 +43,7 @@ use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 
-use crate::error::StoreError;
+use crate::error::{IoError, StoreError};
 use crate::files::{Durability, write_atomic};
 use crate::learn::Cost;
 use crate::model::Morphology;
@@ -302,7 +302,7 @@ impl SessionFiles {
         let bytes = match std::fs::read(&path) {
             Ok(b) => b,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
-            Err(source) => return Err(StoreError::Io { path, source }),
+            Err(source) => return Err(IoError::new("read", path, source).into()),
         };
         let unusable = |why: String| StoreError::Unusable {
             path: path.clone(),

@@ -7,8 +7,14 @@
 
 use std::path::{Path, PathBuf};
 
-use pdff::error::{MorphologyError, spell_parameters};
+use std::error::Error as _;
+
+use pdff::error::{
+    Error, IoError, MorphologyError, ObstacleError, OutputError, StoreError, spell_parameters,
+};
 use pdff::model::{Morphology, Selection};
+use pdff::sim::Obstacle;
+use pdff::study::StudyRecord;
 
 use crate::common::root;
 
@@ -281,4 +287,53 @@ fn every_parameter_error_names_its_parameter_in_snake_case() {
         "ParameterError::name is the parameter's snake_case name; these are not:\n{}",
         bad.join("\n")
     );
+}
+
+/// Asserts that `e` is an I/O failure on `path`, with the words `action`,
+/// that keeps its [`std::io::Error`] as its source.
+fn io_failure(e: &dyn std::error::Error, io: &IoError, action: &str, path: &Path) {
+    assert_eq!(io.action, action);
+    assert_eq!(io.path, path);
+    let message = e.to_string();
+    assert!(
+        message.starts_with(&format!("cannot {action} '{}': ", path.display())),
+        "{message}"
+    );
+    let source = e.source().unwrap_or_else(|| panic!("no source: {message}"));
+    assert!(source.is::<std::io::Error>(), "{source:?}");
+}
+
+#[test]
+fn every_io_failure_is_one_io_error_naming_its_path_with_the_io_error_as_source() {
+    let dir = tempfile::tempdir().unwrap();
+    let urdf = dir.path().join("missing.urdf");
+    let e = Morphology::from_file(&urdf).unwrap_err();
+    match &e {
+        MorphologyError::Io(io) => io_failure(&e, io, "read URDF file", &urdf),
+        other => panic!("{other}"),
+    }
+    let toml = dir.path().join("missing.toml");
+    let e = Obstacle::from_file(&toml).unwrap_err();
+    match &e {
+        ObstacleError::Io(io) => io_failure(&e, io, "read obstacle file", &toml),
+        other => panic!("{other}"),
+    }
+    // A study record that is a folder, not a file.
+    let record = dir.path().join(StudyRecord::FILE);
+    std::fs::create_dir(&record).unwrap();
+    let e = StudyRecord::load(dir.path()).unwrap_err();
+    match &e {
+        StoreError::Io(io) => io_failure(&e, io, "read", &record),
+        other => panic!("{other}"),
+    }
+    // A result below a file.
+    let blocker = dir.path().join("file");
+    std::fs::write(&blocker, "").unwrap();
+    let e = pdff::output::write_result(&blocker.join("report.md"), "text").unwrap_err();
+    match &e {
+        OutputError::Io(io) => io_failure(&e, io, "write", &blocker),
+        other => panic!("{other}"),
+    }
+    let e = Error::from(IoError::new("write", &blocker, std::io::Error::other("no")));
+    assert!(matches!(&e, Error::Io(_)) && e.source().is_some_and(|s| s.is::<std::io::Error>()));
 }
