@@ -68,8 +68,13 @@ pub enum MorphologyError {
     /// The text is not a URDF document urdf-rs can parse.
     #[error("invalid URDF XML: {message}")]
     Xml {
-        /// urdf-rs's description of the parse failure.
+        /// What is wrong, with the line where the XML reader says so.
         message: String,
+        /// The XML reader's or urdf-rs's error, when one of them found it
+        /// (`None` for what pdff's own first pass refuses: a xacro macro,
+        /// an unknown joint type).
+        #[source]
+        source: Option<Box<dyn std::error::Error + Send + Sync>>,
     },
     /// The document nests its elements deeper than any URDF does.
     #[error(
@@ -612,6 +617,9 @@ pub enum ObstacleError {
     Toml {
         /// What the TOML parser or the schema check says.
         message: String,
+        /// The TOML parser's error (`None` for a schema check's refusal).
+        #[source]
+        source: Option<Box<dyn std::error::Error + Send + Sync>>,
     },
     /// A command-line obstacle is malformed.
     #[error("invalid obstacle '{spec}': {why} (expected ball:x,y,r or box:x,y,hx,hy[,angle])")]
@@ -663,7 +671,7 @@ pub enum OutputError {
     Json(#[from] serde_json::Error),
     /// A CSV table could not be encoded.
     #[error("cannot encode CSV: {0}")]
-    Csv(String),
+    Csv(#[from] csv::Error),
     /// The data do not fit together (a record or motion edited by hand).
     #[error("cannot write these data: {0}")]
     Data(#[from] ParameterError),

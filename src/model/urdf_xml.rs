@@ -188,6 +188,7 @@ pub(crate) fn prepare(text: &str) -> Result<Prepared, MorphologyError> {
             let at = reader.error_position() as usize;
             MorphologyError::Xml {
                 message: format!("line {}: {e}", lines.at(at)),
+                source: Some(Box::new(e)),
             }
         })?;
         let (e, empty) = match &event {
@@ -219,6 +220,7 @@ pub(crate) fn prepare(text: &str) -> Result<Prepared, MorphologyError> {
                     "line {line}: <{}> is a xacro macro: expand the file first (`xacro arm.urdf.xacro > arm.urdf`)",
                     String::from_utf8_lossy(&name)
                 ),
+                source: None,
             });
         }
         elements += 1;
@@ -261,6 +263,7 @@ pub(crate) fn prepare(text: &str) -> Result<Prepared, MorphologyError> {
                     "line {line}: joint type '{t}' is not a URDF joint type ({})",
                     JOINT_TYPES.join(", ")
                 ),
+                source: None,
             });
         }
         // Only the elements with required children keep theirs.

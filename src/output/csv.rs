@@ -36,28 +36,28 @@ impl Table {
         self.1.clear();
         self.1
             .write_fmt(value)
-            .map_err(|e| OutputError::Csv(e.to_string()))?;
-        self.0
-            .write_field(self.1.as_bytes())
-            .map_err(|e| OutputError::Csv(e.to_string()))
+            .map_err(|e| csv::Error::from(std::io::Error::other(e)))?;
+        Ok(self.0.write_field(self.1.as_bytes())?)
     }
 
     /// Ends the row that [`Table::field`] wrote.
     fn end_row(&mut self) -> Result<(), OutputError> {
-        self.0
-            .write_record(None::<&[u8]>)
-            .map_err(|e| OutputError::Csv(e.to_string()))
+        Ok(self.0.write_record(None::<&[u8]>)?)
     }
 
     fn row<S: AsRef<str>>(&mut self, fields: impl IntoIterator<Item = S>) -> Result<(), OutputError> {
-        self.0
-            .write_record(fields.into_iter().map(|f| f.as_ref().to_owned()))
-            .map_err(|e| OutputError::Csv(e.to_string()))
+        Ok(self
+            .0
+            .write_record(fields.into_iter().map(|f| f.as_ref().to_owned()))?)
     }
 
     fn finish(self) -> Result<String, OutputError> {
-        let bytes = self.0.into_inner().map_err(|e| OutputError::Csv(e.to_string()))?;
-        String::from_utf8(bytes).map_err(|e| OutputError::Csv(e.to_string()))
+        let bytes = self
+            .0
+            .into_inner()
+            .map_err(|e| csv::Error::from(e.into_error()))?;
+        String::from_utf8(bytes)
+            .map_err(|e| csv::Error::from(std::io::Error::new(std::io::ErrorKind::InvalidData, e)).into())
     }
 }
 

@@ -135,6 +135,7 @@ impl Obstacle {
     pub fn from_toml_str(text: &str) -> Result<Vec<Self>, ObstacleError> {
         let file: File = toml::from_str(text).map_err(|e| ObstacleError::Toml {
             message: e.to_string(),
+            source: Some(Box::new(e)),
         })?;
         file.obstacle
             .into_iter()
@@ -142,6 +143,7 @@ impl Obstacle {
             .map(|(i, e)| {
                 let schema = |why: &str| ObstacleError::Toml {
                     message: format!("obstacle {}: {why}", i + 1),
+                    source: None,
                 };
                 let o = match (e.shape.as_str(), e.radius, e.half_extents) {
                     ("ball", Some(r), None) => Obstacle::ball(e.center, r),

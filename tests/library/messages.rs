@@ -337,3 +337,31 @@ fn every_io_failure_is_one_io_error_naming_its_path_with_the_io_error_as_source(
     let e = Error::from(IoError::new("write", &blocker, std::io::Error::other("no")));
     assert!(matches!(&e, Error::Io(_)) && e.source().is_some_and(|s| s.is::<std::io::Error>()));
 }
+
+#[test]
+fn parse_and_encoding_errors_keep_the_parsers_error_as_source() {
+    // quick-xml's error (the first pass), urdf-rs's (a field it needs).
+    for text in [
+        "<robot name=\"r\"><link name=\"a\"></robot>",
+        "this is not xml",
+        "<robot name=\"r\"><link name=\"a\"><visual><geometry><box size=\"a b c\"/></geometry></visual></link></robot>",
+    ] {
+        let e = Morphology::from_urdf_str(text).unwrap_err();
+        assert!(matches!(e, MorphologyError::Xml { .. }), "{e:?}");
+        let source = e.source().unwrap_or_else(|| panic!("no source: {e}"));
+        assert!(e.to_string().contains(&source.to_string()), "{e} / {source}");
+    }
+    // pdff's own refusal has none.
+    let e = Morphology::from_urdf_str("<robot name=\"r\"><xacro:macro name=\"m\"/></robot>").unwrap_err();
+    assert!(matches!(e, MorphologyError::Xml { source: None, .. }), "{e:?}");
+
+    let e = Obstacle::from_toml_str("[[obstacle]\nshape = ").unwrap_err();
+    assert!(matches!(e, ObstacleError::Toml { .. }), "{e:?}");
+    assert!(e.source().is_some(), "{e}");
+    let e = Obstacle::from_toml_str("[[obstacle]]\nshape = \"cone\"\ncenter = [0, 0]").unwrap_err();
+    assert!(matches!(e, ObstacleError::Toml { source: None, .. }), "{e:?}");
+
+    let e = OutputError::from(csv::Error::from(std::io::Error::other("disk full")));
+    assert!(e.to_string().starts_with("cannot encode CSV: "), "{e}");
+    assert!(e.source().is_some_and(|s| s.is::<csv::Error>()), "{e:?}");
+}

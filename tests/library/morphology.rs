@@ -204,7 +204,7 @@ fn prismatic_floating_planar_and_spherical_joints_between_base_and_tip_are_refus
                 assert_eq!(k, kind);
             }
             // urdf-rs 0.9 may not parse every type name; then it is at least an XML error.
-            Err(MorphologyError::Xml { message }) => panic!("{kind}: parsed as XML error {message}"),
+            Err(MorphologyError::Xml { message, .. }) => panic!("{kind}: parsed as XML error {message}"),
             other => panic!("{kind}: {other:?}"),
         }
         let msg = load(&e).unwrap_err().to_string();

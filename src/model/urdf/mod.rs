@@ -70,7 +70,10 @@ pub(crate) fn from_text(
                 " (urdf-rs names no element: check that every link and joint has a name, every joint a type and <parent>/<child> links, every <mesh> a filename and every box, cylinder and sphere its size)",
             );
         }
-        MorphologyError::Xml { message }
+        MorphologyError::Xml {
+            message,
+            source: Some(Box::new(e)),
+        }
     })?;
     build(&robot, &prepared, selection, meshes)
 }
