@@ -21,9 +21,9 @@
 //! A door rewrites each parameter it has a spelling for with
 //! [`spell_parameters`]: the command line prints `--tip` and
 //! `--max-urdf-bytes`, Python `tip=`. A parameter a door has no spelling
-//! for stays as the library wrote it, in backticks. Backticks around
-//! anything else than a snake_case name (a command to run) are left alone.
-//! The parameters the messages name:
+//! for stays as the library wrote it, in backticks. The parameters the
+//! messages name, [`PARAMETERS`] (backticks around anything else, a
+//! command to run, are left alone):
 //!
 //! | parameter | Rust | what |
 //! |---|---|---|
@@ -391,21 +391,38 @@ impl ParameterError {
     }
 }
 
-/// `text` with every parameter it names (a snake_case name in backticks,
-/// see the [module docs](self)) that `spelling` has a spelling for written
-/// that way; other parameters, and other text in backticks, stay as they
-/// are. How a door (the command line, Python) turns the library's messages
-/// into its own words:
+/// The parameters the library's messages name, each in backticks (see the
+/// [module docs](self)): [`spell_parameters`] rewrites these and nothing
+/// else, so that backticks in the text of another crate's error (serde's
+/// `` missing field `name` ``) stay as they are.
+pub const PARAMETERS: [&str; 9] = [
+    "joints",
+    "lock",
+    "tip",
+    "max_urdf_bytes",
+    "max_mesh_bytes",
+    "package_path",
+    "out",
+    "force",
+    "rerun",
+];
+
+/// `text` with every parameter it names (one of [`PARAMETERS`] in
+/// backticks, see the [module docs](self)) that `spelling` has a spelling
+/// for written that way; other parameters, and any other text in
+/// backticks, stay as they are. How a door (the command line, Python)
+/// turns the library's messages into its own words:
 ///
 /// ```
 /// use pdff::error::spell_parameters;
 ///
-/// let flag = |name: &str| (name == "tip").then(|| "--tip".to_string());
+/// let flag = |name: &str| (name != "max_urdf_bytes").then(|| format!("--{}", name.replace('_', "-")));
 /// assert_eq!(
 ///     spell_parameters("choose the tip link with `tip`, or run `make all`", flag),
 ///     "choose the tip link with --tip, or run `make all`"
 /// );
 /// assert_eq!(spell_parameters("raise `max_urdf_bytes`", flag), "raise `max_urdf_bytes`");
+/// assert_eq!(spell_parameters("missing field `name`", flag), "missing field `name`");
 /// ```
 pub fn spell_parameters(text: &str, spelling: impl Fn(&str) -> Option<String>) -> String {
     let mut out = String::with_capacity(text.len());
@@ -418,7 +435,12 @@ pub fn spell_parameters(text: &str, spelling: impl Fn(&str) -> Option<String>) -
             return out;
         };
         let quoted = &inside[..close];
-        match spelling(quoted).filter(|_| is_parameter_name(quoted)) {
+        let spelled = if PARAMETERS.contains(&quoted) {
+            spelling(quoted)
+        } else {
+            None
+        };
+        match spelled {
             Some(spelled) => out.push_str(&spelled),
             None => out.push_str(&rest[open..open + close + 2]),
         }
@@ -426,14 +448,6 @@ pub fn spell_parameters(text: &str, spelling: impl Fn(&str) -> Option<String>) -
     }
     out.push_str(rest);
     out
-}
-
-/// Whether `text` is a parameter's name: snake_case, a lowercase letter first.
-fn is_parameter_name(text: &str) -> bool {
-    text.starts_with(|c: char| c.is_ascii_lowercase())
-        && text
-            .chars()
-            .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
 }
 
 /// Checks that `value` is finite and strictly positive.

@@ -8,46 +8,12 @@ use pyo3::prelude::*;
 
 use pdff::error::{Error, MorphologyError, OptimizerError, ParameterError, spell_parameters};
 
-/// The library's parameters that a keyword argument of the Python package
-/// sets (`Morphology.from_urdf`, `Session`, `Session.run`, `PiBB`,
-/// `minimize`, `reproduce`).
-const KEYWORDS: &[&str] = &[
-    "joints",
-    "lock",
-    "tip",
-    "preset",
-    "mode",
-    "seed",
-    "seeds",
-    "updates",
-    "samples",
-    "lambda_init",
-    "h",
-    "elites",
-    "covariance",
-    "weighting",
-    "sigma",
-    "blocks",
-    "floor",
-    "relative_floor",
-    "ceiling",
-    "n_basis",
-    "gravity",
-    "gravity_compensation",
-    "substeps",
-    "solver_iterations",
-    "out",
-    "targets",
-    "sessions",
-    "threads",
-    "shard",
-    "resume",
-    "force",
-    "arms",
-    "rerun",
-    "rerun_session",
-    "rerun_timeout",
-];
+/// The library's parameters (`pdff::error::PARAMETERS`) that a keyword
+/// argument of the Python package sets: `joints`, `lock`, `tip` of
+/// `Morphology.from_urdf`; `out`, `force` of `reproduce`; `rerun` of
+/// `Session.run` and `reproduce`. (The file size limits and the package
+/// folders have no keyword: Python keeps the library's defaults.)
+const KEYWORDS: [&str; 6] = ["joints", "lock", "tip", "out", "force", "rerun"];
 
 /// The keyword argument of the library's parameter `name` (`lock` →
 /// `lock=`), if the Python package has one.

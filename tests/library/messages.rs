@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use std::error::Error as _;
 
 use pdff::error::{
-    Error, IoError, MorphologyError, ObstacleError, OutputError, StoreError, spell_parameters,
+    Error, IoError, MorphologyError, ObstacleError, OutputError, PARAMETERS, StoreError, spell_parameters,
 };
 use pdff::model::{Morphology, Selection};
 use pdff::sim::Obstacle;
@@ -192,6 +192,59 @@ fn no_message_of_the_library_names_a_command_line_flag() {
          these literals name flags:\n{}",
         flags.join("\n")
     );
+}
+
+/// Every word in backticks of `literal` that looks like a parameter's name (snake_case).
+fn backticked_names(literal: &str) -> Vec<&str> {
+    literal
+        .split('`')
+        .skip(1)
+        .step_by(2)
+        .filter(|w| {
+            w.starts_with(|c: char| c.is_ascii_lowercase())
+                && w.chars()
+                    .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
+        })
+        .collect()
+}
+
+#[test]
+fn every_parameter_a_message_names_is_one_the_doors_spell() {
+    // A word in backticks is a parameter (pdff::error::PARAMETERS), which
+    // the doors rewrite; anything else in backticks would be left as it is.
+    // The report's preset label is text of a file, not a message.
+    let allowed = [("src/output/robustness.rs", "matlab2013")];
+    let root = root();
+    let mut files = Vec::new();
+    library_files(&root.join("src"), &mut files);
+    let mut unknown = Vec::new();
+    let mut named = std::collections::BTreeSet::new();
+    for file in &files {
+        let relative = file
+            .strip_prefix(&root)
+            .unwrap()
+            .to_string_lossy()
+            .replace('\\', "/");
+        let source = std::fs::read_to_string(file).unwrap();
+        for (line, literal) in string_literals(&source) {
+            for name in backticked_names(literal) {
+                if PARAMETERS.contains(&name) {
+                    named.insert(name.to_string());
+                } else if !allowed.contains(&(relative.as_str(), name)) {
+                    unknown.push(format!("{relative}:{line}: `{name}`"));
+                }
+            }
+        }
+    }
+    assert!(
+        unknown.is_empty(),
+        "not in pdff::error::PARAMETERS:\n{}",
+        unknown.join("\n")
+    );
+    // Every parameter is named somewhere (`joints` and `lock` also through UnknownJoint's role).
+    for p in PARAMETERS {
+        assert!(named.contains(p), "no message names `{p}`");
+    }
 }
 
 /// The message of loading `urdf/robots/ur_like.urdf` with `selection`.

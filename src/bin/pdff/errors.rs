@@ -56,5 +56,8 @@ mod tests {
             render("raise `max_urdf_bytes`, not `no_such_option`, nor `make all`"),
             "raise --max-urdf-bytes, not `no_such_option`, nor `make all`"
         );
+        // Only the library's parameters: another crate's backticks stay.
+        assert!(flag("name").is_some());
+        assert_eq!(render("missing field `name`"), "missing field `name`");
     }
 }
