@@ -732,6 +732,37 @@ pub enum Error {
     /// An output could not be made or written.
     #[error(transparent)]
     Output(#[from] OutputError),
+    /// A live stream could not be opened or delivered.
+    #[error(transparent)]
+    Stream(#[from] StreamError),
+}
+
+/// Why a live stream could not be opened or delivered: the library's
+/// [`Error::Stream`], re-exported as `pdff::observer::StreamError`.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum StreamError {
+    /// The recording stream could not be created (bad URL, unwritable file, ...).
+    #[error("cannot open the rerun stream ({sink}): {message}")]
+    Open {
+        /// The sink that was asked for.
+        sink: String,
+        /// What went wrong.
+        message: String,
+    },
+    /// Data could not be logged or delivered.
+    #[error("cannot deliver the rerun stream: {0}")]
+    Deliver(String),
+    /// A file of the stream could not be read or written (the folder of a
+    /// fallback recording, the fallback recording, a recording read back).
+    #[error(transparent)]
+    Io(#[from] IoError),
+    /// This build has no rerun support.
+    #[error(
+        "`rerun` {0}: this pdff was built without the rerun feature; rebuild with the default features \
+         (cargo build) or use `rerun` off"
+    )]
+    NotBuilt(String),
 }
 
 /// Why an observer of an optimisation run failed; the run stops with it.

@@ -55,6 +55,8 @@ pub fn to_py(e: Error) -> PyErr {
         Error::Interrupted => PyKeyboardInterrupt::new_err(message),
         Error::Store(_) | Error::Io(_) | Error::Output(_) => raise("StudyError", message),
         Error::Dynamics(_) | Error::Chain(_) | Error::Obstacle(_) => raise("SimulationError", message),
+        // RerunUnavailable for a build without rerun, else StudyError.
+        Error::Stream(e) => crate::live::stream(e),
         _ => raise("PdffError", message),
     }
 }

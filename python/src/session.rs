@@ -232,8 +232,7 @@ impl PySession {
             )?;
             match &live {
                 Some(live) => {
-                    live.show_session(&session, "", &title)
-                        .map_err(|e| Error::Observer(ObserverError::new(e)))?;
+                    live.show_session(&session, "", &title)?;
                     let mut viewer = live.session_observer(&session, "")?;
                     session.run(&mut [&mut observer, viewer.as_mut()])
                 }

@@ -5,8 +5,6 @@ use std::path::Path;
 use std::time::Duration;
 
 use crate::error::Error;
-#[cfg(feature = "rerun")]
-use crate::error::ObserverError;
 use crate::learn::Cost;
 use crate::model::Morphology;
 #[cfg(feature = "rerun")]
@@ -221,9 +219,7 @@ impl Live {
                     work.push((prefix, morphology, study, session));
                 }
             }
-            self.stream
-                .send_layout(&rerun::tabs_layout(tabs))
-                .map_err(ObserverError::new)?;
+            self.stream.send_layout(&rerun::tabs_layout(tabs))?;
             for (prefix, morphology, study, session) in &work {
                 let policy = session.policy();
                 let period = rerun::movement_period(policy.time(policy.n_steps().saturating_sub(1)));
@@ -233,8 +229,7 @@ impl Live {
                     &study.summary,
                     morphology,
                     period,
-                )
-                .map_err(ObserverError::new)?;
+                )?;
                 let mut observer = self.session_observer(session, &format!("{prefix}/session"))?;
                 session.run(&mut [&mut *observer])?;
             }

@@ -5,6 +5,7 @@ use std::path::PathBuf;
 use std::str::FromStr;
 
 use crate::error::ParameterError;
+pub use crate::error::StreamError;
 
 /// Where a live stream of learning goes (`--rerun` on the command line).
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
@@ -134,28 +135,6 @@ pub enum Delivery {
         /// What went wrong with the viewer.
         why: String,
     },
-}
-
-/// Why a live stream could not be opened or delivered.
-#[derive(Debug, thiserror::Error)]
-pub enum StreamError {
-    /// The recording stream could not be created (bad URL, unwritable file, ...).
-    #[error("cannot open the rerun stream ({sink}): {message}")]
-    Open {
-        /// The sink that was asked for.
-        sink: String,
-        /// What went wrong.
-        message: String,
-    },
-    /// Data could not be logged or delivered.
-    #[error("cannot deliver the rerun stream: {0}")]
-    Deliver(String),
-    /// This build has no rerun support.
-    #[error(
-        "`rerun` {0}: this pdff was built without the rerun feature; rebuild with the default features \
-         (cargo build) or use `rerun` off"
-    )]
-    NotBuilt(String),
 }
 
 #[cfg(test)]

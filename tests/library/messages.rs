@@ -418,3 +418,30 @@ fn parse_and_encoding_errors_keep_the_parsers_error_as_source() {
     assert!(e.to_string().starts_with("cannot encode CSV: "), "{e}");
     assert!(e.source().is_some_and(|s| s.is::<csv::Error>()), "{e:?}");
 }
+
+/// Opens a stream with the library's one error type.
+fn open_stream(sink: &str, fallback: &Path) -> Result<Option<pdff::observer::Live>, Error> {
+    let sink: pdff::observer::RerunSink = sink.parse()?;
+    Ok(pdff::observer::Live::open(&sink, "test", fallback)?)
+}
+
+#[test]
+fn a_stream_error_is_one_of_the_librarys_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let e = Error::from(pdff::observer::StreamError::Deliver("gone".into()));
+    assert!(matches!(e, Error::Stream(_)), "{e:?}");
+    assert_eq!(e.to_string(), "cannot deliver the rerun stream: gone");
+    let missing = dir.path().join("no/such/x.rrd");
+    let e = open_stream(&format!("save={}", missing.display()), &missing).unwrap_err();
+    assert!(matches!(e, Error::Stream(_)), "{e:?}");
+    assert!(matches!(open_stream("off", &missing), Ok(None)));
+    #[cfg(feature = "rerun")]
+    {
+        // A recording read back that is not there: an I/O error naming it.
+        let e = pdff::observer::rerun::Readback::from_file(&missing).unwrap_err();
+        match &e {
+            pdff::observer::StreamError::Io(io) => io_failure(&e, io, "read", &missing),
+            other => panic!("{other}"),
+        }
+    }
+}

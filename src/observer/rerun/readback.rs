@@ -5,6 +5,7 @@ use std::path::Path;
 use rerun::external::re_sdk_types::blueprint::archetypes as bp;
 use rerun::{LineStrips3D, Points3D, Scalars, SeriesLines, Transform3D};
 
+use crate::error::IoError;
 use crate::observer::rerun::session::UPDATE_TIMELINE;
 use crate::observer::sink::StreamError;
 
@@ -62,7 +63,7 @@ impl Readback {
             sink: format!("read {}", path.display()),
             message: e.to_string(),
         };
-        let file = std::fs::File::open(path).map_err(|e| bad(&e))?;
+        let file = std::fs::File::open(path).map_err(|e| IoError::new("read", path, e))?;
         let decoder =
             re_log_encoding::DecoderApp::decode_eager(std::io::BufReader::new(file)).map_err(|e| bad(&e))?;
         let messages = decoder.collect::<Result<Vec<_>, _>>().map_err(|e| bad(&e))?;

@@ -7,6 +7,7 @@ use std::time::Duration;
 
 use rerun::{RecordingStream, RecordingStreamBuilder};
 
+use crate::error::IoError;
 use crate::files::{Durability, write_atomic};
 use crate::observer::rerun::blueprint::Layout;
 use crate::observer::rerun::relay::{Outcome, Relay};
@@ -99,7 +100,7 @@ impl Stream {
                         install_hint()
                     );
                     if let Some(dir) = fallback.parent().filter(|d| !d.as_os_str().is_empty()) {
-                        std::fs::create_dir_all(dir).map_err(|e| err(&e))?;
+                        std::fs::create_dir_all(dir).map_err(|e| IoError::new("create folder", dir, e))?;
                     }
                     save(fallback, Some(notice))?
                 }
@@ -227,8 +228,7 @@ fn write_messages(path: &Path, messages: Vec<rerun::log::LogMsg>) -> Result<(), 
     let bytes = re_log_encoding::Encoder::encode(messages.into_iter().map(Ok)).map_err(|e| {
         StreamError::Deliver(format!("cannot encode the recording for {}: {e}", path.display()))
     })?;
-    write_atomic(path, &bytes, Durability::Synced)
-        .map_err(|e| StreamError::Deliver(format!("cannot save the recording: {e}")))
+    Ok(write_atomic(path, &bytes, Durability::Synced)?)
 }
 
 /// The SDK's parse of a viewer URL, which must be a `/proxy` endpoint.
