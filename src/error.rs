@@ -125,18 +125,22 @@ pub enum MorphologyError {
         link: String,
     },
     /// The links do not form one tree with a single root.
-    #[error("the URDF must describe one chain with a single root link, but {roots} are roots")]
+    #[error(
+        "the URDF must describe one chain with a single root link, but {} are roots",
+        if .roots.is_empty() { "none (the joints form a cycle)".to_string() } else { quoted(.roots) }
+    )]
     RootNotUnique {
-        /// The root candidates, comma separated (empty if there is a cycle).
-        roots: String,
+        /// The links no joint has as child (none if the joints form a cycle).
+        roots: Vec<String>,
     },
     /// Links that the root does not reach: their joints form a cycle.
     #[error(
-        "links {links} are not reached from the root link: their joints form a cycle; the URDF must be a tree"
+        "links {} are not reached from the root link: their joints form a cycle; the URDF must be a tree",
+        quoted(.links)
     )]
     Cycle {
-        /// The links, capped.
-        links: String,
+        /// The links, by name.
+        links: Vec<String>,
     },
     /// Two links or two joints with the same name.
     #[error("the URDF has two {kind}s named '{name}': names must be unique")]
@@ -147,56 +151,63 @@ pub enum MorphologyError {
         name: String,
     },
     /// A link is the child of more than one joint, or the joints form a cycle.
-    #[error("link '{link}' is the child of more than one joint ({joints}); the URDF must be a tree")]
+    #[error(
+        "link '{link}' is the child of more than one joint ({}); the URDF must be a tree",
+        quoted(.joints)
+    )]
     LinkWithTwoParents {
         /// The link.
         link: String,
         /// The joints that claim it as child.
-        joints: String,
+        joints: Vec<String>,
     },
     /// Movable joints on more than one branch.
     #[error(
-        "link '{link}' branches into several sub-chains with movable joints ({joints}); the arm must be a single serial chain"
+        "link '{link}' branches into several sub-chains with movable joints ({}); the arm must be a single serial chain",
+        quoted(.joints)
     )]
     BranchingChain {
         /// The link where the chain splits.
         link: String,
         /// The joints that start the competing branches.
-        joints: String,
+        joints: Vec<String>,
     },
     /// After the last joint of the arm the fixed links end in several places
     /// that do not coincide in the plane, and the last link has no geometry
     /// that would end it: the tip is ambiguous.
     #[error(
-        "after the last joint of the arm, link '{link}' branches into several end links ({candidates}) that lie at different points of the plane, and it has no box, cylinder, capsule or sphere to end the arm: choose the tip link with `tip` (Selection::tip)"
+        "after the last joint of the arm, link '{link}' branches into several end links ({}) that lie at different points of the plane, and it has no box, cylinder, capsule or sphere to end the arm: choose the tip link with `tip` (Selection::tip)",
+        quoted(.candidates)
     )]
     AmbiguousTip {
         /// The last link of the arm.
         link: String,
-        /// The candidate end links, capped.
-        candidates: String,
+        /// The candidate end links.
+        candidates: Vec<String>,
     },
     /// The tip asked for is not after the last joint of the arm.
     #[error(
-        "`tip` names link '{link}', which is not the last link of the arm nor linked to it by fixed (or locked) joints; candidates: {candidates}"
+        "`tip` names link '{link}', which is not the last link of the arm nor linked to it by fixed (or locked) joints; candidates: {}",
+        quoted(.candidates)
     )]
     UnknownTip {
         /// The link asked for.
         link: String,
-        /// The links that could be the tip, capped.
-        candidates: String,
+        /// The links that could be the tip.
+        candidates: Vec<String>,
     },
     /// A joint named in a selection (`joints`, `lock`) is not in the URDF.
     #[error(
-        "`{role}` names joint '{joint}', which the URDF does not have; its revolute and continuous joints: {candidates}"
+        "`{role}` names joint '{joint}', which the URDF does not have; its revolute and continuous joints: {}",
+        quoted(.candidates)
     )]
     UnknownJoint {
         /// The name asked for.
         joint: String,
         /// The parameter that names it: `joints` or `lock`.
         role: &'static str,
-        /// The revolute and continuous joints, capped.
-        candidates: String,
+        /// The revolute and continuous joints.
+        candidates: Vec<String>,
     },
     /// A joint named in a selection is not revolute or continuous.
     #[error(
@@ -257,10 +268,11 @@ pub enum MorphologyError {
     /// No revolute or continuous joint is left to move: `set_aside` says
     /// which joints there are and why none is the arm's (their types, or
     /// that they are locked).
-    #[error("no revolute or continuous joint to move (ignored: {set_aside})")]
+    #[error("no revolute or continuous joint to move (ignored: {})", by_kind(.set_aside))]
     NothingToMove {
-        /// The joints set aside, by kind: `prismatic 'slider'`, `locked 'elbow'`.
-        set_aside: String,
+        /// The joints set aside, by kind (`prismatic`, `locked`), in the
+        /// order of the file: `("locked", ["elbow", "wrist"])`.
+        set_aside: Vec<(String, Vec<String>)>,
     },
     /// A movable joint's axis is zero or not a finite vector.
     #[error("joint '{joint}' has an invalid axis {axis:?}: give a non-zero <axis xyz=\"...\"/>")]
@@ -365,6 +377,53 @@ fn list_problems(problems: &[MorphologyError]) -> String {
 
 /// How many problems a [`MorphologyError::Several`] message lists.
 pub const LISTED_PROBLEMS: usize = 10;
+
+/// How many names an error message or a note lists before "and N more".
+pub(crate) const LISTED_NAMES: usize = 10;
+
+/// `'a', 'b', ... and N more`: the first [`LISTED_NAMES`] items, each
+/// between `quote`s, and how many were left out.
+pub(crate) fn capped_list<S: AsRef<str>>(items: impl IntoIterator<Item = S>, quote: &str) -> String {
+    capped_list_of(items, quote, LISTED_NAMES)
+}
+
+/// [`capped_list`] with the first `listed` items (for long names: files).
+pub(crate) fn capped_list_of<S: AsRef<str>>(
+    items: impl IntoIterator<Item = S>,
+    quote: &str,
+    listed: usize,
+) -> String {
+    let mut shown = Vec::new();
+    let mut more = 0usize;
+    for item in items {
+        if shown.len() < listed {
+            shown.push(format!("{quote}{}{quote}", item.as_ref()));
+        } else {
+            more += 1;
+        }
+    }
+    let mut out = shown.join(", ");
+    if more > 0 {
+        out.push_str(&format!(" and {more} more"));
+    }
+    out
+}
+
+/// `names`, each between single quotes, capped at [`LISTED_NAMES`]: how a
+/// message prints a list of links or joints.
+fn quoted(names: &[String]) -> String {
+    capped_list(names, "'")
+}
+
+/// The joints [`MorphologyError::NothingToMove`] set aside, by kind:
+/// `prismatic 'slider'; locked 'elbow', 'wrist'`.
+fn by_kind(set_aside: &[(String, Vec<String>)]) -> String {
+    set_aside
+        .iter()
+        .map(|(kind, joints)| format!("{kind} {}", quoted(joints)))
+        .collect::<Vec<_>>()
+        .join("; ")
+}
 
 /// A parameter outside its allowed range (policy, task, optimizer, session).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

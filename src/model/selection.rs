@@ -11,36 +11,7 @@ use crate::error::{IoError, MorphologyError};
 /// robot descriptions without meshes are a few hundred kB.
 pub const MAX_URDF_BYTES: u64 = 16 << 20;
 
-/// How many names an error message or a note lists before "and N more".
-pub(crate) const LISTED_NAMES: usize = 10;
-
-/// `'a', 'b', ... and N more`: the first [`LISTED_NAMES`] items, each
-/// between `quote`s, and how many were left out.
-pub(crate) fn capped_list<S: AsRef<str>>(items: impl IntoIterator<Item = S>, quote: &str) -> String {
-    capped_list_of(items, quote, LISTED_NAMES)
-}
-
-/// [`capped_list`] with the first `listed` items (for long names: files).
-pub(crate) fn capped_list_of<S: AsRef<str>>(
-    items: impl IntoIterator<Item = S>,
-    quote: &str,
-    listed: usize,
-) -> String {
-    let mut shown = Vec::new();
-    let mut more = 0usize;
-    for item in items {
-        if shown.len() < listed {
-            shown.push(format!("{quote}{}{quote}", item.as_ref()));
-        } else {
-            more += 1;
-        }
-    }
-    let mut out = shown.join(", ");
-    if more > 0 {
-        out.push_str(&format!(" and {more} more"));
-    }
-    out
-}
+pub(crate) use crate::error::{LISTED_NAMES, capped_list, capped_list_of};
 
 /// Which planar chain to carve out of a URDF (`pdff --joints/--lock/--tip`).
 ///

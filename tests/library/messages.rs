@@ -445,3 +445,65 @@ fn a_stream_error_is_one_of_the_librarys_errors() {
         }
     }
 }
+
+#[test]
+fn lists_of_names_are_lists_and_print_quoted_and_capped_as_before() {
+    use crate::common::{joint, link, revolute, robot, two_link_elements};
+    let names = |n: usize| (1..=n).map(|i| format!("j{i}")).collect::<Vec<String>>();
+    let e = MorphologyError::UnknownJoint {
+        joint: "x".into(),
+        role: "lock",
+        candidates: names(12),
+    };
+    assert_eq!(
+        e.to_string(),
+        "`lock` names joint 'x', which the URDF does not have; its revolute and continuous joints: \
+         'j1', 'j2', 'j3', 'j4', 'j5', 'j6', 'j7', 'j8', 'j9', 'j10' and 2 more"
+    );
+    // The joints form a cycle: no root.
+    let cycle = robot(&[
+        link("a"),
+        link("b"),
+        revolute("j1", "a", "b", "0.1 0 0", "0 0 1"),
+        revolute("j2", "b", "a", "0.1 0 0", "0 0 1"),
+    ]);
+    match Morphology::from_urdf_str(&cycle).unwrap_err() {
+        MorphologyError::RootNotUnique { roots } => assert!(roots.is_empty()),
+        other => panic!("{other}"),
+    }
+    // Two roots.
+    let mut two = two_link_elements();
+    two.push(link("loose"));
+    let e = Morphology::from_urdf_str(&robot(&two)).unwrap_err();
+    match &e {
+        MorphologyError::RootNotUnique { roots } => assert_eq!(*roots, ["base", "loose"]),
+        other => panic!("{other}"),
+    }
+    assert!(e.to_string().ends_with("but 'base', 'loose' are roots"), "{e}");
+    // Every joint set aside: by kind, each a list.
+    let slider = robot(&[
+        link("a"),
+        link("b"),
+        link("c"),
+        joint("slider", "prismatic", "a", "b", "0 0 0", r#"<axis xyz="1 0 0"/><limit lower="0" upper="1" effort="1" velocity="1"/>"#),
+        revolute("elbow", "b", "c", "0.1 0 0", "0 0 1"),
+    ]);
+    let e = Morphology::loader()
+        .selection(Selection::all().lock("elbow", 0.0))
+        .text(&slider)
+        .unwrap_err();
+    match &e {
+        MorphologyError::NothingToMove { set_aside } => assert_eq!(
+            *set_aside,
+            [
+                ("prismatic".to_string(), vec!["slider".to_string()]),
+                ("locked".to_string(), vec!["elbow".to_string()])
+            ]
+        ),
+        other => panic!("{other}"),
+    }
+    assert_eq!(
+        e.to_string(),
+        "no revolute or continuous joint to move (ignored: prismatic 'slider'; locked 'elbow')"
+    );
+}

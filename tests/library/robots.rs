@@ -186,7 +186,7 @@ fn selection_mistakes_name_the_joint_and_the_candidates() {
     };
     let e = bad(Selection::joints(["panda_joint2", "elbow"]));
     assert!(
-        matches!(e, MorphologyError::UnknownJoint { ref joint, role: "joints", ref candidates } if joint == "elbow" && candidates.contains("'panda_joint7'")),
+        matches!(e, MorphologyError::UnknownJoint { ref joint, role: "joints", ref candidates } if joint == "elbow" && candidates.iter().any(|c| c == "panda_joint7")),
         "{e}"
     );
     let e = bad(Selection::joints(["panda_finger_joint1"]));
@@ -203,7 +203,7 @@ fn selection_mistakes_name_the_joint_and_the_candidates() {
     );
     let e = bad(panda_selection().tip("panda_link3"));
     assert!(
-        matches!(e, MorphologyError::UnknownTip { ref link, ref candidates } if link == "panda_link3" && candidates.contains("'panda_hand'")),
+        matches!(e, MorphologyError::UnknownTip { ref link, ref candidates } if link == "panda_link3" && candidates.contains(&"panda_hand".to_string())),
         "{e}"
     );
     let e = bad(Selection::joints(["panda_joint2", "panda_joint4"]).lock("panda_joint1", f64::NAN));
@@ -428,7 +428,7 @@ fn a_cycle_beside_the_root_is_named() {
     e.push(revolute("jd", "d", "c", "0.1 0 0", "0 0 1"));
     let e = Morphology::from_urdf_str(&robot(&e)).unwrap_err();
     assert!(
-        matches!(e, MorphologyError::Cycle { ref links } if links == "'c', 'd'"),
+        matches!(e, MorphologyError::Cycle { ref links } if *links == ["c", "d"]),
         "{e}"
     );
 }

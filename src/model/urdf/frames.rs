@@ -5,7 +5,7 @@ use std::collections::HashMap;
 use nalgebra::{Isometry3, Unit, UnitQuaternion};
 
 use crate::error::MorphologyError;
-use crate::model::selection::{Selection, capped_list};
+use crate::model::selection::Selection;
 use crate::model::urdf::common::{Problems, is_movable, isometry, lock_angle, unit_axis};
 use crate::model::urdf::structure::Tree;
 
@@ -61,7 +61,7 @@ pub(super) fn frames<'a>(tree: &Tree<'a>, selection: &Selection) -> Result<Frame
         let mut unreached: Vec<&str> = unreached.collect();
         unreached.sort_unstable();
         problems.push(MorphologyError::Cycle {
-            links: capped_list(unreached, "'"),
+            links: unreached.iter().map(|l| l.to_string()).collect(),
         });
     }
     problems.check()?;

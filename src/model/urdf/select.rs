@@ -6,7 +6,7 @@ use std::collections::HashSet;
 use urdf_rs::JointType;
 
 use crate::error::MorphologyError;
-use crate::model::selection::{Selection, capped_list};
+use crate::model::selection::Selection;
 use crate::model::urdf::common::{Problems, check_lock, is_movable, joint_kind, lock_angle};
 use crate::model::urdf::frames::Frames;
 use crate::model::urdf::structure::Tree;
@@ -34,14 +34,12 @@ pub(super) fn select<'a>(
     problems: &mut Problems,
 ) -> Result<Chain<'a>, MorphologyError> {
     let movable_names = || {
-        capped_list(
-            robot
-                .joints
-                .iter()
-                .filter(|j| is_movable(&j.joint_type))
-                .map(|j| j.name.as_str()),
-            "'",
-        )
+        robot
+            .joints
+            .iter()
+            .filter(|j| is_movable(&j.joint_type))
+            .map(|j| j.name.clone())
+            .collect()
     };
     let check_name = |name: &str, role: &'static str, problems: &mut Problems| -> bool {
         match tree.joints.get(name) {
@@ -105,10 +103,9 @@ pub(super) fn select<'a>(
             return Err(MorphologyError::NoMovableJoint);
         }
         let set_aside = kinds
-            .iter()
-            .map(|(kind, names)| format!("{kind} {}", capped_list(names.iter().copied(), "'")))
-            .collect::<Vec<_>>()
-            .join("; ");
+            .into_iter()
+            .map(|(kind, names)| (kind, names.into_iter().map(String::from).collect()))
+            .collect();
         return Err(MorphologyError::NothingToMove { set_aside });
     }
     // The path: from the root to the child of the deepest joint of the arm.
@@ -164,7 +161,7 @@ pub(super) fn select<'a>(
     for (link, joints) in branches {
         problems.push(MorphologyError::BranchingChain {
             link: link.into(),
-            joints: capped_list(joints, "'"),
+            joints: joints.into_iter().map(String::from).collect(),
         });
     }
     if problems

@@ -3,7 +3,7 @@
 use std::collections::{HashMap, HashSet};
 
 use crate::error::MorphologyError;
-use crate::model::selection::{Note, capped_list};
+use crate::model::selection::Note;
 use crate::model::urdf::common::Problems;
 
 /// The robot as a tree: links by name (None: an undeclared parent), each
@@ -86,7 +86,7 @@ pub(super) fn structure<'a>(
             if two_parents <= crate::model::selection::LISTED_NAMES {
                 problems.push(MorphologyError::LinkWithTwoParents {
                     link: l.to_string(),
-                    joints: capped_list(js.iter().map(|j| j.name.as_str()), "'"),
+                    joints: js.iter().map(|j| j.name.clone()).collect(),
                 });
             }
         }
@@ -98,11 +98,7 @@ pub(super) fn structure<'a>(
         .collect();
     if roots.len() != 1 && unknown == 0 {
         problems.push(MorphologyError::RootNotUnique {
-            roots: if roots.is_empty() {
-                "none (the joints form a cycle)".into()
-            } else {
-                capped_list(roots.iter().copied(), "'")
-            },
+            roots: roots.iter().map(|r| r.to_string()).collect(),
         });
     }
     problems.check()?;

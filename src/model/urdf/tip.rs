@@ -256,7 +256,10 @@ pub(super) fn find_tip<'a>(
             None => {
                 problems.push(MorphologyError::UnknownTip {
                     link: asked.into(),
-                    candidates: capped_list(std::iter::once(last).chain(group.iter().copied()), "'"),
+                    candidates: std::iter::once(last)
+                        .chain(group.iter().copied())
+                        .map(String::from)
+                        .collect(),
                 });
                 None
             }
@@ -305,7 +308,7 @@ pub(super) fn find_tip<'a>(
         Err(e) if leaves.is_empty() => problems.push(e),
         _ => problems.push(MorphologyError::AmbiguousTip {
             link: last.into(),
-            candidates: capped_list(leaves.iter().copied(), "'"),
+            candidates: leaves.iter().map(|l| l.to_string()).collect(),
         }),
     }
     None
