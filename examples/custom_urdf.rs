@@ -13,8 +13,8 @@
 
 use std::path::Path;
 
-use pdff::observer::rerun::{RerunObserver, Stream, session_layout, shape_notes};
 use pdff::observer::RerunSink;
+use pdff::observer::rerun::{RerunObserver, Stream, session_layout, shape_notes};
 use pdff::prelude::*;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

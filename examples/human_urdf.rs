@@ -13,8 +13,8 @@
 use std::path::Path;
 
 use pdff::error::ObserverError;
-use pdff::observer::rerun::{RerunObserver, Stream, session_layout};
 use pdff::observer::RerunSink;
+use pdff::observer::rerun::{RerunObserver, Stream, session_layout};
 use pdff::optim::{Flow, Observer, UpdateState};
 use pdff::prelude::*;
 

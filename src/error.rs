@@ -4,8 +4,56 @@
 //! the joint or link, the parameter and its bad value. The binary adds
 //! context on top; the library never panics on user input.
 //!
+//! # Parameters in messages
+//!
+//! The library is used through several doors (the `pdff` command line, the
+//! Python package, Rust), each with its own spelling of an option: `--lock`
+//! on the command line, `lock=` in Python, [`Selection::lock`] in Rust. A
+//! message of the library therefore never names a command-line flag; it
+//! names the *parameter*, by its snake_case name **in backticks**, and,
+//! where it helps, the Rust API beside it:
+//!
+//! ```text
+//! choose the tip link with `tip` (Selection::tip)
+//! raise the limit with `max_urdf_bytes`
+//! ```
+//!
+//! A door rewrites each parameter it has a spelling for with
+//! [`spell_parameters`]: the command line prints `--tip` and
+//! `--max-urdf-bytes`, Python `tip=`. A parameter a door has no spelling
+//! for stays as the library wrote it, in backticks. The parameters the
+//! messages name, [`PARAMETERS`] (backticks around anything else, a
+//! command to run, are left alone):
+//!
+//! | parameter | Rust | what |
+//! |---|---|---|
+//! | `joints` | [`Selection::joints`] | the joints of the arm |
+//! | `lock` | [`Selection::lock`] | locked joints and their angles |
+//! | `tip` | [`Selection::tip`] | the end-effector link |
+//! | `max_urdf_bytes` | [`Loader::max_bytes`] | the size limit of a URDF file |
+//! | `max_mesh_bytes` | [`Loader::max_mesh_bytes`] | the size limit of a mesh file |
+//! | `package_path` | [`Loader::package_path`] | the folder of a ROS package |
+//! | `out` | [`Reproduction::out`] | a study's folder |
+//! | `force` | [`Reproduction::force`] | replace a folder of another study |
+//! | `rerun` | [`RerunSink`] | where a live stream goes |
+//!
+//! A [`ParameterError`] holds its parameter's snake_case name in
+//! [`ParameterError::name`] and prints it bare (`invalid updates = 0: need
+//! at least one update`): a name, not a reference in prose, it reads the
+//! same through every door.
+//!
 //! This module is part of the foundation layer: it imports nothing from the
 //! rest of the crate, so every layer can use it.
+//!
+//! [`Selection::joints`]: crate::model::Selection::joints
+//! [`Selection::lock`]: crate::model::Selection::lock
+//! [`Selection::tip`]: crate::model::Selection::tip
+//! [`Loader::max_bytes`]: crate::model::Loader::max_bytes
+//! [`Loader::max_mesh_bytes`]: crate::model::Loader::max_mesh_bytes
+//! [`Loader::package_path`]: crate::model::Loader::package_path
+//! [`Reproduction::out`]: crate::reproduce::Reproduction::out
+//! [`Reproduction::force`]: crate::reproduce::Reproduction::force
+//! [`RerunSink`]: crate::observer::RerunSink
 
 use std::path::PathBuf;
 
@@ -13,19 +61,20 @@ use std::path::PathBuf;
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum MorphologyError {
-    /// The file could not be read (missing, unreadable, not UTF-8).
-    #[error("cannot read URDF file '{path}': {source}")]
-    Io {
-        /// The file that was asked for.
-        path: PathBuf,
-        /// The underlying I/O error.
-        source: std::io::Error,
-    },
+    /// The file could not be read (missing, unreadable, a folder, not
+    /// UTF-8): `cannot read URDF file 'PATH': why`.
+    #[error(transparent)]
+    Io(IoError),
     /// The text is not a URDF document urdf-rs can parse.
     #[error("invalid URDF XML: {message}")]
     Xml {
-        /// urdf-rs's description of the parse failure.
+        /// What is wrong, with the line where the XML reader says so.
         message: String,
+        /// The XML reader's or urdf-rs's error, when one of them found it
+        /// (`None` for what pdff's own first pass refuses: a xacro macro,
+        /// an unknown joint type).
+        #[source]
+        source: Option<Box<dyn std::error::Error + Send + Sync>>,
     },
     /// The document nests its elements deeper than any URDF does.
     #[error(
@@ -76,18 +125,22 @@ pub enum MorphologyError {
         link: String,
     },
     /// The links do not form one tree with a single root.
-    #[error("the URDF must describe one chain with a single root link, but {roots} are roots")]
+    #[error(
+        "the URDF must describe one chain with a single root link, but {} are roots",
+        if .roots.is_empty() { "none (the joints form a cycle)".to_string() } else { quoted(.roots) }
+    )]
     RootNotUnique {
-        /// The root candidates, comma separated (empty if there is a cycle).
-        roots: String,
+        /// The links no joint has as child (none if the joints form a cycle).
+        roots: Vec<String>,
     },
     /// Links that the root does not reach: their joints form a cycle.
     #[error(
-        "links {links} are not reached from the root link: their joints form a cycle; the URDF must be a tree"
+        "links {} are not reached from the root link: their joints form a cycle; the URDF must be a tree",
+        quoted(.links)
     )]
     Cycle {
-        /// The links, capped.
-        links: String,
+        /// The links, by name.
+        links: Vec<String>,
     },
     /// Two links or two joints with the same name.
     #[error("the URDF has two {kind}s named '{name}': names must be unique")]
@@ -98,78 +151,85 @@ pub enum MorphologyError {
         name: String,
     },
     /// A link is the child of more than one joint, or the joints form a cycle.
-    #[error("link '{link}' is the child of more than one joint ({joints}); the URDF must be a tree")]
+    #[error(
+        "link '{link}' is the child of more than one joint ({}); the URDF must be a tree",
+        quoted(.joints)
+    )]
     LinkWithTwoParents {
         /// The link.
         link: String,
         /// The joints that claim it as child.
-        joints: String,
+        joints: Vec<String>,
     },
     /// Movable joints on more than one branch.
     #[error(
-        "link '{link}' branches into several sub-chains with movable joints ({joints}); the arm must be a single serial chain"
+        "link '{link}' branches into several sub-chains with movable joints ({}); the arm must be a single serial chain",
+        quoted(.joints)
     )]
     BranchingChain {
         /// The link where the chain splits.
         link: String,
         /// The joints that start the competing branches.
-        joints: String,
+        joints: Vec<String>,
     },
     /// After the last joint of the arm the fixed links end in several places
     /// that do not coincide in the plane, and the last link has no geometry
     /// that would end it: the tip is ambiguous.
     #[error(
-        "after the last joint of the arm, link '{link}' branches into several end links ({candidates}) that lie at different points of the plane, and it has no box, cylinder, capsule or sphere to end the arm: choose the tip with --tip LINK (Selection::tip)"
+        "after the last joint of the arm, link '{link}' branches into several end links ({}) that lie at different points of the plane, and it has no box, cylinder, capsule or sphere to end the arm: choose the tip link with `tip` (Selection::tip)",
+        quoted(.candidates)
     )]
     AmbiguousTip {
         /// The last link of the arm.
         link: String,
-        /// The candidate end links, capped.
-        candidates: String,
+        /// The candidate end links.
+        candidates: Vec<String>,
     },
     /// The tip asked for is not after the last joint of the arm.
     #[error(
-        "tip link '{link}' is not the last link of the arm nor linked to it by fixed (or locked) joints; candidates: {candidates}"
+        "`tip` names link '{link}', which is not the last link of the arm nor linked to it by fixed (or locked) joints; candidates: {}",
+        quoted(.candidates)
     )]
     UnknownTip {
         /// The link asked for.
         link: String,
-        /// The links that could be the tip, capped.
-        candidates: String,
+        /// The links that could be the tip.
+        candidates: Vec<String>,
     },
-    /// A joint named in a selection (`--joints`, `--lock`) is not in the URDF.
+    /// A joint named in a selection (`joints`, `lock`) is not in the URDF.
     #[error(
-        "{role} names joint '{joint}', which the URDF does not have; its revolute and continuous joints: {candidates}"
+        "`{role}` names joint '{joint}', which the URDF does not have; its revolute and continuous joints: {}",
+        quoted(.candidates)
     )]
     UnknownJoint {
         /// The name asked for.
         joint: String,
-        /// `--joints` or `--lock`.
+        /// The parameter that names it: `joints` or `lock`.
         role: &'static str,
-        /// The revolute and continuous joints, capped.
-        candidates: String,
+        /// The revolute and continuous joints.
+        candidates: Vec<String>,
     },
     /// A joint named in a selection is not revolute or continuous.
     #[error(
-        "{role} names joint '{joint}' of type {kind}: only revolute and continuous joints can be joints of the arm or locked"
+        "`{role}` names joint '{joint}' of type {kind}: only revolute and continuous joints can be joints of the arm or locked"
     )]
     NotRevolute {
         /// The joint.
         joint: String,
         /// Its type.
         kind: String,
-        /// `--joints` or `--lock`.
+        /// The parameter that names it: `joints` or `lock`.
         role: &'static str,
     },
     /// A joint both selected and locked.
-    #[error("joint '{joint}' is both a joint of the arm (--joints) and locked (--lock): choose one")]
+    #[error("joint '{joint}' is both a joint of the arm (`joints`) and locked (`lock`): choose one")]
     LockedAndSelected {
         /// The joint.
         joint: String,
     },
     /// A locked joint's angle is not finite or outside its limits.
     #[error(
-        "joint '{joint}' would be locked at {angle} rad, outside its limits [{lower}, {upper}]: give --lock {joint}=ANGLE with an angle within them"
+        "joint '{joint}' would be locked at {angle} rad, outside its limits [{lower}, {upper}]: give it an angle within them with `lock` (Selection::lock)"
     )]
     BadLockAngle {
         /// The joint.
@@ -183,7 +243,7 @@ pub enum MorphologyError {
     },
     /// The file is larger than the limit, refused before reading it.
     #[error(
-        "'{path}' is larger than the {limit} bytes a URDF file may have ({size}): is it really a URDF? (raise the limit with --max-urdf-bytes)"
+        "'{path}' is larger than the {limit} bytes a URDF file may have ({size}): is it really a URDF? (raise the limit with `max_urdf_bytes`)"
     )]
     TooLarge {
         /// The file.
@@ -208,10 +268,11 @@ pub enum MorphologyError {
     /// No revolute or continuous joint is left to move: `set_aside` says
     /// which joints there are and why none is the arm's (their types, or
     /// that they are locked).
-    #[error("no revolute or continuous joint to move (ignored: {set_aside})")]
+    #[error("no revolute or continuous joint to move (ignored: {})", by_kind(.set_aside))]
     NothingToMove {
-        /// The joints set aside, by kind: `prismatic 'slider'`, `locked 'elbow'`.
-        set_aside: String,
+        /// The joints set aside, by kind (`prismatic`, `locked`), in the
+        /// order of the file: `("locked", ["elbow", "wrist"])`.
+        set_aside: Vec<(String, Vec<String>)>,
     },
     /// A movable joint's axis is zero or not a finite vector.
     #[error("joint '{joint}' has an invalid axis {axis:?}: give a non-zero <axis xyz=\"...\"/>")]
@@ -317,11 +378,60 @@ fn list_problems(problems: &[MorphologyError]) -> String {
 /// How many problems a [`MorphologyError::Several`] message lists.
 pub const LISTED_PROBLEMS: usize = 10;
 
+/// How many names an error message or a note lists before "and N more".
+pub(crate) const LISTED_NAMES: usize = 10;
+
+/// `'a', 'b', ... and N more`: the first [`LISTED_NAMES`] items, each
+/// between `quote`s, and how many were left out.
+pub(crate) fn capped_list<S: AsRef<str>>(items: impl IntoIterator<Item = S>, quote: &str) -> String {
+    capped_list_of(items, quote, LISTED_NAMES)
+}
+
+/// [`capped_list`] with the first `listed` items (for long names: files).
+pub(crate) fn capped_list_of<S: AsRef<str>>(
+    items: impl IntoIterator<Item = S>,
+    quote: &str,
+    listed: usize,
+) -> String {
+    let mut shown = Vec::new();
+    let mut more = 0usize;
+    for item in items {
+        if shown.len() < listed {
+            shown.push(format!("{quote}{}{quote}", item.as_ref()));
+        } else {
+            more += 1;
+        }
+    }
+    let mut out = shown.join(", ");
+    if more > 0 {
+        out.push_str(&format!(" and {more} more"));
+    }
+    out
+}
+
+/// `names`, each between single quotes, capped at [`LISTED_NAMES`]: how a
+/// message prints a list of links or joints.
+fn quoted(names: &[String]) -> String {
+    capped_list(names, "'")
+}
+
+/// The joints [`MorphologyError::NothingToMove`] set aside, by kind:
+/// `prismatic 'slider'; locked 'elbow', 'wrist'`.
+fn by_kind(set_aside: &[(String, Vec<String>)]) -> String {
+    set_aside
+        .iter()
+        .map(|(kind, joints)| format!("{kind} {}", quoted(joints)))
+        .collect::<Vec<_>>()
+        .join("; ")
+}
+
 /// A parameter outside its allowed range (policy, task, optimizer, session).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("invalid {} = {value}: {why}", quoted(.name))]
+#[error("invalid {} = {value}: {why}", parameter_name(.name))]
 pub struct ParameterError {
-    /// The parameter's name as the user sees it (CLI flag or field name).
+    /// The parameter's name, snake_case (`updates`, `lambda_init`): the
+    /// library's, which each door spells its own way (see the [module
+    /// docs](self)).
     pub name: &'static str,
     /// The offending value, formatted.
     pub value: String,
@@ -340,10 +450,135 @@ impl ParameterError {
     }
 }
 
-/// A parameter's name in backticks, as the library writes parameters in
-/// messages (a description with spaces, such as `map joints`, as it is).
-fn quoted(name: &str) -> String {
-    if !name.is_empty() && name.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_') {
+/// The parameters the library's messages name, each in backticks (see the
+/// [module docs](self)): [`spell_parameters`] rewrites these and nothing
+/// else, so that backticks in the text of another crate's error (serde's
+/// `` missing field `name` ``) stay as they are.
+pub const PARAMETERS: &[&str] = &[
+    // Loading an arm.
+    "urdf",
+    "joints",
+    "lock",
+    "tip",
+    "max_urdf_bytes",
+    "max_mesh_bytes",
+    "package_path",
+    // A study's folder, its shards and the live stream.
+    "out",
+    "force",
+    "resume",
+    "shard",
+    "threads",
+    "rerun",
+    "rerun_session",
+    "rerun_timeout",
+    // What a study runs.
+    "arms",
+    "preset",
+    "seeds",
+    "sessions",
+    "targets",
+    "target",
+    "draws",
+    "ablation",
+    "sweep",
+    "map",
+    "timings",
+    "ratios",
+    "ratio",
+    "margin",
+    "lengths",
+    // A session and its optimizer.
+    "optimizer",
+    "updates",
+    "samples",
+    "sigma",
+    "lambda_init",
+    "weighting",
+    "covariance",
+    "elites",
+    "relative_floor",
+    "ceiling",
+    "resamples",
+    "policy",
+    "n_basis",
+    "centres",
+    "length_scale",
+    "dt",
+    "hold",
+    "release",
+    "terminal",
+    "switch",
+    "joint_weights",
+    "kinematics",
+    "switches",
+    // Dynamic mode.
+    "mode",
+    "controller",
+    "kp",
+    "kd",
+    "ct_feedback",
+    "feedback",
+    "gravity",
+    "gravity_compensation",
+    "substeps",
+    "solver_iterations",
+    "obstacle_file",
+    "obstacles",
+    "collision_weight",
+    "perturbation",
+    "seconds",
+    "torques",
+];
+
+/// `text` with every parameter it names (one of [`PARAMETERS`] in
+/// backticks, see the [module docs](self)) that `spelling` has a spelling
+/// for written that way; other parameters, and any other text in
+/// backticks, stay as they are. How a door (the command line, Python)
+/// turns the library's messages into its own words:
+///
+/// ```
+/// use pdff::error::spell_parameters;
+///
+/// let flag = |name: &str| (name != "max_urdf_bytes").then(|| format!("--{}", name.replace('_', "-")));
+/// assert_eq!(
+///     spell_parameters("choose the tip link with `tip`, or run `make all`", flag),
+///     "choose the tip link with --tip, or run `make all`"
+/// );
+/// assert_eq!(spell_parameters("raise `max_urdf_bytes`", flag), "raise `max_urdf_bytes`");
+/// assert_eq!(spell_parameters("missing field `name`", flag), "missing field `name`");
+/// ```
+pub fn spell_parameters(text: &str, spelling: impl Fn(&str) -> Option<String>) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(open) = rest.find('`') {
+        out.push_str(&rest[..open]);
+        let inside = &rest[open + 1..];
+        let Some(close) = inside.find('`') else {
+            out.push_str(&rest[open..]);
+            return out;
+        };
+        let quoted = &inside[..close];
+        let spelled = if PARAMETERS.contains(&quoted) {
+            spelling(quoted)
+        } else {
+            None
+        };
+        match spelled {
+            Some(spelled) => out.push_str(&spelled),
+            None => out.push_str(&rest[open..open + close + 2]),
+        }
+        rest = &inside[close + 1..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// A parameter's name as messages write it: in backticks when it is one of
+/// [`PARAMETERS`] (so that a door spells it its own way), else as it is
+/// (`joint angles`, `q`).
+fn parameter_name(name: &str) -> String {
+    if PARAMETERS.contains(&name) {
         format!("`{name}`")
     } else {
         name.to_string()
@@ -421,13 +656,8 @@ pub enum OptimizerError {
 #[non_exhaustive]
 pub enum StoreError {
     /// A file of the study folder could not be read or written.
-    #[error("cannot access '{path}': {source}")]
-    Io {
-        /// The file or folder.
-        path: PathBuf,
-        /// The underlying I/O error.
-        source: std::io::Error,
-    },
+    #[error(transparent)]
+    Io(#[from] IoError),
     /// A stored file is truncated, corrupt, or belongs to another configuration.
     #[error("'{path}' cannot be used: {why}")]
     Unusable {
@@ -439,7 +669,7 @@ pub enum StoreError {
     /// The folder holds a study made with another configuration, and was
     /// not to be replaced.
     #[error(
-        "'{}' holds a study made with another configuration ({}); {} the same options, choose another --out, or pass --force to replace it",
+        "'{}' holds a study made with another configuration ({}); {} the same options, choose another `out`, or pass `force` to replace it",
         .dir.display(),
         .differences.join("; "),
         if *.resume { "resume it with" } else { "rerun it with" }
@@ -458,7 +688,7 @@ pub enum StoreError {
     /// the folder first). Nothing in the folder was changed.
     #[error(
         "shard {shard}: '{}' holds another study ({}); every shard of one study must run the same command \
-         with the same --out (nothing in the folder was changed)",
+         with the same `out` (nothing in the folder was changed)",
         .dir.display(),
         .differences.join("; ")
     )]
@@ -472,7 +702,7 @@ pub enum StoreError {
     },
     /// The folder's `study.json` is damaged or from an older pdff, and the
     /// folder was not to be replaced.
-    #[error("{record}; choose another --out, or pass --force to replace the study in it")]
+    #[error("{record}; choose another `out`, or pass `force` to replace the study in it")]
     UnusableRecord {
         /// Why the record cannot be used.
         record: Box<StoreError>,
@@ -495,22 +725,34 @@ pub enum DynamicsError {
     },
 }
 
-/// Why a file could not be written (results are written through a
-/// temporary file and a rename).
+/// A file or folder that could not be read or written: the one shape of
+/// every I/O failure of the library, which names the path and keeps the
+/// [`std::io::Error`] as its [`source`](std::error::Error::source). The
+/// errors of what was being done wrap it ([`MorphologyError::Io`],
+/// [`ObstacleError::Io`], [`StoreError::Io`], [`OutputError::Io`],
+/// [`Error::Io`]) without changing its message. (Results are written
+/// through a temporary file and a rename: a failed write leaves the file
+/// as it was.)
 #[derive(Debug, thiserror::Error)]
-#[error("cannot write '{path}': {source}")]
-pub struct FileError {
+#[error("cannot {action} '{path}': {source}")]
+pub struct IoError {
+    /// What was being done: `read URDF file`, `read obstacle file`,
+    /// `read`, `write`.
+    pub action: &'static str,
     /// The file or folder.
     pub path: PathBuf,
     /// The underlying I/O error.
+    #[source]
     pub source: std::io::Error,
 }
 
-impl From<FileError> for StoreError {
-    fn from(e: FileError) -> Self {
-        StoreError::Io {
-            path: e.path,
-            source: e.source,
+impl IoError {
+    /// The failure `source` of `action` (`read`, `write`, ...) on `path`.
+    pub fn new(action: &'static str, path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+        Self {
+            action,
+            path: path.into(),
+            source,
         }
     }
 }
@@ -519,19 +761,17 @@ impl From<FileError> for StoreError {
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum ObstacleError {
-    /// The file could not be read.
-    #[error("cannot read obstacle file '{path}': {source}")]
-    Io {
-        /// The file.
-        path: PathBuf,
-        /// The I/O error.
-        source: std::io::Error,
-    },
+    /// The file could not be read: `cannot read obstacle file 'PATH': why`.
+    #[error(transparent)]
+    Io(#[from] IoError),
     /// The text is not TOML of the expected form.
     #[error("invalid obstacle TOML: {message}")]
     Toml {
         /// What the TOML parser or the schema check says.
         message: String,
+        /// The TOML parser's error (`None` for a schema check's refusal).
+        #[source]
+        source: Option<Box<dyn std::error::Error + Send + Sync>>,
     },
     /// A command-line obstacle is malformed.
     #[error("invalid obstacle '{spec}': {why} (expected ball:x,y,r or box:x,y,hx,hy[,angle])")]
@@ -574,7 +814,7 @@ pub struct FigureError {
 pub enum OutputError {
     /// A file or folder could not be written.
     #[error(transparent)]
-    File(#[from] FileError),
+    Io(#[from] IoError),
     /// A figure failed.
     #[error(transparent)]
     Figure(#[from] FigureError),
@@ -583,7 +823,7 @@ pub enum OutputError {
     Json(#[from] serde_json::Error),
     /// A CSV table could not be encoded.
     #[error("cannot encode CSV: {0}")]
-    Csv(String),
+    Csv(#[from] csv::Error),
     /// The data do not fit together (a record or motion edited by hand).
     #[error("cannot write these data: {0}")]
     Data(#[from] ParameterError),
@@ -677,9 +917,9 @@ pub enum Error {
     /// An obstacle description was refused.
     #[error(transparent)]
     Obstacle(#[from] ObstacleError),
-    /// A file could not be written.
+    /// A file or folder could not be read or written.
     #[error(transparent)]
-    File(#[from] FileError),
+    Io(#[from] IoError),
     /// rapier could not build an arm's chain.
     #[error(transparent)]
     Chain(#[from] ChainError),
@@ -701,6 +941,37 @@ pub enum Error {
         #[source]
         source: MorphologyError,
     },
+    /// A live stream could not be opened or delivered.
+    #[error(transparent)]
+    Stream(#[from] StreamError),
+}
+
+/// Why a live stream could not be opened or delivered: the library's
+/// [`Error::Stream`], re-exported as `pdff::observer::StreamError`.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum StreamError {
+    /// The recording stream could not be created (bad URL, unwritable file, ...).
+    #[error("cannot open the rerun stream ({sink}): {message}")]
+    Open {
+        /// The sink that was asked for.
+        sink: String,
+        /// What went wrong.
+        message: String,
+    },
+    /// Data could not be logged or delivered.
+    #[error("cannot deliver the rerun stream: {0}")]
+    Deliver(String),
+    /// A file of the stream could not be read or written (the folder of a
+    /// fallback recording, the fallback recording, a recording read back).
+    #[error(transparent)]
+    Io(#[from] IoError),
+    /// This build has no rerun support.
+    #[error(
+        "`rerun` {0}: this pdff was built without the rerun feature; rebuild with the default features \
+         (cargo build) or use `rerun` off"
+    )]
+    NotBuilt(String),
 }
 
 /// Why an observer of an optimisation run failed; the run stops with it.

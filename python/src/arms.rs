@@ -56,13 +56,7 @@ impl PyMorphology {
         let arm = PaperArm::ALL
             .into_iter()
             .find(|a| a.name() == name || a.name().replace('_', "-") == name)
-            .ok_or_else(|| {
-                errors::bad(
-                    "paper arm",
-                    name,
-                    "use 'human', 'equidistant' or 'inverted_human'",
-                )
-            })?;
+            .ok_or_else(|| errors::bad("name", name, "use 'human', 'equidistant' or 'inverted_human'"))?;
         Ok(Self {
             inner: Morphology::paper(arm).map_err(errors::morphology)?,
             study_name: arm.name().to_string(),
@@ -102,7 +96,12 @@ impl PyMorphology {
     /// What the loader assumed where the file was silent, one sentence each.
     #[getter]
     fn notes(&self) -> Vec<String> {
-        self.inner.info().notes.iter().map(ToString::to_string).collect()
+        self.inner
+            .info()
+            .notes
+            .iter()
+            .map(|n| errors::render(&n.to_string()))
+            .collect()
     }
 
     fn __repr__(&self) -> String {

@@ -6,7 +6,6 @@ use std::path::Path;
 
 use pyo3::prelude::*;
 
-use pdff::error::Error;
 use pdff::observer::{Delivery, Live, StreamError};
 use pdff::reproduce::plan::StreamPlan;
 
@@ -20,18 +19,7 @@ pub fn open(rerun: Option<&str>, title: &str, fallback: &Path, timeout: f64) -> 
     };
     let mut plan = StreamPlan::new(text.parse().map_err(errors::parameter)?);
     plan.timeout = timeout;
-    plan.open(title, fallback).map_err(opening)
-}
-
-/// An error opening a stream; a build without rerun says how to get it.
-pub fn opening(e: Error) -> PyErr {
-    match e {
-        Error::Observer(o) => match o.0.downcast::<StreamError>() {
-            Ok(s) => stream(*s),
-            Err(other) => errors::raise("StudyError", other.to_string()),
-        },
-        other => errors::to_py(other),
-    }
+    plan.open(title, fallback).map_err(errors::to_py)
 }
 
 /// A stream error; a build without rerun says how to get it.

@@ -127,8 +127,7 @@ impl PySession {
             let session = l.session()?;
             match &live {
                 Some(live) => {
-                    live.show_session(&session, "", &title)
-                        .map_err(|e| Error::Observer(ObserverError::new(e)))?;
+                    live.show_session(&session, "", &title)?;
                     let mut viewer = live.session_observer(&session, "")?;
                     session.run(&mut [&mut observer, viewer.as_mut()])
                 }

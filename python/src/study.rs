@@ -497,7 +497,7 @@ fn run_study<'py>(
     let live = match stream {
         Some(s) if s.sink.is_on() => s
             .open("study", &r.out.join("study.rrd"))
-            .map_err(crate::live::opening)?,
+            .map_err(crate::errors::to_py)?,
         _ => None,
     };
     let outcome = interruptible(py, |stop| {

@@ -93,9 +93,11 @@ pub fn checked_planar_arm_urdf(name: &str, lengths: &[f64]) -> Result<String, cr
         );
     }
     let text = planar_arm_urdf(name, lengths);
-    crate::model::morphology::Morphology::from_urdf_str(&text).map_err(|source| crate::error::Error::Arm {
-        arm: "the arm of these lengths".to_string(),
-        source,
+    crate::model::morphology::Morphology::from_urdf_str(&text).map_err(|source| {
+        crate::error::Error::Arm {
+            arm: "the arm of these lengths".to_string(),
+            source,
+        }
     })?;
     Ok(text)
 }

@@ -462,7 +462,7 @@ impl Morphology {
             Ok(())
         } else {
             Err(ParameterError::new(
-                "joint angles",
+                "q",
                 format!("{} angles", q.len()),
                 "give one angle per joint of the arm",
             ))

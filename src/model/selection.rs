@@ -5,42 +5,13 @@
 use std::io::Read;
 use std::path::Path;
 
-use crate::error::MorphologyError;
+use crate::error::{IoError, MorphologyError};
 
 /// The largest URDF file read by default (16 MiB): the largest published
 /// robot descriptions without meshes are a few hundred kB.
 pub const MAX_URDF_BYTES: u64 = 16 << 20;
 
-/// How many names an error message or a note lists before "and N more".
-pub(crate) const LISTED_NAMES: usize = 10;
-
-/// `'a', 'b', ... and N more`: the first [`LISTED_NAMES`] items, each
-/// between `quote`s, and how many were left out.
-pub(crate) fn capped_list<S: AsRef<str>>(items: impl IntoIterator<Item = S>, quote: &str) -> String {
-    capped_list_of(items, quote, LISTED_NAMES)
-}
-
-/// [`capped_list`] with the first `listed` items (for long names: files).
-pub(crate) fn capped_list_of<S: AsRef<str>>(
-    items: impl IntoIterator<Item = S>,
-    quote: &str,
-    listed: usize,
-) -> String {
-    let mut shown = Vec::new();
-    let mut more = 0usize;
-    for item in items {
-        if shown.len() < listed {
-            shown.push(format!("{quote}{}{quote}", item.as_ref()));
-        } else {
-            more += 1;
-        }
-    }
-    let mut out = shown.join(", ");
-    if more > 0 {
-        out.push_str(&format!(" and {more} more"));
-    }
-    out
-}
+pub(crate) use crate::error::{LISTED_NAMES, capped_list, capped_list_of};
 
 /// Which planar chain to carve out of a URDF (`pdff --joints/--lock/--tip`).
 ///
@@ -283,7 +254,7 @@ impl std::fmt::Display for Note {
                 max_bytes,
             } => write!(
                 f,
-                "{count} mesh file(s) larger than {max_bytes} bytes not read, not drawn ({meshes}); raise the bound with --max-mesh-bytes"
+                "{count} mesh file(s) larger than {max_bytes} bytes not read, not drawn ({meshes}); raise the bound with `max_mesh_bytes`"
             ),
             Note::Locked { joints, count } => write!(f, "{count} joint(s) locked: {joints}"),
             Note::ExtensionsIgnored { gazebo, others } => {
@@ -362,10 +333,7 @@ pub struct LoadInfo {
 /// limit is refused from its size without reading; anything else (a pipe,
 /// `/dev/zero`) is read up to one byte past the limit.
 pub(crate) fn read_urdf(path: &Path, max_bytes: u64) -> Result<String, MorphologyError> {
-    let io = |source| MorphologyError::Io {
-        path: path.to_path_buf(),
-        source,
-    };
+    let io = |source| MorphologyError::Io(IoError::new("read URDF file", path, source));
     let file = std::fs::File::open(path).map_err(io)?;
     let meta = file.metadata().map_err(io)?;
     if meta.is_dir() {

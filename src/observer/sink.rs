@@ -5,6 +5,7 @@ use std::path::PathBuf;
 use std::str::FromStr;
 
 use crate::error::ParameterError;
+pub use crate::error::StreamError;
 
 /// Where a live stream of learning goes (`--rerun` on the command line).
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
@@ -45,15 +46,15 @@ impl FromStr for RerunSink {
             ("connect", None) => Ok(RerunSink::Connect(None)),
             ("connect", Some(url)) => match check_viewer_url(url) {
                 Ok(()) => Ok(RerunSink::Connect(Some(url.to_string()))),
-                Err(why) => Err(ParameterError::new("--rerun", s, why)),
+                Err(why) => Err(ParameterError::new("rerun", s, why)),
             },
             ("save", Some(path)) if !path.is_empty() => Ok(RerunSink::Save(PathBuf::from(path))),
             ("save", _) => Err(ParameterError::new(
-                "--rerun",
+                "rerun",
                 s,
                 "save needs a file: save=PATH.rrd",
             )),
-            _ => Err(ParameterError::new("--rerun", s, WHY)),
+            _ => Err(ParameterError::new("rerun", s, WHY)),
         }
     }
 }
@@ -144,7 +145,12 @@ impl fmt::Display for Delivery {
         match self {
             Delivery::Viewer(url) => write!(f, "the viewer at {url} has the whole recording"),
             Delivery::File(file) => {
-                write!(f, "wrote {} (open it with: rerun {})", file.display(), file.display())
+                write!(
+                    f,
+                    "wrote {} (open it with: rerun {})",
+                    file.display(),
+                    file.display()
+                )
             }
             Delivery::Fallback { file, why } => write!(
                 f,
@@ -154,28 +160,6 @@ impl fmt::Display for Delivery {
             ),
         }
     }
-}
-
-/// Why a live stream could not be opened or delivered.
-#[derive(Debug, thiserror::Error)]
-pub enum StreamError {
-    /// The recording stream could not be created (bad URL, unwritable file, ...).
-    #[error("cannot open the rerun stream ({sink}): {message}")]
-    Open {
-        /// The sink that was asked for.
-        sink: String,
-        /// What went wrong.
-        message: String,
-    },
-    /// Data could not be logged or delivered.
-    #[error("cannot deliver the rerun stream: {0}")]
-    Deliver(String),
-    /// This build has no rerun support.
-    #[error(
-        "--rerun {0}: this pdff was built without the `rerun` feature; rebuild with the default features \
-         (cargo build) or use --rerun off"
-    )]
-    NotBuilt(String),
 }
 
 #[cfg(test)]
@@ -201,7 +185,7 @@ mod tests {
     fn bad_sinks_say_what_to_write() {
         for text in ["", "save", "save=", "spawn=now", "viewer"] {
             let err = text.parse::<RerunSink>().unwrap_err();
-            assert_eq!(err.name, "--rerun", "{text}");
+            assert_eq!(err.name, "rerun", "{text}");
             assert!(err.why.contains("save"), "{text}: {err}");
         }
     }

@@ -23,7 +23,7 @@
 
 use std::path::Path;
 
-use crate::error::{ObstacleError, ParameterError};
+use crate::error::{IoError, ObstacleError, ParameterError};
 
 /// The shape of an obstacle.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -100,10 +100,10 @@ impl Obstacle {
             ));
         }
         match self.shape {
-            Shape::Ball { radius } => crate::error::positive("obstacle radius", radius),
+            Shape::Ball { radius } => crate::error::positive("radius", radius),
             Shape::Box { half_extents } => {
-                crate::error::positive("obstacle half extent", half_extents[0])?;
-                crate::error::positive("obstacle half extent", half_extents[1])
+                crate::error::positive("half_extents", half_extents[0])?;
+                crate::error::positive("half_extents", half_extents[1])
             }
         }
     }
@@ -135,6 +135,7 @@ impl Obstacle {
     pub fn from_toml_str(text: &str) -> Result<Vec<Self>, ObstacleError> {
         let file: File = toml::from_str(text).map_err(|e| ObstacleError::Toml {
             message: e.to_string(),
+            source: Some(Box::new(e)),
         })?;
         file.obstacle
             .into_iter()
@@ -142,6 +143,7 @@ impl Obstacle {
             .map(|(i, e)| {
                 let schema = |why: &str| ObstacleError::Toml {
                     message: format!("obstacle {}: {why}", i + 1),
+                    source: None,
                 };
                 let o = match (e.shape.as_str(), e.radius, e.half_extents) {
                     ("ball", Some(r), None) => Obstacle::ball(e.center, r),
@@ -159,10 +161,8 @@ impl Obstacle {
     /// Reads obstacles from a TOML file.
     pub fn from_file(path: impl AsRef<Path>) -> Result<Vec<Self>, ObstacleError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|source| ObstacleError::Io {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        let text = std::fs::read_to_string(path)
+            .map_err(|source| IoError::new("read obstacle file", path, source))?;
         Self::from_toml_str(&text)
     }
 }

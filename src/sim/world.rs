@@ -248,7 +248,7 @@ impl DynamicArm {
 
     /// Sets the physics step (s).
     pub fn set_timestep(&mut self, dt: f64) -> Result<(), ParameterError> {
-        crate::error::positive("physics step", dt)?;
+        crate::error::positive("dt", dt)?;
         self.params.dt = dt;
         Ok(())
     }
@@ -394,7 +394,7 @@ impl DynamicArm {
     /// Joint angles in the URDF's convention (rad) into `out`, which has
     /// one entry per joint, or an error (and `out` is left as it was).
     pub fn angles_into(&self, out: &mut [f64]) -> Result<(), ParameterError> {
-        one_per_joint("angles (out)", out.len(), self.dofs())?;
+        one_per_joint("angles_out", out.len(), self.dofs())?;
         self.read_angles(out);
         Ok(())
     }
@@ -410,7 +410,7 @@ impl DynamicArm {
     /// Joint velocities in the URDF's convention (rad/s) into `out`, which
     /// has one entry per joint, or an error (and `out` is left as it was).
     pub fn velocities_into(&self, out: &mut [f64]) -> Result<(), ParameterError> {
-        one_per_joint("velocities (out)", out.len(), self.dofs())?;
+        one_per_joint("velocities_out", out.len(), self.dofs())?;
         self.read_velocities(out);
         Ok(())
     }
@@ -454,8 +454,8 @@ impl DynamicArm {
     /// limit); no effect with another controller. One angle and one
     /// velocity per joint, or an error.
     pub fn set_motor_targets(&mut self, angles: &[f64], velocities: &[f64]) -> Result<(), ParameterError> {
-        one_per_joint("motor target angles", angles.len(), self.dofs())?;
-        one_per_joint("motor target velocities", velocities.len(), self.dofs())?;
+        one_per_joint("angles", angles.len(), self.dofs())?;
+        one_per_joint("velocities", velocities.len(), self.dofs())?;
         self.aim_motors(angles, velocities);
         Ok(())
     }
@@ -497,10 +497,10 @@ impl DynamicArm {
         for (what, len) in [
             ("angles", q.len()),
             ("velocities", qd.len()),
-            ("reference angles", q_ref.len()),
-            ("reference velocities", qd_ref.len()),
+            ("reference_angles", q_ref.len()),
+            ("reference_velocities", qd_ref.len()),
             ("accelerations", acc.len()),
-            ("torques (out)", out.len()),
+            ("out", out.len()),
         ] {
             one_per_joint(what, len, n)?;
         }

@@ -40,6 +40,7 @@ mod summary;
 pub use config::{DEFAULT_SESSIONS_PER_TARGET, StudyConfig};
 pub(crate) use experiment::stored_or_computed;
 pub use experiment::{ArmStudy, Experiment, PresetRun, Silent, StudyObserver};
+pub use exploration::relative_exploration;
 pub use job::{Job, SessionResult};
 pub use optimizer::Optimizer;
 pub use options::{ControllerKind, DynamicsOptions, SessionOptions, WeightingKind};
@@ -52,7 +53,6 @@ pub use shard::{Shard, ShardWork};
 pub(crate) use statistics::{
     BOOTSTRAP_RESAMPLES, argmax, bootstrap_curves, median, percentile_interval, same_shape,
 };
-pub use exploration::relative_exploration;
 pub use statistics::{CurveStats, Peak, PeakInterval};
 pub use store::SessionFiles;
 pub(crate) use store::{canonical_json, study_fingerprint};

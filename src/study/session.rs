@@ -16,8 +16,8 @@ use crate::learn::{Cost, CostConfig, DynamicRollout, Policy, PolicyConfig, Rollo
 use crate::model::Morphology;
 use crate::optim::{AskTell, CmaEs, Evaluation, Flow, Observer, PiBB, PiBBConfig, Problem, UpdateState, run};
 use crate::sim::{Arm, DynamicArm, DynamicsConfig, Kinematics, check_inertia};
-use crate::study::seeds::rng_from_seed;
 use crate::study::exploration::relative_exploration;
+use crate::study::seeds::rng_from_seed;
 
 /// Updates per session in the paper.
 pub const DEFAULT_UPDATES: usize = 100;

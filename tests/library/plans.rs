@@ -206,7 +206,10 @@ fn plans_refuse_what_does_not_apply_naming_parameters_not_flags() {
     let mut paper = PaperPlan::default();
     paper.study.session.optimizer = Some(pdff::study::Optimizer::CmaEs);
     let e = paper.resolve(&Silent).unwrap_err().to_string();
-    assert!(e.contains("sets `optimizer` itself") && e.contains("(`map`)"), "{e}");
+    assert!(
+        e.contains("sets `optimizer` itself") && e.contains("(`map`)"),
+        "{e}"
+    );
     said.push(e);
     let mut shard = StudyPlan::default();
     shard.folder.shard = Some("1/2".parse().unwrap());

@@ -225,7 +225,7 @@ fn the_human_urdf_example_writes_its_recording() {
         "{out}\n{}",
         String::from_utf8_lossy(&o.stderr)
     );
-    assert!(out.contains(&format!("no `{NO_VIEWER}` viewer on PATH")), "{out}");
+    assert!(out.contains(&format!("no '{NO_VIEWER}' viewer on PATH")), "{out}");
     assert!(out.contains("rerun human_urdf.rrd"), "{out}");
     let readback = Readback::from_file(&dir.path().join("human_urdf.rrd")).unwrap();
     let lambda_1 = readback.scalars("exploration/lambda/joint_1");
@@ -241,5 +241,5 @@ fn a_motion_out_of_shape_is_an_error_not_a_panic() {
     let err = pdff::observer::rerun::log_motion(&rec, "t", &human(), &m, [0.0, -9.81])
         .unwrap_err()
         .to_string();
-    assert!(err.contains("motion angles"), "{err}");
+    assert!(err.contains("invalid angles = 0 rows for 1 times"), "{err}");
 }

@@ -49,7 +49,10 @@ fn the_2013_preset_is_as_close_to_the_authors_code_as_two_seeds_are_to_each_othe
         let curves = arms
             .iter()
             .map(|(n, m)| {
-                ArmCurves::new(n.clone(), Experiment::new(m, n, &config).run().unwrap().summary.mean_lambda)
+                ArmCurves::new(
+                    n.clone(),
+                    Experiment::new(m, n, &config).run().unwrap().summary.mean_lambda,
+                )
             })
             .collect();
         SeedRun::new(seed, vec![(preset.name().to_string(), curves)], vec![])
@@ -137,13 +140,13 @@ fn claim_fractions_from_hand_made_seeds() {
         SeedRun::new(
             s,
             vec![(
-            "p".to_string(),
-            vec![
-                ArmCurves::new("human", human_curves),
-                ArmCurves::new("equidistant", flat.clone()),
-                ArmCurves::new("inverted_human", inverted.clone()),
-            ],
-        )],
+                "p".to_string(),
+                vec![
+                    ArmCurves::new("human", human_curves),
+                    ArmCurves::new("equidistant", flat.clone()),
+                    ArmCurves::new("inverted_human", inverted.clone()),
+                ],
+            )],
             vec![
                 ("human".into(), e3[0]),
                 ("equidistant".into(), e3[1]),

@@ -5,6 +5,7 @@
 mod ablate;
 mod analyses;
 mod args;
+mod errors;
 mod inspect;
 mod learn;
 mod live;
@@ -121,7 +122,7 @@ enum Command {
 
 /// An error and its causes, each once (a library error's message often
 /// quotes its source already), with the library's parameters spelled as
-/// this command line's flags.
+/// flags ([`errors::render`]).
 pub(crate) fn error_chain(e: &anyhow::Error) -> String {
     let mut message = String::new();
     for cause in e.chain().map(|c| c.to_string()) {
@@ -132,52 +133,7 @@ pub(crate) fn error_chain(e: &anyhow::Error) -> String {
             message.push_str(&cause);
         }
     }
-    flags(&message)
-}
-
-/// `message` with every parameter the library writes in backticks
-/// (`` `lambda_init` ``) spelled as this command line's flag
-/// (`--lambda-init`).
-pub(crate) fn flags(message: &str) -> String {
-    let mut out = String::with_capacity(message.len());
-    let mut rest = message;
-    while let Some(start) = rest.find('`') {
-        out.push_str(&rest[..start]);
-        let after = &rest[start + 1..];
-        match after.find('`') {
-            Some(end) if is_parameter(&after[..end]) => {
-                out.push_str(&flag(&after[..end]));
-                rest = &after[end + 1..];
-            }
-            _ => {
-                out.push('`');
-                rest = after;
-            }
-        }
-    }
-    out.push_str(rest);
-    out
-}
-
-/// Whether `name` is a parameter name (snake case).
-fn is_parameter(name: &str) -> bool {
-    !name.is_empty()
-        && name
-            .chars()
-            .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
-}
-
-/// The flag of the library's parameter `name`.
-fn flag(name: &str) -> String {
-    match name {
-        // The library's switches on by default are flags that turn them off.
-        "ablation" | "sweep" | "map" | "timings" => format!("--no-{name}"),
-        "obstacle_file" => "--obstacles".to_string(),
-        "obstacles" => "--obstacle".to_string(),
-        "kinematics" => "--fk".to_string(),
-        "switches" => "the switches (--basis-form, --comfort, ...)".to_string(),
-        _ => format!("--{}", name.replace('_', "-")),
-    }
+    errors::render(message)
 }
 
 /// A usage error found by the binary itself (exit code 2).

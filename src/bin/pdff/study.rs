@@ -183,9 +183,9 @@ fn print_notes(arms: &[(String, Morphology)], dynamic: bool, quiet: bool) {
     for (name, m) in arms {
         for note in &m.info().notes {
             if dynamic && matches!(note, Note::UnlimitedRevolute { .. }) {
-                eprintln!("warning: {name}: {note}");
+                eprintln!("warning: {name}: {}", crate::errors::render(note));
             } else if !quiet {
-                eprintln!("note: {name}: {note}");
+                eprintln!("note: {name}: {}", crate::errors::render(note));
             }
         }
     }

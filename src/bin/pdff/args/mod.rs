@@ -202,7 +202,8 @@ impl StudyObserver for Progress {
     }
 
     fn notice(&self, message: &str) {
-        self.bar.suspend(|| eprintln!("warning: {message}"));
+        self.bar
+            .suspend(|| eprintln!("warning: {}", crate::errors::render(message)));
     }
 }
 
@@ -211,7 +212,7 @@ pub struct Notices;
 
 impl StudyObserver for Notices {
     fn notice(&self, message: &str) {
-        eprintln!("warning: {message}");
+        eprintln!("warning: {}", crate::errors::render(message));
     }
 }
 
