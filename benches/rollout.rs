@@ -47,8 +47,7 @@ fn rollout(c: &mut Criterion) {
     );
     c.bench_function("rapier end-effector FK (human arm)", |b| {
         let q = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6];
-        let mut scratch = pdff::sim::PoseScratch::default();
-        b.iter(|| arm.end_effector_with(black_box(&q), &mut scratch).unwrap())
+        b.iter(|| arm.end_effector(black_box(&q)).unwrap())
     });
 }
 
@@ -108,24 +107,6 @@ fn optimizer(c: &mut Criterion) {
             },
         );
     }
-    // The random numbers of an update: its 600 standard normal draws, by
-    // pdff's batch ziggurat and, for comparison, by rand_distr's.
-    let mut rng = pdff::study::rng_from_seed(3);
-    let mut z = [0.0; 600];
-    c.bench_function("600 standard normal draws (pdff, one batch)", |b| {
-        b.iter(|| {
-            pdff::optim::fill_standard_normal(&mut rng, &mut z);
-            black_box(&z);
-        })
-    });
-    c.bench_function("600 standard normal draws (rand_distr StandardNormal)", |b| {
-        b.iter(|| {
-            for x in z.iter_mut() {
-                *x = rand_distr::Distribution::<f64>::sample(&rand_distr::StandardNormal, &mut rng);
-            }
-            black_box(&z);
-        })
-    });
     let mut es = PiBB::new(PiBBConfig::default(), 6, 5).unwrap();
     let mut rng = pdff::study::rng_from_seed(3);
     c.bench_function("PI^BB ask + tell, one Vec per sample (6 joints x 5, K=20)", |b| {

@@ -34,7 +34,7 @@ pub fn weighting(weighting: &str, h: f64, elites: Option<usize>) -> PyResult<Wei
             WeightingKind::CrossEntropy => Weighting::CrossEntropy {
                 elites: elites.unwrap_or(DEFAULT_ELITES),
             },
-            _ => Weighting::CmaEs,
+            _ => Weighting::CmaRanks,
         },
     )
 }

@@ -282,7 +282,7 @@ impl AskTell for CmaEs {
     /// Rank weights `ln((K + 1) / 2) - ln i` for the `K / 2` cheapest,
     /// normalised (non-finite costs get 0).
     fn weigh(&mut self, costs: &[f64], weights: &mut Vec<f64>) -> Result<(), OptimizerError> {
-        weigh_into(Weighting::CmaEs, costs, weights, &mut self.order)
+        weigh_into(Weighting::CmaRanks, costs, weights, &mut self.order)
     }
 
     /// One generation: the mean, both paths, `C` (rank one and rank mu)

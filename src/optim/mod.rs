@@ -31,7 +31,6 @@ mod weighting;
 
 pub use cmaes::{CmaEs, MAX_DIMENSION};
 pub use distribution::{Bounds, DEFAULT_FLOOR, JointDistribution};
-pub use normal::fill_standard_normal;
 pub use pibb::{
     CovarianceForm, CovarianceUpdate, DEFAULT_H, DEFAULT_LAMBDA_INIT, DEFAULT_SAMPLES, MAX_SAMPLES,
     MAX_WEIGHTS, PiBB, PiBBConfig, UpdateInfo,

@@ -101,7 +101,7 @@ const BATCH: usize = 64;
 /// keeps the generator's state in registers; the few draws that need more
 /// (about 1 %) take them from the stream after their batch's words. The
 /// same stream and the same length of `out` give the same numbers.
-pub fn fill_standard_normal<R: Rng + ?Sized>(rng: &mut R, out: &mut [f64]) {
+pub(crate) fn fill_standard_normal<R: Rng + ?Sized>(rng: &mut R, out: &mut [f64]) {
     let t = &*TABLES;
     let mut words = [0u64; BATCH];
     for chunk in out.chunks_mut(BATCH) {

@@ -159,7 +159,7 @@ impl PiBBConfig {
                     return Err(ParameterError::new("elites", elites, "must be between 1 and K"));
                 }
             }
-            Weighting::CmaEs => {}
+            Weighting::CmaRanks => {}
         }
         Ok(())
     }

@@ -22,8 +22,11 @@ pub enum Weighting {
         elites: usize,
     },
     /// CMA-ES rank weights: `w_i ∝ ln((K + 1) / 2) - ln i` for the
-    /// `μ = K/2` best (the defaults of Hansen's tutorial).
-    CmaEs,
+    /// `μ = K/2` best (the defaults of Hansen's tutorial): CMA-ES's
+    /// weights on PI^BB's per-joint update, not CMA-ES itself (that is
+    /// [`Optimizer::CmaEs`](crate::study::Optimizer::CmaEs)).
+    #[serde(rename = "CmaEs")]
+    CmaRanks,
 }
 
 /// The unnormalised CMA-ES weight of the `rank`-th cheapest (from 1) of
@@ -90,7 +93,7 @@ pub(crate) fn weights_into(
                 }
             }
         }
-        Weighting::CrossEntropy { .. } | Weighting::CmaEs => {
+        Weighting::CrossEntropy { .. } | Weighting::CmaRanks => {
             order.clear();
             order.extend((0..costs.len()).filter(|&k| costs[k].is_finite()));
             order.sort_by(|&a, &b| costs[a].total_cmp(&costs[b]));

@@ -32,5 +32,6 @@ pub use json::summary_json;
 pub(crate) use markdown::{dynamic_comparison_markdown, report_markdown};
 pub use numbers::rounded;
 pub use robustness::index_text;
-pub use write::{write_analyses, write_result};
+pub(crate) use write::write_result;
+pub use write::{write_analyses, write_motion_csv, write_session_csv, write_urdf};
 pub(crate) use write::{write_pibb, write_run, write_task, write_variance};

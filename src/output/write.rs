@@ -10,17 +10,41 @@ use rayon::prelude::*;
 use crate::analysis::{Analyses, IllustratedUpdate, LearnedMovement, Variance};
 use crate::error::OutputError;
 use crate::files::{Durability, write_atomic};
-use crate::output::csv::{curves_csv, interactions_csv, sensitivity_csv, sessions_csv};
+use crate::model::Morphology;
+use crate::output::csv::{
+    curves_csv, interactions_csv, motion_csv, sensitivity_csv, session_csv, sessions_csv,
+};
 use crate::output::figures::{
     ArmPoses, ExplorationCurves, PibbUpdate, interactions_figure, pibb_figure, results_figure,
     sensitivity_figure, task_figure, variance_figure,
 };
 use crate::output::markdown::{analyses_markdown, pibb_markdown, task_markdown, variance_markdown};
-use crate::study::PresetRun;
+use crate::sim::Motion;
+use crate::study::{PresetRun, SessionRecord};
 
 /// Writes a result file (text, table, figure) durably.
-pub fn write_result(path: &Path, contents: &str) -> Result<(), OutputError> {
+pub(crate) fn write_result(path: &Path, contents: &str) -> Result<(), OutputError> {
     Ok(write_atomic(path, contents.as_bytes(), Durability::Synced)?)
+}
+
+/// Writes one session's table ([`session_csv`]) to `path`, durably: the
+/// folders are created, and an earlier file is replaced only once the new
+/// one is complete.
+pub fn write_session_csv(path: &Path, record: &SessionRecord) -> Result<(), OutputError> {
+    write_result(path, &session_csv(record)?)
+}
+
+/// Writes a simulated motion's table ([`motion_csv`]) to `path`, durably
+/// (as [`write_session_csv`]).
+pub fn write_motion_csv(path: &Path, morphology: &Morphology, motion: &Motion) -> Result<(), OutputError> {
+    write_result(path, &motion_csv(morphology, motion)?)
+}
+
+/// Writes a URDF document (such as
+/// [`checked_planar_arm_urdf`](crate::model::checked_planar_arm_urdf)'s) to
+/// `path`, durably (as [`write_session_csv`]).
+pub fn write_urdf(path: &Path, urdf: &str) -> Result<(), OutputError> {
+    write_result(path, urdf)
 }
 
 /// Writes curves, sessions and figures of one run under `dir`; returns the

@@ -51,7 +51,7 @@ pub enum Kinematics {
 /// Scratch space for [`Arm::end_effector_with`], so that posing the arm in
 /// a hot loop allocates nothing.
 #[derive(Debug, Clone, Default)]
-pub struct PoseScratch {
+pub(crate) struct PoseScratch {
     displacement: Vec<f64>,
 }
 
@@ -149,7 +149,7 @@ impl Arm {
 
     /// [`Arm::end_effector`] for hot loops: reuses `scratch`, so that it
     /// allocates nothing after the first call.
-    pub fn end_effector_with(
+    pub(crate) fn end_effector_with(
         &self,
         q: &[f64],
         scratch: &mut PoseScratch,

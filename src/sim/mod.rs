@@ -25,7 +25,8 @@ mod obstacle;
 mod simulate;
 mod world;
 
-pub use arm::{Arm, Kinematics, PoseScratch};
+pub(crate) use arm::PoseScratch;
+pub use arm::{Arm, Kinematics};
 pub use chain::{Chain, ChainOptions, DEFAULT_LINK_RADIUS};
 pub use config::{DEFAULT_SOLVER_ITERATIONS, DEFAULT_SUBSTEPS, DynamicsConfig, Gravity, STANDARD_GRAVITY};
 pub use controller::{CT_FEEDBACK, ComputedTorque, Controller, DEFAULT_KD, DEFAULT_KP, Reference};

@@ -193,7 +193,7 @@ impl SessionOptions {
                     elites: self.elites.unwrap_or(DEFAULT_ELITES),
                 }
             }
-            Some(WeightingKind::CmaRanks) => c.optimizer.weighting = Weighting::CmaEs,
+            Some(WeightingKind::CmaRanks) => c.optimizer.weighting = Weighting::CmaRanks,
             None => {
                 if let (Weighting::PiBB { h }, Some(given)) = (&mut c.optimizer.weighting, self.h) {
                     *h = given;

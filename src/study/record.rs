@@ -17,7 +17,7 @@ use crate::study::store::canonical_json;
 /// One arm of a [`StudyRecord`].
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 #[non_exhaustive]
-pub struct ArmRecord {
+pub(crate) struct ArmRecord {
     /// The arm's name.
     pub name: String,
     /// FNV-1a of its morphology's canonical JSON, as 16 hex digits: the
@@ -38,7 +38,7 @@ impl ArmRecord {
 /// One preset of a [`StudyRecord`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[non_exhaustive]
-pub struct PresetRecord {
+pub(crate) struct PresetRecord {
     /// The preset's label (its folder).
     pub label: String,
     /// The complete study configuration (every switch and number).
@@ -68,7 +68,7 @@ pub const STUDY_FORMAT: u32 = 3;
 /// What a study folder was made with: its `study.json`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[non_exhaustive]
-pub struct StudyRecord {
+pub(crate) struct StudyRecord {
     /// The record's format ([`STUDY_FORMAT`]).
     pub format: u32,
     /// The crate version that made the folder.

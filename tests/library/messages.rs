@@ -13,8 +13,10 @@ use pdff::error::{
     Error, IoError, MorphologyError, ObstacleError, OutputError, PARAMETERS, StoreError, spell_parameters,
 };
 use pdff::model::{Morphology, Selection};
+use pdff::reproduce::Folder;
+use pdff::reproduce::plan::StudyPlan;
 use pdff::sim::Obstacle;
-use pdff::study::StudyRecord;
+use pdff::study::Silent;
 
 use crate::common::root;
 
@@ -376,18 +378,27 @@ fn every_io_failure_is_one_io_error_naming_its_path_with_the_io_error_as_source(
         ObstacleError::Io(io) => io_failure(&e, io, "read obstacle file", &toml),
         other => panic!("{other}"),
     }
-    // A study record that is a folder, not a file.
-    let record = dir.path().join(StudyRecord::FILE);
-    std::fs::create_dir(&record).unwrap();
-    let e = StudyRecord::load(dir.path()).unwrap_err();
+    // A study whose record (`study.json`) is a folder, not a file.
+    let out = dir.path().join("study");
+    let record = out.join("study.json");
+    std::fs::create_dir_all(&record).unwrap();
+    let mut plan = StudyPlan::default();
+    plan.targets = 1;
+    plan.sessions = 1;
+    plan.session.updates = Some(2);
+    plan.folder = Folder::new(&out);
+    let e = plan
+        .run(&Silent)
+        .err()
+        .expect("a record that is a folder is refused");
     match &e {
-        StoreError::Io(io) => io_failure(&e, io, "read", &record),
+        Error::Store(StoreError::Io(io)) => io_failure(&e, io, "read", &record),
         other => panic!("{other}"),
     }
     // A result below a file.
     let blocker = dir.path().join("file");
     std::fs::write(&blocker, "").unwrap();
-    let e = pdff::output::write_result(&blocker.join("report.md"), "text").unwrap_err();
+    let e = pdff::output::write_urdf(&blocker.join("arm.urdf"), "text").unwrap_err();
     match &e {
         OutputError::Io(io) => io_failure(&e, io, "write", &blocker),
         other => panic!("{other}"),

@@ -68,7 +68,7 @@ fn equal_costs_give_uniform_weights_for_every_weighting() {
     for w in [
         Weighting::PiBB { h: 10.0 },
         Weighting::CrossEntropy { elites: 3 },
-        Weighting::CmaEs,
+        Weighting::CmaRanks,
     ] {
         let p = weights(w, &[4.2; 8]).unwrap();
         assert!(p.iter().all(|x| close(*x, 1.0 / 8.0, 1e-15)), "{w:?}: {p:?}");
@@ -96,12 +96,12 @@ fn cross_entropy_and_cma_weights() {
     let p = weights(Weighting::CrossEntropy { elites: 2 }, &costs).unwrap();
     assert_eq!(p, vec![0.0, 0.5, 0.5, 0.0]);
     // CMA-ES, mu = 2: ln(2.5) - ln(1), ln(2.5) - ln(2), normalised.
-    let p = weights(Weighting::CmaEs, &costs).unwrap();
+    let p = weights(Weighting::CmaRanks, &costs).unwrap();
     let (a, b) = (2.5f64.ln(), 2.5f64.ln() - 2f64.ln());
     assert!(close(p[1], a / (a + b), 1e-15) && close(p[2], b / (a + b), 1e-15));
     assert_eq!((p[0], p[3]), (0.0, 0.0));
     // An odd K = 5: mu = 2 and Hansen's ln((K + 1) / 2) = ln 3, not ln 2.5.
-    let p = weights(Weighting::CmaEs, &[3.0, 1.0, 2.0, 5.0, 4.0]).unwrap();
+    let p = weights(Weighting::CmaRanks, &[3.0, 1.0, 2.0, 5.0, 4.0]).unwrap();
     let (a, b) = (3f64.ln(), 3f64.ln() - 2f64.ln());
     assert!(
         close(p[1], a / (a + b), 1e-15) && close(p[2], b / (a + b), 1e-15),
@@ -109,7 +109,7 @@ fn cross_entropy_and_cma_weights() {
     );
     assert_eq!((p[0], p[3], p[4]), (0.0, 0.0, 0.0));
     // A single sample takes all the weight.
-    assert_eq!(weights(Weighting::CmaEs, &[7.0]).unwrap(), vec![1.0]);
+    assert_eq!(weights(Weighting::CmaRanks, &[7.0]).unwrap(), vec![1.0]);
 }
 
 #[test]
@@ -117,7 +117,7 @@ fn non_finite_costs_get_zero_weight() {
     let p = weights(Weighting::PiBB { h: 10.0 }, &[1.0, f64::NAN, 2.0, f64::INFINITY]).unwrap();
     assert_eq!((p[1], p[3]), (0.0, 0.0));
     assert!(close(p[0] + p[2], 1.0, 1e-15) && p[0] > p[2]);
-    assert!(weights(Weighting::CmaEs, &[f64::NAN, f64::NAN]).is_none());
+    assert!(weights(Weighting::CmaRanks, &[f64::NAN, f64::NAN]).is_none());
 
     let mut es = PiBB::new(config(10.0, 0.05), 1, 2).unwrap();
     let samples = vec![vec![1.0, 0.0], vec![0.0, 2.0], vec![-1.0, 1.0]];
@@ -299,7 +299,7 @@ fn covariances_stay_symmetric_positive_definite_over_long_random_runs() {
         Weighting::PiBB { h: 10.0 },
         Weighting::PiBB { h: 1e6 },
         Weighting::CrossEntropy { elites: 5 },
-        Weighting::CmaEs,
+        Weighting::CmaRanks,
     ];
     let bounds = [Bounds::default(), Bounds::new(0.05, Some(0.05), Some(10.0))];
     let mut refused = 0;

@@ -214,7 +214,7 @@ fn the_human_urdf_example_writes_its_recording() {
         .current_dir(dir.path())
         // No viewer, even on a machine that has one (PATH must stay as it
         // is: build scripts watch it).
-        .env(pdff::observer::rerun::VIEWER_VARIABLE, NO_VIEWER);
+        .env("PDFF_RERUN_VIEWER", NO_VIEWER);
     if !cfg!(debug_assertions) {
         command.arg("--release");
     }

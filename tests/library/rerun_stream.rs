@@ -13,7 +13,11 @@ use std::time::{Duration, Instant};
 
 use crate::common::root;
 use crate::viewer_server::{Server, free_port, url};
-use pdff::observer::rerun::{PORT_VARIABLE, Readback, VIEWER_VARIABLE};
+use pdff::observer::rerun::Readback;
+
+/// The environment variables the guide documents (viewer.md).
+const VIEWER_VARIABLE: &str = "PDFF_RERUN_VIEWER";
+const PORT_VARIABLE: &str = "PDFF_RERUN_PORT";
 
 const UPDATES: usize = 20;
 

@@ -9,7 +9,7 @@ use pdff::error::ObserverError;
 use pdff::learn::Cost;
 use pdff::model::Note;
 use pdff::optim::{Flow, Observer, UpdateState};
-use pdff::output::{session_csv, write_result};
+use pdff::output::write_session_csv;
 use pdff::reproduce::plan::{ArmChoice, LearnPlan};
 use pdff::study::{Mode, REACHED_FRACTION};
 
@@ -235,7 +235,7 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
         );
     }
     if let Some(out) = &args.out {
-        write_result(out, &session_csv(&record)?)?;
+        write_session_csv(out, &record)?;
         println!("wrote {}", out.display());
     }
     finish_live(live)

@@ -7,7 +7,7 @@ use anyhow::Result;
 use clap::Args;
 
 use pdff::learn::DEFAULT_DT;
-use pdff::output::{motion_csv, write_result};
+use pdff::output::write_motion_csv;
 use pdff::reproduce::plan::{ArmChoice, SimulatePlan};
 use pdff::sim::{DEFAULT_SOLVER_ITERATIONS, DEFAULT_SUBSTEPS};
 
@@ -143,7 +143,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         }
     }
     if let Some(out) = &args.out {
-        write_result(out, &motion_csv(morphology, motion)?)?;
+        write_motion_csv(out, morphology, motion)?;
         println!("wrote {}", out.display());
     }
     let title = format!("simulate {}", morphology.name());

@@ -5,7 +5,7 @@ use std::path::Path;
 use anyhow::Result;
 
 use pdff::model::{PaperArm, checked_planar_arm_urdf};
-use pdff::output::write_result;
+use pdff::output::write_urdf;
 
 /// Writes the arm `name` with link `lengths` to `out` (or standard output).
 pub fn run(name: &str, lengths: &[f64], out: Option<&Path>) -> Result<()> {
@@ -19,7 +19,7 @@ pub fn paper(arm: PaperArm, out: Option<&Path>) -> Result<()> {
 
 fn write(text: &str, out: Option<&Path>) -> Result<()> {
     match out {
-        Some(path) => Ok(write_result(path, text)?),
+        Some(path) => Ok(write_urdf(path, text)?),
         None => {
             print!("{text}");
             Ok(())

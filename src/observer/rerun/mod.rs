@@ -44,4 +44,3 @@ pub use session::{MOVEMENT_TIMELINE, RerunObserver, UPDATE_TIMELINE, movement_pe
 pub use shapes::shape_notes;
 pub use stream::{APPLICATION_ID, DEFAULT_TIMEOUT, Stream};
 pub use study::log_summary;
-pub use viewer::{PORT_VARIABLE, VIEWER_VARIABLE};

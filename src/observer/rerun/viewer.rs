@@ -6,11 +6,11 @@ use std::process::{Child, Command, Stdio};
 use std::time::Duration;
 
 /// The environment variable naming the viewer executable (default `rerun`).
-pub const VIEWER_VARIABLE: &str = "PDFF_RERUN_VIEWER";
+pub(crate) const VIEWER_VARIABLE: &str = "PDFF_RERUN_VIEWER";
 
 /// The environment variable naming the port a spawned viewer listens on
 /// (default rerun's, 9876; a viewer already listening there is reused).
-pub const PORT_VARIABLE: &str = "PDFF_RERUN_PORT";
+pub(crate) const PORT_VARIABLE: &str = "PDFF_RERUN_PORT";
 
 /// The command that installs the viewer matching this SDK.
 pub fn install_hint() -> String {
