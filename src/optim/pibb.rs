@@ -136,19 +136,19 @@ impl PiBBConfig {
     pub fn validate(&self) -> Result<(), ParameterError> {
         check_samples(self.samples)?;
         positive("lambda_init", self.lambda_init)?;
-        positive("floor", self.bounds.floor)?;
+        positive("lambda_min", self.bounds.floor)?;
         if let Some(r) = self.bounds.relative_floor
             && !(r.is_finite() && (0.0..=1.0).contains(&r))
         {
             return Err(ParameterError::new("relative_floor", r, "must be in [0, 1]"));
         }
         if let Some(c) = self.bounds.ceiling {
-            positive("ceiling", c)?;
+            positive("lambda_max", c)?;
             if c < self.bounds.floor {
                 return Err(ParameterError::new(
-                    "ceiling",
+                    "lambda_max",
                     c,
-                    "must be >= the floor lambda_min",
+                    "the ceiling must be >= the floor `lambda_min`",
                 ));
             }
         }

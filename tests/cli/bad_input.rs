@@ -33,11 +33,11 @@ fn row_k_below_2_or_above_100000() {
     usage(&[
         (
             &["learn", "--samples", "1"],
-            &["invalid samples = 1", "at least 2"],
+            &["invalid --samples = 1", "at least 2"],
         ),
         (
             &["learn", "--samples", "200000"],
-            &["invalid samples", "at most 100000"],
+            &["invalid --samples", "at most 100000"],
         ),
     ]);
 }
@@ -45,7 +45,7 @@ fn row_k_below_2_or_above_100000() {
 #[test]
 fn row_h_not_positive() {
     usage(&[
-        (&["learn", "--h", "0"], &["h = 0", "finite number > 0"]),
+        (&["learn", "--h", "0"], &["invalid --h = 0", "finite number > 0"]),
         (&["learn", "--h", "-1"], &["h = -1"]),
     ]);
 }
@@ -53,8 +53,14 @@ fn row_h_not_positive() {
 #[test]
 fn row_lambda_not_positive() {
     usage(&[
-        (&["learn", "--lambda-init", "0"], &["lambda_init = 0", "> 0"]),
-        (&["learn", "--lambda-min", "-0.1"], &["invalid floor = -0.1"]),
+        (
+            &["learn", "--lambda-init", "0"],
+            &["invalid --lambda-init = 0", "> 0"],
+        ),
+        (
+            &["learn", "--lambda-min", "-0.1"],
+            &["invalid --lambda-min = -0.1"],
+        ),
     ]);
 }
 
@@ -63,11 +69,11 @@ fn row_ceiling_below_the_floor_or_relative_floor_outside_0_1() {
     usage(&[
         (
             &["learn", "--lambda-max", "0.01"],
-            &["ceiling = 0.01", ">= the floor"],
+            &["invalid --lambda-max = 0.01", ">= the floor --lambda-min"],
         ),
         (
             &["learn", "--relative-floor", "2"],
-            &["invalid relative_floor = 2", "[0, 1]"],
+            &["invalid --relative-floor = 2", "[0, 1]"],
         ),
     ]);
 }
@@ -94,7 +100,7 @@ fn row_nan_or_infinite_number() {
         (&["learn", "--h", "nan"], &["h = NaN", "finite"]),
         (
             &["learn", "--lambda-init", "inf"],
-            &["lambda_init = inf", "finite"],
+            &["invalid --lambda-init = inf", "finite"],
         ),
         (&["learn", "--dt", "nan"], &["dt = NaN"]),
         (&["learn", "--target", "nan,1"], &["'nan' is not a finite number"]),
@@ -114,8 +120,8 @@ fn row_impossible_timing_or_basis() {
     usage(&[
         (&["learn", "--dt", "1"], &["dt = 1", "at most the horizon"]),
         (&["learn", "--dt", "1e-9"], &["dt", "million time steps"]),
-        (&["learn", "--n-basis", "0"], &["n_basis = 0"]),
-        (&["learn", "--width", "-0.05"], &["invalid width = -0.05"]),
+        (&["learn", "--n-basis", "0"], &["invalid --n-basis = 0"]),
+        (&["learn", "--width", "-0.05"], &["invalid --width = -0.05"]),
     ]);
 }
 
@@ -193,7 +199,7 @@ fn row_study_size() {
             &["reproduce", "--threads", "5000"],
             &["threads = 5000", "at most 1024"],
         ),
-        (&["reproduce", "--h", "0", "--targets", "1"], &["h = 0"]),
+        (&["reproduce", "--h", "0", "--targets", "1"], &["invalid --h = 0"]),
     ]);
 }
 

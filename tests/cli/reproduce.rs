@@ -64,7 +64,7 @@ fn reproduce_refuses_impossible_studies() {
     fails_with(
         &pdff(&["reproduce", "--samples", "1", "--targets", "1"]),
         2,
-        &["invalid samples"],
+        &["invalid --samples"],
     );
     fails_with(
         &pdff(&["reproduce", "--urdf", "urdf/missing.urdf"]),

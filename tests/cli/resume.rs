@@ -55,6 +55,32 @@ fn signal(pid: u32, signal: &str) {
     assert!(status.success(), "kill -{signal} {pid}");
 }
 
+/// Waits until process `pid` is stopped: `kill` returns once the signal is
+/// sent, and the threads of the process stop a moment later (`/proc/PID/stat`
+/// says `T` then). Elsewhere than Linux, waits a second.
+#[cfg(unix)]
+fn wait_until_stopped(pid: u32) {
+    let stat = format!("/proc/{pid}/stat");
+    if !std::path::Path::new(&stat).exists() {
+        std::thread::sleep(std::time::Duration::from_secs(1));
+        return;
+    }
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(30);
+    loop {
+        let text = std::fs::read_to_string(&stat).unwrap_or_default();
+        // The state follows the command name in parentheses.
+        let state = text.rsplit_once(") ").and_then(|(_, rest)| rest.chars().next());
+        if state == Some('T') {
+            return;
+        }
+        assert!(
+            std::time::Instant::now() < deadline,
+            "process {pid} did not stop: {text}"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(1));
+    }
+}
+
 #[cfg(unix)]
 #[test]
 fn a_killed_study_resumes_to_the_same_bytes_as_an_uninterrupted_one() {
@@ -103,6 +129,7 @@ fn a_killed_study_resumes_to_the_same_bytes_as_an_uninterrupted_one() {
         std::thread::sleep(std::time::Duration::from_millis(5));
     }
     signal(child.id(), "STOP");
+    wait_until_stopped(child.id());
     let stored = session_files(&killed);
     signal(child.id(), "KILL");
     let status = child.wait().unwrap();

@@ -208,7 +208,7 @@ fn sweep_generates_loadable_arms_and_a_figure() {
     fails_with(
         &pdff(&["sweep", "--from", "2", "--to", "1"]),
         2,
-        &["invalid ratios"],
+        &["invalid --from/--to/--steps = 2..1"],
     );
 }
 
@@ -295,11 +295,15 @@ fn map_writes_a_heat_map_and_table_and_resumes_bit_for_bit() {
     // Impossible grids and rules are refused before anything runs.
     let bad = dir.path().join("bad");
     let map = |extra: &[&str]| pdff(&[&["map", "--out", bad.to_str().unwrap()], extra].concat());
-    fails_with(&map(&["--min-joints", "1"]), 2, &["invalid joints"]);
+    fails_with(
+        &map(&["--min-joints", "1"]),
+        2,
+        &["invalid --min-joints/--max-joints = "],
+    );
     fails_with(
         &map(&["--min-joints", "5", "--max-joints", "4"]),
         2,
-        &["invalid joints"],
+        &["invalid --min-joints/--max-joints = "],
     );
     fails_with(&map(&["--max-joints", "21"]), 2, &["map joints"]);
     fails_with(&map(&["--margin", "0.9"]), 2, &["freeing margin"]);

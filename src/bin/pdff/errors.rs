@@ -30,11 +30,25 @@ fn long_flags() -> &'static HashSet<String> {
     })
 }
 
+/// Which family command runs, if one does: `pdff sweep` and `pdff map`
+/// give the library's `ratios` (and the map's `joints`) as several flags.
+static FAMILY: OnceLock<bool> = OnceLock::new();
+
+/// Spell `ratios` as `--from/--to/--steps` and, for the map (`map`), the
+/// family's `joints` as `--min-joints/--max-joints`: the flags of `pdff
+/// sweep` and `pdff map`. Called once, before the command runs.
+pub(crate) fn spell_family_flags(map: bool) {
+    let _ = FAMILY.set(map);
+}
+
 /// The flag of the library's parameter `name` (`lock` → `--lock`,
 /// `max_mesh_bytes` → `--max-mesh-bytes`, `map` → `--no-map`), if pdff has
 /// one.
 pub(crate) fn flag(name: &str) -> Option<String> {
+    let family = FAMILY.get().copied();
     let special = match name {
+        "ratios" if family.is_some() => Some("--from/--to/--steps".to_string()),
+        "joints" if family == Some(true) => Some("--min-joints/--max-joints".to_string()),
         // The parts of a study that are on unless a flag turns them off.
         "ablation" | "sweep" | "map" | "timings" => Some(format!("--no-{name}")),
         "obstacle_file" => Some("--obstacles".to_string()),

@@ -178,6 +178,9 @@ fn quiet_on_closed_pipe() {
 fn main() -> ExitCode {
     quiet_on_closed_pipe();
     let cli = Cli::parse();
+    if matches!(cli.command, Command::Sweep(_) | Command::Map(_)) {
+        errors::spell_family_flags(matches!(cli.command, Command::Map(_)));
+    }
     let result = match &cli.command {
         Command::Learn(args) => learn::learn(args),
         Command::Reproduce(args) => study::run_reproduce(args),
