@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use super::IoError;
+use crate::error::io::IoError;
 
 /// Why a URDF file could not become a [`Morphology`](crate::model::Morphology).
 #[derive(Debug, thiserror::Error)]

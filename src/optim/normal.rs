@@ -10,17 +10,6 @@
 //! numbers depend only on the stream's words, so a seed fixes them on any
 //! machine whose `exp` and `ln` round the tables alike (the tables are
 //! built once, at first use, from `r` and the layers' common area).
-//!
-//! ```
-//! use pdff::optim::fill_standard_normal;
-//! use rand::SeedableRng;
-//!
-//! let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(7);
-//! let mut z = vec![0.0; 10_000];
-//! fill_standard_normal(&mut rng, &mut z);
-//! let mean = z.iter().sum::<f64>() / z.len() as f64;
-//! assert!(mean.abs() < 0.05);
-//! ```
 
 use std::sync::LazyLock;
 

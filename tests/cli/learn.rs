@@ -76,7 +76,11 @@ fn help_documents_every_option_with_its_default() {
 fn impossible_parameters_are_usage_errors() {
     fails_with(&pdff(&["learn", "--samples", "1"]), 2, &["invalid --samples = 1"]);
     fails_with(&pdff(&["learn", "--h", "0"]), 2, &["h"]);
-    fails_with(&pdff(&["learn", "--lambda-init", "-1"]), 2, &["lambda_init"]);
+    fails_with(
+        &pdff(&["learn", "--lambda-init", "-1"]),
+        2,
+        &["invalid --lambda-init = -1"],
+    );
     fails_with(&pdff(&["learn", "--updates", "0"]), 2, &["updates"]);
     fails_with(&pdff(&["learn", "--target", "nan,1"]), 2, &["finite"]);
     fails_with(&pdff(&["learn", "--target", "1"]), 2, &["two numbers"]);

@@ -305,10 +305,18 @@ fn map_writes_a_heat_map_and_table_and_resumes_bit_for_bit() {
         2,
         &["invalid --min-joints/--max-joints = "],
     );
-    fails_with(&map(&["--max-joints", "21"]), 2, &["map joints"]);
-    fails_with(&map(&["--margin", "0.9"]), 2, &["freeing margin"]);
-    fails_with(&map(&["--hold", "0"]), 2, &["freeing hold"]);
-    fails_with(&map(&["--from", "-1"]), 2, &["sweep ratios"]);
+    fails_with(
+        &map(&["--max-joints", "21"]),
+        2,
+        &["invalid --min-joints/--max-joints = 3..21"],
+    );
+    fails_with(&map(&["--margin", "0.9"]), 2, &["invalid --margin = 0.9"]);
+    fails_with(&map(&["--hold", "0"]), 2, &["invalid --hold = 0"]);
+    fails_with(
+        &map(&["--from", "-1"]),
+        2,
+        &["invalid --from/--to/--steps = -1..2"],
+    );
     fails_with(&map(&["--mode", "dynamic"]), 2, &["unexpected argument '--mode'"]);
     assert!(!bad.exists(), "a refused map writes nothing");
 }

@@ -570,7 +570,7 @@ fn driving_an_arm_with_the_wrong_number_of_values_is_an_error_not_a_panic() {
         )
     };
     let err = controller_for(0).unwrap_err().to_string();
-    assert!(err.contains("invalid controller = 0 values"), "{err}");
+    assert!(err.contains("invalid `controller` = 0 values"), "{err}");
     controller_for(6).unwrap();
 }
 

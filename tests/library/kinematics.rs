@@ -376,7 +376,7 @@ fn a_cost_of_a_step_the_trajectory_lacks_is_an_error_not_a_hang() {
             .cost(&trajectory, terminal, [0.0, 0.0], &weights)
             .unwrap_err()
             .to_string();
-        assert!(err.contains("invalid terminal"), "{err}");
+        assert!(err.contains("invalid `terminal` = "), "{err}");
     }
     assert!(task.cost(&trajectory, 30, [0.0, 0.0], &[1.0]).is_err());
     let cost = task.cost(&trajectory, 30, [0.5, 0.5], &weights).unwrap();
