@@ -387,7 +387,7 @@ impl PiBB {
     /// Draws `K` samples from the current distributions into `samples`
     /// (resized to `K x dim`; it allocates only when it grows). The same
     /// random numbers, in the same order, as [`PiBB::ask`]: the standard
-    /// normal draws of all samples at once ([`fill_standard_normal`]),
+    /// normal draws of all samples at once (the batch ziggurat of `optim/normal.rs`),
     /// then, per sample and joint, the mean plus the joint's factor times
     /// its `B` draws.
     pub fn ask_into<R: Rng + ?Sized>(&mut self, rng: &mut R, samples: &mut Samples) {

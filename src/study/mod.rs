@@ -14,7 +14,7 @@
 //!   in parallel.
 //! * [`ArmSummary`] (`summary.rs`) and `statistics.rs` ([`CurveStats`],
 //!   [`Peak`]): aggregates, peaks, quartiles, bootstrap intervals.
-//! * [`SessionFiles`] (`store.rs`) and [`StudyRecord`] (`record.rs`):
+//! * [`SessionFiles`] (`store.rs`) and the study record `study.json` (`record.rs`):
 //!   resumable study folders; [`Shard`] (`shard.rs`): a study split over
 //!   processes that share its folder.
 //!

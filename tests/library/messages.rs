@@ -387,10 +387,9 @@ fn every_io_failure_is_one_io_error_naming_its_path_with_the_io_error_as_source(
     plan.sessions = 1;
     plan.session.updates = Some(2);
     plan.folder = Folder::new(&out);
-    let e = plan
-        .run(&Silent)
-        .err()
-        .expect("a record that is a folder is refused");
+    let Err(e) = plan.run(&Silent) else {
+        panic!("a record that is a folder is refused");
+    };
     match &e {
         Error::Store(StoreError::Io(io)) => io_failure(&e, io, "read", &record),
         other => panic!("{other}"),
