@@ -88,7 +88,7 @@ pub mod __bench {
 pub mod prelude {
     pub use crate::error::Error;
     pub use crate::learn::{Cost, CostConfig, DynamicRollout, Policy, PolicyConfig, Rollout, Task};
-    pub use crate::learn::{paper_targets, scaled_targets};
+    pub use crate::learn::{TaskFrame, paper_targets};
     pub use crate::model::{Morphology, PaperArm, Selection};
     pub use crate::optim::{Flow, Observer, PiBB, PiBBConfig, UpdateState, Weighting};
     pub use crate::reproduce::{

@@ -142,10 +142,11 @@ class Session:
     def __init__(
         self,
         morphology: Morphology,
-        target: Tuple[float, float],
+        target: Optional[Tuple[float, float]] = None,
         preset: str = "paper",
         mode: str = "kinematic",
         seed: int = 1,
+        target_frame: Optional[str] = None,
         **options: Any,
     ) -> None: ...
     @property

@@ -8,7 +8,7 @@ use pyo3::types::PyDict;
 
 use pdff::analysis::movement;
 use pdff::error::{Error, ObserverError};
-use pdff::learn::Cost;
+use pdff::learn::{Cost, DEFAULT_TARGET, Target, TargetFrame};
 use pdff::optim::{Flow, Observer, UpdateState};
 use pdff::reproduce::plan::{ArmChoice, LearnPlan, Learning};
 use pdff::study::{SessionOptions, SessionRecord};
@@ -58,7 +58,12 @@ impl Observer<Cost> for PyObserver {
 /// One learning session: PI^BB learning to reach `target` with
 /// `morphology`, from `seed`, with a preset's configuration (`"paper"` or
 /// `"matlab2013"`) in `"kinematic"` or `"dynamic"` mode: `pdff learn`'s
-/// plan. Every other keyword is a session option of the library
+/// plan. `target=(x, y)` is in the arm's plane (metres), or with
+/// `target_frame="task"` in its task frame (units of the reach, x along the
+/// arm's rest direction); without a target, (0, 0.85) in the task frame
+/// (for the paper's arms the plane point (0, 0.85)). A target beyond the
+/// reach or near the line of the arm's rest pose is warned about
+/// (`UserWarning`). Every other keyword is a session option of the library
 /// (`updates`, `samples`, `lambda_init`, `h`, `optimizer`, `covariance`,
 /// `n_basis`, and in dynamic mode `gravity` (`"world"`, `"off"`,
 /// `"plane"`), `gravity_compensation`, `substeps`, `solver_iterations`,
@@ -72,25 +77,38 @@ pub struct PySession {
 #[pymethods]
 impl PySession {
     #[new]
-    #[pyo3(signature = (morphology, target, preset="paper", mode="kinematic", seed=1, **overrides))]
+    #[pyo3(signature = (morphology, target=None, preset="paper", mode="kinematic", seed=1, target_frame=None, **overrides))]
     fn new(
         morphology: PyRef<'_, PyMorphology>,
-        target: (f64, f64),
+        target: Option<(f64, f64)>,
         preset: &str,
         mode: &str,
         seed: u64,
+        target_frame: Option<&str>,
         overrides: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
+        let frame = target_frame
+            .map(str::parse::<TargetFrame>)
+            .transpose()
+            .map_err(errors::parameter)?;
         let mut options = SessionOptions::default();
         options.preset = Some(preset.parse().map_err(errors::parameter)?);
         crate::options::set_mode(&mut options, mode)?;
         let mut plan = LearnPlan::default();
         plan.arm = ArmChoice::Given(Box::new(morphology.inner.clone()));
-        plan.target = [target.0, target.1];
+        plan.target = match target {
+            Some((x, y)) => Target::new([x, y], frame.unwrap_or(TargetFrame::Plane)),
+            None => Target::new(DEFAULT_TARGET, frame.unwrap_or(TargetFrame::Task)),
+        };
         plan.seed = seed;
         plan.session = crate::options::session_options(options, overrides)?;
         // Checks the target and the arm now, not at run().
         let learning = plan.resolve().map_err(errors::to_py)?;
+        if let Ok(warnings) = morphology.py().import("warnings") {
+            for notice in learning.notices() {
+                warnings.call_method1("warn", (errors::render(&notice),))?;
+            }
+        }
         Ok(Self {
             morphology: morphology.clone(),
             learning,

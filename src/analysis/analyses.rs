@@ -2,7 +2,7 @@
 //! reports and tables render.
 
 use crate::error::{Error, ParameterError};
-use crate::learn::scaled_targets;
+use crate::learn::TaskFrame;
 use crate::model::Morphology;
 use crate::sim::{Arm, Kinematics};
 use crate::study::interactions_seed;
@@ -15,10 +15,13 @@ pub(crate) const PERTURBATION: f64 = std::f64::consts::PI / 10.0;
 
 /// E2 of one arm: per joint, the sensitivity of the reach cost at the
 /// straight start posture to a turn of π/10, over the paper's 20 targets
-/// scaled to the arm's reach.
+/// in the arm's task frame.
 pub fn arm_sensitivity(arm: &Arm) -> Result<Vec<f64>, ParameterError> {
-    let reach = arm.morphology().total_length();
-    sensitivity(arm, &scaled_targets(reach), PERTURBATION)
+    sensitivity(
+        arm,
+        &TaskFrame::of(arm.morphology()).paper_targets(),
+        PERTURBATION,
+    )
 }
 
 /// The paper's analyses of the arms, E2 and E3; either may be left empty.
@@ -37,8 +40,8 @@ pub struct Analyses {
 }
 
 impl Analyses {
-    /// E2 on every arm: perturbation π/10, the 20 targets scaled to each
-    /// arm's reach.
+    /// E2 on every arm: perturbation π/10, the 20 targets in each arm's
+    /// task frame.
     pub fn with_sensitivity(mut self, arms: &[(String, Morphology)]) -> Result<Self, Error> {
         for (name, morphology) in arms {
             let arm = Arm::new(morphology)?;
@@ -78,7 +81,7 @@ impl Analyses {
         check_draws(draws)?;
         for (name, morphology) in arms {
             let arm = Arm::new(morphology)?;
-            let targets = scaled_targets(morphology.total_length());
+            let targets = TaskFrame::of(morphology).paper_targets();
             let stream = interactions_seed(seed, name);
             let i = interactions(&arm, self.kinematics, &targets, draws, PERTURBATION, stream)?;
             self.interactions.push((name.clone(), i));

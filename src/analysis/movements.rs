@@ -2,14 +2,15 @@
 //! target, as stroboscopic poses.
 
 use crate::error::Error;
-use crate::learn::{Policy, Rollout, Task};
+use crate::learn::{Policy, Rollout, Task, TaskFrame};
 use crate::model::Morphology;
 use crate::sim::Arm;
 use crate::study::task_figure_seed;
 use crate::study::{Session, SessionConfig};
 
-/// The target of the task figure for an arm of reach 1: (0, 0.85).
-pub(crate) const TASK_FIGURE_TARGET: [f64; 2] = [0.0, 0.85];
+/// The target of the task figure, in the arm's task frame: `learn`'s
+/// default, (0, 0.85).
+pub(crate) const TASK_FIGURE_TARGET: [f64; 2] = crate::learn::DEFAULT_TARGET;
 
 /// One arm's learned movement.
 #[derive(Debug, Clone, PartialEq)]
@@ -91,8 +92,7 @@ pub fn learned_movements(
 ) -> Result<Vec<LearnedMovement>, Error> {
     let mut out = Vec::with_capacity(arms.len());
     for (name, morphology) in arms {
-        let reach = morphology.total_length();
-        let target = TASK_FIGURE_TARGET.map(|c| c * reach);
+        let target = TaskFrame::of(morphology).place(TASK_FIGURE_TARGET);
         let record =
             Session::new(morphology, target, config.clone(), task_figure_seed(seed, name))?.run(&mut [])?;
         let m = movement(morphology, target, config, &record.final_mean)?;

@@ -55,6 +55,7 @@ pub const PARAMETERS: &[&str] = &[
     "sessions",
     "targets",
     "target",
+    "target_frame",
     "draws",
     "ablation",
     "sweep",

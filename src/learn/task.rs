@@ -6,7 +6,8 @@ use crate::learn::cost::{Cost, CostConfig};
 use crate::learn::trajectory::Trajectory;
 use crate::model::Morphology;
 
-/// The 20 targets of the paper (SPEC §2) for an arm of reach 1: the grid
+/// The 20 targets of the paper for an arm of reach 1 resting along +x (an
+/// arm's own are [`TaskFrame::paper_targets`](crate::learn::TaskFrame::paper_targets)): the grid
 /// `x ∈ {0, 0.2, …, 1}`, `y ∈ {0.2, …, 1}` where `‖(x, y)‖ ≤ 1`.
 pub fn paper_targets() -> Vec<[f64; 2]> {
     let mut out = Vec::with_capacity(20);
@@ -30,14 +31,6 @@ pub fn spread_targets(n: usize) -> Result<Vec<[f64; 2]>, ParameterError> {
         return Err(ParameterError::new("targets", n, "must be between 1 and 20"));
     }
     Ok((0..n).map(|i| all[i * all.len() / n]).collect())
-}
-
-/// [`paper_targets`] scaled by an arm's total length.
-pub fn scaled_targets(reach: f64) -> Vec<[f64; 2]> {
-    paper_targets()
-        .into_iter()
-        .map(|[x, y]| [x * reach, y * reach])
-        .collect()
 }
 
 /// Reaching for one target.

@@ -455,6 +455,11 @@ impl Morphology {
         self.link_ends(q).last().unwrap_or([0.0, 0.0])
     }
 
+    /// The far end of the first link at angles `q` (one per joint).
+    pub(crate) fn first_link_end_unchecked(&self, q: &[f64]) -> [f64; 2] {
+        self.link_ends(q).next().unwrap_or([0.0, 0.0])
+    }
+
     /// Checks that `q` holds one angle per joint: the error of every
     /// forward kinematics, analytic and rapier's.
     pub(crate) fn check_angles(&self, q: &[f64]) -> Result<(), ParameterError> {

@@ -11,7 +11,8 @@ use crate::study::session::SessionConfig;
 pub struct StudyConfig {
     /// The configuration of every session.
     pub session: SessionConfig,
-    /// Targets for an arm of reach 1; scaled by each arm's total length.
+    /// Targets in units of the reach, placed in each arm's task frame
+    /// ([`TaskFrame`](crate::learn::TaskFrame)).
     /// Default: the paper's 20.
     pub targets: Vec<[f64; 2]>,
     /// Sessions per target (paper: 10).
@@ -32,8 +33,8 @@ impl Default for StudyConfig {
 }
 
 impl StudyConfig {
-    /// A study of `session` over `targets` (for an arm of reach 1: each
-    /// arm's are scaled by its total length), `sessions_per_target`
+    /// A study of `session` over `targets` (in units of the reach, in each
+    /// arm's task frame: [`TaskFrame`](crate::learn::TaskFrame)), `sessions_per_target`
     /// sessions each, seeded by `seed`.
     pub fn new(
         session: SessionConfig,

@@ -15,6 +15,7 @@
 use rayon::prelude::*;
 
 use crate::error::{Error, StoreError};
+use crate::learn::TaskFrame;
 use crate::model::Morphology;
 use crate::sim::Arm;
 use crate::study::config::StudyConfig;
@@ -201,7 +202,7 @@ pub(crate) fn stored_or_computed(
 ) -> Result<(SessionResult, bool), Error> {
     if let Some((files, fingerprint)) = files
         && files.resumes()
-        && let Some(target) = job.target(config, arm.morphology().total_length())
+        && let Some(target) = job.target(config, &TaskFrame::of(arm.morphology()))
     {
         let expected = Expected {
             fingerprint,

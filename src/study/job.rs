@@ -3,7 +3,7 @@
 use serde::Serialize;
 
 use crate::error::{Error, ParameterError};
-use crate::learn::Cost;
+use crate::learn::{Cost, TaskFrame};
 use crate::model::Morphology;
 use crate::sim::Arm;
 use crate::study::config::StudyConfig;
@@ -58,7 +58,7 @@ impl StudyConfig {
     }
 
     /// The session `job` of this study of `morphology` named `name`: its
-    /// target scaled to the arm's reach and its own seed. Running it gives
+    /// target placed in the arm's task frame and its own seed. Running it gives
     /// the study's numbers for that session. A job whose target index is
     /// not one of the study's is refused.
     pub fn session<'a>(
@@ -67,7 +67,7 @@ impl StudyConfig {
         name: &str,
         job: Job,
     ) -> Result<Session<'a>, Error> {
-        let target = job.target(self, morphology.total_length()).ok_or_else(|| {
+        let target = job.target(self, &TaskFrame::of(morphology)).ok_or_else(|| {
             ParameterError::new(
                 "job",
                 format!("target {}", job.target_index + 1),
@@ -79,11 +79,11 @@ impl StudyConfig {
 }
 
 impl Job {
-    /// The job's target, scaled to an arm of reach `reach`; `None` when
-    /// its index is not one of the study's targets.
-    pub(crate) fn target(&self, config: &StudyConfig, reach: f64) -> Option<[f64; 2]> {
+    /// The job's target in the plane of the arm whose task frame is
+    /// `frame`; `None` when its index is not one of the study's targets.
+    pub(crate) fn target(&self, config: &StudyConfig, frame: &TaskFrame) -> Option<[f64; 2]> {
         let unit = config.targets.get(self.target_index)?;
-        Some([unit[0] * reach, unit[1] * reach])
+        Some(frame.place(*unit))
     }
 
     /// The job's seed in the study of arm `arm`.

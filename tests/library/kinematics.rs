@@ -268,7 +268,8 @@ fn paper_targets_are_the_twenty_of_the_spec() {
         );
     }
     assert!(!t.iter().any(|q| q[0] > 0.9 || (q[0] > 0.7 && q[1] > 0.7)));
-    assert_eq!(scaled_targets(2.0)[3], [0.0, 1.6]);
+    let arm = pdff::model::Morphology::planar_chain("two", &[1.5, 0.5]).unwrap();
+    assert_eq!(pdff::learn::TaskFrame::of(&arm).paper_targets()[3], [0.0, 1.6]);
 }
 
 #[test]

@@ -7,6 +7,7 @@ mod dynamic_exact;
 mod dynamics;
 mod emergence;
 mod experiment;
+mod frame;
 mod kinematics;
 mod layers;
 mod mechanics;

@@ -133,7 +133,12 @@ fn every_plan_resolves_any_request_or_says_why_not() {
         results.push(map.resolve().map(|_| ()));
         let mut learn = LearnPlan::default();
         learn.session = options;
-        learn.target = [awkward_f64(&mut rng), awkward_f64(&mut rng)];
+        let frame = if rng.random_bool(0.5) {
+            pdff::learn::TargetFrame::Plane
+        } else {
+            pdff::learn::TargetFrame::Task
+        };
+        learn.target = pdff::learn::Target::new([awkward_f64(&mut rng), awkward_f64(&mut rng)], frame);
         results.push(learn.resolve().map(|_| ()));
         let mut simulate = SimulatePlan::default();
         // Short motions (a long one is refused or takes its time, not a panic).

@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use anyhow::{Result, bail};
 use clap::Args;
 
+use pdff::learn::TaskFrame;
 use pdff::model::{Morphology, Note};
 use pdff::output::rounded;
 use pdff::reproduce::plan::ArmChoice;
@@ -52,6 +53,16 @@ fn print(path: &std::path::Path, m: &Morphology) {
         "  frame: {}; world up in plane coordinates (x, y, normal): {}",
         info.plane_rule,
         vector(info.world_up)
+    );
+    let task = TaskFrame::of(m);
+    let targets = task.paper_targets();
+    let point = |p: [f64; 2]| format!("({}, {})", rounded(p[0], 4), rounded(p[1], 4));
+    println!(
+        "  task frame: x along {} (the rest direction), y along {}, unit the reach; the paper's targets from {} to {} in plane coordinates",
+        point(task.x_axis),
+        point(task.y_axis()),
+        targets.first().map(|&p| point(p)).unwrap_or_default(),
+        targets.last().map(|&p| point(p)).unwrap_or_default(),
     );
     for (i, (j, l)) in m.joints().iter().zip(m.links()).enumerate() {
         let limits = if j.continuous {

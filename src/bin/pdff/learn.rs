@@ -6,7 +6,7 @@ use anyhow::Result;
 use clap::Args;
 
 use pdff::error::ObserverError;
-use pdff::learn::Cost;
+use pdff::learn::{Cost, DEFAULT_TARGET, Target, TargetFrame};
 use pdff::model::Note;
 use pdff::optim::{Flow, Observer, UpdateState};
 use pdff::output::write_session_csv;
@@ -27,9 +27,18 @@ pub struct LearnArgs {
     pub urdf: Option<PathBuf>,
     #[command(flatten)]
     pub urdf_options: UrdfOptions,
-    /// The target x,y in the arm's plane (metres; the paper's arms have reach 1).
-    #[arg(long, value_parser = parse_point, default_value = "0,0.85", allow_negative_numbers = true)]
-    pub target: [f64; 2],
+    /// The target x,y: in the arm's plane (metres), or with `--target-frame
+    /// task` in its task frame (units of the reach, x along the arm's rest
+    /// direction) [default: 0,0.85 in the task frame: 0.85 of the reach, a
+    /// quarter turn from the rest direction; for the paper's arms the plane
+    /// point (0, 0.85)]
+    #[arg(long, value_parser = parse_point, allow_negative_numbers = true)]
+    pub target: Option<[f64; 2]>,
+    /// The frame of `--target`: `plane` (metres in the arm's plane) or
+    /// `task` (units of the reach, along the rest direction and its
+    /// counter-clockwise perpendicular) [default: plane for a given target]
+    #[arg(long, value_enum)]
+    pub target_frame: Option<TargetFrameArg>,
     /// Random seed: the same seed gives the same numbers.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -60,7 +69,11 @@ impl LearnArgs {
             p.arm = ArmChoice::File(path.clone());
         }
         p.loader = self.urdf_options.loader();
-        p.target = self.target;
+        let frame = self.target_frame.map(TargetFrame::from);
+        p.target = match self.target {
+            Some(at) => Target::new(at, frame.unwrap_or(TargetFrame::Plane)),
+            None => Target::new(DEFAULT_TARGET, frame.unwrap_or(TargetFrame::Task)),
+        };
         p.seed = self.seed;
         p.session = session_options(
             Some(&self.preset),
@@ -118,7 +131,7 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
         }
     }
     for notice in learning.notices() {
-        eprintln!("warning: {notice}");
+        eprintln!("warning: {}", crate::errors::render(notice));
     }
     if !args.quiet {
         eprintln!(
@@ -244,4 +257,22 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
 /// The optimizer asked for.
 fn learning_optimizer(args: &LearnArgs) -> Option<pdff::study::Optimizer> {
     args.optimizer.optimizer.map(pdff::study::Optimizer::from)
+}
+
+/// `pdff learn --target-frame`.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum TargetFrameArg {
+    /// Metres in the arm's plane.
+    Plane,
+    /// Units of the reach along the arm's rest direction and its perpendicular.
+    Task,
+}
+
+impl From<TargetFrameArg> for TargetFrame {
+    fn from(frame: TargetFrameArg) -> Self {
+        match frame {
+            TargetFrameArg::Plane => TargetFrame::Plane,
+            TargetFrameArg::Task => TargetFrame::Task,
+        }
+    }
 }

@@ -7,9 +7,9 @@ use std::path::PathBuf;
 
 use crate::analysis::Analyses;
 use crate::error::Error;
-use crate::learn::DEFAULT_DT;
+use crate::learn::{DEFAULT_DT, REST_LINE_MARGIN_DEGREES, Target, TaskFrame};
 use crate::model::{Loader, Morphology};
-use crate::output::write_analyses;
+use crate::output::{rounded, write_analyses};
 use crate::reproduce::plan::request::{ArmChoice, Arms};
 use crate::sim::{
     DEFAULT_SOLVER_ITERATIONS, DEFAULT_SUBSTEPS, DynamicsConfig, Gravity, Kinematics, Motion, Release,
@@ -26,8 +26,10 @@ pub struct LearnPlan {
     pub arm: ArmChoice,
     /// How its URDF is read.
     pub loader: Loader,
-    /// The target in the arm's plane (m; default (0, 0.85)).
-    pub target: [f64; 2],
+    /// The target (default: (0, 0.85) in the arm's task frame, a quarter
+    /// turn from its rest direction at 0.85 of its reach; for the paper's
+    /// arms the plane point (0, 0.85)).
+    pub target: Target,
     /// The seed (default 1).
     pub seed: u64,
     /// The preset (default: the paper's) and what to change about it; a
@@ -41,7 +43,7 @@ impl Default for LearnPlan {
         Self {
             arm: ArmChoice::default(),
             loader: Loader::default(),
-            target: [0.0, 0.85],
+            target: Target::default(),
             seed: 1,
             session: SessionOptions::default(),
         }
@@ -57,8 +59,10 @@ pub struct Learning {
     pub morphology: Morphology,
     /// Where it came from, in words.
     pub source: String,
-    /// The target.
+    /// The target, in plane coordinates (m).
     pub target: [f64; 2],
+    /// The arm's task frame.
+    pub frame: TaskFrame,
     /// The session's configuration.
     pub config: SessionConfig,
     /// Its seed.
@@ -71,16 +75,36 @@ impl Learning {
         Session::new(&self.morphology, self.target, self.config.clone(), self.seed)
     }
 
-    /// What the user should know before learning (a target beyond the
-    /// arm's reach), one sentence each.
+    /// What the user should know before learning, one sentence each: a
+    /// target beyond the arm's reach, or one within
+    /// [`REST_LINE_MARGIN_DEGREES`] of the line of its rest pose (where the
+    /// straight arm starts with no slope to follow).
     pub fn notices(&self) -> Vec<String> {
         let [x, y] = self.target;
-        let distance = x.hypot(y);
-        let reach = self.morphology.total_length();
+        let [ox, oy] = self.frame.origin;
+        let distance = (x - ox).hypot(y - oy);
+        let reach = self.frame.reach;
         let mut notices = Vec::new();
         if distance > reach * (1.0 + 1e-9) {
             notices.push(format!(
                 "target ({x}, {y}) is {distance:.3} from the base, beyond the arm's reach {reach:.3}; learning runs anyway"
+            ));
+        }
+        if let Some(degrees) = self.frame.degrees_from_rest_line(self.target)
+            && degrees < REST_LINE_MARGIN_DEGREES
+        {
+            let [c, s] = self.frame.x_axis;
+            let suggestion = self.frame.place(crate::learn::DEFAULT_TARGET);
+            notices.push(format!(
+                "target ({x}, {y}) lies {degrees:.1}° from the line of the arm's rest pose (direction ({}, {})): \
+                 the straight arm starts where turning any joint changes the distance to it only at second order, \
+                 so learning will most likely not bend the arm; give a target at least 10° off that line, \
+                 e.g. ({}, {}), which is (0, 0.85) in the arm's task frame (`target_frame` task): \
+                 0.85 of the reach, a quarter turn from the rest direction",
+                round(c),
+                round(s),
+                round(suggestion[0]),
+                round(suggestion[1]),
             ));
         }
         notices
@@ -93,10 +117,12 @@ impl LearnPlan {
     pub fn resolve(&self) -> Result<Learning, Error> {
         let (morphology, source) = self.arm.resolve(&self.loader)?;
         let config = self.session.config(Preset::Paper, Kinematics::Rapier)?;
+        let frame = TaskFrame::of(&morphology);
         let learning = Learning {
+            target: self.target.in_plane(&frame),
+            frame,
             morphology,
             source,
-            target: self.target,
             config,
             seed: self.seed,
         };
@@ -248,4 +274,9 @@ impl AnalysisPlan {
         write_analyses(&self.out, &a)?;
         Ok(a)
     }
+}
+
+/// `x` to 4 decimals, for a message.
+fn round(x: f64) -> f64 {
+    rounded(x, 4)
 }
