@@ -194,6 +194,24 @@ def test_a_sub_chain_of_a_published_robot_loads_with_its_notes():
     assert panda.dofs == 2
 
 
+def test_targets_on_an_upright_robot_are_placed_in_its_task_frame():
+    rrbot = pdff.Morphology.from_urdf(ROOT / "urdf/robots/rrbot.urdf")
+    # Without a target: (0, 0.85) in the task frame, a quarter turn from
+    # the rest direction (+y), at 0.85 of the reach.
+    result = pdff.Session(rrbot, updates=20).run()
+    assert result.final_error < 0.5
+    # The same point given in the task frame, and in the plane.
+    at = (-0.85 * rrbot.reach, 0.0)
+    task = pdff.Session(rrbot, (0.0, 0.85), target_frame="task", updates=20).run()
+    plane = pdff.Session(rrbot, at, updates=20).run()
+    assert task.final_error == pytest.approx(plane.final_error, rel=1e-9)
+    # A target on the rest line warns, naming the keyword to give.
+    with pytest.warns(UserWarning, match=r"rest pose .* target_frame= task"):
+        pdff.Session(rrbot, (0.0, 1.11))
+    with pytest.raises(pdff.ParameterError, match="plane or task"):
+        pdff.Session(rrbot, (0.0, 1.0), target_frame="world")
+
+
 def test_errors_name_the_keyword_arguments_to_give():
     # The library names its parameters; Python spells them as keywords.
     ur = ROOT / "urdf/robots/ur_like.urdf"

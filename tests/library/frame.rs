@@ -187,3 +187,112 @@ fn a_small_and_a_large_arm_get_the_same_task() {
         }
     }
 }
+
+/// The robots of the guide's table, with their sub-chains.
+fn guide_robots() -> Vec<(&'static str, Morphology)> {
+    vec![
+        (
+            "UR-like (shoulder lift, elbow, wrist 1)",
+            robot(
+                "ur_like.urdf",
+                &Selection::joints(["shoulder_lift_joint", "elbow_joint", "wrist_1_joint"]),
+            ),
+        ),
+        (
+            "Panda-like (joints 2, 4, 6)",
+            robot(
+                "panda_like.urdf",
+                &Selection::joints(["panda_joint2", "panda_joint4", "panda_joint6"]),
+            ),
+        ),
+        (
+            "iiwa-like (joints 2, 4, 6)",
+            robot(
+                "iiwa_like.urdf",
+                &Selection::joints(["joint2", "joint4", "joint6"]),
+            ),
+        ),
+        ("acrobot", robot("acrobot.urdf", &Selection::all())),
+        ("rrbot", robot("rrbot.urdf", &Selection::all())),
+        (
+            "double pendulum",
+            robot("double_pendulum.urdf", &Selection::all()),
+        ),
+    ]
+}
+
+/// Final errors (share of the reach) of one kinematic session per target,
+/// seed 1, the paper's preset.
+fn shares(m: &Morphology, targets: &[[f64; 2]]) -> Vec<f64> {
+    let reach = m.total_length();
+    targets
+        .iter()
+        .map(|&t| {
+            let record = pdff::study::Session::new(m, t, SessionConfig::default(), 1)
+                .unwrap()
+                .run(&mut [])
+                .unwrap();
+            record.final_error / reach
+        })
+        .collect()
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        (v[n / 2 - 1] + v[n / 2]) / 2.0
+    }
+}
+
+/// The table of the guide's robots chapter ("The task in the robot's own
+/// frame"): the paper's grid scaled by the reach in plane coordinates (what
+/// pdff did before the task frame) against the grid in the task frame.
+fn task_frame_table() -> String {
+    let mut out = String::from(
+        "| robot | rest direction | within 5 % of reach: plane grid | within 5 %: task frame | median error (% of reach): plane grid | task frame |\n|---|---|---|---|---|---|\n",
+    );
+    for (name, m) in guide_robots() {
+        let frame = TaskFrame::of(&m);
+        let reach = m.total_length();
+        let plane: Vec<[f64; 2]> = paper_targets()
+            .iter()
+            .map(|u| [u[0] * reach, u[1] * reach])
+            .collect();
+        let (before, after) = (shares(&m, &plane), shares(&m, &frame.paper_targets()));
+        let within = |v: &[f64]| v.iter().filter(|&&e| e <= 0.05).count();
+        let r = |x: f64| pdff::output::rounded(x, 4);
+        out.push_str(&format!(
+            "| {name} | ({}, {}) | {} of 20 | {} of 20 | {} | {} |\n",
+            r(frame.x_axis[0]),
+            r(frame.x_axis[1]),
+            within(&before),
+            within(&after),
+            pdff::output::rounded(100.0 * median(before), 2),
+            pdff::output::rounded(100.0 * median(after), 2),
+        ));
+    }
+    out
+}
+
+#[test]
+fn the_guides_task_frame_table_is_what_the_code_computes() {
+    const BEGIN: &str = "<!-- task-frame table: tests/library/frame.rs -->\n";
+    const END: &str = "<!-- end of task-frame table -->";
+    let path = root().join("src/guide/robots.md");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let table = task_frame_table();
+    let start = text.find(BEGIN).expect("the table's opening marker") + BEGIN.len();
+    let end = start + text[start..].find(END).expect("the table's closing marker");
+    if std::env::var_os("PDFF_WRITE_GUIDE").is_some() {
+        std::fs::write(&path, format!("{}{table}{}", &text[..start], &text[end..])).unwrap();
+        return;
+    }
+    assert_eq!(
+        &text[start..end],
+        table,
+        "src/guide/robots.md's task-frame table differs from the code's; PDFF_WRITE_GUIDE=1 cargo test --test library frame:: rewrites it"
+    );
+}
