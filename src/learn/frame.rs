@@ -1,32 +1,5 @@
-//! The task frame: where an arm's targets lie.
-//!
-//! The paper's arm rests along +x, and its 20 targets lie in the quadrant
-//! beside that direction, so every target needs the shoulder to turn. An
-//! arm that rests another way (a robot standing upright rests along +y)
-//! gets the same task in its own frame: origin at the first joint, x along
-//! the rest direction (the chain at its rest angles, all zero), y the
-//! counter-clockwise perpendicular in the plane, lengths in units of the
-//! reach ([`Morphology::total_length`]). For an arm that rests along +x
-//! (the paper's arms, every generated chain) the task frame is the plane's
-//! scaled by the reach, and its targets are exactly those of the paper's
-//! grid times the reach.
-//!
-//! ```
-//! use pdff::learn::TaskFrame;
-//! use pdff::model::Morphology;
-//!
-//! // An arm of reach 2 whose first link points straight up (+y).
-//! let mut arm = Morphology::planar_chain("upright", &[1.2, 0.8])?;
-//! arm = arm.with_link(0, |l| l.rest_angle = std::f64::consts::FRAC_PI_2)?;
-//! let frame = TaskFrame::of(&arm);
-//! // One reach along the rest direction is the straight arm's tip...
-//! let [x, y] = frame.place([1.0, 0.0]);
-//! assert!(x.abs() < 1e-12 && (y - 2.0).abs() < 1e-12);
-//! // ...and the task's y axis is a quarter turn further, towards -x.
-//! let [x, y] = frame.place([0.0, 0.5]);
-//! assert!((x + 1.0).abs() < 1e-12 && y.abs() < 1e-12);
-//! # Ok::<(), pdff::error::MorphologyError>(())
-//! ```
+//! The task frame: where an arm's targets lie ([`TaskFrame`]), and a
+//! target with its frame ([`Target`]).
 
 use std::str::FromStr;
 
@@ -43,7 +16,35 @@ pub const DEFAULT_TARGET: [f64; 2] = [0.0, 0.85];
 /// the distance to them at first order.
 pub const REST_LINE_MARGIN_DEGREES: f64 = 5.0;
 
-/// An arm's task frame (see the [module docs](self)).
+/// An arm's task frame.
+///
+/// The paper's arm rests along +x, and its 20 targets lie in the quadrant
+/// beside that direction, so every target needs the shoulder to turn. An
+/// arm that rests another way (a robot standing upright rests along +y)
+/// gets the same task in its own frame: origin at the first joint, x along
+/// the rest direction (the chain at its rest angles, all zero), y the
+/// counter-clockwise perpendicular in the plane, lengths in units of the
+/// reach ([`Morphology::total_length`]). For an arm that rests along +x
+/// (the paper's arms, every generated chain) the task frame is the plane's
+/// scaled by the reach, and its targets are exactly those of the paper's
+/// grid times the reach.
+///
+/// ```
+/// use pdff::learn::TaskFrame;
+/// use pdff::model::Morphology;
+///
+/// // An arm of reach 2 whose first link points straight up (+y).
+/// let mut arm = Morphology::planar_chain("upright", &[1.2, 0.8])?;
+/// arm = arm.with_link(0, |l| l.rest_angle = std::f64::consts::FRAC_PI_2)?;
+/// let frame = TaskFrame::of(&arm);
+/// // One reach along the rest direction is the straight arm's tip...
+/// let [x, y] = frame.place([1.0, 0.0]);
+/// assert!(x.abs() < 1e-12 && (y - 2.0).abs() < 1e-12);
+/// // ...and the task's y axis is a quarter turn further, towards -x.
+/// let [x, y] = frame.place([0.0, 0.5]);
+/// assert!((x + 1.0).abs() < 1e-12 && y.abs() < 1e-12);
+/// # Ok::<(), pdff::error::MorphologyError>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
 pub struct TaskFrame {
