@@ -320,3 +320,31 @@ fn map_writes_a_heat_map_and_table_and_resumes_bit_for_bit() {
     fails_with(&map(&["--mode", "dynamic"]), 2, &["unexpected argument '--mode'"]);
     assert!(!bad.exists(), "a refused map writes nothing");
 }
+
+#[test]
+fn a_long_study_logs_its_progress_when_standard_error_is_a_file() {
+    // 128 variants x 3 arms x 1 target x 4 sessions: at least the 500 from
+    // which a study logs a line at every tenth (standard error is a pipe
+    // here, as in a cluster job's log); with -q it prints none.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("ab");
+    let args = [
+        "ablate",
+        "--targets",
+        "1",
+        "--sessions",
+        "4",
+        "--updates",
+        "2",
+        "--out",
+    ];
+    let o = pdff(&[&args[..], &[out.to_str().unwrap()]].concat());
+    let (_, err) = text(&o);
+    assert!(o.status.success(), "{err}");
+    let lines: Vec<&str> = err.lines().filter(|l| l.starts_with("progress: ")).collect();
+    assert_eq!(lines.len(), 10, "{err}");
+    assert!(lines[0].starts_with("progress: 154 of 1536 sessions"), "{err}");
+    assert!(lines[9].starts_with("progress: 1536 of 1536 sessions"), "{err}");
+    let o = pdff(&[&args[..], &[out.to_str().unwrap(), "--force", "-q"]].concat());
+    assert!(!text(&o).1.contains("progress: "), "{:?}", text(&o));
+}

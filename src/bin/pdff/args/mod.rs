@@ -161,14 +161,53 @@ pub fn parse_seeds(text: &str) -> Result<Seeds, String> {
 
 /// The progress of a study on standard error: a bar over its sessions
 /// (hidden with --quiet or when standard error is not a terminal), and its
-/// notices as warnings.
+/// notices as warnings. When standard error is a file (a cluster job's
+/// log), a study of at least [`LOGGED_STUDY`] sessions prints a line at
+/// every tenth of them instead of the bar.
 pub struct Progress {
     bar: indicatif::ProgressBar,
+    /// Sessions between two log lines, when they are logged.
+    every: Option<u64>,
+    done: std::sync::atomic::AtomicU64,
+    total: u64,
+    started: std::time::Instant,
 }
+
+/// The smallest study whose progress is logged as lines when standard
+/// error is not a terminal.
+pub const LOGGED_STUDY: usize = 500;
 
 impl Progress {
     /// A bar over `sessions` sessions; none with `quiet`.
     pub fn new(sessions: usize, quiet: bool) -> Self {
+        use std::io::IsTerminal as _;
+        let logged = !quiet && sessions >= LOGGED_STUDY && !std::io::stderr().is_terminal();
+        Self {
+            bar: Self::bar(sessions, quiet),
+            every: logged.then(|| (sessions as u64).div_ceil(10)),
+            done: std::sync::atomic::AtomicU64::new(0),
+            total: sessions as u64,
+            started: std::time::Instant::now(),
+        }
+    }
+
+    /// One more session done (computed or read): the bar moves, and a log
+    /// line is printed at every tenth.
+    fn advance(&self) {
+        self.bar.inc(1);
+        if let Some(every) = self.every {
+            let done = self.done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            if done % every == 0 || done == self.total {
+                eprintln!(
+                    "progress: {done} of {} sessions, {:.0} s elapsed",
+                    self.total,
+                    self.started.elapsed().as_secs_f64()
+                );
+            }
+        }
+    }
+
+    fn bar(sessions: usize, quiet: bool) -> indicatif::ProgressBar {
         let bar = if quiet {
             indicatif::ProgressBar::hidden()
         } else {
@@ -179,7 +218,7 @@ impl Progress {
             .progress_chars("=> ");
             indicatif::ProgressBar::new(sessions as u64).with_style(style)
         };
-        Self { bar }
+        bar
     }
 
     /// Removes the bar.
@@ -190,11 +229,11 @@ impl Progress {
 
 impl StudyObserver for Progress {
     fn session_done(&self, _arm: &str, _result: &SessionResult) {
-        self.bar.inc(1);
+        self.advance();
     }
 
     fn session_resumed(&self, _arm: &str, _result: &SessionResult) {
-        self.bar.inc(1);
+        self.advance();
     }
 
     fn starting(&self, run: &str, arm: &str) {
