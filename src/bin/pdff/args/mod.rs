@@ -197,7 +197,7 @@ impl Progress {
         self.bar.inc(1);
         if let Some(every) = self.every {
             let done = self.done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-            if done % every == 0 || done == self.total {
+            if done.is_multiple_of(every) || done == self.total {
                 eprintln!(
                     "progress: {done} of {} sessions, {:.0} s elapsed",
                     self.total,
@@ -208,7 +208,7 @@ impl Progress {
     }
 
     fn bar(sessions: usize, quiet: bool) -> indicatif::ProgressBar {
-        let bar = if quiet {
+        if quiet {
             indicatif::ProgressBar::hidden()
         } else {
             let style = indicatif::ProgressStyle::with_template(
@@ -217,8 +217,7 @@ impl Progress {
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
             .progress_chars("=> ");
             indicatif::ProgressBar::new(sessions as u64).with_style(style)
-        };
-        bar
+        }
     }
 
     /// Removes the bar.
