@@ -92,7 +92,7 @@ impl MeshFinder {
                 Some((dir, how)) => (dir.join(inner), Some((name.to_string(), dir, how))),
                 None => {
                     return Found::Missing(format!(
-                        "no package '{name}' was found (give its folder with `package_path`, or set ROS_PACKAGE_PATH)"
+                        "no package '{name}' was found (give its folder with `package_path` {name}=DIR, or set ROS_PACKAGE_PATH)"
                     ));
                 }
             }

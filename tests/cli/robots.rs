@@ -240,7 +240,7 @@ fn the_librarys_errors_and_notes_name_the_flags_to_give() {
     let (out, err) = text(&o);
     assert!(o.status.success(), "{err}");
     assert!(
-        out.contains("no package 'franka_like' was found (give its folder with --package-path, or set ROS_PACKAGE_PATH)"),
+        out.contains("no package 'franka_like' was found (give its folder with --package-path franka_like=DIR, or set ROS_PACKAGE_PATH)"),
         "{out}"
     );
     flags_only(&out);

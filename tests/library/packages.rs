@@ -163,7 +163,7 @@ fn a_copy_without_its_package_says_how_to_give_the_package_folder() {
             assert_eq!(mesh, "package://mesh_arm_description/meshes/hand.obj");
             assert_eq!(
                 why,
-                "no package 'mesh_arm_description' was found (give its folder with `package_path`, or set ROS_PACKAGE_PATH)"
+                "no package 'mesh_arm_description' was found (give its folder with `package_path` mesh_arm_description=DIR, or set ROS_PACKAGE_PATH)"
             );
         }
         other => panic!("{other}"),
