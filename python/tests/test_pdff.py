@@ -168,9 +168,9 @@ def test_errors_are_python_exceptions_with_the_librarys_messages(tmp_path):
         pdff.PiBB(np.zeros(3), samples=1)
     with pytest.raises(pdff.ParameterError, match="blocks"):
         pdff.PiBB(np.zeros(5), blocks=[2, 3])
-    with pytest.raises(pdff.ParameterError, match="unknown session option 'updatez'"):
+    with pytest.raises(pdff.ParameterError, match="unknown option 'updatez': the session options are"):
         pdff.Session(pdff.Morphology.paper("human"), (0, 0.85), updatez=3)
-    with pytest.raises(pdff.ParameterError, match="mode='dynamic' only"):
+    with pytest.raises(pdff.ParameterError, match="gravity= applies to dynamic mode only"):
         pdff.Session(pdff.Morphology.paper("human"), (0, 0.85), gravity="world")
     with pytest.raises(pdff.ParameterError):
         pdff.Session(pdff.Morphology.paper("human"), (float("nan"), 0.85))
@@ -206,7 +206,7 @@ def test_targets_on_an_upright_robot_are_placed_in_its_task_frame():
     plane = pdff.Session(rrbot, at, updates=20).run()
     assert task.final_error == pytest.approx(plane.final_error, rel=1e-9)
     # A target on the rest line warns, naming the keyword to give.
-    with pytest.warns(UserWarning, match=r"rest pose .* target_frame= task"):
+    with pytest.warns(UserWarning, match=r"rest pose .*\(target_frame= task\)"):
         pdff.Session(rrbot, (0.0, 1.11))
     with pytest.raises(pdff.ParameterError, match="plane or task"):
         pdff.Session(rrbot, (0.0, 1.0), target_frame="world")
@@ -286,7 +286,8 @@ def test_an_interrupted_reproduce_resumes_to_the_bytes_of_an_uninterrupted_one(t
     # Ctrl-C once the first sessions are stored: KeyboardInterrupt, the
     # sessions stored so far kept. Three seeds make the study long enough
     # to be interrupted on a fast machine too.
-    bigger = dict(preset="matlab2013", targets=20, sessions=10, threads=2, seeds=[1, 2, 3])
+    # Without run times, which differ from run to run.
+    bigger = dict(preset="matlab2013", targets=20, sessions=10, threads=2, seeds=[1, 2, 3], timings=False)
     cut = tmp_path / "cut"
     returned = threading.Event()
 
