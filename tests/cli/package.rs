@@ -98,6 +98,7 @@ fn the_package_ships_the_source_the_guide_the_arms_and_the_licenses_only() {
         "Cargo.toml",
         "README.md",
         "CHANGELOG.md",
+        "CITATION.cff",
         "LICENSE-MIT",
         "LICENSE-APACHE",
         "src/lib.rs",
@@ -119,6 +120,27 @@ fn the_package_ships_the_source_the_guide_the_arms_and_the_licenses_only() {
         assert!(files.contains(&needed), "{needed} is not packaged: {files:?}");
     }
     let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    // The paper is cited, with BibTeX, and CITATION.cff points at it.
+    let citation = std::fs::read_to_string(root().join("CITATION.cff")).unwrap();
+    for cited in [
+        "Freek Stulp and Pierre-Yves Oudeyer",
+        "arXiv:1712.05249",
+        "hal-01664171",
+        "@article{",
+    ] {
+        assert!(
+            readme.contains(cited),
+            "the README does not cite the paper: {cited}"
+        );
+    }
+    for field in [
+        "cff-version: 1.2.0",
+        "preferred-citation:",
+        "Developmental Science",
+        "hal-01664171",
+    ] {
+        assert!(citation.contains(field), "CITATION.cff lacks {field}");
+    }
     for f in &files {
         assert!(
             !(f.starts_with("fuzz/")
