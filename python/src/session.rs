@@ -134,7 +134,8 @@ impl PySession {
     ) -> PyResult<SessionResult> {
         let l = &self.learning;
         let name = l.morphology.name().to_string();
-        let title = format!("learn {name} ({}, {}) seed {}", l.target[0], l.target[1], l.seed);
+        let [x, y] = l.target.map(|c| pdff::output::rounded(c, 6));
+        let title = format!("learn {name} ({x}, {y}) seed {}", l.seed);
         let fallback = std::path::PathBuf::from(format!("learn_{name}.rrd"));
         let live = crate::live::open(rerun, &title, &fallback, rerun_timeout)?;
         let mut observer = PyObserver {

@@ -9,7 +9,7 @@ use pdff::error::ObserverError;
 use pdff::learn::{Cost, DEFAULT_TARGET, Target, TargetFrame};
 use pdff::model::Note;
 use pdff::optim::{Flow, Observer, UpdateState};
-use pdff::output::write_session_csv;
+use pdff::output::{rounded, write_session_csv};
 use pdff::reproduce::plan::{ArmChoice, LearnPlan};
 use pdff::study::{Mode, REACHED_FRACTION};
 
@@ -140,8 +140,8 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
             morphology.dofs(),
             morphology.total_length(),
             source,
-            target[0],
-            target[1],
+            rounded(target[0], 6),
+            rounded(target[1], 6),
             config.updates,
             config.optimizer.samples,
             args.seed,
@@ -169,8 +169,8 @@ pub fn learn(args: &LearnArgs) -> Result<()> {
     let title = format!(
         "learn {} ({}, {}) seed {}",
         morphology.name(),
-        target[0],
-        target[1],
+        rounded(target[0], 6),
+        rounded(target[1], 6),
         learning.seed
     );
     let live = open_live(

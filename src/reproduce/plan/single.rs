@@ -80,9 +80,9 @@ impl Learning {
     /// [`REST_LINE_MARGIN_DEGREES`] of the line of its rest pose (where the
     /// straight arm starts with no slope to follow).
     pub fn notices(&self) -> Vec<String> {
-        let [x, y] = self.target;
+        let [x, y] = self.target.map(|c| rounded(c, 6));
         let [ox, oy] = self.frame.origin;
-        let distance = (x - ox).hypot(y - oy);
+        let distance = (self.target[0] - ox).hypot(self.target[1] - oy);
         let reach = self.frame.reach;
         let mut notices = Vec::new();
         if distance > reach * (1.0 + 1e-9) {
