@@ -1,5 +1,5 @@
 //! The factorial ablation of the seven differences between the paper's text
-//! and the authors' 2013 code (SPEC §7): the design, the statistics each
+//! and the authors' 2013 code ([the switches](crate::guide::presets#the-switches)): the design, the statistics each
 //! variant is judged by, a score against the published numbers, and the
 //! main effects and two-way interactions of the switches.
 //!
@@ -20,7 +20,7 @@ use crate::error::ParameterError;
 use crate::study::published;
 use crate::study::{CurveStats, Difference, Preset, SessionConfig};
 
-/// The number of switches, `|SPEC §7|`.
+/// The number of switches, seven (the presets' switches).
 pub const SWITCHES: usize = Difference::ALL.len();
 /// The number of variants, `2^7`.
 pub const VARIANTS: usize = 1 << SWITCHES;

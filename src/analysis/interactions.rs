@@ -1,4 +1,4 @@
-//! The joint-interaction analysis (SPEC §6 E3): how often perturbing a
+//! The joint-interaction analysis (E3 of [the model](crate::guide::presets#the-model-as-the-paper-states-it)): how often perturbing a
 //! distal joint leaves the cost ranking of two proximal perturbations
 //! unchanged.
 

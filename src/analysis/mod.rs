@@ -12,7 +12,7 @@
 //!   as [`Claim`]s that hold or not.
 //! * [`curve_distance`] (`compare.rs`): how far two sets of mean curves are.
 //! * [`replicate`] (`replication.rs`): a study over several seeds.
-//! * `ablation.rs`: the factorial ablation of SPEC §7's switches.
+//! * `ablation.rs`: the factorial ablation of the presets' seven switches.
 //! * `sweep.rs`: the morphology family and the proximodistal index.
 //! * `freeing.rs`: when each joint is freed, a measure of the freeing order
 //!   that small bumps above the uniform share cannot fool.

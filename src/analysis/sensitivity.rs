@@ -1,4 +1,4 @@
-//! The sensitivity analysis (SPEC §6 E2): how much the reach cost improves
+//! The sensitivity analysis (E2 of [the model](crate::guide::presets#the-model-as-the-paper-states-it)): how much the reach cost improves
 //! when one joint of the straight arm turns by π/10, averaged over targets.
 
 use crate::error::ParameterError;

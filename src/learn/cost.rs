@@ -1,4 +1,4 @@
-//! The cost of one rollout (SPEC §4), written once.
+//! The cost of one rollout ([the model](crate::guide::presets#the-model-as-the-paper-states-it)), written once.
 //!
 //! ```text
 //! J = 100 ||x_tN - x_goal||² / L²                             reach
@@ -8,7 +8,7 @@
 //! `L` is the arm's length scale ([`Morphology::length_scale`](crate::model::Morphology::length_scale),
 //! its reach): distances count relative to the arm's size, so that the same
 //! arm at 0.2 m, 2 m or 20 m learns the same movement. For the paper's
-//! arms `L = 1` exactly and the formula is SPEC §4's, bit for bit.
+//! arms `L = 1` exactly and the formula is the paper's, bit for bit.
 //!
 //! The three parts are kept apart in [`Cost`]. The sum over `t` runs over
 //! the steps `t = 0 .. t_N`, up to and including the terminal step (see
@@ -27,7 +27,7 @@ use crate::error::{ParameterError, non_negative};
 use crate::learn::policy::Timing;
 use crate::learn::trajectory::Trajectory;
 
-/// The factor of the squared reach error in the paper (SPEC §4), also the
+/// The factor of the squared reach error in the paper, also the
 /// factor of the sensitivity analysis (E2).
 pub(crate) const REACH_WEIGHT: f64 = 100.0;
 /// The factor of the acceleration cost in the paper.
@@ -70,7 +70,7 @@ pub enum Comfort {
 ///
 /// The paper defines the reach and comfort costs "at the end of the
 /// movement at t_N" for "a 0.5 s movement" and never mentions the 0.6 s of
-/// execution, which come from the authors' code; SPEC §7 lists the terminal
+/// execution, which come from the authors' code; [the switches](crate::guide::presets#the-switches) list the terminal
 /// time among the differences between the two. So the paper preset reads
 /// `t_N` as the end of the movement, and the 2013 preset as the last
 /// executed step.

@@ -1,4 +1,4 @@
-//! Gaussian-basis joint-acceleration policies (SPEC §3).
+//! Gaussian-basis joint-acceleration policies ([the model](crate::guide::presets#the-model-as-the-paper-states-it)).
 //!
 //! The acceleration of joint `m` at time `t` is `qdd[m, t] = g_t · theta_m`,
 //! with `B` basis functions per joint. The policy parameters of one arm are

@@ -1,4 +1,4 @@
-//! The reaching task (SPEC §2): the targets and one target with its cost
+//! The reaching task ([the model](crate::guide::presets#the-model-as-the-paper-states-it)): the targets and one target with its cost
 //! function ([`crate::learn::cost`]).
 
 use crate::error::ParameterError;

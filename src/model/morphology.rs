@@ -402,7 +402,7 @@ impl Morphology {
     /// cost. The rounding makes an arm whose links add up to 1 up to
     /// floating-point rounding (the paper's arms: their lengths are
     /// normalised in the file) have a scale of exactly 1, so that their costs
-    /// are SPEC §4's formula bit for bit; it changes any other scale by less
+    /// are the paper's formula bit for bit; it changes any other scale by less
     /// than 5e-13 of itself.
     pub fn length_scale(&self) -> f64 {
         let reach = self.total_length();

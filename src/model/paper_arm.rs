@@ -1,6 +1,6 @@
 //! The paper's three arms, their URDF files compiled into the library.
 
-/// The three morphologies of the paper (SPEC §1), each with 6 joints and
+/// The three morphologies of the paper ([the model](crate::guide::presets#the-model-as-the-paper-states-it)), each with 6 joints and
 /// total length 1.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum PaperArm {

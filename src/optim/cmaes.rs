@@ -4,7 +4,7 @@
 //! parameters with positive weights only).
 //!
 //! PI^BB is CMA-ES without evolution paths and with one covariance per
-//! joint (SPEC §5); this is the strategy the paper's title sets it beside.
+//! joint; this is the strategy the paper's title sets it beside.
 //! A joint's exploration magnitude is the trace of its block of `σ² C`:
 //! the variance its weights get, whatever their correlation with other
 //! joints'.

@@ -1,5 +1,5 @@
 //! The optimisation layer: PI^BB, an evolution strategy with one
-//! covariance-adapting Gaussian per joint (SPEC §5), in the ask/tell style.
+//! covariance-adapting Gaussian per joint ([the model](crate::guide::presets#the-model-as-the-paper-states-it)), in the ask/tell style.
 //!
 //! * [`PiBB`] and its configuration (`pibb.rs`): ask, tell, update, bounds;
 //!   its inner loops per joint, unrolled for each number of basis

@@ -1,5 +1,5 @@
 //! PI^BB: a covariance-adapting evolution strategy with one Gaussian per
-//! joint (SPEC §5), in the ask/tell style of evolution strategies.
+//! joint (see [the model](crate::guide::presets#the-model-as-the-paper-states-it)), in the ask/tell style of evolution strategies.
 //!
 //! ```
 //! use pdff::optim::{PiBB, PiBBConfig};
@@ -74,7 +74,7 @@ pub enum CovarianceForm {
 #[non_exhaustive]
 pub enum CovarianceUpdate {
     /// The weighted covariance of the samples around the *old* mean
-    /// (PI^BB, SPEC §5; the default).
+    /// (PI^BB as the paper states it; the default).
     #[default]
     AboutOldMean,
     /// The weighted covariance around the *new* mean: the cross-entropy

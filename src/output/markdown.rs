@@ -14,7 +14,7 @@ pub fn report_markdown(runs: &[PresetRun], figures: &[Vec<String>]) -> String {
     let _ = writeln!(
         s,
         "Written by `pdff reproduce` (pdff {}). Every number below was measured by this run; \
-         the published ones are from Stulp & Oudeyer's text (SPEC §6).\n",
+         the published ones are from Stulp & Oudeyer's text (Developmental Science, 2017; arXiv:1712.05249).\n",
         env!("CARGO_PKG_VERSION")
     );
     if let Some(r) = runs.first() {

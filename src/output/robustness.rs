@@ -232,7 +232,7 @@ pub fn ablation_markdown(a: &AblationAnalysis, figure: &str, shown: usize) -> St
     let _ = writeln!(s, "## Factorial ablation of the paper-vs-code differences\n");
     let _ = writeln!(
         s,
-        "Every one of the 2^{SWITCHES} = {} combinations of the switches of SPEC §7 (basis form, comfort, \
+        "Every one of the 2^{SWITCHES} = {} combinations of the seven switches where the paper and the 2013 code differ (basis form, comfort, \
          acceleration factor, covariance, bounds, first sample, terminal time: `b c a v n f t` in the \
          variant names, a letter where the variant takes the 2013 code's choice), each a full study of \
          the three arms with the same seeds. The score is the mean of eleven normalised errors against the \

@@ -1,4 +1,4 @@
-//! The factorial ablation (`pdff ablate`): the 128 combinations of SPEC §7's
+//! The factorial ablation (`pdff ablate`): the 128 combinations of the presets'
 //! switches, each a study of the paper's three arms with the same seeds,
 //! into `OUT/ablation/`. Every finished variant is stored
 //! (`OUT/ablation/variants/NNN.json`, with a fingerprint of its

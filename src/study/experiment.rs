@@ -1,6 +1,6 @@
 //! Experiments: many sessions in parallel, aggregated as in the paper.
 //!
-//! The optimisation study (SPEC §6 E1) runs, for one arm, every target of
+//! The optimisation study (E1 of [the model](crate::guide::presets#the-model-as-the-paper-states-it)) runs, for one arm, every target of
 //! the grid scaled to the arm's reach, several sessions per target, and
 //! averages `lambda_m` over all sessions at each update. From the averages
 //! come the total exploration `Σ_m lambda_m`, the relative exploration

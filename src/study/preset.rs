@@ -1,4 +1,4 @@
-//! The paper's settings and the authors' 2013 code's (SPEC §7), as presets,
+//! The paper's settings and the authors' 2013 code's ([the switches](crate::guide::presets#the-switches)), as presets,
 //! and each single difference between them as a switch.
 //!
 //! ```
@@ -18,9 +18,9 @@ use crate::study::session::SessionConfig;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 #[non_exhaustive]
 pub enum Preset {
-    /// The paper's text (SPEC §3-5).
+    /// The paper's text ([the model](crate::guide::presets#the-model-as-the-paper-states-it)).
     Paper,
-    /// The authors' 2013 Matlab code (SPEC §7).
+    /// The authors' 2013 Matlab code ([the switches](crate::guide::presets#the-switches)).
     Matlab2013,
 }
 
@@ -68,7 +68,7 @@ pub enum Difference {
 }
 
 impl Difference {
-    /// All seven, in SPEC §7's order.
+    /// All seven, in the order of the presets chapter's table.
     pub const ALL: [Difference; 7] = [
         Difference::Basis,
         Difference::Comfort,

@@ -1,4 +1,4 @@
-//! The numbers the paper publishes (SPEC §6), for side-by-side reports:
+//! The numbers the paper publishes ([the model](crate::guide::presets#the-model-as-the-paper-states-it)), for side-by-side reports:
 //! the optimisation study (E1) and the joint interactions (E3).
 
 /// A published peak of relative exploration.
@@ -88,7 +88,7 @@ pub struct PublishedInteraction {
     pub value: f64,
 }
 
-/// E3 as published (SPEC §6): two pairs of the human arm and the medians.
+/// E3 as published: two pairs of the human arm and the medians.
 pub const E3: [PublishedInteraction; 5] = [
     PublishedInteraction {
         quantity: "human (1,3)",

@@ -7,7 +7,7 @@ use pdff::learn::{Comfort, Terminal};
 use pdff::prelude::*;
 use rand::{RngExt, SeedableRng};
 
-/// SPEC §1 written out: `x = Σ l_i cos(Σ_{j<=i} q_j)`, `y = Σ l_i sin(...)`.
+/// The paper's forward kinematics written out: `x = Σ l_i cos(Σ_{j<=i} q_j)`, `y = Σ l_i sin(...)`.
 fn spec_fk(lengths: &[f64], q: &[f64]) -> [f64; 2] {
     let (mut x, mut y, mut a) = (0.0, 0.0, 0.0);
     for (l, qi) in lengths.iter().zip(q) {

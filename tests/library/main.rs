@@ -8,6 +8,7 @@ mod dynamics;
 mod emergence;
 mod experiment;
 mod frame;
+mod guide;
 mod kinematics;
 mod layers;
 mod mechanics;
