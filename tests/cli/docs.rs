@@ -268,3 +268,172 @@ fn every_pdff_command_and_flag_the_readme_and_the_guide_show_is_in_its_help() {
         problems.join("\n")
     );
 }
+
+/// `s` with run times (`(0.62 s)`, `in 1.09 s`) written as `(T s)`, `in T s`.
+fn without_run_times(s: &str) -> String {
+    let mut out = String::new();
+    for line in s.lines() {
+        let mut words: Vec<String> = Vec::new();
+        let tokens: Vec<&str> = line.split(' ').collect();
+        for (i, w) in tokens.iter().enumerate() {
+            let next_is_seconds = tokens.get(i + 1).is_some_and(|n| n.starts_with('s'));
+            let number = w.trim_start_matches('(');
+            if next_is_seconds && !number.is_empty() && number.parse::<f64>().is_ok() {
+                words.push(w.replace(number, "T"));
+            } else {
+                words.push(w.to_string());
+            }
+        }
+        out.push_str(&words.join(" "));
+        out.push('\n');
+    }
+    out
+}
+
+#[test]
+fn the_readmes_first_command_prints_what_the_readme_shows() {
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let after = readme
+        .split_once("What the first command prints:")
+        .expect("the README shows what the first command prints")
+        .1;
+    let block = after
+        .split_once("```text\n")
+        .and_then(|(_, rest)| rest.split_once("```"))
+        .expect("a text block")
+        .0;
+    let dir = tempfile::tempdir().unwrap();
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_pdff"))
+        .arg("reproduce")
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    let (out, err) = text(&o);
+    assert!(o.status.success(), "{err}");
+    assert_eq!(
+        without_run_times(block),
+        without_run_times(&out),
+        "README.md's transcript of `cargo run -- reproduce` differs from what it prints"
+    );
+}
+
+/// A transcript line's numbers: the peaks (joint, value, update, as
+/// printed), the order of the peaks and the update of the total's peak.
+struct Line {
+    peaks: Vec<(usize, String, String)>,
+    order: String,
+    total_update: String,
+}
+
+/// Per (preset, arm), the numbers of `reproduce`'s transcript lines
+/// (`  human  peaks j1 0.70@6 ...  order [1, 4, ...] ... total peak 60.73@17 ...`).
+fn printed(transcript: &str) -> std::collections::BTreeMap<(String, String), Line> {
+    let mut out = std::collections::BTreeMap::new();
+    let mut preset = String::new();
+    for line in transcript.lines() {
+        if let Some(rest) = line.strip_prefix("preset ") {
+            preset = rest.split(' ').next().unwrap().to_string();
+            continue;
+        }
+        let Some((arm, rest)) = line.trim().split_once(" peaks ") else {
+            continue;
+        };
+        let (peaks, rest) = rest.split_once("order [").unwrap();
+        let (order, rest) = rest.split_once(']').unwrap();
+        let total = rest.split_once("total peak ").unwrap().1;
+        let total_update = total.split(' ').next().unwrap().split_once('@').unwrap().1;
+        let tokens: Vec<&str> = peaks.split_whitespace().collect();
+        let peaks = tokens
+            .chunks(2)
+            .map(|pair| {
+                let joint = pair[0].trim_start_matches('j').parse().unwrap();
+                let (value, update) = pair[1].split_once('@').unwrap();
+                (joint, value.to_string(), update.to_string())
+            })
+            .collect();
+        out.insert(
+            (preset.clone(), arm.trim().to_string()),
+            Line {
+                peaks,
+                order: order.to_string(),
+                total_update: total_update.to_string(),
+            },
+        );
+    }
+    out
+}
+
+#[test]
+fn the_readmes_table_of_results_is_the_transcripts() {
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let transcript = readme
+        .split_once("What the first command prints:")
+        .and_then(|(_, a)| a.split_once("```text\n"))
+        .and_then(|(_, a)| a.split_once("```"))
+        .unwrap()
+        .0;
+    let lines = printed(transcript);
+    let table = readme
+        .split_once("| arm | published | `--preset paper` | `--preset matlab2013` |")
+        .expect("the README's table of results")
+        .1
+        .split("\n\n")
+        .next()
+        .unwrap();
+    let rows: Vec<Vec<&str>> = table
+        .lines()
+        .skip(2)
+        .map(|l| l.trim_matches('|').split(" | ").map(str::trim).collect())
+        .collect();
+    assert_eq!(rows.len(), 5, "{table}");
+    for (column, preset) in [(2, "paper"), (3, "matlab2013")] {
+        let line = |arm: &str| &lines[&(preset.to_string(), arm.to_string())];
+        let peak = |l: &Line, j: usize| {
+            let p = l.peaks.iter().find(|p| p.0 == j).unwrap();
+            format!("j{j} {} @ {}", p.1, p.2)
+        };
+        let largest = |l: &Line, but: Option<usize>| {
+            l.peaks
+                .iter()
+                .filter(|p| Some(p.0) != but)
+                .map(|p| p.1.clone())
+                .max_by(|a, b| a.parse::<f64>().unwrap().total_cmp(&b.parse::<f64>().unwrap()))
+                .unwrap()
+        };
+        let human = line("human");
+        let cell = rows[0][column];
+        for j in [1, 2, 3, 6] {
+            assert!(
+                cell.contains(&peak(human, j)),
+                "{preset}: '{cell}' lacks {}",
+                peak(human, j)
+            );
+        }
+        assert_eq!(rows[1][column], human.order, "{preset} human order");
+        let (equi, inverted) = (line("equidistant"), line("inverted_human"));
+        let cell = rows[2][column];
+        assert!(
+            cell.contains(&format!("largest {}", largest(equi, None))),
+            "{preset}: {cell}"
+        );
+        assert!(
+            cell.contains(&format!("order {}", equi.order)),
+            "{preset}: {cell}"
+        );
+        let cell = rows[3][column];
+        assert!(cell.contains(&peak(inverted, 6)), "{preset}: {cell}");
+        assert!(
+            cell.contains(&format!("others ≤ {}", largest(inverted, Some(6)))),
+            "{preset}: {cell}"
+        );
+        assert!(
+            cell.contains(&format!("order {}", inverted.order)),
+            "{preset}: {cell}"
+        );
+        assert_eq!(
+            rows[4][column],
+            format!("peaks @ {} (human)", human.total_update),
+            "{preset}"
+        );
+    }
+}
