@@ -437,3 +437,30 @@ fn the_readmes_table_of_results_is_the_transcripts() {
         );
     }
 }
+
+#[test]
+fn the_readme_states_the_rust_version_and_the_viewers_version_of_the_build() {
+    let manifest = std::fs::read_to_string(root().join("Cargo.toml")).unwrap();
+    let rust = manifest
+        .lines()
+        .find_map(|l| l.strip_prefix("rust-version = "))
+        .expect("Cargo.toml's rust-version")
+        .trim_matches('"');
+    let lock = std::fs::read_to_string(root().join("Cargo.lock")).unwrap();
+    let rerun = lock
+        .split("[[package]]")
+        .find(|p| p.contains("\nname = \"rerun\"\n"))
+        .and_then(|p| p.lines().find_map(|l| l.strip_prefix("version = ")))
+        .expect("rerun in Cargo.lock")
+        .trim_matches('"');
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let viewer = std::fs::read_to_string(root().join("src/guide/viewer.md")).unwrap();
+    assert!(
+        readme.contains(&format!("Rust {rust} or newer")),
+        "README: Rust {rust}"
+    );
+    for doc in [&readme, &viewer] {
+        assert!(doc.contains(&format!("cargo install rerun-cli --locked --version {rerun}")));
+        assert!(doc.contains(&format!("pip install rerun-sdk=={rerun}")));
+    }
+}
