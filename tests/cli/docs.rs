@@ -464,3 +464,29 @@ fn the_readme_states_the_rust_version_and_the_viewers_version_of_the_build() {
         assert!(doc.contains(&format!("pip install rerun-sdk=={rerun}")));
     }
 }
+
+#[test]
+fn the_robots_chapter_counts_the_test_robots_there_are() {
+    let count = std::fs::read_dir(root().join("urdf/robots"))
+        .unwrap()
+        .filter(|e| {
+            e.as_ref()
+                .unwrap()
+                .path()
+                .extension()
+                .is_some_and(|x| x == "urdf")
+        })
+        .count();
+    let words = [
+        "zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven",
+        "twelve",
+    ];
+    let word = words[count];
+    let mut capitalised = word.to_string();
+    capitalised[..1].make_ascii_uppercase();
+    let chapter = std::fs::read_to_string(root().join("src/guide/robots.md")).unwrap();
+    assert!(
+        chapter.contains(&format!("{capitalised} test robots")),
+        "robots.md should say '{capitalised} test robots' ({count} files in urdf/robots)"
+    );
+}

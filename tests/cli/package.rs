@@ -112,7 +112,7 @@ fn the_package_ships_the_source_the_guide_the_arms_and_the_licenses_only() {
         "urdf/robots/ur_like.urdf",
         "reference/authors-code-octave/human.mean",
         "examples/human_urdf.rs",
-        "docs/rerun_session_peak.png",
+        "docs/rerun_session.png",
         "docs/rerun_ur_like_upright.png",
         "docs/python_tour_relative.png",
         "docs/map.png",
