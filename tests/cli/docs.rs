@@ -373,9 +373,52 @@ fn the_readmes_table_of_results_is_the_transcripts() {
         .unwrap()
         .0;
     let lines = printed(transcript);
-    let table = readme
+    let science = std::fs::read_to_string(root().join("src/guide/science.md")).unwrap();
+    for doc in [&readme, &science] {
+        results_table_is_the_transcripts(doc, &lines);
+    }
+    // Every "value @ update" the science chapter's reading of the table
+    // quotes is the transcript's (or the paper's).
+    let reading = science
+        .split_once("### Reading the table")
+        .and_then(|(_, r)| r.split_once("\n### "))
+        .expect("the reading of the table")
+        .0;
+    let published: String = pdff::study::published::E1.iter().map(|e| e.statement).collect();
+    let words: Vec<&str> = reading.split_whitespace().collect();
+    let mut checked = 0;
+    for (i, w) in words.iter().enumerate() {
+        let w = w.trim_matches(|c: char| "(),;:".contains(c));
+        let (value, update) = if let Some((v, u)) = w.split_once('@') {
+            (v.to_string(), u.to_string())
+        } else if words.get(i + 1) == Some(&"@") {
+            let u = words
+                .get(i + 2)
+                .map_or("", |u| u.trim_matches(|c: char| !c.is_ascii_digit()));
+            (w.to_string(), u.to_string())
+        } else {
+            continue;
+        };
+        if value.parse::<f64>().is_err() || update.parse::<usize>().is_err() {
+            continue;
+        }
+        let ours = format!("{value}@{update}");
+        let theirs = format!("{value} @ {update}");
+        assert!(
+            transcript.contains(&ours) || published.contains(&theirs),
+            "science.md's reading of the table quotes {value} @ {update}, which neither the transcript nor the paper has"
+        );
+        checked += 1;
+    }
+    assert!(checked >= 10, "only {checked} numbers found in the reading");
+}
+
+/// The table of results in `doc` (README.md, science.md) against the
+/// transcript's numbers.
+fn results_table_is_the_transcripts(doc: &str, lines: &std::collections::BTreeMap<(String, String), Line>) {
+    let table = doc
         .split_once("| arm | published | `--preset paper` | `--preset matlab2013` |")
-        .expect("the README's table of results")
+        .expect("the table of results")
         .1
         .split("\n\n")
         .next()
