@@ -353,3 +353,13 @@ def test_live_viewing_saves_a_recording_or_says_how_to_get_it(tmp_path):
     assert study["rerun"].startswith("wrote ") and (tmp_path / "s.rrd").stat().st_size > 10_000
     with pytest.raises(pdff.ParameterError, match="save=PATH.rrd"):
         pdff.Session(human, (0, 0.85)).run(rerun="save=")
+
+
+def test_the_readmes_python_example_prints_what_the_readme_says():
+    readme = (ROOT / "README.md").read_text()
+    line = next(l for l in readme.splitlines() if l.startswith("print(record.lambdas.shape, record.final_error)"))
+    shape, error = line.split("#", 1)[1].strip().rsplit(" ", 1)
+    human = pdff.Morphology.paper("human")
+    record = pdff.Session(human, (0, 0.85), seed=1).run()
+    assert str(record.lambdas.shape) == shape
+    assert str(record.final_error).startswith(error.rstrip(".")), (record.final_error, error)
