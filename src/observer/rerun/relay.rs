@@ -160,20 +160,45 @@ impl Relay {
             if let (true, true, Some(deadline)) = (finishing && all_sent, status_connected(&sink), deadline) {
                 let left = deadline.saturating_duration_since(Instant::now());
                 let flushed = sink.flush_blocking(left);
+                let complete = {
+                    let mut state = self.shared.lock();
+                    match flushed {
+                        Ok(()) => state.messages.len() == sent,
+                        Err(e) => {
+                            if state.outcome == Outcome::Pending {
+                                state.outcome = Outcome::Failed(format!(
+                                    "the viewer at {} did not confirm: {e}",
+                                    self.url
+                                ));
+                            }
+                            self.shared.changed.notify_all();
+                            break;
+                        }
+                    }
+                };
+                if !complete {
+                    // More was logged during the flush: keep relaying.
+                    continue;
+                }
+                // rerun's flush only hands the messages to the gRPC stream;
+                // the viewer has them once it answers the stream, which the
+                // client waits for when it shuts down: dropping the sink
+                // (the viewer's answer can take longer than the deadline, and
+                // then `finish` reports the failure without waiting for it).
+                drop(sink);
                 let mut state = self.shared.lock();
                 if state.outcome == Outcome::Pending {
-                    state.outcome = match flushed {
-                        Ok(()) if state.messages.len() == sent => Outcome::Delivered,
-                        // More was logged during the flush: keep relaying.
-                        Ok(()) => Outcome::Pending,
-                        Err(e) => Outcome::Failed(format!("the viewer at {} did not confirm: {e}", self.url)),
+                    state.outcome = if state.messages.len() == sent {
+                        Outcome::Delivered
+                    } else {
+                        Outcome::Failed(format!(
+                            "more was logged after the viewer at {} took the recording",
+                            self.url
+                        ))
                     };
                 }
                 self.shared.changed.notify_all();
-                if state.outcome != Outcome::Pending {
-                    break;
-                }
-                continue;
+                return;
             }
             let state = self.shared.lock();
             if state.outcome == Outcome::Pending && state.messages.len() == sent {
