@@ -533,3 +533,75 @@ fn the_robots_chapter_counts_the_test_robots_there_are() {
         "robots.md should say '{capitalised} test robots' ({count} files in urdf/robots)"
     );
 }
+
+#[test]
+fn the_science_chapters_replication_table_is_what_ten_seeds_give() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_pdff"))
+        .args([
+            "reproduce",
+            "--seeds",
+            "1..10",
+            "--no-timings",
+            "-q",
+            "--out",
+            "r",
+        ])
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", text(&o).1);
+    let report = std::fs::read_to_string(dir.path().join("r/REPORT.md")).unwrap();
+    // The report's rows: | claim | preset | N of 10 seeds (P%) | verdict |
+    let mut held = std::collections::BTreeMap::new();
+    for line in report.lines() {
+        let cells: Vec<&str> = line.trim_matches('|').split(" | ").map(str::trim).collect();
+        if cells.len() == 4 && cells[2].ends_with("%)") && cells[2].contains(" of 10 seeds") {
+            let count = cells[2].split(" of ").next().unwrap().to_string();
+            held.insert((cells[0].to_string(), cells[1].to_string()), count);
+        }
+    }
+    assert!(held.len() >= 10, "{report}");
+    let science = std::fs::read_to_string(root().join("src/guide/science.md")).unwrap();
+    let table = science
+        .split_once("| claim | `--preset matlab2013` | `--preset paper` |")
+        .expect("the replication table")
+        .1
+        .split("\n\n")
+        .next()
+        .unwrap();
+    let mut checked = 0;
+    for row in table.lines().skip(2) {
+        let cells: Vec<&str> = row.trim_matches('|').split(" | ").map(str::trim).collect();
+        for (column, preset) in [(1, "matlab2013"), (2, "paper")] {
+            if let Some(count) = held.get(&(cells[0].to_string(), preset.to_string())) {
+                assert!(
+                    cells[column].starts_with(&format!("{count} of 10")),
+                    "science.md says '{}' for '{}' ({preset}); ten seeds give {count} of 10",
+                    cells[column],
+                    cells[0]
+                );
+                checked += 1;
+            }
+        }
+        if cells[0].starts_with("the total rises") {
+            for (arm, name) in [
+                ("human", "human"),
+                ("equidistant", "equidistant"),
+                ("inverted", "inverted"),
+            ] {
+                let claim = format!("{arm}: the total rises, peaks at 20-25, falls");
+                let paper = &held[&(claim.clone(), "paper".to_string())];
+                let code = &held[&(claim, "matlab2013".to_string())];
+                assert_eq!(code, "0", "the 2013 preset's total on the {name} arm");
+                assert!(
+                    cells[2].contains(&format!("{paper} of 10")),
+                    "{name}: {paper} of 10 in '{}'",
+                    cells[2]
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked >= 12, "only {checked} cells checked");
+}
