@@ -605,3 +605,47 @@ fn the_science_chapters_replication_table_is_what_ten_seeds_give() {
     }
     assert!(checked >= 12, "only {checked} cells checked");
 }
+
+#[test]
+fn the_science_chapters_ablation_numbers_are_what_pdff_ablate_writes() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_pdff"))
+        .args(["ablate", "-q", "--out", "a"])
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", text(&o).1);
+    let ablation = std::fs::read_to_string(dir.path().join("a/ablation/ABLATION.md")).unwrap();
+    let science = std::fs::read_to_string(root().join("src/guide/science.md")).unwrap();
+    let says = science
+        .split_once("What the ablation says")
+        .and_then(|(_, r)| r.split_once("The heat map of main effects"))
+        .expect("the reading of the ablation")
+        .0
+        .replace('−', "-");
+    let mut checked = 0;
+    for word in says.split(|c: char| c.is_whitespace() || "(),;:`".contains(c)) {
+        let number = word.trim_start_matches('-').trim_end_matches('.');
+        let is_decimal = number.contains('.') && number.parse::<f64>().is_ok();
+        if !is_decimal {
+            continue;
+        }
+        assert!(
+            ablation.contains(number),
+            "science.md's reading of the ablation quotes {number}, which ABLATION.md does not have"
+        );
+        checked += 1;
+    }
+    assert!(checked >= 25, "only {checked} numbers checked");
+    // The ranks of the full 2013 code and of the paper's text.
+    for (variant, rank) in [("`bcavnft` (2013 code)", "56"), ("`paper` (paper)", "91")] {
+        assert!(
+            ablation.contains(&format!("| {rank} | {variant} |")),
+            "{variant} is not rank {rank}"
+        );
+        assert!(
+            says.contains(&format!("{rank}th")) || says.contains(&format!("{rank}st")),
+            "science.md's rank {rank}"
+        );
+    }
+}
