@@ -82,3 +82,55 @@ fn the_guides_published_numbers_are_the_reports() {
         assert!(text.contains(&said), "presets.md lacks E3 {}: {said}", i.quantity);
     }
 }
+
+#[test]
+fn the_readmes_freeing_table_is_what_the_freeing_measure_gives() {
+    use pdff::analysis::freeing::{FreeingRule, bootstrap_freeing, freeing, freeing_index};
+    use pdff::study::{Experiment, Preset, StudyConfig};
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let rule = FreeingRule::default();
+    let mut rows = 0;
+    for (preset, label) in [(Preset::Matlab2013, "2013"), (Preset::Paper, "paper")] {
+        let mut config = StudyConfig::new(preset.config(), paper_targets(), 10, 1);
+        config.session.kinematics = pdff::sim::Kinematics::Analytic;
+        for arm in PaperArm::ALL {
+            let morphology = Morphology::paper(arm).unwrap();
+            let study = Experiment::new(&morphology, arm.name(), &config).run().unwrap();
+            let joints = freeing(&study.summary.mean_lambda, rule);
+            let mut freed: Vec<(usize, usize)> = joints
+                .iter()
+                .enumerate()
+                .filter_map(|(j, f)| f.freed_at.map(|u| (u, j + 1)))
+                .collect();
+            freed.sort();
+            let order = freed
+                .iter()
+                .map(|(u, j)| format!("j{j} ({u})"))
+                .collect::<Vec<_>>()
+                .join(", ");
+            let index = freeing_index(&joints);
+            let boot = bootstrap_freeing(&study.sessions, rule, 200, 1).unwrap();
+            let shown = if index.rank_correlation.is_finite() {
+                let [lo, hi] = boot.index.expect("an interval where the index is defined");
+                format!("{:+.2} [{lo:+.2}, {hi:+.2}]", index.rank_correlation).replace('-', "−")
+            } else {
+                "undefined".to_string()
+            };
+            let peaks = study
+                .summary
+                .order
+                .iter()
+                .map(usize::to_string)
+                .collect::<Vec<_>>()
+                .join(", ");
+            let name = arm.name().replace('_', " ");
+            let row = format!("| {name} | {label} | {peaks} | {order} | {shown} |");
+            assert!(
+                readme.contains(&row),
+                "the README's freeing table lacks the row\n{row}"
+            );
+            rows += 1;
+        }
+    }
+    assert_eq!(rows, 6);
+}
