@@ -649,3 +649,97 @@ fn the_science_chapters_ablation_numbers_are_what_pdff_ablate_writes() {
         );
     }
 }
+
+#[test]
+fn the_robots_chapters_dynamic_table_is_what_learn_gives() {
+    let chapter = std::fs::read_to_string(root().join("src/guide/robots.md")).unwrap();
+    let table = chapter
+        .split_once("| robot | reach (m) | target | final reach error | % of reach | saturated pairs | peaks (update, shoulder first) |")
+        .expect("the dynamic table")
+        .1
+        .split("\n\n")
+        .next()
+        .unwrap();
+    let arms: [(&str, &str, &[&str]); 6] = [
+        (
+            "UR-like",
+            "ur_like.urdf",
+            &["--joints", "shoulder_lift_joint,elbow_joint,wrist_1_joint"],
+        ),
+        (
+            "Panda-like",
+            "panda_like.urdf",
+            &["--joints", "panda_joint2,panda_joint4,panda_joint6"],
+        ),
+        (
+            "iiwa-like",
+            "iiwa_like.urdf",
+            &["--joints", "joint2,joint4,joint6"],
+        ),
+        ("acrobot", "acrobot.urdf", &[]),
+        ("rrbot", "rrbot.urdf", &[]),
+        ("double pendulum", "double_pendulum.urdf", &[]),
+    ];
+    let dir = tempfile::tempdir().unwrap();
+    let mut checked = 0;
+    for row in table.lines().skip(1) {
+        let cells: Vec<&str> = row.trim_matches('|').split(" | ").map(str::trim).collect();
+        let Some((_, file, joints)) = arms.iter().find(|(name, _, _)| cells[0].starts_with(name)) else {
+            continue;
+        };
+        let target = cells[2].trim_matches(|c| c == '(' || c == ')').replace(", ", ",");
+        let csv = dir.path().join(format!("{file}.csv"));
+        let urdf = root().join("urdf/robots").join(file);
+        let mut args = vec!["learn", "--urdf", urdf.to_str().unwrap()];
+        args.extend(joints.iter());
+        args.extend([
+            "--mode",
+            "dynamic",
+            "--gravity-compensation",
+            "--seed",
+            "1",
+            "-q",
+            "--target",
+        ]);
+        args.push(&target);
+        args.extend(["--out", csv.to_str().unwrap()]);
+        let o = pdff(&args);
+        let (out, err) = text(&o);
+        assert!(o.status.success(), "{err}");
+        let error = out
+            .split_once("reach error ")
+            .unwrap()
+            .1
+            .split(',')
+            .next()
+            .unwrap();
+        assert_eq!(error, cells[3], "{}: final reach error", cells[0]);
+        let saturated = out.split_once("torque saturation: ").unwrap().1;
+        let (count, pairs) = cells[5].split_once(" of ").unwrap();
+        assert!(
+            saturated.starts_with(&format!("{count} of the final movement's {pairs} ")),
+            "{}: saturation '{saturated}' against '{}'",
+            cells[0],
+            cells[5]
+        );
+        // Each joint's λ peak, from the CSV's lambda_J columns.
+        let text_csv = std::fs::read_to_string(&csv).unwrap();
+        let mut lines = text_csv.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let rows: Vec<Vec<f64>> = lines
+            .map(|l| l.split(',').map(|v| v.parse().unwrap_or(f64::NAN)).collect())
+            .collect();
+        let peaks: Vec<String> = header
+            .iter()
+            .enumerate()
+            .filter(|(_, h)| h.starts_with("lambda_") && **h != "lambda_total")
+            .map(|(c, _)| {
+                let best = rows.iter().max_by(|a, b| a[c].total_cmp(&b[c])).unwrap();
+                format!("{}", best[0] as usize)
+            })
+            .collect();
+        assert_eq!(peaks.join(", "), cells[6], "{}: peaks", cells[0]);
+        checked += 1;
+    }
+    assert_eq!(checked, 6);
+}
