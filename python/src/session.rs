@@ -8,7 +8,7 @@ use pyo3::types::PyDict;
 
 use pdff::analysis::movement;
 use pdff::error::{Error, ObserverError};
-use pdff::learn::{Cost, DEFAULT_TARGET, Target, TargetFrame};
+use pdff::learn::{Cost, Target, TargetFrame};
 use pdff::optim::{Flow, Observer, UpdateState};
 use pdff::reproduce::plan::{ArmChoice, LearnPlan, Learning};
 use pdff::study::{SessionOptions, SessionRecord};
@@ -96,10 +96,7 @@ impl PySession {
         crate::options::set_mode(&mut options, mode)?;
         let mut plan = LearnPlan::default();
         plan.arm = ArmChoice::Given(Box::new(morphology.inner.clone()));
-        plan.target = match target {
-            Some((x, y)) => Target::new([x, y], frame.unwrap_or(TargetFrame::Plane)),
-            None => Target::new(DEFAULT_TARGET, frame.unwrap_or(TargetFrame::Task)),
-        };
+        plan.target = Target::requested(target.map(|(x, y)| [x, y]), frame);
         plan.seed = seed;
         plan.session = crate::options::session_options(options, overrides)?;
         // Checks the target and the arm now, not at run().

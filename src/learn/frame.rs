@@ -181,6 +181,18 @@ impl Target {
         Self { at, frame }
     }
 
+    /// The target a request names: `at` in `frame`, where an explicit
+    /// target's frame is the plane unless given, and without `at`
+    /// [`DEFAULT_TARGET`] in `frame`, the task frame unless given (what
+    /// `pdff learn --target --target-frame` and Python's `target=`,
+    /// `target_frame=` mean).
+    pub fn requested(at: Option<[f64; 2]>, frame: Option<TargetFrame>) -> Self {
+        match at {
+            Some(at) => Self::new(at, frame.unwrap_or(TargetFrame::Plane)),
+            None => Self::new(DEFAULT_TARGET, frame.unwrap_or(TargetFrame::Task)),
+        }
+    }
+
     /// The target in plane coordinates (m) for the arm whose frame is
     /// `frame`.
     pub fn in_plane(&self, frame: &TaskFrame) -> [f64; 2] {

@@ -150,6 +150,25 @@ fn a_target_on_the_rest_line_is_warned_about_and_the_default_one_is_not() {
     );
     assert!(learning.target[1].abs() < 1e-12, "{:?}", learning.target);
     assert!(learning.notices().is_empty(), "{:?}", learning.notices());
+    // What a request means: a given target is in the plane unless told,
+    // the default one in the task frame unless told.
+    use pdff::learn::{DEFAULT_TARGET, Target, TargetFrame};
+    assert_eq!(
+        Target::requested(None, None),
+        Target::new(DEFAULT_TARGET, TargetFrame::Task)
+    );
+    assert_eq!(
+        Target::requested(None, Some(TargetFrame::Plane)),
+        Target::new(DEFAULT_TARGET, TargetFrame::Plane)
+    );
+    assert_eq!(
+        Target::requested(Some([1.0, 2.0]), None),
+        Target::new([1.0, 2.0], TargetFrame::Plane)
+    );
+    assert_eq!(
+        Target::requested(Some([1.0, 2.0]), Some(TargetFrame::Task)),
+        Target::new([1.0, 2.0], TargetFrame::Task)
+    );
     // A plane target straight above the base: on the rest line.
     plan.target = pdff::learn::Target::new([0.0, 1.11], pdff::learn::TargetFrame::Plane);
     let notices = plan.resolve().unwrap().notices();

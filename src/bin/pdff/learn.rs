@@ -6,7 +6,7 @@ use anyhow::Result;
 use clap::Args;
 
 use pdff::error::ObserverError;
-use pdff::learn::{Cost, DEFAULT_TARGET, Target, TargetFrame};
+use pdff::learn::{Cost, Target, TargetFrame};
 use pdff::model::Note;
 use pdff::optim::{Flow, Observer, UpdateState};
 use pdff::output::{rounded, write_session_csv};
@@ -69,11 +69,7 @@ impl LearnArgs {
             p.arm = ArmChoice::File(path.clone());
         }
         p.loader = self.urdf_options.loader();
-        let frame = self.target_frame.map(TargetFrame::from);
-        p.target = match self.target {
-            Some(at) => Target::new(at, frame.unwrap_or(TargetFrame::Plane)),
-            None => Target::new(DEFAULT_TARGET, frame.unwrap_or(TargetFrame::Task)),
-        };
+        p.target = Target::requested(self.target, self.target_frame.map(TargetFrame::from));
         p.seed = self.seed;
         p.session = session_options(
             Some(&self.preset),
