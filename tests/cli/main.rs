@@ -10,6 +10,7 @@ mod bad_input;
 mod docs;
 mod dynamic;
 mod guide;
+mod guide_numbers;
 mod helpers;
 mod inspect;
 mod learn;
