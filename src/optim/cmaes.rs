@@ -44,6 +44,52 @@ use crate::optim::weighting::{Weighting, rank_weight, weigh_into};
 /// covariance and eigenvectors are dense `n x n` matrices.
 pub const MAX_DIMENSION: usize = 2_000;
 
+/// CMA-ES's rank-μ learning rate `c_μ` for `dimension` weights and `K =
+/// samples` (Hansen's default, with the rank weights of the `K / 2` best);
+/// e.g. 0.0080 for the paper's 6 joints x 5 basis functions and `K = 20`.
+pub fn rank_mu_rate(dimension: usize, samples: usize) -> f64 {
+    Constants::new(dimension, samples).c_mu
+}
+
+/// How CMA-ES departs from its defaults: the variants that separate what
+/// it shares with PI^BB from what it does not. The default is CMA-ES
+/// proper.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+#[non_exhaustive]
+pub struct CmaEsOptions {
+    /// One covariance per joint, as PI^BB's: the entries between two
+    /// joints' weights are set to 0 after every update.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub blocks: bool,
+    /// The rank-μ learning rate `c_μ` instead of the default (in (0, 1]);
+    /// the rank-one rate `c_1` is lowered to `1 − c_μ` when it would
+    /// exceed it (at 1: no rank-one update, the covariance is the weighted
+    /// spread of the samples around the old mean, as in PI^BB).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rank_mu_rate: Option<f64>,
+    /// Keep the step size `σ` at its start (no cumulative step-size
+    /// adaptation).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub fixed_step_size: bool,
+}
+
+impl CmaEsOptions {
+    /// `true` for CMA-ES proper (left out of serialised configurations).
+    pub fn is_default(&self) -> bool {
+        *self == Self::default()
+    }
+
+    /// Checks the rank-μ rate.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        if let Some(r) = self.rank_mu_rate
+            && !(r.is_finite() && r > 0.0 && r <= 1.0)
+        {
+            return Err(ParameterError::new("rank_mu_rate", r, "must be in (0, 1]"));
+        }
+        Ok(())
+    }
+}
+
 /// The strategy's constants, fixed by the dimension and `K`.
 #[derive(Debug, Clone, Copy)]
 struct Constants {
@@ -91,6 +137,7 @@ impl Constants {
 pub struct CmaEs {
     samples: usize,
     n_basis: usize,
+    options: CmaEsOptions,
     constants: Constants,
     mean: Vec<f64>,
     sigma: f64,
@@ -154,14 +201,32 @@ impl CmaEs {
         n_joints: usize,
         n_basis: usize,
     ) -> Result<Self, ParameterError> {
+        Self::with_options(samples, lambda_init, n_joints, n_basis, CmaEsOptions::default())
+    }
+
+    /// [`CmaEs::new`] departing from CMA-ES proper as `options` say.
+    pub fn with_options(
+        samples: usize,
+        lambda_init: f64,
+        n_joints: usize,
+        n_basis: usize,
+        options: CmaEsOptions,
+    ) -> Result<Self, ParameterError> {
         check_samples(samples)?;
         positive("lambda_init", lambda_init)?;
+        options.validate()?;
         check_dimensions(n_joints, n_basis, samples, MAX_DIMENSION)?;
         let n = n_joints * n_basis;
+        let mut constants = Constants::new(n, samples);
+        if let Some(rate) = options.rank_mu_rate {
+            constants.c_mu = rate;
+            constants.c_1 = constants.c_1.min(1.0 - rate);
+        }
         let mut es = Self {
             samples,
             n_basis,
-            constants: Constants::new(n, samples),
+            options,
+            constants,
             mean: vec![0.0; n],
             sigma: lambda_init.sqrt(),
             c: DMatrix::identity(n, n),
@@ -346,7 +411,19 @@ impl AskTell for CmaEs {
         self.c.ger(c_1, &self.p_c, &self.p_c, 1.0);
         *rank_mu *= c_mu;
         self.c += &*rank_mu;
-        self.sigma *= ((c_sigma / d_sigma) * (norm / chi_n - 1.0)).exp();
+        if self.options.blocks {
+            let b = self.n_basis;
+            for j in 0..n {
+                for i in 0..n {
+                    if i / b != j / b {
+                        self.c[(i, j)] = 0.0;
+                    }
+                }
+            }
+        }
+        if !self.options.fixed_step_size {
+            self.sigma *= ((c_sigma / d_sigma) * (norm / chi_n - 1.0)).exp();
+        }
         self.decompose();
         self.refresh_joints();
         Ok(())

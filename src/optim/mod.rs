@@ -29,7 +29,7 @@ mod samples;
 mod search;
 mod weighting;
 
-pub use cmaes::{CmaEs, MAX_DIMENSION};
+pub use cmaes::{CmaEs, CmaEsOptions, MAX_DIMENSION, rank_mu_rate};
 pub use distribution::{Bounds, DEFAULT_FLOOR, JointDistribution};
 pub use pibb::{
     CovarianceForm, CovarianceUpdate, DEFAULT_H, DEFAULT_LAMBDA_INIT, DEFAULT_SAMPLES, MAX_SAMPLES,

@@ -115,6 +115,23 @@ pub struct PiBBConfig {
     /// fingerprints of PI^BB studies do not change.
     #[serde(default, skip_serializing_if = "CovarianceUpdate::is_default")]
     pub covariance_update: CovarianceUpdate,
+    /// How much of the re-estimated covariance an update takes, `α` in
+    /// `C ← (1 − α) C + α Ĉ` (in (0, 1]; PI^BB's 1: the estimate replaces
+    /// the covariance). Below 1 it is CMA-ES's rank-μ learning rate on
+    /// PI^BB's per-joint covariances; with [`CovarianceUpdate::Fixed`] it
+    /// has no effect. Left out of the serialised form at 1, so that the
+    /// fingerprints of PI^BB studies do not change.
+    #[serde(default = "full_rate", skip_serializing_if = "is_full_rate")]
+    pub covariance_rate: f64,
+}
+
+/// PI^BB's covariance learning rate: the estimate replaces the covariance.
+fn full_rate() -> f64 {
+    1.0
+}
+
+fn is_full_rate(rate: &f64) -> bool {
+    *rate == 1.0
 }
 
 impl Default for PiBBConfig {
@@ -127,6 +144,7 @@ impl Default for PiBBConfig {
             bounds: Bounds::default(),
             mean_as_first_sample: false,
             covariance_update: CovarianceUpdate::AboutOldMean,
+            covariance_rate: 1.0,
         }
     }
 }
@@ -151,6 +169,14 @@ impl PiBBConfig {
                     "the ceiling must be >= the floor `lambda_min`",
                 ));
             }
+        }
+        let rate = self.covariance_rate;
+        if !(rate.is_finite() && rate > 0.0 && rate <= 1.0) {
+            return Err(ParameterError::new(
+                "covariance_rate",
+                rate,
+                "must be in (0, 1]: the share of the new estimate an update takes",
+            ));
         }
         match self.weighting {
             Weighting::PiBB { h } => positive("h", h)?,
@@ -304,6 +330,9 @@ struct Workspace {
     weights: Vec<f64>,
     /// The means before an update that re-centres the covariance.
     old_mean: Vec<f64>,
+    /// The covariances before an update that blends them with the
+    /// estimate (a covariance rate below 1), joint after joint.
+    old_covariance: Vec<f64>,
 }
 
 impl PiBB {
@@ -320,6 +349,7 @@ impl PiBB {
             order: Vec::with_capacity(config.samples),
             weights: Vec::with_capacity(config.samples),
             old_mean: Vec::new(),
+            old_covariance: Vec::new(),
         };
         let diagonal = config.covariance == CovarianceForm::Diagonal;
         let mut joints = vec![JointDistribution::isotropic(n_basis, config.lambda_init); n_joints];
@@ -467,6 +497,15 @@ impl PiBB {
         if recentre {
             self.work.old_mean.clone_from(&self.mean);
         }
+        let rate = self.config.covariance_rate;
+        let blend = rate < 1.0 && self.config.covariance_update != CovarianceUpdate::Fixed;
+        if blend {
+            let old = &mut self.work.old_covariance;
+            old.clear();
+            for joint in &self.joints {
+                old.extend_from_slice(joint.covariance.as_slice());
+            }
+        }
         let (joints, means) = (&mut self.joints[..], &mut self.mean[..]);
         match self.n_basis {
             2 => accumulate::<2, _>(joints, means, samples, weights, diagonal),
@@ -491,6 +530,18 @@ impl PiBB {
                 for joint in &mut self.joints {
                     joint.covariance.fill_with_identity();
                     joint.covariance *= self.config.lambda_init;
+                }
+            }
+        }
+        if blend {
+            let size = self.n_basis * self.n_basis;
+            for (joint, old) in self
+                .joints
+                .iter_mut()
+                .zip(self.work.old_covariance.chunks_exact(size))
+            {
+                for (c, &o) in joint.covariance.as_mut_slice().iter_mut().zip(old) {
+                    *c = (1.0 - rate) * o + rate * *c;
                 }
             }
         }

@@ -14,7 +14,9 @@ use crate::error::{Error, ObserverError, ParameterError};
 use crate::learn::distance;
 use crate::learn::{Cost, CostConfig, DynamicRollout, Policy, PolicyConfig, Rollout, Task};
 use crate::model::Morphology;
-use crate::optim::{AskTell, CmaEs, Evaluation, Flow, Observer, PiBB, PiBBConfig, Problem, UpdateState, run};
+use crate::optim::{
+    AskTell, CmaEs, CmaEsOptions, Evaluation, Flow, Observer, PiBB, PiBBConfig, Problem, UpdateState, run,
+};
 use crate::sim::{Arm, DynamicArm, DynamicsConfig, Kinematics, check_inertia};
 use crate::study::exploration::relative_exploration;
 use crate::study::seeds::rng_from_seed;
@@ -90,6 +92,10 @@ pub struct SessionConfig {
     /// PI^BB (default) or CMA-ES.
     #[serde(default, skip_serializing_if = "Algorithm::is_default")]
     pub algorithm: Algorithm,
+    /// How CMA-ES departs from CMA-ES proper (with [`Algorithm::CmaEs`]
+    /// only; left out of serialised configurations at its default).
+    #[serde(default, skip_serializing_if = "CmaEsOptions::is_default")]
+    pub cmaes: CmaEsOptions,
 }
 
 impl Default for SessionConfig {
@@ -102,6 +108,7 @@ impl Default for SessionConfig {
             kinematics: Kinematics::Rapier,
             mode: Mode::Kinematic,
             algorithm: Algorithm::PiBB,
+            cmaes: CmaEsOptions::default(),
         }
     }
 }
@@ -113,6 +120,7 @@ impl SessionConfig {
         self.policy.timing.validate()?;
         self.cost.validate()?;
         self.optimizer.validate()?;
+        self.cmaes.validate()?;
         if self.updates == 0 {
             return Err(ParameterError::new("updates", 0, "need at least one update"));
         }
@@ -375,7 +383,8 @@ impl<'a> Session<'a> {
                 self.run_optimizer(optimizer, rollout, observers, terminal_tip)
             }
             Algorithm::CmaEs => {
-                let optimizer = CmaEs::new(o.samples, o.lambda_init, joints, basis)?;
+                let optimizer =
+                    CmaEs::with_options(o.samples, o.lambda_init, joints, basis, self.config.cmaes)?;
                 self.run_optimizer(optimizer, rollout, observers, terminal_tip)
             }
         }
