@@ -18,6 +18,10 @@
 //!   that small bumps above the uniform share cannot fool.
 //! * `mechanism.rs`: sensitivity as the explanation, the rank correlation
 //!   of E2's sensitivity and the freeing order, per arm and pooled.
+//! * `covariance.rs`: the covariance update as the variable (`pdff
+//!   mechanism`), its centre crossed with its learning rate.
+//! * `robots.rs`: real physics on real robots (`pdff robots`), each robot
+//!   kinematic and dynamic under gravity.
 //! * `optimizers.rs`: the optimizer as a variable, PI^BB beside CMA-ES, the
 //!   cross-entropy method and a fixed-σ control.
 //!
@@ -27,6 +31,7 @@ pub mod ablation;
 mod analyses;
 mod claims;
 mod compare;
+pub mod covariance;
 mod dtw;
 pub mod freeing;
 mod illustration;
@@ -35,6 +40,7 @@ pub mod mechanism;
 mod movements;
 pub mod optimizers;
 mod replication;
+pub mod robots;
 mod sensitivity;
 pub mod sweep;
 mod variance;

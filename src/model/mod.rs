@@ -11,7 +11,9 @@
 //!   completes what urdf-rs requires.
 //! * `selection.rs`: [`Selection`] (which sub-chain), [`Note`] (what was
 //!   assumed), [`LoadInfo`], the bounded reading of files.
-//! * [`planar_arm_urdf`] (`generate.rs`) and [`PaperArm`] (`paper_arm.rs`).
+//! * [`planar_arm_urdf`] (`generate.rs`) and [`PaperArm`] (`paper_arm.rs`);
+//!   [`ExampleRobot`] (`example_robot.rs`): the robots of `urdf/robots/`,
+//!   compiled in.
 //! * `shapes.rs`: the URDF's visual (or collision) shapes of every link,
 //!   for viewers ([`LinkShape`]).
 //! * `meshes.rs`: the mesh files those shapes name, found without ROS
@@ -20,6 +22,7 @@
 //!
 //! The lowest layer above the foundation: it imports only `crate::error`.
 
+mod example_robot;
 mod generate;
 mod loader;
 mod meshes;
@@ -30,6 +33,7 @@ mod shapes;
 mod urdf;
 mod urdf_xml;
 
+pub use example_robot::ExampleRobot;
 pub use generate::{checked_planar_arm_urdf, planar_arm_urdf};
 pub use loader::Loader;
 pub use meshes::MAX_MESH_BYTES;

@@ -7,6 +7,8 @@
 //!   sections beyond the paper (the authors' code, seeds, ablation, sweep).
 //! * `emergence.rs`: "Where PDFF emerges", the morphology map's table and
 //!   the optimizer comparison's.
+//! * `mechanism.rs`, `robots.rs`: the mechanism and robots studies' tables,
+//!   figure data and text.
 //! * `figures/`: SVG figures of plain data, a module per topic;
 //!   `palette.rs`: the colours the figures and the rerun viewer share.
 //! * `numbers.rs`: [`rounded`], numbers as shown in figures and text.
@@ -21,8 +23,10 @@ pub(crate) mod emergence;
 pub(crate) mod figures;
 mod json;
 pub(crate) mod markdown;
+pub(crate) mod mechanism;
 mod numbers;
 pub mod palette;
+pub(crate) mod robots;
 pub(crate) mod robustness;
 mod write;
 
@@ -30,7 +34,9 @@ pub(crate) use csv::{ablation_effects_csv, ablation_variants_csv, map_csv, optim
 pub use csv::{curves_csv, interactions_csv, motion_csv, sensitivity_csv, session_csv, sessions_csv};
 pub use json::summary_json;
 pub(crate) use markdown::{dynamic_comparison_markdown, report_markdown};
+pub(crate) use mechanism::{mechanism_csv, mechanism_markdown, mechanism_svg};
 pub use numbers::rounded;
+pub(crate) use robots::{robots_csv, robots_markdown, robots_svg};
 pub use robustness::index_text;
 pub(crate) use write::write_result;
 pub use write::{write_analyses, write_motion_csv, write_session_csv, write_urdf};

@@ -21,7 +21,9 @@ use crate::output::write_result;
 use crate::reproduce::engine::{Group, Tally, Work};
 use crate::reproduce::folder::{pieces_record, stored_piece};
 use crate::sim::Arm;
-use crate::study::{CurveStats, Experiment, StudyConfig, StudyObserver, StudyRecord, canonical_json, fnv1a};
+use crate::study::{
+    CurveStats, Experiment, StudyConfig, StudyObserver, StudyRecord, canonical_json, fnv1a, median,
+};
 
 /// One arm of a family: generated from its URDF text, or given (one of
 /// the arms a sweep marks beside its family).
@@ -128,8 +130,9 @@ impl<F: Family> Work for F {
             rule: self.rule(),
             resume,
             dir: &dir,
+            outcomes: false,
         };
-        let (studied, stored) = study.arm(&arm.name, &morphology, observer)?;
+        let (studied, stored) = study.arm(&arm.name, &arm.name, &morphology, observer)?;
         Ok(((morphology, studied), stored))
     }
 
@@ -175,6 +178,17 @@ pub(crate) struct StudiedArm {
     pub index_interval: Option<[f64; 2]>,
     /// The fraction of resamples where it is defined.
     pub index_defined: f64,
+    /// How well its sessions reached (kept when the study asks for it).
+    pub outcome: Option<ArmOutcome>,
+}
+
+/// How well an arm's sessions reached their targets.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct ArmOutcome {
+    /// The fraction of sessions whose final mean reaches the target.
+    pub reached: f64,
+    /// The median final distance to the target, as a share of the reach.
+    pub median_error: f64,
 }
 
 /// What the family's tables show of one studied arm.
@@ -213,6 +227,9 @@ struct Stored {
     mean_lambda: Vec<Vec<u64>>,
     index_interval: Option<[u64; 2]>,
     index_defined: u64,
+    /// Reached fraction and median error share, when kept.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    outcome: Option<[u64; 2]>,
 }
 
 /// What the family's arms are studied with.
@@ -228,20 +245,25 @@ pub(crate) struct FamilyStudy<'a> {
     pub resume: bool,
     /// The family's folder (arms in `dir/arms/`).
     pub dir: &'a Path,
+    /// Keep how well each arm's sessions reached ([`StudiedArm::outcome`]).
+    pub outcomes: bool,
 }
 
 impl FamilyStudy<'_> {
-    /// `name`'s study: read from `dir/arms/` when resuming and stored
-    /// there under the same fingerprint (`true`), else run and stored.
+    /// `name`'s study (the name fixes its sessions' seeds), kept as
+    /// `dir/arms/FILE.json`: read from there when resuming and stored
+    /// under the same fingerprint (`true`), else run and stored.
     pub fn arm(
         &self,
+        file: &str,
         name: &str,
         morphology: &Morphology,
         observer: &dyn StudyObserver,
     ) -> Result<(StudiedArm, bool), Error> {
         let fingerprint = self.fingerprint(name, morphology)?;
-        let file = self.dir.join("arms").join(format!("{name}.json"));
-        let stored = stored_piece::<Stored>(self.resume, &file).filter(|st| st.fingerprint == fingerprint);
+        let file = self.dir.join("arms").join(format!("{file}.json"));
+        let stored = stored_piece::<Stored>(self.resume, &file)
+            .filter(|st| st.fingerprint == fingerprint && st.outcome.is_some() == self.outcomes);
         if let Some(st) = stored {
             let bits = |v: &[u64]| v.iter().map(|&b| f64::from_bits(b)).collect::<Vec<f64>>();
             return Ok((
@@ -249,6 +271,10 @@ impl FamilyStudy<'_> {
                     mean_lambda: st.mean_lambda.iter().map(|l| bits(l)).collect(),
                     index_interval: st.index_interval.map(|i| i.map(f64::from_bits)),
                     index_defined: f64::from_bits(st.index_defined),
+                    outcome: st.outcome.map(|[r, e]| ArmOutcome {
+                        reached: f64::from_bits(r),
+                        median_error: f64::from_bits(e),
+                    }),
                 },
                 true,
             ));
@@ -258,10 +284,22 @@ impl FamilyStudy<'_> {
             .observer(observer)
             .run()?;
         let boot = ArmFreeing::of(&study, self.rule, self.config.seed)?.bootstrap;
+        let outcome = self.outcomes.then(|| {
+            let mut errors: Vec<f64> = study
+                .sessions
+                .iter()
+                .map(|s| s.final_error / study.reach)
+                .collect();
+            ArmOutcome {
+                reached: study.summary.reached,
+                median_error: median(&mut errors),
+            }
+        });
         let arm = StudiedArm {
             mean_lambda: study.summary.mean_lambda,
             index_interval: boot.index,
             index_defined: boot.index_defined,
+            outcome,
         };
         let stored = Stored {
             fingerprint,
@@ -272,6 +310,9 @@ impl FamilyStudy<'_> {
                 .collect(),
             index_interval: arm.index_interval.map(|i| i.map(f64::to_bits)),
             index_defined: arm.index_defined.to_bits(),
+            outcome: arm
+                .outcome
+                .map(|o| [o.reached.to_bits(), o.median_error.to_bits()]),
         };
         let json = serde_json::to_string(&stored).map_err(crate::error::OutputError::from)?;
         write_result(&file, &(json + "\n"))?;

@@ -16,6 +16,10 @@
 //!   paper-vs-code switches; `family.rs`: a family of generated arms, the
 //!   core that `sweep.rs` ([`Sweep`]) and `map.rs` ([`Map`]) share;
 //!   `emergence.rs`: [`Emergence`], "Where PDFF emerges" in `pdff paper`.
+//! * `cells.rs`: a study of arm studies under several configurations, the
+//!   core of `mechanism.rs` ([`Mechanism`], the covariance update's centre
+//!   crossed with its learning rate) and `robots.rs` ([`Robots`], each robot
+//!   kinematic and dynamic under gravity).
 //! * `outcome.rs`: [`Outcome`], a whole study's result or one shard's work;
 //!   `folder.rs`: what a run may do with a folder that holds a study
 //!   already, alone or as one of several shards sharing the folder.
@@ -24,14 +28,17 @@
 //! nothing below imports it.
 
 mod ablate;
+mod cells;
 mod emergence;
 mod engine;
 mod family;
 mod folder;
 mod map;
+mod mechanism;
 mod outcome;
 mod paper;
 pub mod plan;
+mod robots;
 mod run;
 mod seed_study;
 mod sweep;
@@ -39,11 +46,13 @@ mod sweep;
 pub use ablate::{Ablated, Ablation, ablate};
 pub use emergence::{Emerged, Emergence};
 pub use map::{MAX_JOINTS, Map, Mapped, map};
+pub use mechanism::{Mechanised, Mechanism, mechanism};
 pub use outcome::{Outcome, ShardPart, ShardReport};
 pub use paper::reproduce;
 pub use plan::{
-    AblationPlan, AnalysisPlan, ArmChoice, Arms, Folder, LearnPlan, MapPlan, PaperPlan, SimulatePlan,
-    StudyPlan, SweepPlan,
+    AblationPlan, AnalysisPlan, ArmChoice, Arms, Folder, LearnPlan, MapPlan, MechanismPlan, PaperPlan,
+    RobotsPlan, SimulatePlan, StudyPlan, SweepPlan,
 };
+pub use robots::{Robots, RobotsStudied, StudiedRobot, robots};
 pub use run::{Extent, MAX_SEEDS, PAPER_DRAWS, PAPER_SEEDS, PlannedRun, Reproduced, Reproduction};
 pub use sweep::{Sweep, Swept, sweep};

@@ -105,11 +105,47 @@ pub fn reproduce(r: &Reproduction, observer: &dyn StudyObserver) -> Result<Outco
         extra.push_str(&emerged.markdown);
         done.emergence = Some(emerged);
     }
+    if matches!(r.extent, Extent::Paper { .. }) {
+        extra.push('\n');
+        extra.push_str(&later_studies(&r.out));
+    }
     if !extra.is_empty() {
         done.report_text.push_str(&extra);
         write_result(&done.report, &done.report_text)?;
     }
     Ok(Outcome::Complete(done))
+}
+
+/// The sections of the studies `pdff paper` leaves to their own commands
+/// (the mechanism study, the robots study): each one's text when it was
+/// run into the same folder, else the command that adds it.
+fn later_studies(out: &std::path::Path) -> String {
+    let mut s = String::new();
+    for (folder, file, command, what) in [
+        (
+            "mechanism",
+            "MECHANISM.md",
+            "pdff mechanism",
+            "why PDFF emerges (the covariance update's centre and learning rate)",
+        ),
+        (
+            "robots",
+            "ROBOTS.md",
+            "pdff robots",
+            "real physics on real robots (each robot kinematic and dynamic under gravity)",
+        ),
+    ] {
+        match std::fs::read_to_string(out.join(folder).join(file)) {
+            Ok(text) => {
+                s.push_str(&text);
+                s.push('\n');
+            }
+            Err(_) => s.push_str(&format!(
+                "The study of {what} is not in this folder: run `{command}` into it, and a later `pdff paper` into the same folder includes its section here.\n\n"
+            )),
+        }
+    }
+    s
 }
 
 /// What the optimisation study's pieces are, in a shard's report.

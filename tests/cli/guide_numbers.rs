@@ -483,3 +483,60 @@ fn the_robots_chapters_dynamic_table_is_what_learn_gives() {
     }
     assert_eq!(checked, 6);
 }
+
+/// The text between `begin` and `end` in `text` (markers left out).
+fn between<'a>(text: &'a str, begin: &str, end: &str) -> Option<&'a str> {
+    let start = text.find(begin)? + begin.len();
+    let stop = start + text[start..].find(end)?;
+    Some(&text[start..stop])
+}
+
+/// Runs `pdff ARGS -q --out r` in a fresh folder and returns the summary
+/// block of `r/REPORT` between `begin` and `end`; then checks that the
+/// science chapter holds the same block (rewriting it instead with
+/// PDFF_WRITE_GUIDE=1).
+fn the_science_chapter_holds(args: &[&str], report: &str, begin: &str, end: &str) {
+    let dir = tempfile::tempdir().unwrap();
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_pdff"))
+        .args(args)
+        .args(["-q", "--out", "r"])
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", text(&o).1);
+    let written = std::fs::read_to_string(dir.path().join("r").join(report)).unwrap();
+    let block = between(&written, begin, end).unwrap_or_else(|| panic!("{report} has no summary"));
+    let path = root().join("src/guide/science.md");
+    let science = std::fs::read_to_string(&path).unwrap();
+    let shown = between(&science, begin, end).unwrap_or_else(|| panic!("science.md has no {begin}"));
+    if std::env::var_os("PDFF_WRITE_GUIDE").is_some() {
+        let start = science.find(begin).unwrap() + begin.len();
+        let stop = start + shown.len();
+        std::fs::write(&path, format!("{}{block}{}", &science[..start], &science[stop..])).unwrap();
+        return;
+    }
+    assert_eq!(
+        shown, block,
+        "science.md's copy of {report}'s summary differs from a fresh run; PDFF_WRITE_GUIDE=1 cargo test --test cli guide_numbers:: rewrites it"
+    );
+}
+
+#[test]
+fn the_science_chapters_mechanism_table_is_what_pdff_mechanism_writes() {
+    the_science_chapter_holds(
+        &["mechanism"],
+        "mechanism/MECHANISM.md",
+        "<!-- mechanism summary: pdff mechanism -->\n",
+        "<!-- end of mechanism summary -->",
+    );
+}
+
+#[test]
+fn the_science_chapters_robots_table_is_what_pdff_robots_writes() {
+    the_science_chapter_holds(
+        &["robots"],
+        "robots/ROBOTS.md",
+        "<!-- robots summary: pdff robots -->\n",
+        "<!-- end of robots summary -->",
+    );
+}

@@ -14,6 +14,7 @@ mod guide_numbers;
 mod helpers;
 mod inspect;
 mod learn;
+mod mechanism;
 mod package;
 mod paper;
 mod reproduce;

@@ -12,6 +12,7 @@ mod guide;
 mod kinematics;
 mod layers;
 mod mechanics;
+mod mechanism;
 mod messages;
 mod morphology;
 mod optimizer;

@@ -131,6 +131,15 @@ fn every_plan_resolves_any_request_or_says_why_not() {
         (map.min_joints, map.max_joints) = (awkward_usize(&mut rng), awkward_usize(&mut rng));
         (map.margin, map.hold) = (awkward_f64(&mut rng), awkward_usize(&mut rng));
         results.push(map.resolve().map(|_| ()));
+        let mut mechanism = pdff::reproduce::plan::MechanismPlan::default();
+        mechanism.session = options.clone();
+        (mechanism.targets, mechanism.sessions) = (awkward_usize(&mut rng), awkward_usize(&mut rng));
+        (mechanism.rule.margin, mechanism.rule.hold) = (awkward_f64(&mut rng), awkward_usize(&mut rng));
+        results.push(mechanism.resolve().map(|_| ()));
+        let mut robots = pdff::reproduce::plan::RobotsPlan::default();
+        robots.session = options.clone();
+        (robots.targets, robots.sessions) = (awkward_usize(&mut rng), awkward_usize(&mut rng));
+        results.push(robots.resolve().map(|_| ()));
         let mut learn = LearnPlan::default();
         learn.session = options;
         let frame = if rng.random_bool(0.5) {

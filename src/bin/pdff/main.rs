@@ -10,6 +10,8 @@ mod inspect;
 mod learn;
 mod live;
 mod map;
+mod mechanism;
+mod robots;
 mod simulate;
 mod study;
 mod sweep;
@@ -87,6 +89,25 @@ enum Command {
     /// Writes OUT/map/: the generated URDFs, map.csv, map.svg (a heat map), MAP.md; every
     /// finished arm under arms/ (--resume continues an interrupted map, --shard splits it).
     Map(map::MapArgs),
+    /// Why PDFF emerges: on the paper's three arms with both presets, the covariance update's
+    /// centre (old or new mean) crossed with its learning rate (1, 0.5, 0.2, 0.1, 0.05, 0.02 and
+    /// CMA-ES's c_mu), everything else PI^BB's; beside them CMA-ES with per-joint blocks and its
+    /// rank-mu rate at 1 (step size fixed, then adapted) and a fixed-sigma control. Every cell runs the same
+    /// targets and session seeds; per cell and arm the freeing index with its 90 % interval,
+    /// the largest share and the success rate, and a conclusion written from them.
+    ///
+    /// Writes OUT/mechanism/: mechanism.csv, mechanism.svg, MECHANISM.md; every finished study
+    /// under arms/ (--resume continues, --shard splits).
+    Mechanism(mechanism::MechanismArgs),
+    /// Real physics on real robots: the six example robots (UR-like, Panda-like and iiwa-like
+    /// sub-chains, acrobot, rrbot, double pendulum, built into pdff) and the paper's arms, each an
+    /// E1 study kinematically and in dynamic mode under its world's gravity, with the same
+    /// targets and session seeds; per robot and mode the freeing index with its 90 % interval,
+    /// the freeing order, the sensitivity-vs-freeing correlation and the final error.
+    ///
+    /// Writes OUT/robots/: robots.csv, robots.svg, ROBOTS.md; every finished study under arms/
+    /// (--resume continues, --shard splits).
+    Robots(robots::RobotsArgs),
     /// A free motion of the simulated arm: released from --angles (and --velocities) under
     /// constant --torques and gravity, no controller, for --seconds; prints the energy at
     /// release and at the end, and writes the motion as a CSV with --out (and a recording with
@@ -190,6 +211,8 @@ fn main() -> ExitCode {
         Command::Ablate(args) => ablate::run(args),
         Command::Sweep(args) => sweep::run(args),
         Command::Map(args) => map::run(args),
+        Command::Mechanism(args) => mechanism::run(args),
+        Command::Robots(args) => robots::run(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Inspect(args) => inspect::run(args),
         Command::Urdf {

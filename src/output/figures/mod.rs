@@ -14,6 +14,10 @@
 //! * `effects.rs`: the ablation's heat map, [`effects_figure`].
 //! * `sweep.rs`: [`sweep_figure`]; `map.rs`: [`map_figure`] and its
 //!   [`MapCell`]s.
+//! * `mechanism.rs`: [`mechanism_figure`], joints freed against the
+//!   covariance learning rate.
+//! * `robots.rs`: [`robots_figure`], when each joint is freed per robot
+//!   and mode.
 //! * `style.rs`: what they share: the error of a failed drawing, the top
 //!   of an axis, the palette as plotters colours.
 
@@ -22,6 +26,8 @@ mod curves;
 mod effects;
 mod illustrations;
 mod map;
+mod mechanism;
+mod robots;
 mod style;
 mod sweep;
 
@@ -31,6 +37,8 @@ pub use effects::effects_figure;
 pub use illustrations::{ArmPoses, PibbUpdate, pibb_figure, task_figure};
 pub(crate) use map::map_axes;
 pub use map::{MapCell, map_figure};
+pub use mechanism::{LineStyle, RateLine, mechanism_figure};
+pub use robots::robots_figure;
 pub use sweep::sweep_figure;
 
 #[cfg(test)]

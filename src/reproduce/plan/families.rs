@@ -19,7 +19,11 @@ use crate::study::{
 
 /// The kinematic session of `preset` that `options` describe; `study`
 /// names the study in the refusal of dynamic mode.
-fn kinematic(options: &SessionOptions, preset: Preset, study: &'static str) -> Result<SessionConfig, Error> {
+pub(super) fn kinematic(
+    options: &SessionOptions,
+    preset: Preset,
+    study: &'static str,
+) -> Result<SessionConfig, Error> {
     if options.is_dynamic() {
         return Err(RequestError::KinematicOnly { study }.into());
     }

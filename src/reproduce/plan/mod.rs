@@ -15,6 +15,8 @@
 //!   (`pdff paper`, `pdff.paper`): the optimisation study over one or
 //!   several seeds, and everything the paper runs (`study.rs`);
 //! * [`AblationPlan`], [`SweepPlan`], [`MapPlan`] (`families.rs`);
+//! * [`MechanismPlan`] (`pdff mechanism`) and [`RobotsPlan`] (`pdff
+//!   robots`) (`mechanism.rs`);
 //! * [`LearnPlan`], [`SimulatePlan`], [`AnalysisPlan`]: one session, one
 //!   free motion, E2 or E3 alone (`single.rs`);
 //! * what every request is made of: [`Arms`], [`ArmChoice`], [`Folder`],
@@ -24,11 +26,13 @@
 //! [`SessionOptions`]: crate::study::SessionOptions
 
 mod families;
+mod mechanism;
 mod request;
 mod single;
 mod study;
 
 pub use families::{AblationPlan, MapPlan, SweepPlan};
+pub use mechanism::{MechanismPlan, RobotsPlan};
 pub use request::{ArmChoice, Arms, Folder, MAX_THREADS, arm_name, check_threads, on_threads};
 pub use single::{Analysis, AnalysisPlan, LearnPlan, Learning, SimulatePlan, Simulated};
 pub use study::{PaperPlan, StreamPlan, StudyPlan};
