@@ -13,7 +13,7 @@ optimisation, in Rust, with numpy in and out:
 - ``Session(morphology, target, ...)``: one learning session, ``.run()``
   gives its curves as arrays;
 - ``reproduce(...)``, ``paper(...)``, ``ablate(...)``, ``sweep(...)``,
-  ``map(...)``: the studies of the commands of the same names, through the
+  ``map(...)``, ``mechanism(...)``, ``robots(...)``: the studies of the commands of the same names, through the
   same plans of the library (the same request writes the same files).
 
 The GIL is released while Rust works, and Ctrl-C stops a long run within
@@ -41,9 +41,11 @@ from pdff._pdff import (
     __version__,
     ablate,
     map,
+    mechanism,
     minimize,
     paper,
     reproduce,
+    robots,
     sweep,
 )
 
@@ -65,8 +67,10 @@ __all__ = [
     "__version__",
     "ablate",
     "map",
+    "mechanism",
     "minimize",
     "paper",
     "reproduce",
+    "robots",
     "sweep",
 ]

@@ -258,3 +258,32 @@ def map(
     **options: Any,
 ) -> Dict[str, Any]:
     """The morphology map, pdff map's plan."""
+
+def mechanism(
+    out: Optional[Path] = None,
+    urdf: Optional[Sequence[Path]] = None,
+    targets: int = 20,
+    sessions: int = 10,
+    seed: int = 1,
+    threads: int = 0,
+    shard: Optional[str] = None,
+    resume: bool = False,
+    force: bool = False,
+    **options: Any,
+) -> Dict[str, Any]:
+    """Why PDFF emerges: the covariance update's centre x learning rate, pdff mechanism's plan."""
+
+def robots(
+    out: Optional[Path] = None,
+    urdf: Optional[Sequence[Path]] = None,
+    targets: int = 20,
+    sessions: int = 5,
+    seed: int = 1,
+    gravity_compensation: bool = False,
+    threads: int = 0,
+    shard: Optional[str] = None,
+    resume: bool = False,
+    force: bool = False,
+    **options: Any,
+) -> Dict[str, Any]:
+    """Each example robot and the paper's arms, kinematic and dynamic under gravity, pdff robots' plan."""

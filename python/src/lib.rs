@@ -8,6 +8,7 @@
 use pyo3::prelude::*;
 
 mod arms;
+mod causes;
 mod errors;
 mod live;
 mod optimizer;
@@ -30,6 +31,8 @@ fn _pdff(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(study::ablate, m)?)?;
     m.add_function(wrap_pyfunction!(study::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(study::map, m)?)?;
+    m.add_function(wrap_pyfunction!(causes::mechanism, m)?)?;
+    m.add_function(wrap_pyfunction!(causes::robots, m)?)?;
     m.add("HAS_RERUN", cfg!(feature = "rerun"))?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

@@ -36,7 +36,7 @@ impl StudyObserver for Stop {
 /// Runs `work` on a thread of its own with the GIL released, checking for
 /// Ctrl-C every 50 ms: on Ctrl-C the work is told to stop (within one
 /// session) and the `KeyboardInterrupt` raised once it has.
-fn interruptible<T: Send>(
+pub(crate) fn interruptible<T: Send>(
     py: Python<'_>,
     work: impl FnOnce(&dyn StudyObserver) -> Result<T, Error> + Send,
 ) -> PyResult<T> {
@@ -287,7 +287,7 @@ fn shard_dict<'py>(py: Python<'py>, report: &ShardReport) -> PyResult<Bound<'py,
 }
 
 /// A whole study's dict (by `whole`), or a shard's.
-fn outcome_dict<'py, T>(
+pub(crate) fn outcome_dict<'py, T>(
     py: Python<'py>,
     outcome: Outcome<T>,
     whole: impl FnOnce(Python<'py>, &T) -> PyResult<Bound<'py, PyDict>>,

@@ -100,6 +100,19 @@ def test_a_small_sweep_and_a_small_ablation(tmp_path):
     same(tmp_path / "cli", tmp_path / "py")
 
 
+def test_a_small_mechanism_and_robots_study(tmp_path):
+    cli("mechanism", "--preset", "paper", "--targets", "2", "--sessions", "1", "--updates", "20", "-q",
+        "--out", str(tmp_path / "cli"))
+    mech = pdff.mechanism(out=tmp_path / "py", preset="paper", targets=2, sessions=1, updates=20)
+    assert len(mech["rows"]) == 17 * 3
+    assert mech["conclusion"][0].startswith("paper: ")
+    cli("robots", "--urdf", "--targets", "1", "--sessions", "1", "--updates", "10", "-q",
+        "--out", str(tmp_path / "cli"))
+    robots = pdff.robots(out=tmp_path / "py", urdf=[], targets=1, sessions=1, updates=10)
+    assert [r["mode"] for r in robots["rows"][:2]] == ["kinematic", "dynamic"]
+    same(tmp_path / "cli", tmp_path / "py")
+
+
 def test_a_shard_through_each_door_then_the_other_door_resumes(tmp_path):
     shared = tmp_path / "shared"
     small = ["--preset", "paper", "--targets", "3", "--sessions", "2", "--updates", "10", "--no-timings", "-q"]
