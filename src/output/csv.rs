@@ -5,7 +5,9 @@ use rayon::prelude::*;
 
 use crate::analysis::Analyses;
 use crate::analysis::ablation::{AblationAnalysis, STATISTICS, switches};
+use crate::analysis::covariance::MechanismRow;
 use crate::analysis::optimizers::OptimizerRun;
+use crate::analysis::robots::RobotRow;
 use crate::analysis::sweep::{MapRow, SweepRow};
 use crate::error::{OutputError, ParameterError};
 use crate::model::Morphology;
@@ -443,6 +445,79 @@ pub fn optimizers_csv(runs: &[OptimizerRun]) -> Result<String, OutputError> {
             r.freeing.shoulder_peak.to_string(),
             r.total_peak.0.to_string(),
             r.total_peak.1.to_string(),
+            r.reached.to_string(),
+            r.median_error.to_string(),
+        ])?;
+    }
+    t.finish()
+}
+
+/// `mechanism.csv`: one row per preset, cell and arm.
+pub fn mechanism_csv(rows: &[MechanismRow]) -> Result<String, OutputError> {
+    let mut t = Table::new([
+        "preset",
+        "cell",
+        "covariance_rate",
+        "arm",
+        "freed_at",
+        "freed",
+        "freeing_index",
+        "freeing_index_lo",
+        "freeing_index_hi",
+        "largest_share_joint",
+        "largest_share",
+        "reached",
+    ])?;
+    for r in rows {
+        let [lo, hi] = interval_fields(&r.freeing);
+        t.row([
+            r.preset.clone(),
+            r.cell.key(),
+            r.rate.to_string(),
+            r.arm.clone(),
+            freed_joined(&r.freeing, " "),
+            r.freeing.freed.to_string(),
+            r.freeing.index.to_string(),
+            lo,
+            hi,
+            r.largest_share.0.to_string(),
+            r.largest_share.1.to_string(),
+            r.reached.to_string(),
+        ])?;
+    }
+    t.finish()
+}
+
+/// `robots.csv`: one row per robot and mode.
+pub fn robots_csv(rows: &[RobotRow]) -> Result<String, OutputError> {
+    let mut t = Table::new([
+        "robot",
+        "mode",
+        "gravity_in_plane",
+        "freed_at",
+        "freed",
+        "freeing_order",
+        "freeing_index",
+        "freeing_index_lo",
+        "freeing_index_hi",
+        "sensitivity_correlation",
+        "reached",
+        "median_error_share",
+    ])?;
+    for r in rows {
+        let [lo, hi] = interval_fields(&r.freeing);
+        let order: Vec<String> = r.freeing_order().iter().map(usize::to_string).collect();
+        t.row([
+            r.robot.clone(),
+            r.mode.name().to_string(),
+            r.gravity.to_string(),
+            freed_joined(&r.freeing, " "),
+            r.freeing.freed.to_string(),
+            order.join(" "),
+            r.freeing.index.to_string(),
+            lo,
+            hi,
+            r.sensitivity_correlation.to_string(),
             r.reached.to_string(),
             r.median_error.to_string(),
         ])?;

@@ -1,52 +1,13 @@
-//! The mechanism study's files: `mechanism.csv`, the figure's data and
-//! `MECHANISM.md` (the table, the conclusion, the figure).
+//! The mechanism study's figure data and `MECHANISM.md` (the table, the
+//! conclusion, the figure).
 
 use std::fmt::Write as _;
 
 use crate::analysis::covariance::{Cell, Centre, MechanismRow, RATES};
-use crate::error::{FigureError, OutputError};
+use crate::error::FigureError;
 use crate::output::figures::{LineStyle, RateLine, mechanism_figure};
 use crate::output::numbers::rounded;
-use crate::output::robustness::{freed_joined, index_text, interval_fields};
-
-/// `mechanism.csv`: one row per preset, cell and arm.
-pub fn mechanism_csv(rows: &[MechanismRow]) -> Result<String, OutputError> {
-    let mut t = csv::WriterBuilder::new().from_writer(Vec::new());
-    t.write_record([
-        "preset",
-        "cell",
-        "covariance_rate",
-        "arm",
-        "freed_at",
-        "freed",
-        "freeing_index",
-        "freeing_index_lo",
-        "freeing_index_hi",
-        "largest_share_joint",
-        "largest_share",
-        "reached",
-    ])?;
-    for r in rows {
-        let [lo, hi] = interval_fields(&r.freeing);
-        t.write_record([
-            r.preset.clone(),
-            r.cell.key(),
-            r.rate.to_string(),
-            r.arm.clone(),
-            freed_joined(&r.freeing, " "),
-            r.freeing.freed.to_string(),
-            r.freeing.index.to_string(),
-            lo,
-            hi,
-            r.largest_share.0.to_string(),
-            r.largest_share.1.to_string(),
-            r.reached.to_string(),
-        ])?;
-    }
-    let bytes = t.into_inner().map_err(|e| csv::Error::from(e.into_error()))?;
-    String::from_utf8(bytes)
-        .map_err(|e| csv::Error::from(std::io::Error::new(std::io::ErrorKind::InvalidData, e)).into())
-}
+use crate::output::robustness::{freed_joined, index_text};
 
 /// The figure: per preset, each arm's joints freed against the rate, for
 /// both centres.

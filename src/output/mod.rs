@@ -7,8 +7,8 @@
 //!   sections beyond the paper (the authors' code, seeds, ablation, sweep).
 //! * `emergence.rs`: "Where PDFF emerges", the morphology map's table and
 //!   the optimizer comparison's.
-//! * `mechanism.rs`, `robots.rs`: the mechanism and robots studies' tables,
-//!   figure data and text.
+//! * `mechanism.rs`, `robots.rs`: the mechanism and robots studies'
+//!   figure data and text (their CSV tables are in `csv.rs`).
 //! * `figures/`: SVG figures of plain data, a module per topic;
 //!   `palette.rs`: the colours the figures and the rerun viewer share.
 //! * `numbers.rs`: [`rounded`], numbers as shown in figures and text.
@@ -30,13 +30,16 @@ pub(crate) mod robots;
 pub(crate) mod robustness;
 mod write;
 
-pub(crate) use csv::{ablation_effects_csv, ablation_variants_csv, map_csv, optimizers_csv, sweep_csv};
+pub(crate) use csv::{
+    ablation_effects_csv, ablation_variants_csv, map_csv, mechanism_csv, optimizers_csv, robots_csv,
+    sweep_csv,
+};
 pub use csv::{curves_csv, interactions_csv, motion_csv, sensitivity_csv, session_csv, sessions_csv};
 pub use json::summary_json;
 pub(crate) use markdown::{dynamic_comparison_markdown, report_markdown};
-pub(crate) use mechanism::{mechanism_csv, mechanism_markdown, mechanism_svg};
+pub(crate) use mechanism::{mechanism_markdown, mechanism_svg};
 pub use numbers::rounded;
-pub(crate) use robots::{robots_csv, robots_markdown, robots_svg};
+pub(crate) use robots::{robots_markdown, robots_svg};
 pub use robustness::index_text;
 pub(crate) use write::write_result;
 pub use write::{write_analyses, write_motion_csv, write_session_csv, write_urdf};

@@ -1,53 +1,13 @@
-//! The robots study's files: `robots.csv`, the figure's data and
-//! `ROBOTS.md` (the table, the conclusion, the figure).
+//! The robots study's figure data and `ROBOTS.md` (the table, the
+//! conclusion, the figure).
 
 use std::fmt::Write as _;
 
 use crate::analysis::order_string;
 use crate::analysis::robots::RobotRow;
-use crate::error::{FigureError, OutputError};
+use crate::error::FigureError;
 use crate::output::figures::robots_figure;
-use crate::output::robustness::{freed_joined, index_text, interval_fields, signed_or_undefined};
-
-/// `robots.csv`: one row per robot and mode.
-pub fn robots_csv(rows: &[RobotRow]) -> Result<String, OutputError> {
-    let mut t = csv::WriterBuilder::new().from_writer(Vec::new());
-    t.write_record([
-        "robot",
-        "mode",
-        "gravity_in_plane",
-        "freed_at",
-        "freed",
-        "freeing_order",
-        "freeing_index",
-        "freeing_index_lo",
-        "freeing_index_hi",
-        "sensitivity_correlation",
-        "reached",
-        "median_error_share",
-    ])?;
-    for r in rows {
-        let [lo, hi] = interval_fields(&r.freeing);
-        let order: Vec<String> = r.freeing_order().iter().map(usize::to_string).collect();
-        t.write_record([
-            r.robot.clone(),
-            r.mode.name().to_string(),
-            r.gravity.to_string(),
-            freed_joined(&r.freeing, " "),
-            r.freeing.freed.to_string(),
-            order.join(" "),
-            r.freeing.index.to_string(),
-            lo,
-            hi,
-            r.sensitivity_correlation.to_string(),
-            r.reached.to_string(),
-            r.median_error.to_string(),
-        ])?;
-    }
-    let bytes = t.into_inner().map_err(|e| csv::Error::from(e.into_error()))?;
-    String::from_utf8(bytes)
-        .map_err(|e| csv::Error::from(std::io::Error::new(std::io::ErrorKind::InvalidData, e)).into())
-}
+use crate::output::robustness::{freed_joined, index_text, signed_or_undefined};
 
 /// The figure: per robot and mode, when each joint is freed.
 pub fn robots_svg(rows: &[RobotRow], updates: usize) -> Result<String, FigureError> {

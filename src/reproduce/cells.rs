@@ -10,8 +10,9 @@ use std::path::{Path, PathBuf};
 use crate::analysis::freeing::FreeingRule;
 use crate::error::{Error, ParameterError, StoreError};
 use crate::model::Morphology;
-use crate::reproduce::engine::{Group, Tally, Work};
+use crate::reproduce::engine::{self, Group, RunOptions, Tally, Work};
 use crate::reproduce::family::{FamilyStudy, StudiedArm};
+use crate::reproduce::outcome::{Outcome, ShardReport};
 use crate::study::{StudyConfig, StudyObserver, StudyRecord};
 
 /// One piece of a cell study: an arm studied with a configuration.
@@ -113,4 +114,17 @@ impl<C: CellStudy> Work for Cells<'_, C> {
 }
 
 /// A cell study as the engine runs it.
-pub(crate) struct Cells<'a, C>(pub &'a C);
+struct Cells<'a, C>(&'a C);
+
+/// Runs `study` through the engine as `options` say: the whole study, or
+/// one shard's share of its pieces (named `pieces` in the shard's report).
+pub(crate) fn run_cells<C: CellStudy>(
+    study: &C,
+    options: RunOptions,
+    pieces: &'static str,
+    observer: &dyn StudyObserver,
+) -> Result<Outcome<C::Done>, Error> {
+    let mut report = ShardReport::new(options.shard);
+    let done = report.take(pieces, engine::run(&Cells(study), &options, observer)?);
+    Ok(report.outcome(done))
+}

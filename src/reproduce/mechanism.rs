@@ -13,10 +13,10 @@ use crate::analysis::freeing::{FreeingColumns, FreeingRule, freeing};
 use crate::error::{Error, StoreError};
 use crate::model::Morphology;
 use crate::output::{mechanism_csv, mechanism_markdown, mechanism_svg, write_result};
-use crate::reproduce::cells::{CellPiece, CellStudy, Cells};
-use crate::reproduce::engine::{self, RunOptions};
+use crate::reproduce::cells::{CellPiece, CellStudy, run_cells};
+use crate::reproduce::engine::RunOptions;
 use crate::reproduce::family::StudiedArm;
-use crate::reproduce::outcome::{Outcome, ShardReport};
+use crate::reproduce::outcome::Outcome;
 use crate::study::{ArmRecord, CurveStats, PresetRecord, Shard, StudyConfig, StudyObserver, StudyRecord};
 
 /// What the mechanism study runs and where.
@@ -79,9 +79,7 @@ pub fn mechanism(m: &Mechanism, observer: &dyn StudyObserver) -> Result<Outcome<
         force: m.force,
         shard: m.shard,
     };
-    let mut report = ShardReport::new(m.shard);
-    let done = report.take("mechanism cells", engine::run(&Cells(m), &options, observer)?);
-    Ok(report.outcome(done))
+    run_cells(m, options, "mechanism cells", observer)
 }
 
 impl CellStudy for Mechanism {

@@ -12,10 +12,10 @@ use crate::analysis::robots::{RobotMode, RobotRow, robots_conclusion};
 use crate::error::{Error, StoreError};
 use crate::model::Morphology;
 use crate::output::{robots_csv, robots_markdown, robots_svg, write_result};
-use crate::reproduce::cells::{CellPiece, CellStudy, Cells};
-use crate::reproduce::engine::{self, RunOptions};
+use crate::reproduce::cells::{CellPiece, CellStudy, run_cells};
+use crate::reproduce::engine::RunOptions;
 use crate::reproduce::family::StudiedArm;
-use crate::reproduce::outcome::{Outcome, ShardReport};
+use crate::reproduce::outcome::Outcome;
 use crate::study::{ArmRecord, Mode, PresetRecord, Shard, StudyConfig, StudyObserver, StudyRecord};
 
 /// One robot of the study.
@@ -100,9 +100,7 @@ pub fn robots(r: &Robots, observer: &dyn StudyObserver) -> Result<Outcome<Robots
         force: r.force,
         shard: r.shard,
     };
-    let mut report = ShardReport::new(r.shard);
-    let done = report.take("robot studies", engine::run(&Cells(r), &options, observer)?);
-    Ok(report.outcome(done))
+    run_cells(r, options, "robot studies", observer)
 }
 
 impl CellStudy for Robots {

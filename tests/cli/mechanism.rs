@@ -135,16 +135,27 @@ fn the_studies_refuse_what_they_set_themselves() {
 fn pdff_papers_report_includes_both_studies_once_they_are_in_its_folder() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path();
-    assert!(small_paper(out, &["--no-ablation", "--no-sweep"]).status.success());
+    assert!(
+        small_paper(out, &["--no-ablation", "--no-sweep"])
+            .status
+            .success()
+    );
     let report = std::fs::read_to_string(out.join("REPORT.md")).unwrap();
     assert!(report.contains("run `pdff mechanism` into it"), "{report}");
     assert!(report.contains("run `pdff robots` into it"), "{report}");
     assert!(small_mechanism(out, &[]).status.success());
     assert!(small_robots(out, &[]).status.success());
-    assert!(small_paper(out, &["--no-ablation", "--no-sweep", "--resume"]).status.success());
+    assert!(
+        small_paper(out, &["--no-ablation", "--no-sweep", "--resume"])
+            .status
+            .success()
+    );
     let report = std::fs::read_to_string(out.join("REPORT.md")).unwrap();
     let mechanism = std::fs::read_to_string(out.join("mechanism/MECHANISM.md")).unwrap();
     let robots = std::fs::read_to_string(out.join("robots/ROBOTS.md")).unwrap();
-    assert!(report.contains(&mechanism) && report.contains(&robots), "{report}");
+    assert!(
+        report.contains(&mechanism) && report.contains(&robots),
+        "{report}"
+    );
     assert!(!report.contains("into it, and a later"), "{report}");
 }

@@ -7,11 +7,11 @@ use std::path::PathBuf;
 use anyhow::Result;
 use clap::Args;
 
-use pdff::reproduce::plan::{AblationPlan, Arms, on_threads};
+use pdff::reproduce::plan::{AblationPlan, Arms};
 use pdff::reproduce::{Ablation, ablate};
 use pdff::study::DEFAULT_SESSIONS_PER_TARGET;
 
-use crate::args::{NumericArgs, Progress, StudyArgs, complete, session_options};
+use crate::args::{NumericArgs, StudyArgs, session_options};
 
 /// `pdff ablate`.
 #[derive(Args, Debug)]
@@ -61,14 +61,9 @@ impl AblateArgs {
 /// Runs `pdff ablate`.
 pub fn run(args: &AblateArgs) -> Result<()> {
     let a = args.plan().resolve()?;
-    let progress = Progress::new(
-        a.sessions(a.shard.unwrap_or_else(pdff::study::Shard::whole)),
-        args.study.quiet,
-    );
     let started = std::time::Instant::now();
-    let outcome = on_threads(args.study.threads, || ablate(&a, &progress));
-    progress.finish();
-    let Some(done) = complete(outcome?, &args.study.out, started) else {
+    let sessions = a.sessions(a.shard.unwrap_or_else(pdff::study::Shard::whole));
+    let Some(done) = args.study.run(sessions, |progress| ablate(&a, progress))? else {
         return Ok(());
     };
     let mut ranked = done.analysis.variants.clone();

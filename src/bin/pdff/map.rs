@@ -6,11 +6,11 @@ use anyhow::Result;
 use clap::Args;
 
 use pdff::output::index_text;
-use pdff::reproduce::plan::{MapPlan, on_threads};
+use pdff::reproduce::plan::MapPlan;
 use pdff::reproduce::{Map, map};
 use pdff::study::{DEFAULT_SESSIONS_PER_TARGET, Shard};
 
-use crate::args::{NumericArgs, OptimizerArgs, PresetArgs, Progress, StudyArgs, complete, session_options};
+use crate::args::{NumericArgs, OptimizerArgs, PresetArgs, StudyArgs, session_options};
 
 /// `pdff map`.
 #[derive(Args, Debug)]
@@ -92,11 +92,9 @@ pub fn run(args: &MapArgs) -> Result<()> {
             m.config.targets.len() * m.config.sessions_per_target
         );
     }
-    let progress = Progress::new(m.sessions(m.shard.unwrap_or_else(Shard::whole)), args.study.quiet);
     let started = std::time::Instant::now();
-    let outcome = on_threads(args.study.threads, || map(&m, &progress));
-    progress.finish();
-    let Some(done) = complete(outcome?, &args.study.out, started) else {
+    let sessions = m.sessions(m.shard.unwrap_or_else(Shard::whole));
+    let Some(done) = args.study.run(sessions, |progress| map(&m, progress))? else {
         return Ok(());
     };
     println!(

@@ -8,10 +8,10 @@ use anyhow::Result;
 use clap::Args;
 
 use pdff::reproduce::mechanism;
-use pdff::reproduce::plan::{Arms, MechanismPlan, on_threads};
+use pdff::reproduce::plan::{Arms, MechanismPlan};
 use pdff::study::{DEFAULT_SESSIONS_PER_TARGET, Shard};
 
-use crate::args::{NumericArgs, PresetArgs, Progress, StudyArgs, complete, session_options};
+use crate::args::{NumericArgs, PresetArgs, StudyArgs, session_options};
 
 /// `pdff mechanism`.
 #[derive(Args, Debug)]
@@ -58,11 +58,9 @@ impl MechanismArgs {
 /// Runs `pdff mechanism`.
 pub fn run(args: &MechanismArgs) -> Result<()> {
     let m = args.plan().resolve()?;
-    let progress = Progress::new(m.sessions(m.shard.unwrap_or_else(Shard::whole)), args.study.quiet);
     let started = std::time::Instant::now();
-    let outcome = on_threads(args.study.threads, || mechanism(&m, &progress));
-    progress.finish();
-    let Some(done) = complete(outcome?, &args.study.out, started) else {
+    let sessions = m.sessions(m.shard.unwrap_or_else(Shard::whole));
+    let Some(done) = args.study.run(sessions, |progress| mechanism(&m, progress))? else {
         return Ok(());
     };
     println!(

@@ -7,11 +7,11 @@ use std::path::PathBuf;
 use anyhow::Result;
 use clap::Args;
 
-use pdff::reproduce::plan::{Arms, RobotsPlan, on_threads};
+use pdff::reproduce::plan::{Arms, RobotsPlan};
 use pdff::reproduce::robots;
 use pdff::study::Shard;
 
-use crate::args::{NumericArgs, PresetArgs, Progress, StudyArgs, complete, session_options};
+use crate::args::{NumericArgs, PresetArgs, StudyArgs, session_options};
 
 /// `pdff robots`.
 #[derive(Args, Debug)]
@@ -68,11 +68,9 @@ impl RobotsArgs {
 /// Runs `pdff robots`.
 pub fn run(args: &RobotsArgs) -> Result<()> {
     let r = args.plan().resolve()?;
-    let progress = Progress::new(r.sessions(r.shard.unwrap_or_else(Shard::whole)), args.study.quiet);
     let started = std::time::Instant::now();
-    let outcome = on_threads(args.study.threads, || robots(&r, &progress));
-    progress.finish();
-    let Some(done) = complete(outcome?, &args.study.out, started) else {
+    let sessions = r.sessions(r.shard.unwrap_or_else(Shard::whole));
+    let Some(done) = args.study.run(sessions, |progress| robots(&r, progress))? else {
         return Ok(());
     };
     println!(

@@ -7,11 +7,11 @@ use std::path::PathBuf;
 use anyhow::Result;
 use clap::Args;
 
-use pdff::reproduce::plan::{Arms, SweepPlan, on_threads};
+use pdff::reproduce::plan::{Arms, SweepPlan};
 use pdff::reproduce::{Sweep, sweep};
 use pdff::study::{DEFAULT_SESSIONS_PER_TARGET, Shard};
 
-use crate::args::{NumericArgs, OptimizerArgs, PresetArgs, Progress, StudyArgs, complete, session_options};
+use crate::args::{NumericArgs, OptimizerArgs, PresetArgs, StudyArgs, session_options};
 
 /// `pdff sweep`.
 #[derive(Args, Debug)]
@@ -76,11 +76,9 @@ impl SweepArgs {
 /// Runs `pdff sweep`.
 pub fn run(args: &SweepArgs) -> Result<()> {
     let s = args.plan().resolve()?;
-    let progress = Progress::new(s.sessions(s.shard.unwrap_or_else(Shard::whole)), args.study.quiet);
     let started = std::time::Instant::now();
-    let outcome = on_threads(args.study.threads, || sweep(&s, &progress));
-    progress.finish();
-    let Some(done) = complete(outcome?, &args.study.out, started) else {
+    let sessions = s.sessions(s.shard.unwrap_or_else(Shard::whole));
+    let Some(done) = args.study.run(sessions, |progress| sweep(&s, progress))? else {
         return Ok(());
     };
     println!(

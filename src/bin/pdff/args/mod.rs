@@ -266,6 +266,23 @@ pub fn complete<T>(outcome: Outcome<T>, folder: &Path, started: std::time::Insta
     }
 }
 
+impl StudyArgs {
+    /// Runs `study` (of `sessions` sessions in this shard's share) on
+    /// `--threads` threads with a progress bar: the whole study's result,
+    /// or `None` after printing what a shard stored.
+    pub fn run<T: Send>(
+        &self,
+        sessions: usize,
+        study: impl FnOnce(&Progress) -> Result<Outcome<T>, pdff::error::Error> + Send,
+    ) -> anyhow::Result<Option<T>> {
+        let progress = Progress::new(sessions, self.quiet);
+        let started = std::time::Instant::now();
+        let outcome = pdff::reproduce::plan::on_threads(self.threads, || study(&progress));
+        progress.finish();
+        Ok(complete(outcome?, &self.out, started))
+    }
+}
+
 /// `shard 2/3: 400 of 1200 sessions (0 read from the folder), 43 of 128
 /// ablation variants (0 read) stored in 'results' in 12.3 s; ...`.
 fn print_shard(report: &ShardReport, folder: &Path, started: std::time::Instant) {
