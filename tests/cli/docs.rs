@@ -1,7 +1,9 @@
 //! The README and the guide (`src/guide/*.md`) hold no broken link and no
 //! stale command: every relative link leads to a file that exists (and to a
-//! heading of it, for `file#anchor`), every intra-doc link into the guide
-//! (`crate::guide::CHAPTER#anchor`) to a chapter and a heading of it, and
+//! heading of it, for `file#anchor`); chapters link to one another as files
+//! (`cli.md#anchor`), which work where the repository host shows them and
+//! which the build script makes intra-doc links for rustdoc, never as
+//! rustdoc paths (`crate::guide::cli`), which are dead on the host; and
 //! every `pdff` subcommand and `--flag` they show is one that `pdff --help`
 //! lists. (rustdoc, run with `-D warnings`, checks the links to library
 //! items.)
@@ -138,6 +140,12 @@ fn link_targets(prose: &[(usize, &str)]) -> Vec<(usize, String)> {
     out
 }
 
+/// Whether `file` (a link's target without its anchor) is a chapter of
+/// the guide beside the linking one (`cli.md`).
+fn is_chapter(file: &str) -> bool {
+    !file.contains('/') && file.ends_with(".md") && root().join("src/guide").join(file).exists()
+}
+
 /// The inline code spans of a line.
 fn code_spans(line: &str) -> Vec<&str> {
     line.split('`').skip(1).step_by(2).collect()
@@ -159,22 +167,23 @@ fn every_relative_link_and_guide_anchor_of_the_readme_and_the_guide_exists() {
             {
                 continue;
             }
-            if let Some(item) = target.strip_prefix("crate::guide::") {
-                let (chapter, anchor) = item.split_once('#').unwrap_or((item, ""));
-                let file = root().join("src/guide").join(format!("{chapter}.md"));
-                if !file.exists() {
-                    problems.push(format!("{at}: no chapter {chapter}"));
-                } else if !anchor.is_empty() && !anchors(&file).contains(anchor) {
-                    problems.push(format!("{at}: no heading #{anchor} in {chapter}.md"));
-                }
+            if target.starts_with("crate::guide::") {
+                problems.push(format!(
+                    "{at}: a rustdoc path is dead where the repository host shows the file; link a chapter as NAME.md (the build script makes it crate::guide::NAME for rustdoc)"
+                ));
                 continue;
             }
             if target.starts_with("crate::") || target.starts_with("fn@") || target.starts_with("mod@") {
                 continue; // rustdoc checks these
             }
-            if is_guide {
+            if is_guide
+                && target
+                    .split('#')
+                    .next()
+                    .is_some_and(|f| !f.is_empty() && !is_chapter(f))
+            {
                 problems.push(format!(
-                    "{at}: a relative link breaks in rustdoc; link a chapter as crate::guide::NAME"
+                    "{at}: rustdoc shows a chapter as a module page, where only links to other chapters (NAME.md) are rewritten; this file link would break there"
                 ));
                 continue;
             }

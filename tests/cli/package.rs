@@ -96,6 +96,7 @@ fn the_package_ships_the_source_the_guide_the_arms_and_the_licenses_only() {
     let files: Vec<&str> = list.lines().collect();
     for needed in [
         "Cargo.toml",
+        "build.rs",
         "README.md",
         "CHANGELOG.md",
         "CITATION.cff",
