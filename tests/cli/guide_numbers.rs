@@ -303,6 +303,42 @@ fn the_science_chapters_replication_table_is_what_ten_seeds_give() {
     }
     assert!(held.len() >= 10, "{report}");
     let science = std::fs::read_to_string(root().join("src/guide/science.md")).unwrap();
+    // The 2013 preset against the authors' code: each arm's row is the
+    // report's, and the paper preset's ranges are the report's extremes.
+    let mut paper: Vec<(f64, f64)> = Vec::new();
+    for line in report.lines() {
+        let cells: Vec<&str> = line.trim_matches('|').split(" | ").map(str::trim).collect();
+        if cells.len() != 5 || !cells[2].contains(" [") || !cells[4].starts_with("0.") {
+            continue;
+        }
+        let number = |c: &str| c.split(' ').next().unwrap().parse::<f64>().unwrap();
+        match cells[0] {
+            "matlab2013" => {
+                let row = format!(
+                    "| {} | {} | {} | {} |",
+                    cells[1].replace('_', " "),
+                    cells[2],
+                    cells[3],
+                    cells[4]
+                );
+                assert!(science.contains(&row), "science.md lacks the authors' row {row}");
+            }
+            "paper" => paper.push((number(cells[2]), number(cells[4]))),
+            _ => {}
+        }
+    }
+    assert_eq!(paper.len(), 3, "{report}");
+    let range = |v: Vec<f64>, decimals: usize| {
+        let lo = v.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        format!("{lo:.decimals$}-{hi:.decimals$}")
+    };
+    let sentence = format!(
+        "The paper preset is {} from the authors' curves, with a\ncorrelation of {}.",
+        range(paper.iter().map(|p| p.0).collect(), 3),
+        range(paper.iter().map(|p| p.1).collect(), 2)
+    );
+    assert!(science.contains(&sentence), "science.md should say: {sentence}");
     let table = science
         .split_once("| claim | `--preset matlab2013` | `--preset paper` |")
         .expect("the replication table")
