@@ -576,3 +576,51 @@ fn the_science_chapters_robots_table_is_what_pdff_robots_writes() {
         "<!-- end of robots summary -->",
     );
 }
+
+#[test]
+fn the_forty_seed_claim_counts_are_what_forty_seeds_give() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_pdff"))
+        .args([
+            "reproduce",
+            "--preset",
+            "matlab2013",
+            "--seeds",
+            "1..40",
+            "--no-timings",
+            "-q",
+            "--out",
+            "r",
+        ])
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", text(&o).1);
+    let report = std::fs::read_to_string(dir.path().join("r/REPORT.md")).unwrap();
+    let count = |claim: &str| {
+        report
+            .lines()
+            .find(|l| l.starts_with(&format!("| {claim} | matlab2013 | ")))
+            .and_then(|l| l.split(" | ").nth(2))
+            .and_then(|c| c.split(" of 40").next())
+            .unwrap_or_else(|| panic!("no 40-seed count of {claim}"))
+            .to_string()
+    };
+    let order = count("human: joints 1, 2, 3 freed in that order");
+    let shoulder = count("human: the shoulder's peak is the highest");
+    let science = std::fs::read_to_string(root().join("src/guide/science.md"))
+        .unwrap()
+        .replace('\n', " ");
+    assert!(
+        science.contains(&format!(
+            "in {order} of 40 seeds, and its shoulder peaks highest in {shoulder} of 40"
+        )),
+        "science.md's forty-seed counts: {order} and {shoulder}"
+    );
+    let readme = readme().replace('\n', " ");
+    assert!(
+        readme.contains(&format!("highest of all joints in {shoulder} of 40 seeds"))
+            && readme.contains(&format!("peak in that order in {order} of 40 seeds")),
+        "README's forty-seed counts: {order} and {shoulder}"
+    );
+}
