@@ -20,7 +20,7 @@ use serde::Serialize;
 
 use crate::analysis::freeing::FreeingColumns;
 use crate::optim::{CmaEsOptions, CovarianceUpdate, rank_mu_rate};
-use crate::study::{Algorithm, SessionConfig};
+use crate::study::{Algorithm, SessionConfig, first_seen};
 
 /// Where an update centres the covariance it estimates.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -245,7 +245,7 @@ fn tally<'a>(rows: impl Iterator<Item = &'a MechanismRow>) -> (usize, usize, usi
     for r in rows {
         arms += 1;
         freed += r.freeing.freed;
-        if r.freeing.index.is_finite() && r.freeing.interval.is_some_and(|[lo, _]| lo > 0.0) {
+        if r.freeing.shoulder_first() {
             shoulder_first += 1;
         }
     }
@@ -257,13 +257,7 @@ fn tally<'a>(rows: impl Iterator<Item = &'a MechanismRow>) -> (usize, usize, usi
 /// joints, between which rates the old-mean freeing stops, and what the
 /// CMA-ES variants and the control do.
 pub fn conclusion(rows: &[MechanismRow]) -> Vec<String> {
-    let mut presets: Vec<&str> = Vec::new();
-    for r in rows {
-        if !presets.contains(&r.preset.as_str()) {
-            presets.push(&r.preset);
-        }
-    }
-    presets
+    first_seen(rows.iter().map(|r| r.preset.as_str()))
         .into_iter()
         .map(|preset| {
             let of = |cell: Cell| tally(rows.iter().filter(|r| r.preset == preset && r.cell == cell));

@@ -21,8 +21,8 @@ use serde::Serialize;
 use crate::analysis::compare::spearman;
 use crate::error::{Error, ParameterError};
 use crate::study::{
-    ArmStudy, BOOTSTRAP_RESAMPLES, SessionResult, bootstrap_curves, bootstrap_seed, percentile_interval,
-    relative_exploration, same_shape,
+    ArmStudy, BOOTSTRAP_RESAMPLES, Peak, SessionResult, bootstrap_curves, bootstrap_seed,
+    percentile_interval, relative_exploration, same_shape,
 };
 
 /// When a joint counts as freed.
@@ -280,11 +280,7 @@ impl ArmFreeing {
         Ok(Self {
             peak_order: s.order.clone(),
             shoulder_peak: s.peaks.first().map_or(f64::NAN, |p| p.value),
-            largest_peak: s
-                .peaks
-                .iter()
-                .max_by(|a, b| a.value.total_cmp(&b.value))
-                .map_or((0, f64::NAN), |p| (p.joint, p.value)),
+            largest_peak: Peak::largest(&s.peaks),
             index: freeing_index(&joints),
             joints,
             bootstrap,
@@ -474,6 +470,12 @@ pub struct FreeingColumns {
 }
 
 impl FreeingColumns {
+    /// Robustly shoulder first: the index is defined and its 90 % interval
+    /// lies above 0.
+    pub fn shoulder_first(&self) -> bool {
+        self.index.is_finite() && self.interval.is_some_and(|[lo, _]| lo > 0.0)
+    }
+
     /// The columns of per-joint freeings and the index's interval.
     pub fn of(joints: &[JointFreeing], interval: Option<[f64; 2]>) -> Self {
         let index = freeing_index(joints);

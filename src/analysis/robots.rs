@@ -5,6 +5,7 @@
 //! proximodistal order or break it? [`robots_conclusion`] reads the rows.
 
 use crate::analysis::freeing::FreeingColumns;
+use crate::study::first_seen;
 
 /// How a robot was simulated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -94,7 +95,7 @@ impl RobotRow {
 
     /// Robustly shoulder first: the index's 90 % interval above 0.
     pub fn shoulder_first(&self) -> bool {
-        self.freeing.index.is_finite() && self.freeing.interval.is_some_and(|[lo, _]| lo > 0.0)
+        self.freeing.shoulder_first()
     }
 
     /// The shoulder is the first joint freed.
@@ -107,12 +108,7 @@ impl RobotRow {
 /// shoulder leads the freeing and whether the order is robustly shoulder
 /// first, kinematically and in dynamic mode; and which robots feel none.
 pub fn robots_conclusion(rows: &[RobotRow]) -> String {
-    let mut robots: Vec<&str> = Vec::new();
-    for r in rows {
-        if !robots.contains(&r.robot.as_str()) {
-            robots.push(&r.robot);
-        }
-    }
+    let robots = first_seen(rows.iter().map(|r| r.robot.as_str()));
     let pair = |robot: &str| {
         let of = |mode| rows.iter().find(|r| r.robot == robot && r.mode == mode);
         of(RobotMode::Kinematic).zip(of(RobotMode::Dynamic))

@@ -21,7 +21,7 @@ use crate::study::StudyConfig;
 pub(crate) fn verdict(f: &FreeingColumns) -> &'static str {
     match (f.index.is_finite(), f.interval) {
         (false, _) => "undefined",
-        (true, Some([lo, _])) if lo > 0.0 => "shoulder first",
+        _ if f.shoulder_first() => "shoulder first",
         (true, Some([_, hi])) if hi < 0.0 => "hand first",
         _ => "undecided",
     }
@@ -30,13 +30,18 @@ pub(crate) fn verdict(f: &FreeingColumns) -> &'static str {
 /// `Each arm: 20 targets x 10 sessions of 100 updates (seed 1); freed:
 /// share above 1.5 x 1/n for 5 updates in a row.`
 pub fn study_about(c: &StudyConfig, rule: FreeingRule) -> String {
+    format!("Each arm: {}; freed: {}.", study_size(c), rule_text(rule))
+}
+
+/// `20 targets x 10 sessions of 100 updates (seed 1)`: the size of every
+/// arm's study.
+pub(crate) fn study_size(c: &StudyConfig) -> String {
     format!(
-        "Each arm: {} targets x {} sessions of {} updates (seed {}); freed: {}.",
+        "{} targets x {} sessions of {} updates (seed {})",
         c.targets.len(),
         c.sessions_per_target,
         c.session.updates,
-        c.seed,
-        rule_text(rule)
+        c.seed
     )
 }
 

@@ -8,20 +8,13 @@ use crate::error::FigureError;
 use crate::output::figures::{LineStyle, RateLine, mechanism_figure};
 use crate::output::numbers::rounded;
 use crate::output::robustness::{freed_joined, index_text};
+use crate::study::first_seen;
 
 /// The figure: per preset, each arm's joints freed against the rate, for
 /// both centres.
 pub fn mechanism_svg(rows: &[MechanismRow]) -> Result<String, FigureError> {
-    let mut presets: Vec<&str> = Vec::new();
-    let mut arms: Vec<&str> = Vec::new();
-    for r in rows {
-        if !presets.contains(&r.preset.as_str()) {
-            presets.push(&r.preset);
-        }
-        if !arms.contains(&r.arm.as_str()) {
-            arms.push(&r.arm);
-        }
-    }
+    let presets = first_seen(rows.iter().map(|r| r.preset.as_str()));
+    let arms = first_seen(rows.iter().map(|r| r.arm.as_str()));
     let joints = rows.iter().map(|r| r.freeing.freed_at.len()).max().unwrap_or(1);
     let panels: Vec<(String, Vec<RateLine>)> = presets
         .iter()
@@ -65,16 +58,8 @@ pub const SUMMARY_END: &str = "<!-- end of mechanism summary -->";
 /// the first arm's freeing index and the mean success rate, between
 /// [`SUMMARY_BEGIN`] and [`SUMMARY_END`].
 pub fn mechanism_summary(rows: &[MechanismRow], conclusion: &[String]) -> String {
-    let mut arms: Vec<&str> = Vec::new();
-    let mut cells: Vec<(&str, Cell)> = Vec::new();
-    for r in rows {
-        if !arms.contains(&r.arm.as_str()) {
-            arms.push(&r.arm);
-        }
-        if !cells.contains(&(r.preset.as_str(), r.cell)) {
-            cells.push((&r.preset, r.cell));
-        }
-    }
+    let arms = first_seen(rows.iter().map(|r| r.arm.as_str()));
+    let cells = first_seen(rows.iter().map(|r| (r.preset.as_str(), r.cell)));
     let first = arms.first().copied().unwrap_or_default().replace('_', " ");
     let names: Vec<String> = arms.iter().map(|a| a.replace('_', " ")).collect();
     let mut s = String::from(SUMMARY_BEGIN);
@@ -91,10 +76,7 @@ pub fn mechanism_summary(rows: &[MechanismRow], conclusion: &[String]) -> String
             .filter(|r| r.preset == preset && r.cell == cell)
             .collect();
         let freed: Vec<String> = of.iter().map(|r| r.freeing.freed.to_string()).collect();
-        let robust = of
-            .iter()
-            .filter(|r| r.freeing.index.is_finite() && r.freeing.interval.is_some_and(|[lo, _]| lo > 0.0))
-            .count();
+        let robust = of.iter().filter(|r| r.freeing.shoulder_first()).count();
         let reached = of.iter().map(|r| r.reached).sum::<f64>() / of.len().max(1) as f64;
         let rate = of.first().map_or(f64::NAN, |r| r.rate);
         let _ = writeln!(

@@ -113,6 +113,15 @@ impl<C: CellStudy> Work for Cells<'_, C> {
     }
 }
 
+/// The freeing rule as an option of a cell study's record
+/// (`rule = "1.5 x 1/n for 5"`).
+pub(crate) fn rule_option(rule: FreeingRule) -> (String, String) {
+    (
+        "rule".to_string(),
+        format!("{} x 1/n for {}", rule.margin, rule.hold),
+    )
+}
+
 /// A cell study as the engine runs it.
 struct Cells<'a, C>(&'a C);
 

@@ -12,12 +12,16 @@ use crate::analysis::covariance::{Cell, MechanismRow, conclusion};
 use crate::analysis::freeing::{FreeingColumns, FreeingRule, freeing};
 use crate::error::{Error, StoreError};
 use crate::model::Morphology;
+use crate::output::emergence::study_size;
+use crate::output::robustness::rule_text;
 use crate::output::{mechanism_csv, mechanism_markdown, mechanism_svg, write_result};
-use crate::reproduce::cells::{CellPiece, CellStudy, run_cells};
+use crate::reproduce::cells::{CellPiece, CellStudy, rule_option, run_cells};
 use crate::reproduce::engine::RunOptions;
 use crate::reproduce::family::StudiedArm;
 use crate::reproduce::outcome::Outcome;
-use crate::study::{ArmRecord, CurveStats, PresetRecord, Shard, StudyConfig, StudyObserver, StudyRecord};
+use crate::study::{
+    ArmRecord, CurveStats, Peak, PresetRecord, Shard, StudyConfig, StudyObserver, StudyRecord,
+};
 
 /// What the mechanism study runs and where.
 #[derive(Debug, Clone)]
@@ -115,13 +119,7 @@ impl CellStudy for Mechanism {
 
     fn record(&self) -> Result<StudyRecord, StoreError> {
         let cells: Vec<String> = self.cells.iter().map(Cell::key).collect();
-        let options = BTreeMap::from([
-            ("cells".to_string(), cells.join(",")),
-            (
-                "rule".to_string(),
-                format!("{} x 1/n for {}", self.rule.margin, self.rule.hold),
-            ),
-        ]);
+        let options = BTreeMap::from([("cells".to_string(), cells.join(",")), rule_option(self.rule)]);
         let seed = self.presets.first().map_or(1, |(_, c)| c.seed);
         Ok(StudyRecord::new(
             "mechanism",
@@ -173,13 +171,9 @@ impl CellStudy for Mechanism {
 fn study_about(m: &Mechanism) -> String {
     m.presets.first().map_or(String::new(), |(_, c)| {
         format!(
-            "Each arm and cell: {} targets x {} sessions of {} updates (seed {}), the same session seeds in every cell; freed: share above {} x 1/n for {} updates in a row.",
-            c.targets.len(),
-            c.sessions_per_target,
-            c.session.updates,
-            c.seed,
-            m.rule.margin,
-            m.rule.hold
+            "Each arm and cell: {}, the same session seeds in every cell; freed: {}.",
+            study_size(c),
+            rule_text(m.rule)
         )
     })
 }
@@ -195,11 +189,7 @@ fn row(
 ) -> Result<MechanismRow, Error> {
     let joints = freeing(&arm.mean_lambda, rule);
     let stats = CurveStats::of(&arm.mean_lambda)?;
-    let largest_share = stats
-        .peaks
-        .iter()
-        .max_by(|a, b| a.value.total_cmp(&b.value))
-        .map_or((0, f64::NAN), |p| (p.joint, p.value));
+    let largest_share = Peak::largest(&stats.peaks);
     let dimension = piece.morphology.dofs() * base.session.policy.basis.n_basis;
     Ok(MechanismRow::new(
         preset,

@@ -11,8 +11,10 @@ use crate::analysis::freeing::FreeingRule;
 use crate::analysis::robots::{RobotMode, RobotRow, robots_conclusion};
 use crate::error::{Error, StoreError};
 use crate::model::Morphology;
+use crate::output::emergence::study_size;
+use crate::output::robustness::rule_text;
 use crate::output::{robots_csv, robots_markdown, robots_svg, write_result};
-use crate::reproduce::cells::{CellPiece, CellStudy, run_cells};
+use crate::reproduce::cells::{CellPiece, CellStudy, rule_option, run_cells};
 use crate::reproduce::engine::RunOptions;
 use crate::reproduce::family::StudiedArm;
 use crate::reproduce::outcome::Outcome;
@@ -131,10 +133,7 @@ impl CellStudy for Robots {
     }
 
     fn record(&self) -> Result<StudyRecord, StoreError> {
-        let options = BTreeMap::from([(
-            "rule".to_string(),
-            format!("{} x 1/n for {}", self.rule.margin, self.rule.hold),
-        )]);
+        let options = BTreeMap::from([rule_option(self.rule)]);
         Ok(StudyRecord::new(
             "robots",
             self.kinematic.seed,
@@ -189,15 +188,10 @@ impl CellStudy for Robots {
             &dir.join("robots.svg"),
             &robots_svg(&rows, self.kinematic.session.updates)?,
         )?;
-        let c = &self.kinematic;
         let about = format!(
-            "Each robot and mode: {} targets x {} sessions of {} updates (seed {}), the targets placed in each robot's task frame; freed: share above {} x 1/n for {} updates in a row.",
-            c.targets.len(),
-            c.sessions_per_target,
-            c.session.updates,
-            c.seed,
-            self.rule.margin,
-            self.rule.hold
+            "Each robot and mode: {}, the targets placed in each robot's task frame; freed: {}.",
+            study_size(&self.kinematic),
+            rule_text(self.rule)
         );
         let markdown = robots_markdown(&rows, &conclusion, &about, "robots/robots.svg");
         write_result(&dir.join("ROBOTS.md"), &markdown)?;

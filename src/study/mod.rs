@@ -52,7 +52,7 @@ pub(crate) use seeds::{bootstrap_seed, fnv1a, interactions_seed, pair_seed, task
 pub use session::{Algorithm, DEFAULT_UPDATES, Mode, Session, SessionConfig, SessionRecord};
 pub use shard::{Shard, ShardWork};
 pub(crate) use statistics::{
-    BOOTSTRAP_RESAMPLES, argmax, bootstrap_curves, median, percentile_interval, same_shape,
+    BOOTSTRAP_RESAMPLES, argmax, bootstrap_curves, first_seen, median, percentile_interval, same_shape,
 };
 pub use statistics::{CurveStats, Peak, PeakInterval};
 pub use store::SessionFiles;

@@ -26,6 +26,29 @@ pub struct Peak {
     pub value: f64,
 }
 
+impl Peak {
+    /// The joint with the highest peak among `peaks`, and that peak's
+    /// value; `(0, NaN)` for none.
+    pub fn largest(peaks: &[Peak]) -> (usize, f64) {
+        peaks
+            .iter()
+            .max_by(|a, b| a.value.total_cmp(&b.value))
+            .map_or((0, f64::NAN), |p| (p.joint, p.value))
+    }
+}
+
+/// The distinct values of `items`, each once, in the order they first
+/// appear (the presets, arms or cells of a table's rows).
+pub(crate) fn first_seen<T: PartialEq>(items: impl IntoIterator<Item = T>) -> Vec<T> {
+    let mut seen = Vec::new();
+    for item in items {
+        if !seen.contains(&item) {
+            seen.push(item);
+        }
+    }
+    seen
+}
+
 /// Quartiles of a sample: first, median, third (linear interpolation);
 /// refuses an empty sample.
 pub fn quartiles(values: &mut [f64]) -> Result<[f64; 3], ParameterError> {
