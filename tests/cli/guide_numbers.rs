@@ -4,7 +4,7 @@
 //! and of the factorial ablation, the robots chapter's dynamic table and its
 //! count of test robots, and the versions the README states.
 
-use crate::common::root;
+use crate::common::{between, guide_block_is, root};
 use crate::helpers::{pdff, text};
 
 fn readme() -> String {
@@ -20,6 +20,18 @@ fn readme_transcript(readme: &str) -> &str {
         .and_then(|(_, a)| a.split_once("```"))
         .expect("the README shows what the first command prints in a text block")
         .0
+}
+
+/// Runs `pdff ARGS` in a fresh folder, where it writes what `--out`
+/// names: the folder and what pdff printed.
+fn pdff_in_fresh_folder(args: &[&str]) -> (tempfile::TempDir, std::process::Output) {
+    let dir = tempfile::tempdir().unwrap();
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_pdff"))
+        .args(args)
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    (dir, o)
 }
 
 /// `s` with run times (`(0.62 s)`, `in 1.09 s`) written as `(T s)`, `in T s`.
@@ -47,12 +59,7 @@ fn without_run_times(s: &str) -> String {
 fn the_readmes_first_command_prints_what_the_readme_shows() {
     let readme = readme();
     let block = readme_transcript(&readme);
-    let dir = tempfile::tempdir().unwrap();
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_pdff"))
-        .arg("reproduce")
-        .current_dir(dir.path())
-        .output()
-        .unwrap();
+    let (_dir, o) = pdff_in_fresh_folder(&["reproduce"]);
     let (out, err) = text(&o);
     assert!(o.status.success(), "{err}");
     assert_eq!(
@@ -276,20 +283,15 @@ fn the_robots_chapter_counts_the_test_robots_there_are() {
 
 #[test]
 fn the_science_chapters_replication_table_is_what_ten_seeds_give() {
-    let dir = tempfile::tempdir().unwrap();
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_pdff"))
-        .args([
-            "reproduce",
-            "--seeds",
-            "1..10",
-            "--no-timings",
-            "-q",
-            "--out",
-            "r",
-        ])
-        .current_dir(dir.path())
-        .output()
-        .unwrap();
+    let (dir, o) = pdff_in_fresh_folder(&[
+        "reproduce",
+        "--seeds",
+        "1..10",
+        "--no-timings",
+        "-q",
+        "--out",
+        "r",
+    ]);
     assert!(o.status.success(), "{}", text(&o).1);
     let report = std::fs::read_to_string(dir.path().join("r/REPORT.md")).unwrap();
     // The report's rows: | claim | preset | N of 10 seeds (P%) | verdict |
@@ -384,12 +386,7 @@ fn the_science_chapters_replication_table_is_what_ten_seeds_give() {
 
 #[test]
 fn the_science_chapters_ablation_numbers_are_what_pdff_ablate_writes() {
-    let dir = tempfile::tempdir().unwrap();
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_pdff"))
-        .args(["ablate", "-q", "--out", "a"])
-        .current_dir(dir.path())
-        .output()
-        .unwrap();
+    let (dir, o) = pdff_in_fresh_folder(&["ablate", "-q", "--out", "a"]);
     assert!(o.status.success(), "{}", text(&o).1);
     let ablation = std::fs::read_to_string(dir.path().join("a/ablation/ABLATION.md")).unwrap();
     let science = std::fs::read_to_string(root().join("src/guide/science.md")).unwrap();
@@ -520,40 +517,22 @@ fn the_robots_chapters_dynamic_table_is_what_learn_gives() {
     assert_eq!(checked, 6);
 }
 
-/// The text between `begin` and `end` in `text` (markers left out).
-fn between<'a>(text: &'a str, begin: &str, end: &str) -> Option<&'a str> {
-    let start = text.find(begin)? + begin.len();
-    let stop = start + text[start..].find(end)?;
-    Some(&text[start..stop])
-}
-
 /// Runs `pdff ARGS -q --out r` in a fresh folder and returns the summary
 /// block of `r/REPORT` between `begin` and `end`; then checks that the
 /// science chapter holds the same block (rewriting it instead with
 /// PDFF_WRITE_GUIDE=1).
 fn the_science_chapter_holds(args: &[&str], report: &str, begin: &str, end: &str) {
-    let dir = tempfile::tempdir().unwrap();
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_pdff"))
-        .args(args)
-        .args(["-q", "--out", "r"])
-        .current_dir(dir.path())
-        .output()
-        .unwrap();
+    let (dir, o) = pdff_in_fresh_folder(&[args, &["-q", "--out", "r"]].concat());
     assert!(o.status.success(), "{}", text(&o).1);
     let written = std::fs::read_to_string(dir.path().join("r").join(report)).unwrap();
     let block = between(&written, begin, end).unwrap_or_else(|| panic!("{report} has no summary"));
-    let path = root().join("src/guide/science.md");
-    let science = std::fs::read_to_string(&path).unwrap();
-    let shown = between(&science, begin, end).unwrap_or_else(|| panic!("science.md has no {begin}"));
-    if std::env::var_os("PDFF_WRITE_GUIDE").is_some() {
-        let start = science.find(begin).unwrap() + begin.len();
-        let stop = start + shown.len();
-        std::fs::write(&path, format!("{}{block}{}", &science[..start], &science[stop..])).unwrap();
-        return;
-    }
-    assert_eq!(
-        shown, block,
-        "science.md's copy of {report}'s summary differs from a fresh run; PDFF_WRITE_GUIDE=1 cargo test --test cli guide_numbers:: rewrites it"
+    guide_block_is(
+        "science",
+        begin,
+        end,
+        block,
+        &format!("copy of {report}'s summary"),
+        "cargo test --test cli guide_numbers::",
     );
 }
 
@@ -579,22 +558,17 @@ fn the_science_chapters_robots_table_is_what_pdff_robots_writes() {
 
 #[test]
 fn the_forty_seed_claim_counts_are_what_forty_seeds_give() {
-    let dir = tempfile::tempdir().unwrap();
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_pdff"))
-        .args([
-            "reproduce",
-            "--preset",
-            "matlab2013",
-            "--seeds",
-            "1..40",
-            "--no-timings",
-            "-q",
-            "--out",
-            "r",
-        ])
-        .current_dir(dir.path())
-        .output()
-        .unwrap();
+    let (dir, o) = pdff_in_fresh_folder(&[
+        "reproduce",
+        "--preset",
+        "matlab2013",
+        "--seeds",
+        "1..40",
+        "--no-timings",
+        "-q",
+        "--out",
+        "r",
+    ]);
     assert!(o.status.success(), "{}", text(&o).1);
     let report = std::fs::read_to_string(dir.path().join("r/REPORT.md")).unwrap();
     let count = |claim: &str| {

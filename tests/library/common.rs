@@ -8,6 +8,33 @@ pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
+/// The text between `begin` and `end` in `text` (markers left out).
+pub fn between<'a>(text: &'a str, begin: &str, end: &str) -> Option<&'a str> {
+    let start = text.find(begin)? + begin.len();
+    let stop = start + text[start..].find(end)?;
+    Some(&text[start..stop])
+}
+
+/// Checks that the guide chapter `chapter` (`src/guide/CHAPTER.md`) holds
+/// `fresh`, what the code computes now, between the markers `begin` and
+/// `end`; with `PDFF_WRITE_GUIDE` set, writes `fresh` there instead. `what`
+/// names the block and `test` the test command that rewrites it.
+pub fn guide_block_is(chapter: &str, begin: &str, end: &str, fresh: &str, what: &str, test: &str) {
+    let path = root().join("src/guide").join(format!("{chapter}.md"));
+    let text = std::fs::read_to_string(&path).unwrap();
+    let shown = between(&text, begin, end).unwrap_or_else(|| panic!("{chapter}.md has no {begin:?}"));
+    if std::env::var_os("PDFF_WRITE_GUIDE").is_some() {
+        let start = text.find(begin).unwrap() + begin.len();
+        let stop = start + shown.len();
+        std::fs::write(&path, format!("{}{fresh}{}", &text[..start], &text[stop..])).unwrap();
+        return;
+    }
+    assert_eq!(
+        shown, fresh,
+        "src/guide/{chapter}.md's {what} differs from the code's; PDFF_WRITE_GUIDE=1 {test} rewrites it"
+    );
+}
+
 /// Every URDF shipped in `urdf/`.
 pub fn shipped_urdfs() -> Vec<PathBuf> {
     let mut v: Vec<PathBuf> = std::fs::read_dir(root().join("urdf"))

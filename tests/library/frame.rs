@@ -7,7 +7,7 @@ use pdff::model::{Morphology, PaperArm, Selection, planar_arm_urdf};
 use pdff::reproduce::plan::{ArmChoice, LearnPlan};
 use pdff::study::{Experiment, SessionConfig, StudyConfig};
 
-use crate::common::root;
+use crate::common::{guide_block_is, root};
 
 fn robot(name: &str, selection: &Selection) -> Morphology {
     Morphology::loader()
@@ -298,20 +298,12 @@ fn task_frame_table() -> String {
 
 #[test]
 fn the_guides_task_frame_table_is_what_the_code_computes() {
-    const BEGIN: &str = "<!-- task-frame table: tests/library/frame.rs -->\n";
-    const END: &str = "<!-- end of task-frame table -->";
-    let path = root().join("src/guide/robots.md");
-    let text = std::fs::read_to_string(&path).unwrap();
-    let table = task_frame_table();
-    let start = text.find(BEGIN).expect("the table's opening marker") + BEGIN.len();
-    let end = start + text[start..].find(END).expect("the table's closing marker");
-    if std::env::var_os("PDFF_WRITE_GUIDE").is_some() {
-        std::fs::write(&path, format!("{}{table}{}", &text[..start], &text[end..])).unwrap();
-        return;
-    }
-    assert_eq!(
-        &text[start..end],
-        table,
-        "src/guide/robots.md's task-frame table differs from the code's; PDFF_WRITE_GUIDE=1 cargo test --test library frame:: rewrites it"
+    guide_block_is(
+        "robots",
+        "<!-- task-frame table: tests/library/frame.rs -->\n",
+        "<!-- end of task-frame table -->",
+        &task_frame_table(),
+        "task-frame table",
+        "cargo test --test library frame::",
     );
 }
